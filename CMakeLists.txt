@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.20)
+project(araplus VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ARAPLUS_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(ARAPLUS_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(ARAPLUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(ARAPLUS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_library(araplus
+  src/relation.cpp
+  src/bound.cpp
+  src/stn.cpp
+  src/network.cpp
+  src/problem.cpp
+  src/reader.cpp
+  src/explain.cpp
+)
+add_library(araplus::araplus ALIAS araplus)
+target_include_directories(araplus PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(araplus PUBLIC cxx_std_20)
+target_compile_options(araplus PRIVATE -Wall -Wextra -Wpedantic)
+
+add_executable(ara tools/ara/main.cpp tools/ara/json.cpp tools/ara/commands.cpp)
+target_compile_options(ara PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(ara PRIVATE araplus::araplus)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS araplus EXPORT araplusTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS ara RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/araplus DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT araplusTargets NAMESPACE araplus::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/araplus)
+configure_package_config_file(cmake/araplusConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/araplusConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/araplus)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/araplusConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/araplusConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/araplusConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/araplus)
+
+if(ARAPLUS_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ARAPLUS_BENCH)
+  add_subdirectory(bench)
+endif()

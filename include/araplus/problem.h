@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// A problem as written: the objects and constraints of a `.ara` file, before any
+// reasoning. Recovery and the command line work on problems; a Network is built
+// from one.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "araplus/constraint.h"
+#include "araplus/network.h"
+
+namespace araplus {
+
+/// Objects by name (index = ObjectId, the same ids as in `network()`), the fixed
+/// ones, and the constraints in the order written.
+struct Problem {
+  int dimensions = 2;
+  std::vector<std::string> names;
+  std::vector<bool> fixed;
+  std::vector<Constraint> constraints;
+
+  /// The object of that name, declared now if new.
+  ObjectId object(std::string_view name);
+  std::optional<ObjectId> find(std::string_view name) const;
+  ObjectId id(std::size_t index) const { return ObjectId(static_cast<std::uint32_t>(index)); }
+  /// A network with the problem's objects (same ids, same fixed flags) and no
+  /// constraints yet.
+  Network network(Fixed grid = 0) const;
+};
+
+}  // namespace araplus

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// Allen's interval algebra as data: the 13 atoms, relations as 13-bit sets,
+// names, inverses, convexity (Ligozat's lattice) and the bound slots of each atom.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace araplus {
+
+/// The 13 atomic relations of `A r B`, ordered so that the inverse of atom i is atom 12 - i.
+enum class Atom : std::uint8_t { b, m, o, fi, di, s, eq, si, d, f, oi, mi, bi };
+
+inline constexpr int kAtomCount = 13;
+
+/// An endpoint of one of the two intervals of `A r B`: `A-`, `A+`, `B-` or `B+`.
+enum class Endpoint : std::uint8_t { a_start, a_end, b_start, b_end };
+
+/// The gap `to - from` that one bound slot of an atom bounds.
+struct Slot {
+  Endpoint from;
+  Endpoint to;
+};
+
+/// Everything the algebra knows about one atom; see `info(Atom)`.
+struct AtomInfo {
+  std::string_view short_name;  ///< `b`, `bi`, ...
+  std::string_view long_name;   ///< `before`, `after`, ...
+  Atom inverse;
+  /// Place of `A-` (first) and `A+` (second) among `B`'s endpoints, in Ligozat's
+  /// lattice: 0 before `B-`, 1 at `B-`, 2 inside, 3 at `B+`, 4 after `B+`.
+  std::uint8_t start_place;
+  std::uint8_t end_place;
+  /// Point equalities the atom imposes (`m`: `A+ = B-`), `equal_count` of them.
+  std::array<Slot, 2> equal;
+  std::uint8_t equal_count;
+  /// Bound slots in the order of the format contract, `slot_count` of them; each
+  /// defaults to the open range `(0, inf)`.
+  std::array<Slot, 3> slots;
+  std::uint8_t slot_count;
+};
+
+/// The table entry of an atom.
+const AtomInfo& info(Atom a);
+
+/// The atom named `name` (short or long form; `a` is accepted for `bi`).
+std::optional<Atom> atom_named(std::string_view name);
+
+/// A set of atoms: a disjunction of atomic relations. A value type of 16 bits.
+///
+/// Invariants: only the low 13 bits are ever set.
+class Relation {
+ public:
+  constexpr Relation() = default;
+  constexpr Relation(Atom a) : bits_(static_cast<std::uint16_t>(1u << static_cast<int>(a))) {}
+
+  static constexpr Relation none() { return Relation(); }
+  static constexpr Relation all() { return from_bits(kAllBits); }
+  static constexpr Relation from_bits(std::uint16_t bits) {
+    Relation r;
+    r.bits_ = static_cast<std::uint16_t>(bits & kAllBits);
+    return r;
+  }
+
+  constexpr std::uint16_t bits() const { return bits_; }
+  constexpr bool empty() const { return bits_ == 0; }
+  constexpr bool contains(Atom a) const { return (bits_ >> static_cast<int>(a)) & 1u; }
+  constexpr bool is_atomic() const { return bits_ != 0 && (bits_ & (bits_ - 1)) == 0; }
+  constexpr bool is_universal() const { return bits_ == kAllBits; }
+  int size() const;
+  /// The single atom of an atomic relation. Precondition: `is_atomic()`.
+  Atom atom() const;
+
+  /// `B r' A` for `A r B`: the set of inverses.
+  Relation inverse() const;
+  /// True when the set is an interval of Ligozat's lattice, so that its metric
+  /// translation is a conjunction of point inequalities. The empty set is not convex.
+  bool is_convex() const;
+  /// The smallest convex relation that contains this one (empty stays empty).
+  Relation convex_closure() const;
+
+  /// `b`, `{b,m,o}` or `*`, in the notation of the `.ara` format.
+  std::string to_string() const;
+
+  friend constexpr Relation operator|(Relation x, Relation y) {
+    return from_bits(static_cast<std::uint16_t>(x.bits_ | y.bits_));
+  }
+  friend constexpr Relation operator&(Relation x, Relation y) {
+    return from_bits(static_cast<std::uint16_t>(x.bits_ & y.bits_));
+  }
+  friend constexpr bool operator==(Relation, Relation) = default;
+
+ private:
+  static constexpr std::uint16_t kAllBits = (1u << kAtomCount) - 1;
+  std::uint16_t bits_ = 0;
+};
+
+}  // namespace araplus

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+// A Simple Temporal Network over points on one axis: difference constraints
+// `x_to - x_from <= c` (or `< c`), kept closed as a dense all-pairs matrix.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "araplus/bound.h"
+
+namespace araplus {
+
+/// A point of one Stn. Created only by the Stn (`add_point`, `point`).
+class PointId {
+ public:
+  constexpr std::uint32_t index() const { return index_; }
+  friend constexpr bool operator==(PointId, PointId) = default;
+
+ private:
+  friend class Stn;
+  constexpr explicit PointId(std::uint32_t index) : index_(index) {}
+  std::uint32_t index_;
+};
+
+/// A difference constraint `x_to - x_from` within `bound`, tagged with the id of
+/// the user constraint it comes from (`Stn::kInternal` for the network's own).
+struct Edge {
+  PointId from;
+  PointId to;
+  Bound bound;
+  std::uint32_t tag;
+};
+
+/// The outcome of adding constraints: accepted, or rejected with the tags of the
+/// edges on a negative cycle (internal edges left out, sorted, each once).
+class Status {
+ public:
+  Status() = default;
+  static Status inconsistent(std::vector<std::uint32_t> conflict) {
+    Status s;
+    s.ok_ = false;
+    s.conflict_ = std::move(conflict);
+    return s;
+  }
+  explicit operator bool() const { return ok_; }
+  const std::vector<std::uint32_t>& conflict() const { return conflict_; }
+
+ private:
+  bool ok_ = true;
+  std::vector<std::uint32_t> conflict_;
+};
+
+/// A consistent STN with its minimal (closed) distance matrix.
+///
+/// Point 0 is the origin. `distance(p, q)` is the tightest bound on `x_q - x_p`
+/// implied by the edges. Every operation that fails leaves the network exactly as
+/// it was; the network is always consistent. Copies are deep and cost O(N^2).
+///
+/// Exactness and range: bounds are exact integers. Every edge added is counted in
+/// a running total of magnitudes; an edge that would take the total past 2^60 is
+/// refused with RangeError. Every matrix entry is a simple-path sum, so no entry
+/// exceeds the total and no sum of three entries can overflow: the closure loops
+/// add without checks.
+class Stn {
+ public:
+  /// Edges tagged so belong to the caller's model itself (an interval's positive
+  /// length) and are never reported in a conflict.
+  static constexpr std::uint32_t kInternal = 0xffffffffu;
+
+  /// The network of the origin alone.
+  Stn();
+
+  PointId origin() const { return PointId(0); }
+  /// A new point, unconstrained. Amortised O(N).
+  PointId add_point();
+  std::size_t size() const { return size_; }
+  /// The point with this index. Precondition: `index < size()`.
+  PointId point(std::size_t index) const;
+
+  /// Adds the edges one after the other, each propagated incrementally in O(N^2):
+  /// an edge is first tested against the matrix for a negative cycle. All or
+  /// nothing: on a conflict the network is unchanged and the Status names the
+  /// tags of the cycle.
+  Status add(std::span<const Edge> edges);
+  /// Adds the edges and recloses the whole matrix (Floyd-Warshall, O(N^3)); for
+  /// large batches. All or nothing, like `add`.
+  Status add_batch(std::span<const Edge> edges);
+  /// Reverts the last successful `add` or `add_batch`. Valid until the next change;
+  /// lets a caller make one change across several Stns atomic.
+  void undo();
+  /// Removes every edge with this tag and recloses from scratch (O(N^3)).
+  void remove(std::uint32_t tag);
+
+  /// The tightest bound on `x_to - x_from`.
+  Bound distance(PointId from, PointId to) const {
+    return Bound::from_raw(matrix_[from.index() * stride_ + to.index()]);
+  }
+  /// The admissible values of `x_p` (relative to the origin).
+  Range range(PointId p) const {
+    return Range::from_bounds(distance(p, origin()), distance(origin(), p));
+  }
+  std::span<const Edge> edges() const { return edges_; }
+
+  /// The tags of a negative cycle among `edges` (any points below `points`), or
+  /// nothing when they are consistent. Bellman-Ford on the edges themselves, with
+  /// path weights (sum, strict edges) ordered lexicographically, so that a
+  /// zero-sum cycle through a strict edge counts as negative. O(points * edges).
+  static std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges,
+                                                   std::size_t points);
+
+ private:
+  std::int64_t& at(std::size_t i, std::size_t j) { return matrix_[i * stride_ + j]; }
+  void reserve(std::size_t capacity);
+  void count_magnitudes(std::span<const Edge> edges);
+  // Relaxes the matrix through one edge; false (nothing changed) on a negative cycle.
+  bool propagate(const Edge& e);
+  void save_row(std::size_t i);
+  bool close();  // Floyd-Warshall; false on a negative cycle
+  Status reject(std::span<const Edge> added);
+  void clear_undo();
+
+  std::size_t size_ = 0;
+  std::size_t stride_ = 0;
+  std::vector<std::int64_t> matrix_;  // raw bounds, row-major, `stride_` wide
+  std::vector<Edge> edges_;
+  std::uint64_t magnitude_ = 0;  // sum of |raw| over finite edges
+
+  // Undo of the last change: rows saved before their first write, or the whole matrix.
+  enum class Undo { none, rows, matrix } undo_ = Undo::none;
+  std::size_t undo_edges_ = 0;  // edges_.size() before the change
+  std::uint64_t undo_magnitude_ = 0;
+  std::vector<std::uint32_t> saved_rows_;
+  std::vector<std::int64_t> saved_data_;
+  std::vector<char> row_saved_;
+};
+
+}  // namespace araplus

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+#include "araplus/relation.h"
+
+#include <bit>
+#include <cassert>
+
+namespace araplus {
+namespace {
+
+using E = Endpoint;
+constexpr Slot kNone{E::a_start, E::a_start};
+
+// The algebra's one table. Slots follow the format contract, gap = to - from.
+constexpr std::array<AtomInfo, kAtomCount> kAtoms{{
+    {"b", "before", Atom::bi, 0, 0, {kNone, kNone}, 0, {{{E::a_end, E::b_start}, kNone, kNone}}, 1},
+    {"m", "meets", Atom::mi, 0, 1, {{{E::a_end, E::b_start}, kNone}}, 1, {kNone, kNone, kNone}, 0},
+    {"o", "overlaps", Atom::oi, 0, 2, {kNone, kNone}, 0,
+     {{{E::a_start, E::b_start}, {E::b_start, E::a_end}, {E::a_end, E::b_end}}}, 3},
+    {"fi", "finished-by", Atom::f, 0, 3, {{{E::a_end, E::b_end}, kNone}}, 1,
+     {{{E::a_start, E::b_start}, kNone, kNone}}, 1},
+    {"di", "contains", Atom::d, 0, 4, {kNone, kNone}, 0,
+     {{{E::a_start, E::b_start}, {E::b_end, E::a_end}, kNone}}, 2},
+    {"s", "starts", Atom::si, 1, 2, {{{E::a_start, E::b_start}, kNone}}, 1,
+     {{{E::a_end, E::b_end}, kNone, kNone}}, 1},
+    {"eq", "equals", Atom::eq, 1, 3, {{{E::a_start, E::b_start}, {E::a_end, E::b_end}}}, 2,
+     {kNone, kNone, kNone}, 0},
+    {"si", "started-by", Atom::s, 1, 4, {{{E::a_start, E::b_start}, kNone}}, 1,
+     {{{E::b_end, E::a_end}, kNone, kNone}}, 1},
+    {"d", "during", Atom::di, 2, 2, {kNone, kNone}, 0,
+     {{{E::b_start, E::a_start}, {E::a_end, E::b_end}, kNone}}, 2},
+    {"f", "finishes", Atom::fi, 2, 3, {{{E::a_end, E::b_end}, kNone}}, 1,
+     {{{E::b_start, E::a_start}, kNone, kNone}}, 1},
+    {"oi", "overlapped-by", Atom::o, 2, 4, {kNone, kNone}, 0,
+     {{{E::b_start, E::a_start}, {E::a_start, E::b_end}, {E::b_end, E::a_end}}}, 3},
+    {"mi", "met-by", Atom::m, 3, 4, {{{E::b_end, E::a_start}, kNone}}, 1, {kNone, kNone, kNone},
+     0},
+    {"bi", "after", Atom::b, 4, 4, {kNone, kNone}, 0, {{{E::b_end, E::a_start}, kNone, kNone}},
+     1},
+}};
+
+constexpr bool table_is_consistent() {
+  for (int i = 0; i < kAtomCount; ++i) {
+    if (static_cast<int>(kAtoms[i].inverse) != kAtomCount - 1 - i) return false;
+  }
+  return true;
+}
+static_assert(table_is_consistent(), "the inverse of atom i must be atom 12 - i");
+
+// The atom at lattice place (p, q), or -1 where no atom lives (A- would not precede A+).
+constexpr int atom_at(int p, int q) {
+  for (int i = 0; i < kAtomCount; ++i) {
+    if (kAtoms[i].start_place == p && kAtoms[i].end_place == q) return i;
+  }
+  return -1;
+}
+
+}  // namespace
+
+const AtomInfo& info(Atom a) { return kAtoms[static_cast<int>(a)]; }
+
+std::optional<Atom> atom_named(std::string_view name) {
+  if (name == "a") return Atom::bi;
+  for (int i = 0; i < kAtomCount; ++i) {
+    if (kAtoms[i].short_name == name || kAtoms[i].long_name == name) return static_cast<Atom>(i);
+  }
+  return std::nullopt;
+}
+
+int Relation::size() const { return std::popcount(bits_); }
+
+Atom Relation::atom() const {
+  assert(is_atomic());
+  return static_cast<Atom>(std::countr_zero(bits_));
+}
+
+Relation Relation::inverse() const {
+  Relation r;
+  for (int i = 0; i < kAtomCount; ++i) {
+    if (contains(static_cast<Atom>(i))) r = r | Relation(kAtoms[i].inverse);
+  }
+  return r;
+}
+
+Relation Relation::convex_closure() const {
+  if (empty()) return *this;
+  int p_lo = 4, p_hi = 0, q_lo = 4, q_hi = 0;
+  for (int i = 0; i < kAtomCount; ++i) {
+    if (!contains(static_cast<Atom>(i))) continue;
+    p_lo = std::min<int>(p_lo, kAtoms[i].start_place);
+    p_hi = std::max<int>(p_hi, kAtoms[i].start_place);
+    q_lo = std::min<int>(q_lo, kAtoms[i].end_place);
+    q_hi = std::max<int>(q_hi, kAtoms[i].end_place);
+  }
+  Relation r;
+  for (int p = p_lo; p <= p_hi; ++p) {
+    for (int q = q_lo; q <= q_hi; ++q) {
+      if (int i = atom_at(p, q); i >= 0) r = r | Relation(static_cast<Atom>(i));
+    }
+  }
+  return r;
+}
+
+bool Relation::is_convex() const { return !empty() && convex_closure() == *this; }
+
+std::string Relation::to_string() const {
+  if (is_universal()) return "*";
+  if (is_atomic()) return std::string(kAtoms[static_cast<int>(atom())].short_name);
+  std::string s = "{";
+  for (int i = 0; i < kAtomCount; ++i) {
+    if (!contains(static_cast<Atom>(i))) continue;
+    if (s.size() > 1) s += ',';
+    s += kAtoms[i].short_name;
+  }
+  return s + "}";
+}
+
+}  // namespace araplus

@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: MIT
+#include "araplus/stn.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cstring>
+
+namespace araplus {
+namespace {
+
+constexpr std::int64_t kInf = Bound::infinity().raw();
+constexpr std::int64_t kZero = Bound::zero().raw();
+constexpr std::uint64_t kMaxTotal = std::uint64_t{1} << 60;
+
+// The raw sum of two finite raw bounds; the magnitude invariant rules out overflow.
+inline std::int64_t add_raw(std::int64_t x, std::int64_t y) { return x + y - ((x | y) & 1); }
+
+std::uint64_t magnitude(Bound b) {
+  if (b.is_infinite()) return 0;
+  const std::int64_t r = b.raw();
+  return r < 0 ? 0ull - static_cast<std::uint64_t>(r) : static_cast<std::uint64_t>(r);
+}
+
+}  // namespace
+
+Stn::Stn() {
+  reserve(8);
+  size_ = 1;
+  at(0, 0) = kZero;
+  row_saved_.assign(1, 0);
+}
+
+PointId Stn::point(std::size_t index) const {
+  assert(index < size_);
+  return PointId(static_cast<std::uint32_t>(index));
+}
+
+void Stn::reserve(std::size_t capacity) {
+  if (capacity <= stride_) return;
+  std::vector<std::int64_t> grown(capacity * capacity, kInf);
+  for (std::size_t i = 0; i < size_; ++i) {
+    std::memcpy(&grown[i * capacity], &matrix_[i * stride_], size_ * sizeof(std::int64_t));
+  }
+  matrix_ = std::move(grown);
+  stride_ = capacity;
+}
+
+PointId Stn::add_point() {
+  clear_undo();
+  if (size_ == stride_) reserve(2 * stride_);
+  const std::size_t p = size_++;
+  for (std::size_t i = 0; i < size_; ++i) at(p, i) = at(i, p) = kInf;
+  at(p, p) = kZero;
+  row_saved_.push_back(0);
+  return PointId(static_cast<std::uint32_t>(p));
+}
+
+void Stn::clear_undo() {
+  undo_ = Undo::none;
+  saved_rows_.clear();
+  saved_data_.clear();
+}
+
+void Stn::count_magnitudes(std::span<const Edge> edges) {
+  std::uint64_t total = magnitude_;
+  for (const Edge& e : edges) {
+    assert(e.from.index() < size_ && e.to.index() < size_);
+    total += magnitude(e.bound);
+    if (total > kMaxTotal) {
+      throw RangeError("the bounds of the network sum past the exact range (2^60 millionths)");
+    }
+  }
+  magnitude_ = total;
+}
+
+void Stn::save_row(std::size_t i) {
+  if (row_saved_[i]) return;
+  row_saved_[i] = 1;
+  saved_rows_.push_back(static_cast<std::uint32_t>(i));
+  saved_data_.insert(saved_data_.end(), &matrix_[i * stride_], &matrix_[i * stride_] + size_);
+}
+
+bool Stn::propagate(const Edge& e) {
+  const std::size_t u = e.from.index(), v = e.to.index();
+  const std::int64_t w = e.bound.raw();
+  if (w == kInf) return true;
+  if (at(v, u) != kInf && add_raw(w, at(v, u)) < kZero) return false;
+  if (w >= at(u, v)) return true;
+  const std::int64_t* row_v = &matrix_[v * stride_];
+  for (std::size_t i = 0; i < size_; ++i) {
+    const std::int64_t d_iu = at(i, u);
+    if (d_iu == kInf) continue;
+    const std::int64_t via = add_raw(d_iu, w);  // the new bound on x_v - x_i
+    if (via >= at(i, v)) continue;              // then no entry of row i improves
+    save_row(i);
+    std::int64_t* row_i = &matrix_[i * stride_];
+    for (std::size_t j = 0; j < size_; ++j) {
+      if (row_v[j] == kInf) continue;
+      const std::int64_t s = add_raw(via, row_v[j]);
+      if (s < row_i[j]) row_i[j] = s;
+    }
+  }
+  return true;
+}
+
+Status Stn::add(std::span<const Edge> edges) {
+  clear_undo();
+  undo_edges_ = edges_.size();
+  undo_magnitude_ = magnitude_;
+  count_magnitudes(edges);
+  undo_ = Undo::rows;
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    if (!propagate(edges[k])) {
+      undo();
+      return reject(edges.first(k + 1));
+    }
+  }
+  edges_.insert(edges_.end(), edges.begin(), edges.end());
+  std::fill(row_saved_.begin(), row_saved_.end(), 0);
+  return {};
+}
+
+bool Stn::close() {
+  const std::size_t n = size_;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int64_t* row_k = &matrix_[k * stride_];
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t d_ik = at(i, k);
+      if (d_ik == kInf) continue;
+      std::int64_t* row_i = &matrix_[i * stride_];
+      for (std::size_t j = 0; j < n; ++j) {
+        if (row_k[j] == kInf) continue;
+        const std::int64_t s = add_raw(d_ik, row_k[j]);
+        if (s < row_i[j]) row_i[j] = s;
+      }
+    }
+    // A negative cycle shows on the diagonal at the stage that closes it; stopping
+    // there keeps every entry a simple-path sum (no overflow, see the class doc).
+    for (std::size_t i = 0; i < n; ++i) {
+      if (at(i, i) < kZero) return false;
+    }
+  }
+  return true;
+}
+
+Status Stn::add_batch(std::span<const Edge> edges) {
+  clear_undo();
+  undo_edges_ = edges_.size();
+  undo_magnitude_ = magnitude_;
+  count_magnitudes(edges);
+  saved_data_ = matrix_;
+  undo_ = Undo::matrix;
+  for (const Edge& e : edges) {
+    std::int64_t& d = at(e.from.index(), e.to.index());
+    d = std::min(d, e.bound.raw());
+  }
+  if (!close()) {
+    undo();
+    return reject(edges);
+  }
+  edges_.insert(edges_.end(), edges.begin(), edges.end());
+  return {};
+}
+
+void Stn::undo() {
+  if (undo_ == Undo::matrix) {
+    matrix_.swap(saved_data_);
+  } else if (undo_ == Undo::rows) {
+    const std::int64_t* data = saved_data_.data();
+    for (std::uint32_t i : saved_rows_) {
+      std::memcpy(&matrix_[i * stride_], data, size_ * sizeof(std::int64_t));
+      data += size_;
+      row_saved_[i] = 0;
+    }
+  } else {
+    return;
+  }
+  edges_.erase(edges_.begin() + static_cast<std::ptrdiff_t>(undo_edges_), edges_.end());
+  magnitude_ = undo_magnitude_;
+  clear_undo();
+}
+
+Status Stn::reject(std::span<const Edge> added) {
+  std::vector<Edge> all(edges_);
+  all.insert(all.end(), added.begin(), added.end());
+  return Status::inconsistent(negative_cycle(all, size_));
+}
+
+void Stn::remove(std::uint32_t tag) {
+  clear_undo();
+  std::erase_if(edges_, [tag](const Edge& e) { return e.tag == tag; });
+  magnitude_ = 0;
+  for (const Edge& e : edges_) magnitude_ += magnitude(e.bound);
+  std::fill(matrix_.begin(), matrix_.end(), kInf);
+  for (std::size_t i = 0; i < size_; ++i) at(i, i) = kZero;
+  for (const Edge& e : edges_) {
+    std::int64_t& d = at(e.from.index(), e.to.index());
+    d = std::min(d, e.bound.raw());
+  }
+  [[maybe_unused]] const bool ok = close();  // a subset of consistent edges stays consistent
+  assert(ok);
+}
+
+std::vector<std::uint32_t> Stn::negative_cycle(std::span<const Edge> edges, std::size_t points) {
+  // Path weight: (sum of values, number of strict edges), ordered so that more
+  // strict edges is lighter at equal sum. Values are summed in 128 bits because
+  // a path around a negative cycle keeps growing.
+  __extension__ using Wide = __int128;
+  struct Weight {
+    Wide sum = 0;
+    std::int64_t strict = 0;
+    bool operator<(const Weight& o) const {
+      return sum < o.sum || (sum == o.sum && strict > o.strict);
+    }
+  };
+  std::vector<Weight> dist(points);  // a virtual source at distance 0 from every point
+  std::vector<std::int64_t> parent(points, -1);
+  std::size_t last = points;
+  for (std::size_t round = 0; round <= points; ++round) {
+    last = points;
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      const Edge& e = edges[k];
+      if (e.bound.is_infinite()) continue;
+      const Weight& from = dist[e.from.index()];
+      Weight cand{from.sum + e.bound.value(), from.strict + (e.bound.strict() ? 1 : 0)};
+      if (cand < dist[e.to.index()]) {
+        dist[e.to.index()] = cand;
+        parent[e.to.index()] = static_cast<std::int64_t>(k);
+        last = e.to.index();
+      }
+    }
+    if (last == points) return {};  // converged: no negative cycle
+  }
+  // `last` was relaxed in round points + 1; walking back `points` parents lands on the cycle.
+  std::size_t x = last;
+  for (std::size_t k = 0; k < points; ++k) x = edges[parent[x]].from.index();
+  std::vector<std::uint32_t> tags;
+  std::size_t y = x;
+  do {
+    const Edge& e = edges[parent[y]];
+    if (e.tag != kInternal) tags.push_back(e.tag);
+    y = e.from.index();
+  } while (y != x);
+  std::sort(tags.begin(), tags.end());
+  tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
+  return tags;
+}
+
+}  // namespace araplus

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+#include "commands.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <ostream>
+
+#include "araplus/explain.h"
+#include "araplus/reader.h"
+#include "json.h"
+
+namespace ara {
+namespace {
+
+using namespace araplus;
+
+const char* kSide[2] = {"-", "+"};
+
+// The constraints of the problem named by a rejected AddResult, in input order.
+std::vector<const Constraint*> conflicting(const Problem& p, const AddResult& r) {
+  std::vector<const Constraint*> out;
+  for (std::size_t i = 0; i < p.constraints.size(); ++i) {
+    if (std::binary_search(r.conflict().begin(), r.conflict().end(), r.ids()[i])) {
+      out.push_back(&p.constraints[i]);
+    }
+  }
+  return out;
+}
+
+void write_conflict_json(JsonWriter& j, const std::vector<const Constraint*>& cs) {
+  j.key("conflict").begin_array();
+  for (const Constraint* c : cs) {
+    j.begin_object().key("line").integer(c->source ? c->source->line : 0);
+    j.key("text").string(c->source ? c->source->text : "").end_object();
+  }
+  j.end_array();
+}
+
+void write_conflict_text(std::ostream& out, const Problem& p, const AddResult& r) {
+  const auto cs = conflicting(p, r);
+  out << "These " << cs.size() << " constraints cannot all hold at once (the contradiction is on the "
+      << axis_name(r.conflict_axis()) << " axis):\n";
+  for (const Constraint* c : cs) {
+    out << "  line " << (c->source ? c->source->line : 0) << ": "
+        << (c->source ? c->source->text : "") << "\n      "
+        << explain(*c, p.names, p.dimensions) << "\n";
+  }
+}
+
+}  // namespace
+
+int check(const Options& o, std::ostream& out) {
+  const Problem p = read_problem_file(o.file);
+  Network net = p.network();
+  const AddResult r = net.add_all(p.constraints);
+  if (o.json) {
+    JsonWriter j;
+    j.begin_object().key("consistent").boolean(bool(r));
+    if (r) {
+      j.key("objects").begin_object();
+      for (std::size_t i = 0; i < p.names.size(); ++i) {
+        j.key(p.names[i]).begin_object();
+        for (int a = 0; a < p.dimensions; ++a) {
+          for (int s = 0; s < 2; ++s) {
+            j.key(std::string(1, axis_name(a)) + kSide[s]).range(net.range(p.id(i), a, Side(s)));
+          }
+        }
+        j.end_object();
+      }
+      j.end_object();
+    } else {
+      write_conflict_json(j, conflicting(p, r));
+    }
+    out << j.end_object().str() << "\n";
+    return r ? 0 : 1;
+  }
+  if (!r) {
+    out << o.file << ": inconsistent.\n";
+    write_conflict_text(out, p, r);
+    return 1;
+  }
+  out << o.file << ": consistent (" << p.names.size() << " objects, " << p.constraints.size()
+      << " constraints, " << p.dimensions << "-D).\nAdmissible range of every point:\n";
+  std::size_t width = 6;
+  for (const auto& n : p.names) width = std::max(width, n.size());
+  for (std::size_t i = 0; i < p.names.size(); ++i) {
+    out << "  " << std::left << std::setw(static_cast<int>(width)) << p.names[i];
+    for (int a = 0; a < p.dimensions; ++a) {
+      for (int s = 0; s < 2; ++s) {
+        out << "  " << axis_name(a) << kSide[s] << " " << std::setw(14)
+            << net.range(p.id(i), a, Side(s)).to_string();
+      }
+    }
+    out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace ara
