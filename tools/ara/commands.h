@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The `ara` commands: each reads a problem, answers, and returns the exit status
-// of the format contract (0 yes, 1 no, 2 bad input or usage).
+// The `ara` commands: each reads a problem, answers on `out`, and returns the exit
+// status of the format contract (0 yes, 1 no, 2 bad input or usage). Errors are
+// thrown as araplus exceptions and turned into messages by main.
 #pragma once
 
 #include <iosfwd>
@@ -8,10 +9,18 @@
 
 namespace ara {
 
+/// Every option of every command; each command reads the ones it takes.
 struct Options {
   std::string command;
   std::string file;
   bool json = false;
+  std::string method = "centered";    // solve: centered | lower | upper
+  std::string rigidity = "pairwise";  // recover: pairwise | reference
+  std::string grid;                   // recover: strict x < y read as x + G <= y
+  std::string output;                 // render: -o OUT.svg
+  bool png = false;                   // render
+  bool solve = false;                 // render --solve
+  bool recover = false;               // render --recover
 };
 
 int check(const Options& o, std::ostream& out);

@@ -3,16 +3,24 @@
 // the library's exceptions into messages on standard error and exit status 2.
 #include <cstring>
 #include <iostream>
+#include <map>
 
 #include "araplus/error.h"
 #include "commands.h"
 
 namespace {
 
+using Command = int (*)(const ara::Options&, std::ostream&);
+
+const std::map<std::string, Command> kCommands = {
+    {"check", ara::check},
+};
+
 constexpr const char* kUsage =
     "usage: ara COMMAND [OPTIONS] FILE   (FILE may be - for standard input)\n"
     "commands:\n"
-    "  check FILE [--json]   is the network consistent; the admissible bounds of every point\n";
+    "  check FILE [--json]   is the network consistent; the admissible bounds of every point\n"
+    "exit status: 0 yes (consistent, solved, recovered), 1 no, 2 bad input or usage\n";
 
 int usage(const std::string& why) {
   std::cerr << "ara: " << why << "\n" << kUsage;
@@ -25,13 +33,29 @@ int main(int argc, char** argv) {
   ara::Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    auto value = [&](std::string& into) {
+      if (i + 1 >= argc) return false;
+      into = argv[++i];
+      return true;
+    };
     if (arg == "-h" || arg == "--help") {
       std::cout << kUsage;
       return 0;
-    }
-    if (arg == "--json") {
+    } else if (arg == "--json") {
       o.json = true;
-    } else if (arg.size() > 1 && arg[0] == '-' && arg != "-") {
+    } else if (arg == "--png") {
+      o.png = true;
+    } else if (arg == "--solve") {
+      o.solve = true;
+    } else if (arg == "--recover") {
+      o.recover = true;
+    } else if (arg == "--method" || arg == "--rigidity" || arg == "--grid" || arg == "-o") {
+      std::string& into = arg == "--method"     ? o.method
+                          : arg == "--rigidity" ? o.rigidity
+                          : arg == "--grid"     ? o.grid
+                                                : o.output;
+      if (!value(into)) return usage("option " + arg + " needs a value");
+    } else if (arg.size() > 1 && arg[0] == '-') {
       return usage("unknown option " + arg);
     } else if (o.command.empty()) {
       o.command = arg;
@@ -42,10 +66,11 @@ int main(int argc, char** argv) {
     }
   }
   if (o.command.empty()) return usage("no command given");
+  auto command = kCommands.find(o.command);
+  if (command == kCommands.end()) return usage("unknown command " + o.command);
   if (o.file.empty()) return usage("no file given");
   try {
-    if (o.command == "check") return ara::check(o, std::cout);
-    return usage("unknown command " + o.command);
+    return command->second(o, std::cout);
   } catch (const araplus::ParseError& e) {
     for (const auto& d : e.diagnostics()) std::cerr << d.to_string() << "\n";
     return 2;
