@@ -7,19 +7,32 @@ namespace {
 // How an atom reads on an axis: on x "left of", on y "below", as in a table's frame.
 std::string phrase(Atom a, int axis) {
   switch (a) {
-    case Atom::b: return axis == 0 ? "is left of" : axis == 1 ? "is below" : "is beneath";
-    case Atom::bi: return axis == 0 ? "is right of" : axis == 1 ? "is above" : "is on top of, apart from,";
-    case Atom::m: return "meets (ends where it starts)";
-    case Atom::mi: return "is met by (starts where it ends)";
-    case Atom::o: return "overlaps the start of";
-    case Atom::oi: return "overlaps the end of";
-    case Atom::s: return "starts with and ends inside";
-    case Atom::si: return "starts with and extends past";
-    case Atom::d: return "lies strictly inside";
-    case Atom::di: return "strictly contains";
-    case Atom::f: return "ends with and starts inside";
-    case Atom::fi: return "ends with and starts before";
-    case Atom::eq: return "coincides with";
+    case Atom::b:
+      return axis == 0 ? "is left of" : axis == 1 ? "is below" : "is beneath";
+    case Atom::bi:
+      return axis == 0 ? "is right of" : axis == 1 ? "is above" : "is on top of, apart from,";
+    case Atom::m:
+      return "meets (ends where it starts)";
+    case Atom::mi:
+      return "is met by (starts where it ends)";
+    case Atom::o:
+      return "overlaps the start of";
+    case Atom::oi:
+      return "overlaps the end of";
+    case Atom::s:
+      return "starts with and ends inside";
+    case Atom::si:
+      return "starts with and extends past";
+    case Atom::d:
+      return "lies strictly inside";
+    case Atom::di:
+      return "strictly contains";
+    case Atom::f:
+      return "ends with and starts inside";
+    case Atom::fi:
+      return "ends with and starts before";
+    case Atom::eq:
+      return "coincides with";
   }
   return "";
 }
@@ -27,10 +40,14 @@ std::string phrase(Atom a, int axis) {
 std::string endpoint(Endpoint e, const std::string& a, const std::string& b, int axis) {
   const std::string x(1, axis_name(axis));
   switch (e) {
-    case Endpoint::a_start: return a + "." + x + "-";
-    case Endpoint::a_end: return a + "." + x + "+";
-    case Endpoint::b_start: return b + "." + x + "-";
-    case Endpoint::b_end: return b + "." + x + "+";
+    case Endpoint::a_start:
+      return a + "." + x + "-";
+    case Endpoint::a_end:
+      return a + "." + x + "+";
+    case Endpoint::b_start:
+      return b + "." + x + "-";
+    case Endpoint::b_end:
+      return b + "." + x + "+";
   }
   return "";
 }
@@ -41,7 +58,8 @@ std::string corner(const std::array<Range, kMaxDimensions>& c, int dims) {
   std::string s = "(";
   for (int a = 0; a < dims; ++a) {
     if (a) s += ", ";
-    s += exact ? format_fixed(c[a].lo.value) : std::string(1, axis_name(a)) + " in " + c[a].to_string();
+    s += exact ? format_fixed(c[a].lo.value)
+               : std::string(1, axis_name(a)) + " in " + c[a].to_string();
   }
   return s + ")";
 }
@@ -66,8 +84,8 @@ std::string explain(const Constraint& c, std::span<const std::string> names, int
           const AtomInfo& atom = info(ar.relation.atom());
           for (int i = 0; i < atom.slot_count; ++i) {
             s += i ? ", " : " with ";
-            s += endpoint(atom.slots[i].to, a, b, k) + " - " + endpoint(atom.slots[i].from, a, b, k) +
-                 " in " + ar.slots[i].to_string();
+            s += endpoint(atom.slots[i].to, a, b, k) + " - " +
+                 endpoint(atom.slots[i].from, a, b, k) + " in " + ar.slots[i].to_string();
           }
         }
       } else {
@@ -91,8 +109,8 @@ std::string explain(const Constraint& c, std::span<const std::string> names, int
     return s;
   }
   const auto& at = std::get<AtConstraint>(c.what);
-  return names[at.object.index()] + " is observed with its lower corner at " + corner(at.start, dims) +
-         " and its upper corner at " + corner(at.end, dims);
+  return names[at.object.index()] + " is observed with its lower corner at " +
+         corner(at.start, dims) + " and its upper corner at " + corner(at.end, dims);
 }
 
 }  // namespace araplus

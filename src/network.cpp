@@ -14,14 +14,16 @@ void check_range(const Range& r, const char* what) {
                               " is out of range: at most 1e9 in magnitude");
     }
   }
-  if (r.empty()) throw InvalidConstraint(std::string(what) + " range " + r.to_string() + " is empty");
+  if (r.empty())
+    throw InvalidConstraint(std::string(what) + " range " + r.to_string() + " is empty");
 }
 
 }  // namespace
 
 Network::Network(int dimensions, Fixed grid) : dimensions_(dimensions), grid_(grid) {
   if (dimensions < 1 || dimensions > kMaxDimensions) {
-    throw InvalidConstraint("a network has 1, 2 or 3 dimensions, not " + std::to_string(dimensions));
+    throw InvalidConstraint("a network has 1, 2 or 3 dimensions, not " +
+                            std::to_string(dimensions));
   }
   if (grid < 0) throw InvalidConstraint("the grid must not be negative");
 }
@@ -132,18 +134,36 @@ void Network::translate(const Constraint& c, std::uint32_t tag,
       for (int k = 0; k < 2; ++k) {
         const PointId x = p[k];
         switch (lo[k]) {  // x above its lowest place
-          case 1: edges.push_back(edge(x, bs, Bound::le(0), tag)); break;
-          case 2: edges.push_back(edge(x, bs, Bound::lt(0), tag)); break;
-          case 3: edges.push_back(edge(x, be, Bound::le(0), tag)); break;
-          case 4: edges.push_back(edge(x, be, Bound::lt(0), tag)); break;
-          default: break;
+          case 1:
+            edges.push_back(edge(x, bs, Bound::le(0), tag));
+            break;
+          case 2:
+            edges.push_back(edge(x, bs, Bound::lt(0), tag));
+            break;
+          case 3:
+            edges.push_back(edge(x, be, Bound::le(0), tag));
+            break;
+          case 4:
+            edges.push_back(edge(x, be, Bound::lt(0), tag));
+            break;
+          default:
+            break;
         }
         switch (hi[k]) {  // x below its highest place
-          case 0: edges.push_back(edge(bs, x, Bound::lt(0), tag)); break;
-          case 1: edges.push_back(edge(bs, x, Bound::le(0), tag)); break;
-          case 2: edges.push_back(edge(be, x, Bound::lt(0), tag)); break;
-          case 3: edges.push_back(edge(be, x, Bound::le(0), tag)); break;
-          default: break;
+          case 0:
+            edges.push_back(edge(bs, x, Bound::lt(0), tag));
+            break;
+          case 1:
+            edges.push_back(edge(bs, x, Bound::le(0), tag));
+            break;
+          case 2:
+            edges.push_back(edge(be, x, Bound::lt(0), tag));
+            break;
+          case 3:
+            edges.push_back(edge(be, x, Bound::le(0), tag));
+            break;
+          default:
+            break;
         }
       }
     }
@@ -207,8 +227,8 @@ AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
 }
 
 void Network::remove(ConstraintId id) {
-  auto it = std::find_if(entries_.begin(), entries_.end(),
-                         [id](const Entry& e) { return e.id == id; });
+  auto it =
+      std::find_if(entries_.begin(), entries_.end(), [id](const Entry& e) { return e.id == id; });
   if (it == entries_.end()) {
     throw InvalidConstraint("no constraint " + std::to_string(id.value()) + " in the network");
   }
@@ -217,8 +237,8 @@ void Network::remove(ConstraintId id) {
 }
 
 const Constraint* Network::find(ConstraintId id) const {
-  auto it = std::find_if(entries_.begin(), entries_.end(),
-                         [id](const Entry& e) { return e.id == id; });
+  auto it =
+      std::find_if(entries_.begin(), entries_.end(), [id](const Entry& e) { return e.id == id; });
   return it == entries_.end() ? nullptr : &it->constraint;
 }
 

@@ -116,7 +116,8 @@ class LineParser {
     throw LineError{t.column, std::move(message)};
   }
   void expect(char c, const std::string& after) {
-    if (!at_punct(c)) fail(peek(), "expected '" + std::string(1, c) + "' " + after + ", found " + shown(peek()));
+    if (!at_punct(c))
+      fail(peek(), "expected '" + std::string(1, c) + "' " + after + ", found " + shown(peek()));
     next();
   }
   void expect_end() {
@@ -129,7 +130,8 @@ class LineParser {
     const bool lo_open = open.text == "(";
     const Token& lo_tok = next();
     const Limit lo = limit(lo_tok, lo_open);
-    if (!at_punct(',')) fail(peek(), "expected ',' after " + lo_tok.text + ", found " + shown(peek()));
+    if (!at_punct(','))
+      fail(peek(), "expected ',' after " + lo_tok.text + ", found " + shown(peek()));
     next();
     const Token& hi_tok = next();
     Limit hi;
@@ -167,7 +169,8 @@ class LineParser {
     if (t.kind == Token::word) {
       if (auto a = atom_named(t.text)) return *a;
     }
-    fail(t, "unknown relation " + shown(t) + "; expected one of " + kAtomList + ", a set {...} or *");
+    fail(t,
+         "unknown relation " + shown(t) + "; expected one of " + kAtomList + ", a set {...} or *");
   }
 
   // `*`, `{b,m,o}`, or an atom with optional bounds.
@@ -197,10 +200,11 @@ class LineParser {
     if (rs.empty()) return AxisRelation::of(a);
     const int slots = info(a).slot_count;
     if (static_cast<int>(rs.size()) != slots) {
-      fail(first_bound, "relation " + name.text + " takes " +
-                            (slots == 0 ? std::string("no bounds")
-                                        : std::to_string(slots) + (slots == 1 ? " bound" : " bounds")) +
-                            ", found " + std::to_string(rs.size()));
+      fail(first_bound,
+           "relation " + name.text + " takes " +
+               (slots == 0 ? std::string("no bounds")
+                           : std::to_string(slots) + (slots == 1 ? " bound" : " bounds")) +
+               ", found " + std::to_string(rs.size()));
     }
     AxisRelation ar = AxisRelation::of(a);
     ar.bounded = true;
@@ -238,8 +242,9 @@ class LineParser {
 
   void check_axes(int n, const Token& at) {
     if (n != dims_) {
-      fail(at, "expected " + std::to_string(dims_) + (dims_ == 1 ? " axis relation" : " axis relations") +
-                   " (the network has " + std::to_string(dims_) + (dims_ == 1 ? " dimension" : " dimensions") +
+      fail(at, "expected " + std::to_string(dims_) +
+                   (dims_ == 1 ? " axis relation" : " axis relations") + " (the network has " +
+                   std::to_string(dims_) + (dims_ == 1 ? " dimension" : " dimensions") +
                    "), found " + std::to_string(n));
     }
   }
@@ -287,9 +292,10 @@ class LineParser {
     std::size_t product = 1;
     for (int a = 0; a < dims_; ++a) product *= static_cast<std::size_t>(per_axis[a].size());
     if (tuples.size() != product) {
-      fail(open, "the set of atoms is not a product of one relation per axis, so it has no convex "
-                 "metric translation; write one relation per axis, such as <" +
-                     product_hint(per_axis) + ">");
+      fail(open,
+           "the set of atoms is not a product of one relation per axis, so it has no convex "
+           "metric translation; write one relation per axis, such as <" +
+               product_hint(per_axis) + ">");
     }
     std::array<AxisRelation, kMaxDimensions> axes{};
     for (int a = 0; a < dims_; ++a) {
@@ -315,9 +321,10 @@ class LineParser {
     const Token first = peek();
     std::vector<Range> rs = ranges();
     if (rs.size() != want) {
-      fail(rs.empty() ? first : keyword,
-           keyword.text + " takes " + std::to_string(want) + " ranges in " + std::to_string(dims_) +
-               (dims_ == 1 ? " dimension" : " dimensions") + ", found " + std::to_string(rs.size()));
+      fail(rs.empty() ? first : keyword, keyword.text + " takes " + std::to_string(want) +
+                                             " ranges in " + std::to_string(dims_) +
+                                             (dims_ == 1 ? " dimension" : " dimensions") +
+                                             ", found " + std::to_string(rs.size()));
     }
     return rs;
   }
@@ -370,7 +377,8 @@ class Reader {
     if (first.kind == Token::word && first.text == "dimensions" && p.peek().kind == Token::word &&
         !is_name(p.peek().text)) {
       const Token n = p.next();
-      if (seen_statement_) throw LineError{first.column, "'dimensions' must be the first statement"};
+      if (seen_statement_)
+        throw LineError{first.column, "'dimensions' must be the first statement"};
       if (n.text != "1" && n.text != "2" && n.text != "3") {
         throw LineError{n.column, "expected 1, 2 or 3 dimensions, found '" + n.text + "'"};
       }
@@ -396,7 +404,8 @@ class Reader {
       return;
     }
     if (!is_name(first.text) || first.kind != Token::word) {
-      throw LineError{first.column, "expected an object name or 'dimensions', found " + shown(first)};
+      throw LineError{first.column,
+                      "expected an object name or 'dimensions', found " + shown(first)};
     }
     const Token keyword = p.next();
     if (keyword.kind == Token::word && keyword.text == "fixed") {
@@ -417,15 +426,17 @@ class Reader {
           {AtConstraint{object(first), p.take(rs, 0), p.take(rs, dims)}, where()});
       return;
     }
-    p.fail(second, "expected a relation <...>, Size, At or fixed after '" + first.text + "', found " +
-                       shown(keyword));
+    p.fail(second, "expected a relation <...>, Size, At or fixed after '" + first.text +
+                       "', found " + shown(keyword));
   }
 
   static std::string trimmed(std::string_view line) {
     const std::size_t hash = line.find('#');
     if (hash != std::string_view::npos) line = line.substr(0, hash);
-    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.remove_suffix(1);
-    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.front()))) line.remove_prefix(1);
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back())))
+      line.remove_suffix(1);
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.front())))
+      line.remove_prefix(1);
     return std::string(line);
   }
 
@@ -438,7 +449,9 @@ class Reader {
 
 }  // namespace
 
-Problem read_problem(std::string_view text, std::string_view file) { return Reader(file).read(text); }
+Problem read_problem(std::string_view text, std::string_view file) {
+  return Reader(file).read(text);
+}
 
 Problem read_problem_file(const std::string& path) {
   std::string text;

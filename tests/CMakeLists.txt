@@ -10,3 +10,16 @@ function(araplus_test name)
 endfunction()
 
 araplus_test(relation)
+
+# The installed package works for a consumer (not under sanitizers: the consumer
+# would need their runtime too).
+if(NOT ARAPLUS_SANITIZE)
+  add_test(NAME find-package
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/find-package-test.sh ${PROJECT_BINARY_DIR})
+endif()
+
+# Layout: every C++ file follows .clang-format.
+find_program(CLANG_FORMAT clang-format REQUIRED)
+add_test(NAME format
+  COMMAND bash -c "cd '${PROJECT_SOURCE_DIR}' && find include src tools tests bench python -name '*.cpp' -o -name '*.h' 2>/dev/null | xargs '${CLANG_FORMAT}' --dry-run --Werror"
+)

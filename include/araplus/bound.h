@@ -121,7 +121,9 @@ struct Range {
   static constexpr Range positive() { return {Limit::opened(0), Limit::unbounded()}; }
 
   /// The bound `hi` puts on `x`, and the bound `lo` puts on `-x`.
-  Bound upper_bound() const { return hi.infinite ? Bound::infinity() : Bound::of(hi.value, hi.open); }
+  Bound upper_bound() const {
+    return hi.infinite ? Bound::infinity() : Bound::of(hi.value, hi.open);
+  }
   Bound lower_bound() const {
     return lo.infinite ? Bound::infinity() : Bound::of(-lo.value, lo.open);
   }

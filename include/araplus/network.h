@@ -101,9 +101,7 @@ class Network {
     return axes_[axis].point(2 * o.index() + (s == Side::start ? 1 : 2));
   }
   /// The admissible values of one endpoint.
-  Range range(ObjectId o, int axis, Side s) const {
-    return axes_[axis].range(point(o, axis, s));
-  }
+  Range range(ObjectId o, int axis, Side s) const { return axes_[axis].range(point(o, axis, s)); }
   /// The admissible lengths of an object's interval on an axis.
   Range length(ObjectId o, int axis) const;
   /// True when all endpoints of `o` are fixed to single values.

@@ -106,8 +106,7 @@ class Stn {
   /// nothing when they are consistent. Bellman-Ford on the edges themselves, with
   /// path weights (sum, strict edges) ordered lexicographically, so that a
   /// zero-sum cycle through a strict edge counts as negative. O(points * edges).
-  static std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges,
-                                                   std::size_t points);
+  static std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size_t points);
 
  private:
   std::int64_t& at(std::size_t i, std::size_t j) { return matrix_[i * stride_ + j]; }

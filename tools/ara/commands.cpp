@@ -38,12 +38,13 @@ void write_conflict_json(JsonWriter& j, const std::vector<const Constraint*>& cs
 
 void write_conflict_text(std::ostream& out, const Problem& p, const AddResult& r) {
   const auto cs = conflicting(p, r);
-  out << "These " << cs.size() << " constraints cannot all hold at once (the contradiction is on the "
+  out << "These " << cs.size()
+      << " constraints cannot all hold at once (the contradiction is on the "
       << axis_name(r.conflict_axis()) << " axis):\n";
   for (const Constraint* c : cs) {
     out << "  line " << (c->source ? c->source->line : 0) << ": "
-        << (c->source ? c->source->text : "") << "\n      "
-        << explain(*c, p.names, p.dimensions) << "\n";
+        << (c->source ? c->source->text : "") << "\n      " << explain(*c, p.names, p.dimensions)
+        << "\n";
   }
 }
 
