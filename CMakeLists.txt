@@ -21,10 +21,18 @@ add_library(araplus
   src/relation.cpp
   src/bound.cpp
   src/stn.cpp
+  src/anchored.cpp
+  src/closure.cpp
   src/network.cpp
   src/problem.cpp
   src/reader.cpp
   src/explain.cpp
+  src/solve.cpp
+  src/match.cpp
+  src/describe.cpp
+  src/render.cpp
+  src/rigidity.cpp
+  src/recover.cpp
 )
 add_library(araplus::araplus ALIAS araplus)
 target_include_directories(araplus PUBLIC
@@ -33,7 +41,8 @@ target_include_directories(araplus PUBLIC
 target_compile_features(araplus PUBLIC cxx_std_20)
 target_compile_options(araplus PRIVATE -Wall -Wextra -Wpedantic)
 
-add_executable(ara tools/ara/main.cpp tools/ara/json.cpp tools/ara/commands.cpp)
+add_executable(ara tools/ara/main.cpp tools/ara/json.cpp tools/ara/commands.cpp tools/ara/report.cpp tools/ara/solve.cpp
+  tools/ara/recover.cpp)
 target_compile_options(ara PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(ara PRIVATE araplus::araplus)
 

@@ -26,9 +26,11 @@ std::string format_fixed(Fixed f) {
     std::string digits = std::to_string(frac);
     digits.insert(0, kDecimals - digits.size(), '0');
     while (digits.back() == '0') digits.pop_back();
-    s += '.' + digits;
+    s += '.';
+    s += digits;
   }
-  return negative ? "-" + s : s;
+  if (negative) s.insert(s.begin(), '-');
+  return s;
 }
 
 std::optional<Fixed> parse_fixed(std::string_view text, std::string* why) {
@@ -96,7 +98,9 @@ std::optional<Fixed> parse_fixed(std::string_view text, std::string* why) {
 
 std::string Bound::to_string() const {
   if (is_infinite()) return "< inf";
-  return std::string(strict() ? "< " : "<= ") + format_fixed(value());
+  std::string s = strict() ? "< " : "<= ";
+  s += format_fixed(value());
+  return s;
 }
 
 Range Range::from_bounds(Bound lower, Bound upper) {
@@ -119,9 +123,20 @@ bool Range::contains(Fixed x) const {
 }
 
 std::string Range::to_string() const {
-  std::string s = lo.infinite ? "(-inf" : (lo.open ? "(" : "[") + format_fixed(lo.value);
+  std::string s;
+  if (lo.infinite) {
+    s = "(-inf";
+  } else {
+    s.push_back(lo.open ? '(' : '[');
+    s += format_fixed(lo.value);
+  }
   s += ',';
-  s += hi.infinite ? "inf)" : format_fixed(hi.value) + (hi.open ? ")" : "]");
+  if (hi.infinite) {
+    s += "inf)";
+  } else {
+    s += format_fixed(hi.value);
+    s += hi.open ? ')' : ']';
+  }
   return s;
 }
 

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "araplus/reader.h"
 
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <set>
-#include <sstream>
 #include <unordered_map>
 
 namespace araplus {
@@ -29,63 +32,121 @@ bool is_word_byte(unsigned char c) {
   return std::isalnum(c) || c == '_' || c == '.' || c == '-' || c == '+';
 }
 
-std::string describe_byte(unsigned char c) {
-  if (c >= 0x20 && c < 0x7f) return std::string("'") + static_cast<char>(c) + "'";
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "byte 0x%02x", c);
+// The length of the well-formed UTF-8 sequence at the start of `s` (2 to 4
+// bytes, no overlong forms, no surrogates), or 0.
+std::size_t utf8_length(std::string_view s, char32_t* code) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(0);
+  std::size_t n = 0;
+  char32_t v = 0;
+  if (c >= 0xc2 && c <= 0xdf) {
+    n = 2, v = c & 0x1f;
+  } else if (c >= 0xe0 && c <= 0xef) {
+    n = 3, v = c & 0x0f;
+  } else if (c >= 0xf0 && c <= 0xf4) {
+    n = 4, v = c & 0x07;
+  } else {
+    return 0;
+  }
+  if (s.size() < n) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((b(k) & 0xc0) != 0x80) return 0;
+    v = (v << 6) | (b(k) & 0x3f);
+  }
+  if ((n == 3 && v < 0x800) || (n == 4 && (v < 0x10000 || v > 0x10ffff)) ||
+      (v >= 0xd800 && v <= 0xdfff)) {
+    return 0;
+  }
+  *code = v;
+  return n;
+}
+
+// What the lexer says about a character it cannot use, at the start of `rest`.
+std::string describe_stray(std::string_view rest) {
+  const unsigned char c = static_cast<unsigned char>(rest[0]);
+  char buf[48];
+  if (c >= 0x20 && c < 0x7f)
+    return std::string("unexpected character '") + static_cast<char>(c) + "'";
+  if (c < 0x80) {
+    std::snprintf(buf, sizeof buf, "unexpected control byte 0x%02x", c);
+    return buf;
+  }
+  char32_t code = 0;
+  if (const std::size_t n = utf8_length(rest, &code)) {
+    std::snprintf(buf, sizeof buf, " (U+%04X)", static_cast<unsigned>(code));
+    return "unexpected character '" + std::string(rest.substr(0, n)) + "'" + buf;
+  }
+  std::snprintf(buf, sizeof buf, "invalid UTF-8 byte 0x%02x", c);
   return buf;
 }
 
-// Splits one line into tokens. The UTF-8 brackets and infinity copied from the
-// paper's PDF become their ASCII forms.
-std::vector<Token> lex(std::string_view line) {
-  std::vector<Token> tokens;
-  int column = 1;
-  std::size_t i = 0;
-  auto starts = [&](const char* s) { return line.substr(i).starts_with(s); };
-  while (i < line.size()) {
-    const unsigned char c = static_cast<unsigned char>(line[i]);
-    if (c == ' ' || c == '\t' || c == '\r') {
-      ++i, ++column;
-      continue;
-    }
-    if (c == '#') break;
-    if (starts("\u27e8") || starts("\u2329")) {
-      tokens.push_back({Token::punct, "<", column});
-      i += 3, ++column;
-      continue;
-    }
-    if (starts("\u27e9") || starts("\u232a")) {
-      tokens.push_back({Token::punct, ">", column});
-      i += 3, ++column;
-      continue;
-    }
-    if (std::strchr("<>{}[](),*", c) != nullptr) {
-      tokens.push_back({Token::punct, std::string(1, static_cast<char>(c)), column});
-      ++i, ++column;
-      continue;
-    }
-    if (is_word_byte(c) || starts("\u221e")) {
-      Token t{Token::word, "", column};
-      while (i < line.size()) {
-        if (starts("\u221e")) {
-          t.text += "inf";
-          i += 3, ++column;
-        } else if (is_word_byte(static_cast<unsigned char>(line[i]))) {
-          t.text += line[i++];
-          ++column;
-        } else {
-          break;
-        }
-      }
-      tokens.push_back(std::move(t));
-      continue;
-    }
-    throw LineError{column, "unexpected " + describe_byte(c)};
-  }
-  tokens.push_back({Token::end, "", column});
-  return tokens;
+// A token's text as a message shows it: long words are cut.
+std::string clip(std::string_view text) {
+  constexpr std::size_t kMax = 40;
+  if (text.size() <= kMax) return std::string(text);
+  std::size_t cut = kMax - 8;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xc0) == 0x80) --cut;
+  return std::string(text.substr(0, cut)) + "...(" + std::to_string(text.size()) + " characters)";
 }
+
+// The tokens of one line, one at a time, so that a hostile line costs no more
+// than the statement it starts. The UTF-8 brackets and infinity copied from the
+// paper's PDF become their ASCII forms.
+class Lexer {
+ public:
+  explicit Lexer(std::string_view line) : line_(line) {}
+
+  // The next token (`end` at the end of the line or at a comment). Throws
+  // LineError at a character that starts no token.
+  Token next() {
+    while (i_ < line_.size()) {
+      const unsigned char c = byte(i_);
+      if (c == ' ' || c == '\t' || c == '\r') {
+        ++i_, ++column_;
+        continue;
+      }
+      if (c == '#') break;
+      if (at("\u27e8") || at("\u2329")) return symbol("<", 3);
+      if (at("\u27e9") || at("\u232a")) return symbol(">", 3);
+      if (c != 0 && std::strchr("<>{}[](),*", c) != nullptr) return symbol(line_.substr(i_, 1), 1);
+      if (is_word_byte(c) || at("\u221e")) return word();
+      throw LineError{column_, describe_stray(line_.substr(i_))};
+    }
+    return {Token::end, "", column_};
+  }
+
+ private:
+  unsigned char byte(std::size_t k) const { return static_cast<unsigned char>(line_[k]); }
+  bool at(std::string_view s) const { return line_.compare(i_, s.size(), s) == 0; }
+
+  Token symbol(std::string_view text, std::size_t bytes) {
+    Token t{Token::punct, std::string(text), column_};
+    i_ += bytes, ++column_;
+    return t;
+  }
+
+  Token word() {
+    Token t{Token::word, "", column_};
+    std::size_t run = i_;  // start of the bytes not yet copied into t.text
+    while (i_ < line_.size()) {
+      if (byte(i_) == 0xe2 && at("\u221e")) {
+        t.text.append(line_.substr(run, i_ - run)).append("inf");
+        i_ += 3, ++column_;
+        run = i_;
+      } else if (is_word_byte(byte(i_))) {
+        ++i_, ++column_;
+      } else {
+        break;
+      }
+    }
+    t.text.append(line_.substr(run, i_ - run));
+    return t;
+  }
+
+  std::string_view line_;
+  std::size_t i_ = 0;
+  int column_ = 1;
+};
 
 bool is_name(std::string_view w) {
   if (w.empty() || !(std::isalpha(static_cast<unsigned char>(w[0])) || w[0] == '_')) return false;
@@ -98,7 +159,11 @@ bool is_name(std::string_view w) {
 }
 
 std::string shown(const Token& t) {
-  return t.kind == Token::end ? "end of line" : "'" + t.text + "'";
+  if (t.kind == Token::end) return "end of line";
+  std::string s(1, '\'');  // appended, not `"'" + ...`: GCC 12 warns wrongly on that
+  s += clip(t.text);
+  s += '\'';
+  return s;
 }
 
 constexpr const char* kAtomList = "b, bi, m, mi, o, oi, s, si, d, di, f, fi, eq";
@@ -106,12 +171,21 @@ constexpr const char* kAtomList = "b, bi, m, mi, o, oi, s, si, d, di, f, fi, eq"
 // The parser of one line.
 class LineParser {
  public:
-  LineParser(std::vector<Token> tokens, int dimensions)
-      : tokens_(std::move(tokens)), dims_(dimensions) {}
+  LineParser(std::string_view line, int dimensions) : lexer_(line), dims_(dimensions) {}
 
-  const Token& peek() const { return tokens_[pos_]; }
-  const Token& next() { return tokens_[pos_ < tokens_.size() - 1 ? pos_++ : pos_]; }
-  bool at_punct(char c) const { return peek().kind == Token::punct && peek().text[0] == c; }
+  // The current token, lexed when first looked at, so that an error in an
+  // earlier token is reported before a stray byte after it.
+  const Token& peek() {
+    if (!lexed_) current_ = lexer_.next(), lexed_ = true;
+    return current_;
+  }
+  // The current token; the one after it becomes current. At the end, stays there.
+  Token next() {
+    peek();
+    if (current_.kind != Token::end) lexed_ = false;
+    return current_;
+  }
+  bool at_punct(char c) { return peek().kind == Token::punct && peek().text[0] == c; }
   [[noreturn]] void fail(const Token& t, std::string message) const {
     throw LineError{t.column, std::move(message)};
   }
@@ -131,19 +205,20 @@ class LineParser {
     const Token& lo_tok = next();
     const Limit lo = limit(lo_tok, lo_open);
     if (!at_punct(','))
-      fail(peek(), "expected ',' after " + lo_tok.text + ", found " + shown(peek()));
+      fail(peek(), "expected ',' after " + clip(lo_tok.text) + ", found " + shown(peek()));
     next();
     const Token& hi_tok = next();
     Limit hi;
     if (!(at_punct(']') || at_punct(')'))) {
       hi = limit(hi_tok, false);
-      fail(peek(), "expected ']' or ')' after " + hi_tok.text + ", found " + shown(peek()));
+      fail(peek(), "expected ']' or ')' after " + clip(hi_tok.text) + ", found " + shown(peek()));
     }
     hi = limit(hi_tok, next().text == ")");
     const bool lo_pos_inf = lo.infinite && lo_tok.text.find('-') == std::string::npos;
     const bool hi_neg_inf = hi.infinite && hi_tok.text.find('-') != std::string::npos;
     if (lo_pos_inf || hi_neg_inf || (!lo.infinite && !hi.infinite && lo.value > hi.value)) {
-      fail(lo_tok, "lower bound " + lo_tok.text + " is above upper bound " + hi_tok.text);
+      fail(lo_tok,
+           "lower bound " + clip(lo_tok.text) + " is above upper bound " + clip(hi_tok.text));
     }
     Range r{lo, hi};
     if (r.empty()) fail(open, "range " + r.to_string() + " is empty");
@@ -155,28 +230,58 @@ class LineParser {
     if (t.text == "inf" || t.text == "+inf" || t.text == "-inf") return Limit::unbounded();
     std::string why;
     auto v = parse_fixed(t.text, &why);
-    if (!v) fail(t, why);
+    if (!v) {
+      std::string lower = t.text.size() <= 4 ? t.text : "";
+      for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      if (lower == "nan" || lower == "+nan" || lower == "-nan") {
+        fail(t, "expected a number, found '" + t.text + "': NaN is not a bound");
+      }
+      // parse_fixed quotes the whole text; a message shows it cut.
+      if (const std::size_t at = why.find(t.text); at != std::string::npos && t.text.size() > 40) {
+        why.replace(at, t.text.size(), clip(t.text));
+      }
+      fail(t, why);
+    }
     return {*v, open, false};
   }
 
-  std::vector<Range> ranges() {
-    std::vector<Range> rs;
-    while (at_punct('[') || at_punct('(')) rs.push_back(range());
+  // A run of ranges: all are read and counted, the first few kept (a statement
+  // takes at most 2 * kMaxDimensions), so a hostile run costs no memory.
+  struct Ranges {
+    std::array<Range, 2 * kMaxDimensions> kept{};
+    std::size_t count = 0;
+    std::size_t size() const { return count; }
+    bool empty() const { return count == 0; }
+    const Range& operator[](std::size_t k) const { return kept[k]; }
+  };
+  Ranges ranges() {
+    Ranges rs;
+    while (at_punct('[') || at_punct('(')) {
+      const Range r = range();
+      if (rs.count < rs.kept.size()) rs.kept[rs.count] = r;
+      ++rs.count;
+    }
     return rs;
   }
 
   Atom atom_name(const Token& t) {
     if (t.kind == Token::word) {
       if (auto a = atom_named(t.text)) return *a;
+      fail(t, "unknown relation " + shown(t) + "; expected one of " + kAtomList +
+                  ", a set {...} or *");
     }
-    fail(t,
-         "unknown relation " + shown(t) + "; expected one of " + kAtomList + ", a set {...} or *");
+    fail(t, std::string("expected a relation (one of ") + kAtomList + "), found " + shown(t));
   }
 
   // `*`, `{b,m,o}`, or an atom with optional bounds.
   AxisRelation axis_relation() {
     if (at_punct('*')) {
       next();
+      if (at_punct('[') || at_punct('(')) {
+        fail(peek(),
+             "bounds on the universal relation * are not allowed; bounds go on a single atomic "
+             "relation");
+      }
       return AxisRelation::of(Relation::all());
     }
     if (at_punct('{')) {
@@ -187,6 +292,10 @@ class LineParser {
       } while (at_punct(',') && (next(), true));
       expect('}', "to close the set of relations");
       if (at_punct('[') || at_punct('(')) {
+        if (r.is_atomic()) {
+          fail(peek(), "bounds on the set {" + r.to_string() + "} are not allowed; write " +
+                           r.to_string() + "[...] without braces");
+        }
         fail(peek(), "bounds on the disjunction " + r.to_string() +
                          " are not allowed; bounds go on a single atomic relation");
       }
@@ -196,7 +305,7 @@ class LineParser {
     const Token name = next();
     const Atom a = atom_name(name);
     const Token first_bound = peek();
-    std::vector<Range> rs = ranges();
+    Ranges rs = ranges();
     if (rs.empty()) return AxisRelation::of(a);
     const int slots = info(a).slot_count;
     if (static_cast<int>(rs.size()) != slots) {
@@ -263,7 +372,9 @@ class LineParser {
           const Token t = next();
           const Atom a = atom_name(t);
           if (at_punct('[') || at_punct('(')) {
-            fail(peek(), "bounds are not allowed inside a set of atoms");
+            fail(peek(),
+                 "bounds are not allowed inside a set of atoms (a disjunction); bounds go on a "
+                 "single atomic relation");
           }
           if (n < kMaxDimensions) {
             tuple[n] = static_cast<int>(a);
@@ -311,26 +422,28 @@ class LineParser {
     return s;
   }
 
-  std::array<Range, kMaxDimensions> take(const std::vector<Range>& rs, std::size_t from) const {
+  std::array<Range, kMaxDimensions> take(const Ranges& rs, std::size_t from) const {
     std::array<Range, kMaxDimensions> out{};
     for (int a = 0; a < dims_; ++a) out[a] = rs[from + a];
     return out;
   }
 
-  std::vector<Range> counted(const Token& keyword, std::size_t want) {
+  Ranges counted(const Token& keyword, std::size_t want) {
     const Token first = peek();
-    std::vector<Range> rs = ranges();
+    Ranges rs = ranges();
     if (rs.size() != want) {
       fail(rs.empty() ? first : keyword, keyword.text + " takes " + std::to_string(want) +
-                                             " ranges in " + std::to_string(dims_) +
+                                             (want == 1 ? " range in " : " ranges in ") +
+                                             std::to_string(dims_) +
                                              (dims_ == 1 ? " dimension" : " dimensions") +
                                              ", found " + std::to_string(rs.size()));
     }
     return rs;
   }
 
-  std::vector<Token> tokens_;
-  std::size_t pos_ = 0;
+  Lexer lexer_;
+  Token current_;
+  bool lexed_ = false;
   int dims_;
 };
 
@@ -339,6 +452,8 @@ class Reader {
   explicit Reader(std::string_view file) : file_(file) {}
 
   Problem read(std::string_view text) {
+    // A byte order mark, as some editors write one, is not part of the first line.
+    if (text.starts_with("\xef\xbb\xbf")) text.remove_prefix(3);
     int number = 0;
     std::size_t start = 0;
     while (start <= text.size()) {
@@ -371,7 +486,7 @@ class Reader {
   }
 
   void statement(std::string_view line, int number) {
-    LineParser p(lex(line), problem_.dimensions);
+    LineParser p(line, problem_.dimensions);
     if (p.peek().kind == Token::end) return;
     const Token first = p.next();
     if (first.kind == Token::word && first.text == "dimensions" && p.peek().kind == Token::word &&
@@ -380,7 +495,7 @@ class Reader {
       if (seen_statement_)
         throw LineError{first.column, "'dimensions' must be the first statement"};
       if (n.text != "1" && n.text != "2" && n.text != "3") {
-        throw LineError{n.column, "expected 1, 2 or 3 dimensions, found '" + n.text + "'"};
+        throw LineError{n.column, "expected 1, 2 or 3 dimensions, found " + shown(n)};
       }
       p.expect_end();
       problem_.dimensions = n.text[0] - '0';
@@ -390,7 +505,7 @@ class Reader {
     seen_statement_ = true;
     const int dims = problem_.dimensions;
     // Declare objects only once the statement is known to be well formed.
-    const Token& second = p.peek();
+    const Token second = p.peek();
     auto where = [&] { return SourceLocation{file_, number, first.column, trimmed(line)}; };
     if (p.at_punct('<') || p.at_punct('{')) {
       auto axes = p.at_punct('<') ? p.tuple_relation() : p.set_relation();
@@ -414,20 +529,20 @@ class Reader {
       return;
     }
     if (keyword.kind == Token::word && keyword.text == "Size") {
-      std::vector<Range> rs = p.counted(keyword, dims);
+      const auto rs = p.counted(keyword, dims);
       p.expect_end();
       problem_.constraints.push_back({SizeConstraint{object(first), p.take(rs, 0)}, where()});
       return;
     }
     if (keyword.kind == Token::word && keyword.text == "At") {
-      std::vector<Range> rs = p.counted(keyword, 2 * dims);
+      const auto rs = p.counted(keyword, 2 * dims);
       p.expect_end();
       problem_.constraints.push_back(
           {AtConstraint{object(first), p.take(rs, 0), p.take(rs, dims)}, where()});
       return;
     }
-    p.fail(second, "expected a relation <...>, Size, At or fixed after '" + first.text +
-                       "', found " + shown(keyword));
+    p.fail(second, "expected a relation <...>, Size, At or fixed after " + shown(first) +
+                       ", found " + shown(keyword));
   }
 
   static std::string trimmed(std::string_view line) {
@@ -453,16 +568,32 @@ Problem read_problem(std::string_view text, std::string_view file) {
   return Reader(file).read(text);
 }
 
+namespace {
+
+// All of `in`; false when reading failed (not at the end of the input).
+bool read_all(std::istream& in, std::string& text) {
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+  }
+  return !in.bad();
+}
+
+}  // namespace
+
 Problem read_problem_file(const std::string& path) {
   std::string text;
   if (path == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    if (!read_all(std::cin, text)) throw Error("cannot read standard input");
   } else {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+      throw Error("cannot read " + path + ": it is a directory");
+    errno = 0;
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("cannot read " + path + ": " + std::strerror(errno));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
+    if (!in) throw Error("cannot read " + path + ": " + std::strerror(errno ? errno : ENOENT));
+    if (!read_all(in, text))
+      throw Error("cannot read " + path + ": " + std::strerror(errno ? errno : EIO));
   }
   return read_problem(text, path == "-" ? "<stdin>" : path);
 }

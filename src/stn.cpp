@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "araplus/stn.h"
 
+#include "araplus/closure.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cstring>
@@ -86,7 +88,21 @@ bool Stn::propagate(const Edge& e) {
   if (w == kInf) return true;
   if (at(v, u) != kInf && add_raw(w, at(v, u)) < kZero) return false;
   if (w >= at(u, v)) return true;
+  // Row v and column u cannot change (d_vu + w >= 0 was just checked), so they
+  // are read unchanged throughout. An entry (i, j) improves only if
+  // d_iu + w < d_iv (row i can change at all) and w + d_vj < d_uj (since the
+  // matrix is closed, d_ij <= d_iu + d_uj): so only the columns j that improve in
+  // row u are visited, in a list when they are few.
+  const std::int64_t* row_u = &matrix_[u * stride_];
   const std::int64_t* row_v = &matrix_[v * stride_];
+  thread_local std::vector<std::uint32_t> columns;
+  columns.clear();
+  for (std::size_t j = 0; j < size_; ++j) {
+    if (row_v[j] != kInf && add_raw(w, row_v[j]) < row_u[j]) {
+      columns.push_back(static_cast<std::uint32_t>(j));
+    }
+  }
+  const bool dense = columns.size() * 4 > size_;
   for (std::size_t i = 0; i < size_; ++i) {
     const std::int64_t d_iu = at(i, u);
     if (d_iu == kInf) continue;
@@ -94,10 +110,13 @@ bool Stn::propagate(const Edge& e) {
     if (via >= at(i, v)) continue;              // then no entry of row i improves
     save_row(i);
     std::int64_t* row_i = &matrix_[i * stride_];
-    for (std::size_t j = 0; j < size_; ++j) {
-      if (row_v[j] == kInf) continue;
-      const std::int64_t s = add_raw(via, row_v[j]);
-      if (s < row_i[j]) row_i[j] = s;
+    if (dense) {
+      relax_row(row_i, row_v, via, size_);
+    } else {
+      for (const std::uint32_t j : columns) {
+        const std::int64_t s = add_raw(via, row_v[j]);
+        if (s < row_i[j]) row_i[j] = s;
+      }
     }
   }
   return true;
@@ -121,26 +140,10 @@ Status Stn::add(std::span<const Edge> edges) {
 }
 
 bool Stn::close() {
-  const std::size_t n = size_;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::int64_t* row_k = &matrix_[k * stride_];
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::int64_t d_ik = at(i, k);
-      if (d_ik == kInf) continue;
-      std::int64_t* row_i = &matrix_[i * stride_];
-      for (std::size_t j = 0; j < n; ++j) {
-        if (row_k[j] == kInf) continue;
-        const std::int64_t s = add_raw(d_ik, row_k[j]);
-        if (s < row_i[j]) row_i[j] = s;
-      }
-    }
-    // A negative cycle shows on the diagonal at the stage that closes it; stopping
-    // there keeps every entry a simple-path sum (no overflow, see the class doc).
-    for (std::size_t i = 0; i < n; ++i) {
-      if (at(i, i) < kZero) return false;
-    }
-  }
-  return true;
+  // The blocked kernel (closure.h) stops at the stage where a negative cycle
+  // first shows on the diagonal, as the plain loop does; that keeps every entry a
+  // simple-path sum (no overflow, see the class doc).
+  return close_matrix(matrix_.data(), size_, stride_);
 }
 
 Status Stn::add_batch(std::span<const Edge> edges) {

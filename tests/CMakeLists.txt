@@ -10,6 +10,26 @@ function(araplus_test name)
 endfunction()
 
 araplus_test(relation)
+araplus_test(bound)
+araplus_test(stn)
+araplus_test(network)
+araplus_test(solve)
+araplus_test(match)
+araplus_test(describe)
+add_test(NAME cli-solve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_solve_test.py --ara $<TARGET_FILE:ara>)
+araplus_test(reader)
+target_compile_definitions(reader-test PRIVATE ARAPLUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `ara check` end to end: the examples, malformed files, JSON and exit codes.
+add_test(NAME cli
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py --ara $<TARGET_FILE:ara>)
+
+# The property test against z3 (Debian's libz3-dev, installed by scripts/setup.sh).
+find_path(Z3_INCLUDE_DIR z3++.h REQUIRED)
+find_library(Z3_LIBRARY z3 REQUIRED)
+araplus_test(oracle)
+target_include_directories(oracle-test SYSTEM PRIVATE ${Z3_INCLUDE_DIR})
+target_link_libraries(oracle-test PRIVATE ${Z3_LIBRARY})
 
 # The installed package works for a consumer (not under sanitizers: the consumer
 # would need their runtime too).
@@ -23,3 +43,12 @@ find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME format
   COMMAND bash -c "cd '${PROJECT_SOURCE_DIR}' && find include src tools tests bench python -name '*.cpp' -o -name '*.h' 2>/dev/null | xargs '${CLANG_FORMAT}' --dry-run --Werror"
 )
+araplus_test(closure ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
+
+# Recovery: rigidity (checked against z3 optimisation), culprit search, `ara recover`.
+araplus_test(recover)
+target_include_directories(recover-test SYSTEM PRIVATE ${Z3_INCLUDE_DIR})
+target_link_libraries(recover-test PRIVATE ${Z3_LIBRARY})
+target_compile_definitions(recover-test PRIVATE ARAPLUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME cli-recover
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_recover_test.py --ara $<TARGET_FILE:ara>)

@@ -70,7 +70,7 @@ class Bound {
   /// Precondition: finite.
   constexpr Fixed value() const { return raw_ >> 1; }
   /// True for `<`; infinity is strict.
-  constexpr bool strict() const { return (raw_ & 1) == 0; }
+  constexpr bool strict() const { return is_infinite() || (raw_ & 1) == 0; }
   constexpr std::int64_t raw() const { return raw_; }
 
   /// The bound on a sum of two differences: strict when either is. Throws
@@ -78,10 +78,11 @@ class Bound {
   friend constexpr Bound operator+(Bound x, Bound y) {
     if (x.is_infinite() || y.is_infinite()) return infinity();
     std::int64_t sum = 0;
-    if (__builtin_add_overflow(x.raw_, y.raw_, &sum) || sum == kInfinityRaw) {
+    if (__builtin_add_overflow(x.raw_, y.raw_, &sum) ||
+        __builtin_sub_overflow(sum, (x.raw_ | y.raw_) & 1, &sum) || sum == kInfinityRaw) {
       throw RangeError("a sum of bounds exceeds the exact range");
     }
-    return from_raw(sum - ((x.raw_ | y.raw_) & 1));
+    return from_raw(sum);
   }
 
   friend constexpr auto operator<=>(Bound, Bound) = default;

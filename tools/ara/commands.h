@@ -24,5 +24,14 @@ struct Options {
 };
 
 int check(const Options& o, std::ostream& out);
+/// `ara solve FILE [--method centered|lower|upper] [--json]` (tools/ara/solve.cpp).
+int solve(const Options& o, std::ostream& out);
+/// `ara describe FILE [--json]` (tools/ara/solve.cpp).
+int describe(const Options& o, std::ostream& out);
+/// `ara recover FILE [--json] [--rigidity pairwise|reference] [--grid G]`: the culprit
+/// `At`s to drop, every candidate set's rigidity, and where to put each culprit
+/// (tools/ara/recover.cpp). 0 when recovered or already consistent, 1 when no
+/// recovery exists.
+int recover(const Options& o, std::ostream& out);
 
 }  // namespace ara

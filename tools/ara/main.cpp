@@ -14,12 +14,23 @@ using Command = int (*)(const ara::Options&, std::ostream&);
 
 const std::map<std::string, Command> kCommands = {
     {"check", ara::check},
+    {"solve", ara::solve},
+    {"describe", ara::describe},
+    {"recover", ara::recover},
 };
 
 constexpr const char* kUsage =
     "usage: ara COMMAND [OPTIONS] FILE   (FILE may be - for standard input)\n"
     "commands:\n"
     "  check FILE [--json]   is the network consistent; the admissible bounds of every point\n"
+    "  solve FILE [--method centered|lower|upper] [--json]\n"
+    "                          one placement of every object that satisfies every constraint\n"
+    "  describe FILE [--json]\n"
+    "                          the atomic relation between each pair of exactly placed objects\n"
+    "  recover FILE [--rigidity pairwise|reference] [--grid G] [--json]\n"
+    "                          which observed objects to move (culprit At constraints), each\n"
+    "                          candidate's rigidity, and where to put them; --grid G reads\n"
+    "                          strict x < y as x + G <= y\n"
     "exit status: 0 yes (consistent, solved, recovered), 1 no, 2 bad input or usage\n";
 
 int usage(const std::string& why) {

@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: MIT
+// The suite of issue 5: every workload of the reference table on the random
+// family of bench/generator.h (n = 10 ... 1000 objects), the closure kernel
+// against a plain triple-loop Floyd-Warshall on the same matrices, and the
+// paper's scene end to end. Run: build/bench/suite-bench (see bench/RESULTS.md).
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <vector>
+
+#include "araplus/closure.h"
+#include "araplus/reader.h"
+#include "araplus/recover.h"
+#include "araplus/rigidity.h"
+#include "araplus/solve.h"
+#include "generator.h"
+#include "scene.h"
+
+namespace {
+
+using namespace araplus;
+
+const bench::RandomScene& scene(std::size_t n) {
+  static std::map<std::size_t, bench::RandomScene> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) it = cache.emplace(n, bench::random_scene(n, 1)).first;
+  return it->second;
+}
+
+// The network of the scene, closed (for the workloads that start from it).
+const Network& closed(std::size_t n) {
+  static std::map<std::size_t, Network> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    Network net = scene(n).problem.network();
+    if (!net.add_all(scene(n).problem.constraints)) throw Error("the random scene is inconsistent");
+    it = cache.emplace(n, std::move(net)).first;
+  }
+  return it->second;
+}
+
+void objects_args(benchmark::internal::Benchmark* b) {
+  for (int n : {10, 50, 100, 200, 400, 1000}) b->Arg(n);
+  b->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+// --- The reference table's workloads ------------------------------------------
+
+// Build the network, add every constraint as one batch, check it.
+void BM_Batch(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Problem& p = scene(n).problem;
+  for (auto _ : state) {
+    Network net = p.network();
+    const AddResult r = net.add_all(p.constraints);
+    if (!r) state.SkipWithError("inconsistent");
+    benchmark::DoNotOptimize(net.axis(0).distance(net.axis(0).origin(), net.axis(0).point(1)));
+  }
+  state.counters["constraints"] = static_cast<double>(p.constraints.size());
+}
+BENCHMARK(BM_Batch)->Apply(objects_args);
+
+// The same, each constraint added alone and propagated incrementally.
+void BM_OneByOne(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Problem& p = scene(n).problem;
+  for (auto _ : state) {
+    Network net = p.network();
+    for (const Constraint& c : p.constraints) {
+      if (!net.add(c)) state.SkipWithError("inconsistent");
+    }
+    benchmark::DoNotOptimize(net.axis(0).distance(net.axis(0).origin(), net.axis(0).point(1)));
+  }
+}
+BENCHMARK(BM_OneByOne)->Apply(objects_args);
+
+// The centring loop: the centred solution of the closed network (each object
+// placed in turn, with propagation).
+void BM_Centring(benchmark::State& state) {
+  const Network& net = closed(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    Solution s = solve(net, Method::centered);
+    benchmark::DoNotOptimize(s.boxes.data());
+  }
+}
+BENCHMARK(BM_Centring)->Apply(objects_args);
+
+// RMS rigidity (the paper's pairwise definition) of the closed network.
+void BM_Rigidity(benchmark::State& state) {
+  const Network& net = closed(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(rigidity(net, Rigidity::pairwise));
+}
+BENCHMARK(BM_Rigidity)->Apply(objects_args);
+
+// --- The closure kernel against the plain loop -----------------------------------
+
+// The matrix one batch closes: axis `a`'s edges on an open matrix.
+std::vector<std::int64_t> open_matrix(const Stn& axis, std::size_t& size) {
+  size = axis.size();
+  std::vector<std::int64_t> m(size * size, std::numeric_limits<std::int64_t>::max());
+  for (std::size_t i = 0; i < size; ++i) m[i * size + i] = Bound::zero().raw();
+  for (const Edge& e : axis.edges()) {
+    std::int64_t& d = m[e.from.index() * size + e.to.index()];
+    d = std::min(d, e.bound.raw());
+  }
+  return m;
+}
+
+template <bool kFast>
+void BM_Closure(benchmark::State& state) {
+  const Network& net = closed(static_cast<std::size_t>(state.range(0)));
+  const unsigned threads = static_cast<unsigned>(state.range(1));
+  std::size_t size = 0;
+  const std::vector<std::int64_t> input = open_matrix(net.axis(0), size);
+  std::vector<std::int64_t> m;
+  for (auto _ : state) {
+    state.PauseTiming();
+    m = input;
+    state.ResumeTiming();
+    const bool ok = kFast ? close_matrix(m.data(), size, size, ClosureOptions{threads})
+                          : close_matrix_plain(m.data(), size, size);
+    if (!ok) state.SkipWithError("inconsistent");
+    benchmark::ClobberMemory();
+  }
+  const double relaxations =
+      static_cast<double>(size) * static_cast<double>(size) * static_cast<double>(size);
+  state.counters["N"] = static_cast<double>(size);
+  state.counters["relax/s"] =
+      benchmark::Counter(relaxations, benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(kFast ? closure_isa() : "plain");
+}
+void closure_args(benchmark::internal::Benchmark* b, bool fast) {
+  for (int n : {10, 50, 100, 200, 400, 1000}) {
+    if (fast) {
+      b->Args({n, 1});
+      b->Args({n, 0});
+    } else {
+      b->Args({n, 1});
+    }
+  }
+  b->ArgNames({"n", "threads"});
+  b->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+BENCHMARK(BM_Closure<false>)->Name("BM_ClosurePlain")->Apply([](auto* b) {
+  closure_args(b, false);
+});
+BENCHMARK(BM_Closure<true>)->Name("BM_ClosureFast")->Apply([](auto* b) { closure_args(b, true); });
+
+// --- The paper's scene --------------------------------------------------------
+
+// The reference's row: build, add all constraints, rigidity.
+void BM_SceneCheck(benchmark::State& state) {
+  for (auto _ : state) {
+    const Problem p = read_problem(kTableSettingScene, "table-setting.ara");
+    Network net = p.network();
+    if (!net.add_all(p.constraints)) state.SkipWithError("inconsistent");
+    benchmark::DoNotOptimize(rigidity(net, Rigidity::pairwise));
+  }
+  state.SetLabel("read, check, rigidity");
+}
+BENCHMARK(BM_SceneCheck)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// End to end: read, check, recover (the culprit search), centred placement.
+void BM_SceneEndToEnd(benchmark::State& state) {
+  for (auto _ : state) {
+    const Problem p = read_problem(kTableSettingScene, "table-setting.ara");
+    Network net = p.network();
+    const bool ok = static_cast<bool>(net.add_all(p.constraints));
+    benchmark::DoNotOptimize(ok);
+    Recovery r = recommend_recovery(p);
+    benchmark::DoNotOptimize(r.solution.boxes.data());
+  }
+  state.SetLabel("read, check, recover, centred placement");
+}
+BENCHMARK(BM_SceneEndToEnd)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+// Culprit detection and recovery recommendation (the paper's Section VI): when a
+// scene contradicts the rules, which observed objects to move, and where.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "araplus/problem.h"
+#include "araplus/rigidity.h"
+#include "araplus/solve.h"
+
+namespace araplus {
+
+/// How to search: the rigidity heuristic and the grid semantics of the networks
+/// (`Network`'s `grid`: strict `x < y` read as `x + grid <= y`; 0 is exact).
+struct RecoverOptions {
+  Rigidity rigidity = Rigidity::pairwise;
+  Fixed grid = 0;
+};
+
+/// One culprit set that restores consistency, and the rigidity of the network
+/// without it.
+struct Candidate {
+  /// Objects whose `At` constraints are dropped, sorted by name.
+  std::vector<ObjectId> remove;
+  double rigidity = 0;
+};
+
+/// What a culprit search found.
+struct Culprits {
+  enum class Outcome {
+    consistent,  ///< the problem holds as given; nothing to move
+    recovered,   ///< dropping the `At`s of `culprits()` restores consistency
+    impossible,  ///< inconsistent even without any candidate `At`
+  };
+  Outcome outcome = Outcome::consistent;
+  /// The movable objects: not fixed and with at least one `At`, sorted by name.
+  std::vector<ObjectId> movable;
+  /// When not consistent: one set of constraints that cannot hold together
+  /// (indices into the problem's constraints, in input order), and its axis. For
+  /// `impossible` the set has no `At` of a movable object.
+  std::vector<std::size_t> conflict;
+  int conflict_axis = -1;
+  /// Every culprit set of the least size that restores consistency, in the
+  /// order of their sorted object names (empty unless `recovered`).
+  std::vector<Candidate> candidates;
+  /// The index in `candidates` of the chosen set: least rigidity, ties to the
+  /// first in name order. Meaningful only when `recovered`.
+  std::size_t chosen = 0;
+
+  /// The chosen set's objects (empty unless `recovered`).
+  std::span<const ObjectId> culprits() const {
+    if (outcome != Outcome::recovered) return {};
+    return candidates[chosen].remove;
+  }
+};
+
+/// The culprit search of the paper's `RecommendRecovery`.
+///
+/// Candidates are the movable objects; a culprit set drops every `At` of its
+/// objects (an object with several `At`s is moved as a whole, never half-kept).
+/// For k = 1, 2, ... every set of k candidates whose removal makes the problem
+/// consistent is found, each with the rigidity of the network without it; the
+/// search stops at the first k with at least one. Unlike the paper's pseudocode,
+/// which takes the argmin of rigidity over all sets of size k and only then tests
+/// the winner for consistency (and so can pick an inconsistent set and give up),
+/// the inconsistent sets are filtered out first and the argmin is taken over the
+/// consistent ones.
+///
+/// How: the network of every constraint but the candidates' `At`s is closed once;
+/// a depth-first search over the candidates, in name order, decides for each
+/// whether it is kept (its `At`s added incrementally, O(D N^2), to the network
+/// of the decisions so far) or dropped (the network is copied). Every rejected
+/// add names a conflict: a set of candidates that cannot all be kept. A branch
+/// is cut as soon as the candidates it may still drop cannot hit every known
+/// conflict (a set of pairwise disjoint unhit conflicts larger than the drops
+/// left), so most subsets are never closed. The result is exactly that of
+/// `find_culprits_reference`.
+///
+/// Throws InvalidConstraint for a malformed constraint, RangeError when the
+/// bounds leave the exact range; nothing else.
+Culprits find_culprits(const Problem& problem, const RecoverOptions& options = {});
+
+/// The plain reference enumeration: for k = 1, 2, ... every set of k candidates
+/// in name order, each tested by building and closing its network from scratch.
+/// Exponential and slow; kept to check `find_culprits` against.
+Culprits find_culprits_reference(const Problem& problem, const RecoverOptions& options = {});
+
+/// The problem's constraints, in order, without the `At` constraints of `remove`.
+std::vector<Constraint> without_at(const Problem& problem, std::span<const ObjectId> remove);
+
+/// Where to move one culprit object.
+struct Move {
+  ObjectId object;
+  /// Where it was observed: the middle of each bound of its first `At` (an
+  /// unbounded end counts as the other end; 0 when both are unbounded).
+  Box from;
+  /// Its new placement: its box in the centred solution of the repaired network.
+  Box to;
+  /// Its admissible region in the repaired network, as an executive searches it.
+  Region region;
+};
+
+/// A recovery recommendation: the search, the repaired network and where to put
+/// every object.
+struct Recovery {
+  Culprits search;
+  /// The problem without the culprits' `At`s (the problem itself when consistent);
+  /// empty, with the problem's objects only, when `impossible`.
+  Network repaired;
+  /// The centred solution (Section V) of `repaired`; no boxes when `impossible`.
+  Solution solution;
+  /// One per culprit, in the order of `search.culprits()`.
+  std::vector<Move> moves;
+};
+
+/// `find_culprits`, then the centred solution of the network without the chosen
+/// culprits. Throws like `find_culprits`.
+Recovery recommend_recovery(const Problem& problem, const RecoverOptions& options = {});
+
+}  // namespace araplus

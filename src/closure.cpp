@@ -1,0 +1,425 @@
+// SPDX-License-Identifier: MIT
+#include "araplus/closure.h"
+
+#include <algorithm>
+#include <atomic>
+#include <barrier>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <new>
+#include <thread>
+#include <vector>
+
+namespace araplus {
+namespace {
+
+constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max();
+constexpr std::int64_t kZero = 1;  // Bound::zero().raw()
+
+// Inside the tiled kernel infinity is the finite stand-in kBig, so that the inner
+// loops add without testing. Finite entries are simple-path sums within
+// [-(2^60 + N), 2^60 + N] (the magnitude invariant of Stn); an entry reached only
+// through a stand-in is at least kBig - (2^60 + N). So every sum of two entries
+// stays below 2 kBig < 2^63, and anything at or above kThreshold is infinite.
+constexpr std::int64_t kBig = std::int64_t{3} << 60;
+constexpr std::int64_t kThreshold = std::int64_t{3} << 59;
+
+constexpr int kB = 32;                 // tile side
+constexpr std::size_t kTiledMin = 64;  // smaller matrices use the direct loop
+constexpr std::size_t kThreadMin = 256;
+
+// The raw sum of two finite raw bounds (strict when either is).
+inline std::int64_t add_raw(std::int64_t x, std::int64_t y) { return x + y - ((x | y) & 1); }
+
+// Vector types of the three levels (GCC vector extensions; the compiler lowers
+// them to the instructions of the function's target).
+typedef std::int64_t s2 __attribute__((vector_size(16)));
+typedef std::uint64_t u2 __attribute__((vector_size(16)));
+typedef std::int64_t s4 __attribute__((vector_size(32)));
+typedef std::uint64_t u4 __attribute__((vector_size(32)));
+typedef std::int64_t s8 __attribute__((vector_size(64)));
+typedef std::uint64_t u8 __attribute__((vector_size(64)));
+
+struct Lanes2 {
+  using S = s2;
+  using U = u2;
+  static constexpr int W = 2;
+};
+struct Lanes4 {
+  using S = s4;
+  using U = u4;
+  static constexpr int W = 4;
+};
+struct Lanes8 {
+  using S = s8;
+  using U = u8;
+  static constexpr int W = 8;
+};
+
+#define ARAPLUS_INLINE [[gnu::always_inline]] inline
+
+// Every lane of `out` set to `x` (through a reference: no vector crosses a call).
+template <class L>
+ARAPLUS_INLINE void splat(typename L::U& out, std::int64_t x) {
+  // Lane 0, then a shuffle: GCC 12 lowers this to one broadcast, while `U{} + x`
+  // becomes one masked broadcast per lane.
+  typename L::U v{};
+  v[0] = static_cast<std::uint64_t>(x);
+  out = __builtin_shuffle(v, typename L::U{});
+}
+
+// x ⊕ y for every lane of y: with `even = x & ~1` and `mask = x | ~1`,
+// `(y & mask) + even` is `x + y - ((x | y) & 1)`. Unsigned, so that the lanes
+// holding INT64_MAX (masked by the caller) wrap instead of overflowing.
+template <class L>
+ARAPLUS_INLINE void relax_row_impl(std::int64_t* row, const std::int64_t* through, std::int64_t via,
+                                   std::size_t n) {
+  using S = typename L::S;
+  using U = typename L::U;
+  constexpr int W = L::W;
+  U even;
+  splat<L>(even, via & ~std::int64_t{1});
+  U mask;
+  splat<L>(mask, via | ~std::int64_t{1});
+  U inf;
+  splat<L>(inf, kInf);
+  std::size_t j = 0;
+  for (; j + W <= n; j += W) {
+    U t;
+    S c;
+    std::memcpy(&t, through + j, sizeof t);
+    std::memcpy(&c, row + j, sizeof c);
+    const S s = reinterpret_cast<S>((t & mask) + even);
+    c = ((t != inf) & (s < c)) ? s : c;
+    std::memcpy(row + j, &c, sizeof c);
+  }
+  for (; j < n; ++j) {
+    if (through[j] == kInf) continue;
+    const std::int64_t s = add_raw(via, through[j]);
+    if (s < row[j]) row[j] = s;
+  }
+}
+
+// C = min(C, A ⊗ B) on kB x kB tiles (row-major, kB wide), stand-in infinities.
+// C may alias A or B: an entry read after its update is still a valid bound,
+// and the min-plus product with a closed diagonal tile needs no order.
+template <class L, int R>
+ARAPLUS_INLINE void minplus_impl(std::int64_t* c, const std::int64_t* a, const std::int64_t* b) {
+  using S = typename L::S;
+  using U = typename L::U;
+  constexpr int W = L::W;
+  constexpr int NV = kB / W;
+  for (int i0 = 0; i0 < kB; i0 += R) {
+    S acc[R][NV];
+#pragma GCC unroll 16
+    for (int r = 0; r < R; ++r) {
+#pragma GCC unroll 16
+      for (int v = 0; v < NV; ++v) std::memcpy(&acc[r][v], c + (i0 + r) * kB + v * W, sizeof(S));
+    }
+    for (int k = 0; k < kB; ++k) {
+#pragma GCC unroll 16
+      for (int r = 0; r < R; ++r) {
+        const std::int64_t x = a[(i0 + r) * kB + k];
+        U even, mask;
+        splat<L>(even, x & ~std::int64_t{1});
+        splat<L>(mask, x | ~std::int64_t{1});
+#pragma GCC unroll 16
+        for (int v = 0; v < NV; ++v) {
+          U t;
+          std::memcpy(&t, b + k * kB + v * W, sizeof t);
+          const S s = reinterpret_cast<S>((t & mask) + even);
+          acc[r][v] = s < acc[r][v] ? s : acc[r][v];
+        }
+      }
+    }
+#pragma GCC unroll 16
+    for (int r = 0; r < R; ++r) {
+#pragma GCC unroll 16
+      for (int v = 0; v < NV; ++v) std::memcpy(c + (i0 + r) * kB + v * W, &acc[r][v], sizeof(S));
+    }
+  }
+}
+
+// Floyd-Warshall inside one diagonal tile, stand-in infinities, with the plain
+// loop's check of the diagonal after each k. False on a negative cycle.
+template <class L>
+ARAPLUS_INLINE bool close_tile_impl(std::int64_t* d) {
+  using S = typename L::S;
+  using U = typename L::U;
+  constexpr int W = L::W;
+  for (int k = 0; k < kB; ++k) {
+    const std::int64_t* bk = d + k * kB;
+    for (int i = 0; i < kB; ++i) {
+      const std::int64_t x = d[i * kB + k];
+      if (x >= kThreshold) continue;
+      U even;
+      splat<L>(even, x & ~std::int64_t{1});
+      U mask;
+      splat<L>(mask, x | ~std::int64_t{1});
+      std::int64_t* ci = d + i * kB;
+#pragma GCC unroll 16
+      for (int v = 0; v < kB / W; ++v) {
+        U t;
+        S cv;
+        std::memcpy(&t, bk + v * W, sizeof t);
+        std::memcpy(&cv, ci + v * W, sizeof cv);
+        const S s = reinterpret_cast<S>((t & mask) + even);
+        cv = s < cv ? s : cv;
+        std::memcpy(ci + v * W, &cv, sizeof cv);
+      }
+    }
+    for (int i = 0; i < kB; ++i) {
+      if (d[i * kB + i] < kZero) return false;
+    }
+  }
+  return true;
+}
+
+struct Kernels {
+  void (*relax_row)(std::int64_t*, const std::int64_t*, std::int64_t, std::size_t);
+  void (*minplus)(std::int64_t*, const std::int64_t*, const std::int64_t*);
+  bool (*close_tile)(std::int64_t*);
+  const char* name;
+};
+
+[[gnu::target("arch=x86-64-v4")]] void relax_row_v4(std::int64_t* r, const std::int64_t* t,
+                                                    std::int64_t v, std::size_t n) {
+  relax_row_impl<Lanes8>(r, t, v, n);
+}
+[[gnu::target("arch=x86-64-v4")]] void minplus_v4(std::int64_t* c, const std::int64_t* a,
+                                                  const std::int64_t* b) {
+  minplus_impl<Lanes8, 4>(c, a, b);
+}
+[[gnu::target("arch=x86-64-v4")]] bool close_tile_v4(std::int64_t* d) {
+  return close_tile_impl<Lanes8>(d);
+}
+[[gnu::target("arch=x86-64-v3")]] void relax_row_v3(std::int64_t* r, const std::int64_t* t,
+                                                    std::int64_t v, std::size_t n) {
+  relax_row_impl<Lanes4>(r, t, v, n);
+}
+[[gnu::target("arch=x86-64-v3")]] void minplus_v3(std::int64_t* c, const std::int64_t* a,
+                                                  const std::int64_t* b) {
+  minplus_impl<Lanes4, 1>(c, a, b);
+}
+[[gnu::target("arch=x86-64-v3")]] bool close_tile_v3(std::int64_t* d) {
+  return close_tile_impl<Lanes4>(d);
+}
+void relax_row_base(std::int64_t* r, const std::int64_t* t, std::int64_t v, std::size_t n) {
+  relax_row_impl<Lanes2>(r, t, v, n);
+}
+void minplus_base(std::int64_t* c, const std::int64_t* a, const std::int64_t* b) {
+  minplus_impl<Lanes2, 1>(c, a, b);
+}
+bool close_tile_base(std::int64_t* d) { return close_tile_impl<Lanes2>(d); }
+
+constexpr Kernels kV4{relax_row_v4, minplus_v4, close_tile_v4, "x86-64-v4"};
+constexpr Kernels kV3{relax_row_v3, minplus_v3, close_tile_v3, "x86-64-v3"};
+constexpr Kernels kBase{relax_row_base, minplus_base, close_tile_base, "baseline"};
+
+bool supports(const char* isa) {
+  __builtin_cpu_init();
+  if (std::strcmp(isa, "x86-64-v4") == 0) {
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+           __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
+           supports("x86-64-v3");
+  }
+  if (std::strcmp(isa, "x86-64-v3") == 0) {
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") &&
+           __builtin_cpu_supports("fma") && __builtin_cpu_supports("popcnt") &&
+           __builtin_cpu_supports("sse4.2");
+  }
+  return std::strcmp(isa, "baseline") == 0;
+}
+
+const Kernels* best() {
+  if (supports("x86-64-v4")) return &kV4;
+  if (supports("x86-64-v3")) return &kV3;
+  return &kBase;
+}
+
+std::atomic<const Kernels*>& current() {
+  static std::atomic<const Kernels*> k{best()};
+  return k;
+}
+
+const Kernels& kernels() { return *current().load(std::memory_order_relaxed); }
+
+struct AlignedFree {
+  void operator()(std::int64_t* p) const { ::operator delete[](p, std::align_val_t{64}); }
+};
+
+// The matrix as nb x nb tiles of kB x kB, padded with isolated points.
+class Tiles {
+ public:
+  explicit Tiles(std::size_t n) : nb_((n + kB - 1) / kB) {
+    const std::size_t count = nb_ * nb_ * kB * kB;
+    data_.reset(static_cast<std::int64_t*>(
+        ::operator new[](count * sizeof(std::int64_t), std::align_val_t{64})));
+  }
+  std::size_t blocks() const { return nb_; }
+  std::int64_t* tile(std::size_t ib, std::size_t jb) const {
+    return data_.get() + (ib * nb_ + jb) * kB * kB;
+  }
+
+ private:
+  std::size_t nb_;
+  std::unique_ptr<std::int64_t[], AlignedFree> data_;
+};
+
+bool all_infinite(const std::int64_t* t) {
+  for (int i = 0; i < kB * kB; ++i) {
+    if (t[i] < kThreshold) return false;
+  }
+  return true;
+}
+
+bool close_direct(std::int64_t* m, std::size_t n, std::size_t stride) {
+  const Kernels& ker = kernels();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int64_t* row_k = m + k * stride;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t d_ik = m[i * stride + k];
+      if (d_ik == kInf) continue;
+      ker.relax_row(m + i * stride, row_k, d_ik, n);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (m[i * stride + i] < kZero) return false;
+    }
+  }
+  return true;
+}
+
+// Blocked Floyd-Warshall: per stage kb, close the diagonal tile (phase 1), then
+// its tile row and column against it (phase 2), then every other tile through
+// them (phase 3). A negative cycle first shows on a diagonal at the stage of its
+// highest block, in phase 1; stopping there keeps every entry bounded.
+bool close_tiled(Tiles& t, unsigned threads) {
+  const Kernels& ker = kernels();
+  const std::size_t nb = t.blocks();
+  std::vector<char> row_inf(nb), col_inf(nb);
+  // Two flags, since a thread may read the end-of-stage one after another thread
+  // has gone on to the next stage's phase 1; each is read only after the barrier
+  // that follows its writes, and written again only after every thread has read it.
+  std::atomic<bool> tile_failed{false}, stage_failed{false};
+  std::barrier sync(static_cast<std::ptrdiff_t>(threads));
+  auto work = [&](unsigned self) {
+    auto wait = [&] {
+      if (threads > 1) sync.arrive_and_wait();
+    };
+    for (std::size_t kb = 0; kb < nb; ++kb) {
+      if (self == 0 && !ker.close_tile(t.tile(kb, kb))) tile_failed.store(true);
+      wait();
+      if (tile_failed.load()) return;
+      const std::int64_t* d = t.tile(kb, kb);
+      for (std::size_t q = self; q < 2 * nb; q += threads) {
+        const std::size_t b = q / 2;
+        if (b == kb) continue;
+        if (q % 2 == 0) {
+          std::int64_t* c = t.tile(kb, b);
+          ker.minplus(c, d, c);
+          row_inf[b] = all_infinite(c);
+        } else {
+          std::int64_t* c = t.tile(b, kb);
+          ker.minplus(c, c, d);
+          col_inf[b] = all_infinite(c);
+        }
+      }
+      wait();
+      for (std::size_t ib = self; ib < nb; ib += threads) {
+        if (ib == kb || col_inf[ib]) continue;
+        const std::int64_t* a = t.tile(ib, kb);
+        for (std::size_t jb = 0; jb < nb; ++jb) {
+          if (jb == kb || row_inf[jb]) continue;
+          ker.minplus(t.tile(ib, jb), a, t.tile(kb, jb));
+        }
+        const std::int64_t* diag = t.tile(ib, ib);
+        for (int i = 0; i < kB; ++i) {
+          if (diag[i * kB + i] < kZero) stage_failed.store(true);
+        }
+      }
+      wait();
+      if (stage_failed.load()) return;
+    }
+  };
+  std::vector<std::jthread> pool;
+  for (unsigned s = 1; s < threads; ++s) pool.emplace_back(work, s);
+  work(0);
+  pool.clear();  // joins
+  return !tile_failed.load() && !stage_failed.load();
+}
+
+}  // namespace
+
+bool close_matrix(std::int64_t* m, std::size_t n, std::size_t stride, ClosureOptions opt) {
+  if (n < kTiledMin) return close_direct(m, n, stride);
+  Tiles t(n);
+  const std::size_t nb = t.blocks();
+  for (std::size_t i = 0; i < nb * kB; ++i) {
+    const std::size_t ib = i / kB, r = i % kB;
+    for (std::size_t jb = 0; jb < nb; ++jb) {
+      std::int64_t* dst = t.tile(ib, jb) + r * kB;
+      for (int c = 0; c < kB; ++c) {
+        const std::size_t j = jb * kB + c;
+        std::int64_t v;
+        if (i < n && j < n) {
+          v = m[i * stride + j];
+          if (v == kInf) v = kBig;
+        } else {
+          v = i == j ? kZero : kBig;
+        }
+        dst[c] = v;
+      }
+    }
+  }
+  unsigned threads = opt.threads;
+  if (threads == 0) {
+    threads = n >= kThreadMin ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
+  }
+  threads = static_cast<unsigned>(std::min<std::size_t>({threads, nb, 64}));
+  if (!close_tiled(t, threads)) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t ib = i / kB, r = i % kB;
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::int64_t v = t.tile(ib, j / kB)[r * kB + j % kB];
+      m[i * stride + j] = v >= kThreshold ? kInf : v;
+    }
+  }
+  return true;
+}
+
+bool close_matrix_plain(std::int64_t* m, std::size_t n, std::size_t stride) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int64_t* row_k = m + k * stride;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t d_ik = m[i * stride + k];
+      if (d_ik == kInf) continue;
+      std::int64_t* row_i = m + i * stride;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (row_k[j] == kInf) continue;
+        const std::int64_t s = add_raw(d_ik, row_k[j]);
+        if (s < row_i[j]) row_i[j] = s;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (m[i * stride + i] < kZero) return false;
+    }
+  }
+  return true;
+}
+
+void relax_row(std::int64_t* row, const std::int64_t* through, std::int64_t via, std::size_t n) {
+  kernels().relax_row(row, through, via, n);
+}
+
+const char* closure_isa() { return kernels().name; }
+
+bool set_closure_isa(const char* isa) {
+  if (!supports(isa)) return false;
+  current().store(std::strcmp(isa, "x86-64-v4") == 0   ? &kV4
+                  : std::strcmp(isa, "x86-64-v3") == 0 ? &kV3
+                                                       : &kBase);
+  return true;
+}
+
+}  // namespace araplus

@@ -1,0 +1,429 @@
+// SPDX-License-Identifier: MIT
+#include "araplus/solve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "araplus/anchored.h"
+#include "araplus/explain.h"
+
+namespace araplus {
+namespace {
+
+// A stand-in for an infinite end of an integer range; sums with coordinates
+// (at most ~2^52 after framing) stay far from the int64 limits.
+constexpr Fixed kHuge = Fixed{1} << 61;
+
+// Exact products of two coordinates (up to 2^104) and their sums over a hexagon.
+__extension__ typedef __int128 Wide;
+
+// --- Stn helpers -----------------------------------------------------------
+
+// A copy of `src` with every bound passed through `f` (same points, same tags).
+template <class F>
+std::optional<Stn> rebuild(const Stn& src, F f) {
+  Stn out;
+  for (std::size_t i = 1; i < src.size(); ++i) out.add_point();
+  std::vector<Edge> edges;
+  edges.reserve(src.edges().size());
+  for (const Edge& e : src.edges()) edges.push_back(Edge{e.from, e.to, f(e.bound), e.tag});
+  if (!out.add_batch(edges)) return std::nullopt;
+  return out;
+}
+
+// Grid semantics on the 1e-6 grid: `x < c` becomes `x <= c - 1e-6`.
+Bound on_grid(Bound b) { return b.is_finite() && b.strict() ? Bound::le(b.value() - 1) : b; }
+// The closure: `x < c` read as `x <= c`.
+Bound closed(Bound b) { return b.is_finite() && b.strict() ? Bound::le(b.value()) : b; }
+
+// `S` is an Stn or an AnchoredStn.
+template <class S>
+Window window_of(const S& stn, PointId s, PointId e) {
+  return Window{stn.range(s), stn.range(e),
+                Range::from_bounds(stn.distance(e, s), stn.distance(s, e))};
+}
+
+// The closed integer range of the grid values in `r` (open ends moved inside).
+struct IntRange {
+  Fixed lo;
+  Fixed hi;
+};
+IntRange grid_values(const Range& r) {
+  return {r.lo.infinite ? -kHuge : r.lo.value + (r.lo.open ? 1 : 0),
+          r.hi.infinite ? kHuge : r.hi.value - (r.hi.open ? 1 : 0)};
+}
+
+std::string point_name(const Network& net, ObjectId o, int axis, Side side) {
+  return net.name(o) + "." + axis_name(axis) + (side == Side::start ? "-" : "+");
+}
+
+// --- The frame of an unbounded axis ----------------------------------------
+
+struct Frame {
+  bool needed = false;
+  Fixed lo = 0;
+  Fixed hi = 0;
+};
+
+// What a frame must span on one Stn: W = [wlo, whi] and the forced separation S.
+struct Extent {
+  bool needed = false;
+  Fixed wlo = 0;
+  Fixed whi = 0;
+  Fixed separation = 0;
+};
+
+Extent extent_of(const Stn& stn) {
+  Extent x;
+  for (std::size_t i = 1; i < stn.size(); ++i) {
+    const Range r = stn.range(stn.point(i));
+    for (const Limit* l : {&r.lo, &r.hi}) {
+      if (l->infinite) {
+        x.needed = true;
+      } else {
+        x.wlo = std::min(x.wlo, l->value);
+        x.whi = std::max(x.whi, l->value);
+      }
+    }
+  }
+  if (!x.needed) return x;
+  for (std::size_t p = 1; p < stn.size(); ++p) {
+    for (std::size_t q = 1; q < stn.size(); ++q) {
+      const Bound b = stn.distance(stn.point(q), stn.point(p));  // x_p - x_q <= b
+      if (p != q && b.is_finite()) x.separation = std::max(x.separation, -b.value());
+    }
+  }
+  return x;
+}
+
+// See `solve`: L = W_lo - S - 1, H = W_hi + S + 1.
+Frame frame_of(const Extent& x) {
+  return {x.needed, x.wlo - x.separation - kScale, x.whi + x.separation + kScale};
+}
+
+// True when `f` is consistent with the Stn of extent `x`: it spans W, strictly
+// wider than any forced separation (the proof sketched at `solve`).
+bool fits(const Frame& f, const Extent& x) {
+  return !x.needed || (f.lo < x.wlo && f.hi > x.whi && f.hi - f.lo > x.separation);
+}
+
+// The frame's edges for the unbounded points of `stn`, and a note naming them.
+std::vector<Edge> frame_edges(const Network& net, int axis, const Frame& f,
+                              std::vector<std::string>* notes) {
+  std::vector<Edge> edges;
+  std::string names;
+  const Stn& stn = net.axis(axis);
+  for (std::size_t i = 0; i < net.object_count(); ++i) {
+    const ObjectId o = net.object(i);
+    for (Side side : {Side::start, Side::end}) {
+      const PointId p = net.point(o, axis, side);
+      const Range r = stn.range(p);
+      if (!r.lo.infinite && !r.hi.infinite) continue;
+      if (r.lo.infinite) edges.push_back(Edge{p, stn.origin(), Bound::le(-f.lo), Stn::kInternal});
+      if (r.hi.infinite) edges.push_back(Edge{stn.origin(), p, Bound::le(f.hi), Stn::kInternal});
+      names += (names.empty() ? "" : ", ") + point_name(net, o, axis, side);
+    }
+  }
+  if (notes && !edges.empty()) {
+    notes->push_back(std::string(1, axis_name(axis)) + " axis: unbounded points framed to [" +
+                     format_fixed(f.lo) + "," + format_fixed(f.hi) + "]: " + names);
+  }
+  return edges;
+}
+
+void must_add(AnchoredStn& stn, std::span<const Edge> edges) {
+  if (!stn.add(edges)) throw Error("internal error: a placement the closure admits was rejected");
+}
+
+// --- Centring one axis -----------------------------------------------------
+
+// The strict constraints of `net` on `axis` that `boxes` meets only with equality
+// (or violates), described for a note.
+std::string strict_ties(const Network& net, int axis, const std::vector<Box>& boxes) {
+  const Stn& stn = net.axis(axis);
+  auto value = [&](PointId p) -> Fixed {
+    if (p.index() == 0) return 0;
+    const Box& b = boxes[(p.index() - 1) / 2];
+    return (p.index() - 1) % 2 == 0 ? b.start[axis] : b.end[axis];
+  };
+  std::vector<std::uint32_t> tags;
+  bool length = false;
+  for (const Edge& e : stn.edges()) {
+    if (e.bound.is_infinite()) continue;
+    const Fixed d = value(e.to) - value(e.from);
+    if (d > e.bound.value() || (d == e.bound.value() && e.bound.strict())) {
+      if (e.tag == Stn::kInternal) {
+        length = true;
+      } else if (std::find(tags.begin(), tags.end(), e.tag) == tags.end()) {
+        tags.push_back(e.tag);
+      }
+    }
+  }
+  std::string out;
+  for (const Network::Entry& entry : net.constraints()) {
+    if (std::find(tags.begin(), tags.end(), entry.id.value()) == tags.end()) continue;
+    out += out.empty() ? "" : "; ";
+    if (entry.constraint.source) {
+      out += "line " + std::to_string(entry.constraint.source->line) + ": " +
+             entry.constraint.source->text;
+    } else {
+      out += "constraint " + std::to_string(entry.id.value());
+    }
+  }
+  if (length) out += std::string(out.empty() ? "" : "; ") + "the positive length of an interval";
+  return out;
+}
+
+// Fixes the objects of `order` on `axis` at their window centroids, one after the
+// other; writes their coordinates into `boxes`. Returns false when the axis has no
+// placement on the grid (then the closed network is used; see `solve`).
+bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
+                 std::vector<Box>& boxes, std::vector<std::string>& notes) {
+  const Stn& original = net.axis(axis);
+  // `shape` gives the windows; `admit` the grid points that may be chosen. Both
+  // are closed once; frames and fixes are bounds against the origin, added on top
+  // in O(N) each (AnchoredStn), so the loop costs O(n N) after the closures.
+  std::optional<Stn> admit_base, closed_base;
+  const Stn* shape_base = &original;
+  bool on_grid_ok = true;
+  if (net.grid() == 0) {
+    admit_base = rebuild(original, on_grid);
+    if (!admit_base) {
+      on_grid_ok = false;
+      closed_base = rebuild(original, closed);
+      shape_base = &*closed_base;
+    }
+  }
+  AnchoredStn shape(*shape_base);
+  std::optional<AnchoredStn> admit;
+  if (admit_base) admit.emplace(*admit_base);
+  // The frame of the network itself; the grid copy's bounds and separations differ
+  // by at most one millionth per edge of a path, far inside the frame's margin of
+  // one unit, but the frame is widened if they do not fit.
+  Frame f = frame_of(extent_of(*shape_base));
+  if (admit_base) {
+    const Extent g = extent_of(*admit_base);
+    if (!fits(f, g)) {
+      const Frame fg = frame_of(g);
+      f.lo = std::min(f.lo, fg.lo);
+      f.hi = std::max(f.hi, fg.hi);
+    }
+  }
+  if (f.needed) {
+    const std::vector<Edge> edges = frame_edges(net, axis, f, &notes);
+    must_add(shape, edges);
+    if (admit) must_add(*admit, edges);
+  }
+  const AnchoredStn& chooser = admit ? *admit : shape;
+  for (ObjectId o : order) {
+    const PointId s = net.point(o, axis, Side::start), e = net.point(o, axis, Side::end);
+    const std::vector<Vertex> poly = polygon(window_of(shape, s, e));
+    const Centroid c = centroid(poly);
+    const Window g = window_of(chooser, s, e);
+    const IntRange gs = grid_values(g.start), ge = grid_values(g.end), gl = grid_values(g.length);
+    const Fixed s_lo = std::max(gs.lo, ge.lo - gl.hi), s_hi = std::min(gs.hi, ge.hi - gl.lo);
+    const Fixed sv = std::clamp<Fixed>(std::llroundl(c.start), s_lo, s_hi);
+    const Fixed e_lo = std::max(ge.lo, sv + gl.lo), e_hi = std::min(ge.hi, sv + gl.hi);
+    const Fixed ev = std::clamp<Fixed>(std::llroundl(c.end), e_lo, e_hi);
+    const std::array<Edge, 4> fix{
+        Edge{original.origin(), s, Bound::le(sv), Stn::kInternal},
+        Edge{s, original.origin(), Bound::le(-sv), Stn::kInternal},
+        Edge{original.origin(), e, Bound::le(ev), Stn::kInternal},
+        Edge{e, original.origin(), Bound::le(-ev), Stn::kInternal},
+    };
+    must_add(shape, fix);
+    if (admit) must_add(*admit, fix);
+    boxes[o.index()].start[axis] = sv;
+    boxes[o.index()].end[axis] = ev;
+  }
+  return on_grid_ok;
+}
+
+Wide cross(const Vertex& o, const Vertex& a, const Vertex& b) {
+  return static_cast<Wide>(a.start - o.start) * (b.end - o.end) -
+         static_cast<Wide>(a.end - o.end) * (b.start - o.start);
+}
+
+}  // namespace
+
+std::string to_string(Method m) {
+  switch (m) {
+    case Method::lower:
+      return "lower";
+    case Method::upper:
+      return "upper";
+    case Method::centered:
+      return "centered";
+  }
+  return "centered";
+}
+
+std::vector<ObjectId> centering_order(const Network& net) {
+  std::vector<ObjectId> order;
+  for (bool fixed : {true, false}) {
+    for (std::size_t i = 0; i < net.object_count(); ++i) {
+      if (net.is_fixed(net.object(i)) == fixed) order.push_back(net.object(i));
+    }
+  }
+  return order;
+}
+
+Solution solve(const Network& net, Method method) {
+  Solution sol;
+  sol.method = method;
+  sol.boxes.resize(net.object_count());
+  if (method == Method::centered) {
+    sol.order = centering_order(net);
+    for (int a = 0; a < net.dimensions(); ++a) {
+      if (!centre_axis(net, a, sol.order, sol.boxes, sol.notes)) {
+        sol.exact = false;
+        sol.notes.push_back(std::string(1, axis_name(a)) +
+                            " axis: no placement on the 1e-6 grid satisfies every strict "
+                            "constraint (a gap must be positive but below 1e-6); centred on the "
+                            "closed network instead, meeting with equality: " +
+                            strict_ties(net, a, sol.boxes));
+      }
+    }
+    return sol;
+  }
+  const bool lower = method == Method::lower;
+  for (int a = 0; a < net.dimensions(); ++a) {
+    const Frame f = frame_of(extent_of(net.axis(a)));
+    AnchoredStn stn(net.axis(a));
+    if (f.needed) must_add(stn, frame_edges(net, a, f, &sol.notes));
+    for (std::size_t i = 0; i < net.object_count(); ++i) {
+      const ObjectId o = net.object(i);
+      for (Side side : {Side::start, Side::end}) {
+        const Range r = stn.range(net.point(o, a, side));
+        const Limit& l = lower ? r.lo : r.hi;
+        (side == Side::start ? sol.boxes[i].start : sol.boxes[i].end)[a] = l.value;
+        if (l.open) {
+          sol.exact = false;
+          sol.notes.push_back(point_name(net, o, a, side) + " = " + format_fixed(l.value) +
+                              " is the " + (lower ? "infimum" : "supremum") + " of " +
+                              r.to_string() + ", not attainable");
+        }
+      }
+    }
+  }
+  return sol;
+}
+
+Region region(const Network& net, ObjectId o) {
+  Region r;
+  for (int a = 0; a < net.dimensions(); ++a) {
+    r.lower[a] = net.range(o, a, Side::start);
+    r.upper[a] = net.range(o, a, Side::end);
+  }
+  return r;
+}
+
+bool Window::bounded() const {
+  return !start.lo.infinite && !start.hi.infinite && !end.lo.infinite && !end.hi.infinite;
+}
+
+Window window(const Network& net, ObjectId o, int axis) {
+  return window_of(net.axis(axis), net.point(o, axis, Side::start), net.point(o, axis, Side::end));
+}
+
+std::vector<Vertex> polygon(const Window& w) {
+  if (!w.bounded()) throw InvalidConstraint("the window of an unbounded interval has no polygon");
+  const Fixed a = w.start.lo.value, b = w.start.hi.value, c = w.end.lo.value, d = w.end.hi.value;
+  if (a > b || c > d) return {};
+  std::vector<Vertex> poly{{a, c}, {b, c}, {b, d}, {a, d}};
+  // Sutherland-Hodgman against `sign * (e - s - k) >= 0`. Every edge is horizontal,
+  // vertical or parallel to the line (never crossing it), so cuts are exact.
+  auto clip = [&](Fixed k, int sign) {
+    auto inside = [&](const Vertex& v) { return sign * (v.end - v.start - k) >= 0; };
+    auto cut = [&](const Vertex& p, const Vertex& q) {
+      return p.end == q.end ? Vertex{p.end - k, p.end} : Vertex{p.start, p.start + k};
+    };
+    std::vector<Vertex> out;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Vertex& p = poly[i];
+      const Vertex& q = poly[(i + 1) % poly.size()];
+      if (inside(q)) {
+        if (!inside(p)) out.push_back(cut(p, q));
+        out.push_back(q);
+      } else if (inside(p)) {
+        out.push_back(cut(p, q));
+      }
+    }
+    poly = std::move(out);
+  };
+  if (!w.length.lo.infinite) clip(w.length.lo.value, 1);
+  if (!w.length.hi.infinite && !poly.empty()) clip(w.length.hi.value, -1);
+  if (poly.empty()) return poly;
+  // Repeats and collinear vertices out; a zero-area polygon becomes its two ends.
+  Wide area2 = 0;
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i) area2 += cross(poly[0], poly[i], poly[i + 1]);
+  if (area2 == 0) {
+    const auto [lo, hi] = std::minmax_element(poly.begin(), poly.end(), [](auto& x, auto& y) {
+      return std::pair(x.start, x.end) < std::pair(y.start, y.end);
+    });
+    if (*lo == *hi) return {*lo};
+    return {*lo, *hi};
+  }
+  std::vector<Vertex> clean;
+  for (const Vertex& v : poly) {
+    if (clean.empty() || clean.back() != v) clean.push_back(v);
+  }
+  while (clean.size() > 1 && clean.front() == clean.back()) clean.pop_back();
+  for (bool removed = true; removed && clean.size() > 3;) {
+    removed = false;
+    for (std::size_t i = 0; i < clean.size(); ++i) {
+      const Vertex& prev = clean[(i + clean.size() - 1) % clean.size()];
+      if (cross(prev, clean[i], clean[(i + 1) % clean.size()]) == 0) {
+        clean.erase(clean.begin() + static_cast<std::ptrdiff_t>(i));
+        removed = true;
+        break;
+      }
+    }
+  }
+  return clean;
+}
+
+Centroid centroid(std::span<const Vertex> v) {
+  if (v.empty()) throw InvalidConstraint("the centre of mass of an empty polygon");
+  const Vertex& o = v[0];
+  Wide area2 = 0;
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) area2 += cross(o, v[i], v[i + 1]);
+  if (area2 == 0) {
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end(), [](auto& x, auto& y) {
+      return std::pair(x.start, x.end) < std::pair(y.start, y.end);
+    });
+    return {(static_cast<long double>(lo->start) + hi->start) / 2,
+            (static_cast<long double>(lo->end) + hi->end) / 2};
+  }
+  // Triangles fanned from the first vertex: the area-weighted mean of their centroids.
+  long double sx = 0, sy = 0;
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+    const long double w = static_cast<long double>(cross(o, v[i], v[i + 1]));
+    sx += w * (static_cast<long double>(v[i].start - o.start) + (v[i + 1].start - o.start));
+    sy += w * (static_cast<long double>(v[i].end - o.end) + (v[i + 1].end - o.end));
+  }
+  const long double a3 = 3 * static_cast<long double>(area2);
+  return {o.start + sx / a3, o.end + sy / a3};
+}
+
+Placement instantiate(const Network& net, ObjectId o) {
+  Placement p;
+  p.region = region(net, o);
+  for (int a = 0; a < net.dimensions(); ++a) p.windows[a] = window(net, o, a);
+  std::vector<Box> boxes(net.object_count());
+  const std::array<ObjectId, 1> order{o};
+  for (int a = 0; a < net.dimensions(); ++a) {
+    if (!centre_axis(net, a, order, boxes, p.notes)) {
+      p.exact = false;
+      p.notes.push_back(std::string(1, axis_name(a)) +
+                        " axis: no placement on the 1e-6 grid satisfies every strict constraint; "
+                        "centred on the closed network instead");
+    }
+  }
+  p.centered = boxes[o.index()];
+  return p;
+}
+
+}  // namespace araplus

@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: MIT
+// Tests of exact numbers and bounds: the order and sums of bounds against an
+// independent (value, strict) model, overflow, decimal parsing and formatting,
+// and ranges.
+#include "araplus/bound.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+namespace araplus {
+namespace {
+
+constexpr Fixed kUnit = kScale;
+
+// Expects `stmt` to throw exactly type `E` with exactly message `msg`.
+#define EXPECT_THROW_MSG(stmt, E, msg)             \
+  do {                                             \
+    try {                                          \
+      stmt;                                        \
+      ADD_FAILURE() << "no exception from " #stmt; \
+    } catch (const E& e) {                         \
+      EXPECT_EQ(std::string(e.what()), msg);       \
+    }                                              \
+  } while (false)
+
+// The model: a bound as a plain pair, compared and added by the definition.
+struct Model {
+  bool infinite;
+  Fixed value;
+  bool strict;
+};
+bool model_less(const Model& x, const Model& y) {
+  if (x.infinite || y.infinite) return !x.infinite && y.infinite;
+  if (x.value != y.value) return x.value < y.value;
+  return x.strict && !y.strict;
+}
+Model model_sum(const Model& x, const Model& y) {
+  if (x.infinite || y.infinite) return {true, 0, true};
+  return {false, x.value + y.value, x.strict || y.strict};
+}
+Bound to_bound(const Model& m) {
+  return m.infinite ? Bound::infinity() : Bound::of(m.value, m.strict);
+}
+
+TEST(Bound, Encoding) {
+  EXPECT_EQ(Bound::le(3).raw(), 7);
+  EXPECT_EQ(Bound::lt(3).raw(), 6);
+  EXPECT_EQ(Bound::le(-3).raw(), -5);
+  EXPECT_EQ(Bound::zero(), Bound::le(0));
+  EXPECT_EQ(Bound(), Bound::infinity());
+  EXPECT_TRUE(Bound::infinity().is_infinite());
+  EXPECT_TRUE(Bound::infinity().strict());
+  for (Fixed v : {Fixed{-7}, Fixed{0}, Fixed{5}, kMaxMagnitude, -kMaxMagnitude}) {
+    EXPECT_EQ(Bound::le(v).value(), v);
+    EXPECT_EQ(Bound::lt(v).value(), v);
+    EXPECT_FALSE(Bound::le(v).strict());
+    EXPECT_TRUE(Bound::lt(v).strict());
+    EXPECT_TRUE(Bound::le(v).is_finite());
+    EXPECT_EQ(Bound::of(v, true), Bound::lt(v));
+    EXPECT_EQ(Bound::of(v, false), Bound::le(v));
+    EXPECT_EQ(Bound::from_raw(Bound::le(v).raw()), Bound::le(v));
+  }
+}
+
+TEST(Bound, Order) {
+  EXPECT_LT(Bound::lt(5), Bound::le(5));
+  EXPECT_LT(Bound::le(5), Bound::lt(6));
+  EXPECT_LT(Bound::le(4), Bound::lt(5));
+  EXPECT_LT(Bound::lt(-1), Bound::lt(0));
+  EXPECT_LT(Bound::le(0), Bound::infinity());
+  EXPECT_LT(Bound::le(std::int64_t{1} << 61), Bound::infinity());
+  EXPECT_FALSE(Bound::infinity() < Bound::infinity());
+  EXPECT_EQ(Bound::infinity(), Bound::infinity());
+}
+
+TEST(Bound, AddExamples) {
+  EXPECT_EQ(Bound::le(2) + Bound::le(3), Bound::le(5));
+  EXPECT_EQ(Bound::lt(2) + Bound::le(3), Bound::lt(5));
+  EXPECT_EQ(Bound::le(2) + Bound::lt(3), Bound::lt(5));
+  EXPECT_EQ(Bound::lt(2) + Bound::lt(3), Bound::lt(5));
+  EXPECT_EQ(Bound::le(-2) + Bound::le(2), Bound::zero());
+  EXPECT_EQ(Bound::lt(-2) + Bound::le(2), Bound::lt(0));
+  EXPECT_EQ(Bound::infinity() + Bound::le(-100), Bound::infinity());
+  EXPECT_EQ(Bound::lt(-100) + Bound::infinity(), Bound::infinity());
+  EXPECT_EQ(Bound::infinity() + Bound::infinity(), Bound::infinity());
+  EXPECT_EQ(Bound::zero() + Bound::lt(7), Bound::lt(7));
+}
+
+TEST(Bound, OrderAndSumMatchTheModel) {
+  std::mt19937_64 rng(20130101);
+  auto random_model = [&]() {
+    std::uniform_int_distribution<int> kind(0, 9);
+    std::uniform_int_distribution<Fixed> small(-6, 6);
+    std::uniform_int_distribution<Fixed> large(-kMaxMagnitude, kMaxMagnitude);
+    const int k = kind(rng);
+    if (k == 0) return Model{true, 0, true};
+    const Fixed v = k < 6 ? small(rng) : large(rng);
+    return Model{false, v, (rng() & 1) != 0};
+  };
+  for (int n = 0; n < 100000; ++n) {
+    const Model x = random_model(), y = random_model();
+    const Bound bx = to_bound(x), by = to_bound(y);
+    ASSERT_EQ(bx < by, model_less(x, y));
+    ASSERT_EQ(bx == by, !model_less(x, y) && !model_less(y, x));
+    const Model s = model_sum(x, y);
+    const Bound bs = bx + by;
+    ASSERT_EQ(bs, to_bound(s));
+    ASSERT_EQ(bs, by + bx);
+    if (!s.infinite) {
+      ASSERT_EQ(bs.value(), s.value);
+      ASSERT_EQ(bs.strict(), s.strict);
+    }
+  }
+}
+
+TEST(Bound, OverflowThrowsInsteadOfWrapping) {
+  const Fixed huge = std::int64_t{1} << 61;  // raw 2^62 + 1
+  EXPECT_THROW_MSG(Bound::le(huge) + Bound::le(huge), RangeError,
+                   "a sum of bounds exceeds the exact range");
+  EXPECT_THROW(Bound::lt(huge) + Bound::le(huge), RangeError);
+  EXPECT_THROW(Bound::lt(huge) + Bound::lt(huge), RangeError);
+  EXPECT_EQ(Bound::lt(-huge) + Bound::lt(-huge), Bound::lt(-2 * huge));  // the smallest word
+  // The weak sum whose raw total is exactly the smallest word: its true value
+  // -2^62 - 1 is not representable, and must not wrap around to infinity.
+  EXPECT_THROW(Bound::le(-huge) + Bound::le(-huge - 1), RangeError);
+  EXPECT_EQ(Bound::le(-huge + 1) + Bound::le(-huge - 1), Bound::le(-2 * huge));
+  // A finite sum never turns into infinity.
+  EXPECT_THROW(Bound::le(huge - 1) + Bound::le(huge), RangeError);
+  EXPECT_EQ(Bound::lt(huge) + Bound::le(huge - 1), Bound::lt(2 * huge - 1));  // largest finite
+  // The largest sums that fit are exact.
+  EXPECT_EQ(Bound::le(huge / 2) + Bound::le(huge / 2), Bound::le(huge));
+  EXPECT_EQ(Bound::lt(-huge / 2) + Bound::le(-huge / 2), Bound::lt(-huge));
+  EXPECT_EQ(Bound::le(kMaxMagnitude) + Bound::lt(kMaxMagnitude), Bound::lt(2 * kMaxMagnitude));
+}
+
+TEST(Bound, ToString) {
+  EXPECT_EQ(Bound::lt(5 * kUnit).to_string(), "< 5");
+  EXPECT_EQ(Bound::le(-2 * kUnit - kUnit / 2).to_string(), "<= -2.5");
+  EXPECT_EQ(Bound::infinity().to_string(), "< inf");
+  EXPECT_EQ(Bound::le(1).to_string(), "<= 0.000001");
+}
+
+// --- Decimals ---------------------------------------------------------------
+
+std::string why_not(std::string_view text) {
+  std::string why;
+  const auto v = parse_fixed(text, &why);
+  EXPECT_FALSE(v) << text << " read as " << *v;
+  return why;
+}
+
+TEST(Fixed, ParseExamples) {
+  EXPECT_EQ(parse_fixed("0.1"), 100000);
+  EXPECT_EQ(parse_fixed("1e-3"), 1000);
+  EXPECT_EQ(parse_fixed("1E-3"), 1000);
+  EXPECT_EQ(parse_fixed("-2"), -2 * kUnit);
+  EXPECT_EQ(parse_fixed("+2"), 2 * kUnit);
+  EXPECT_EQ(parse_fixed("12.5"), 12500000);
+  EXPECT_EQ(parse_fixed("0.25"), 250000);
+  EXPECT_EQ(parse_fixed("0.000001"), 1);
+  EXPECT_EQ(parse_fixed("-0.000001"), -1);
+  EXPECT_EQ(parse_fixed("1.5e2"), 150 * kUnit);
+  EXPECT_EQ(parse_fixed("1e+3"), 1000 * kUnit);
+  EXPECT_EQ(parse_fixed("1234.5e-3"), 1234500);
+  EXPECT_EQ(parse_fixed(".5"), kUnit / 2);
+  EXPECT_EQ(parse_fixed("5."), 5 * kUnit);
+  EXPECT_EQ(parse_fixed("007"), 7 * kUnit);
+  EXPECT_EQ(parse_fixed("0"), 0);
+  EXPECT_EQ(parse_fixed("-0"), 0);
+  EXPECT_EQ(parse_fixed("0e999999999"), 0);
+  EXPECT_EQ(parse_fixed("1.0000000000"), kUnit);  // zeros beyond 6 places are exact
+  EXPECT_EQ(parse_fixed("1e9"), kMaxMagnitude);
+  EXPECT_EQ(parse_fixed("-1e9"), -kMaxMagnitude);
+  EXPECT_EQ(parse_fixed("999999999.999999"), kMaxMagnitude - 1);
+}
+
+TEST(Fixed, ParseRejects) {
+  EXPECT_EQ(why_not("0.0000001"),
+            "0.0000001 has more than 6 decimal places, the resolution of coordinates");
+  EXPECT_EQ(why_not("1e-7"), "1e-7 has more than 6 decimal places, the resolution of coordinates");
+  EXPECT_EQ(why_not("1.0000001"),
+            "1.0000001 has more than 6 decimal places, the resolution of coordinates");
+  EXPECT_EQ(why_not("1e-999999999"),
+            "1e-999999999 has more than 6 decimal places, the resolution of coordinates");
+  EXPECT_EQ(why_not("1000000000.000001"),
+            "1000000000.000001 is out of range: numbers are at most 1e9 in magnitude");
+  EXPECT_EQ(why_not("1e10"), "1e10 is out of range: numbers are at most 1e9 in magnitude");
+  EXPECT_EQ(why_not("-2e9"), "-2e9 is out of range: numbers are at most 1e9 in magnitude");
+  EXPECT_EQ(why_not("1e999999999"),
+            "1e999999999 is out of range: numbers are at most 1e9 in magnitude");
+  EXPECT_EQ(why_not("99999999999999999999999"),
+            "99999999999999999999999 is out of range: numbers are at most 1e9 in magnitude");
+  EXPECT_EQ(why_not("nan"), "expected a number, found 'nan'");
+  EXPECT_EQ(why_not("NaN"), "expected a number, found 'NaN'");
+  EXPECT_EQ(why_not("inf"), "expected a number, found 'inf'");
+  EXPECT_EQ(why_not(""), "expected a number, found ''");
+  EXPECT_EQ(why_not("-"), "expected a number, found '-'");
+  EXPECT_EQ(why_not("."), "expected a number, found '.'");
+  EXPECT_EQ(why_not("1e"), "expected a number, found '1e'");
+  EXPECT_EQ(why_not("1e+"), "expected a number, found '1e+'");
+  EXPECT_EQ(why_not("1.2.3"), "expected a number, found '1.2.3'");
+  EXPECT_EQ(why_not("0x10"), "expected a number, found '0x10'");
+  EXPECT_EQ(why_not(" 1"), "expected a number, found ' 1'");
+  EXPECT_EQ(why_not("1 "), "expected a number, found '1 '");
+  EXPECT_EQ(why_not("--1"), "expected a number, found '--1'");
+  EXPECT_FALSE(parse_fixed("nan"));  // without a reason asked for
+}
+
+TEST(Fixed, Format) {
+  EXPECT_EQ(format_fixed(47 * kUnit), "47");
+  EXPECT_EQ(format_fixed(12500000), "12.5");
+  EXPECT_EQ(format_fixed(-1), "-0.000001");
+  EXPECT_EQ(format_fixed(0), "0");
+  EXPECT_EQ(format_fixed(100000), "0.1");
+  EXPECT_EQ(format_fixed(-2 * kUnit), "-2");
+  EXPECT_EQ(format_fixed(kMaxMagnitude), "1000000000");
+  EXPECT_EQ(format_fixed(1000010), "1.00001");
+  EXPECT_EQ(format_fixed(std::numeric_limits<Fixed>::min()), "-9223372036854.775808");
+}
+
+TEST(Fixed, RoundTrips) {
+  for (const char* text :
+       {"0.1", "12.5", "-2", "0.000001", "-999999999.999999", "1000000000", "3.14159", "0"}) {
+    const auto v = parse_fixed(text);
+    ASSERT_TRUE(v) << text;
+    EXPECT_EQ(format_fixed(*v), text);
+  }
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<Fixed> any(-kMaxMagnitude, kMaxMagnitude);
+  std::uniform_int_distribution<Fixed> small(-3 * kUnit, 3 * kUnit);
+  for (int n = 0; n < 20000; ++n) {
+    const Fixed f = n % 2 ? any(rng) : small(rng);
+    const std::string s = format_fixed(f);
+    ASSERT_EQ(parse_fixed(s), f) << s;
+  }
+}
+
+TEST(Fixed, FromDouble) {
+  EXPECT_EQ(fixed_from_double(0.5), kUnit / 2);
+  EXPECT_EQ(fixed_from_double(-2.0), -2 * kUnit);
+  EXPECT_EQ(fixed_from_double(0.1), 100000);
+  EXPECT_EQ(fixed_from_double(1e9), kMaxMagnitude);
+  EXPECT_EQ(fixed_from_int(3), 3 * kUnit);
+  EXPECT_EQ(to_double(fixed_from_int(-4)), -4.0);
+  EXPECT_THROW_MSG(fixed_from_double(std::nan("")), RangeError,
+                   "coordinate out of range: at most 1e9 in magnitude");
+  EXPECT_THROW(fixed_from_double(2e9), RangeError);
+  EXPECT_THROW(fixed_from_double(-HUGE_VAL), RangeError);
+}
+
+// --- Ranges -----------------------------------------------------------------
+
+TEST(Range, EmptyAndContains) {
+  const Range closed = Range::closed(3, 5);
+  EXPECT_FALSE(closed.empty());
+  EXPECT_TRUE(closed.contains(3));
+  EXPECT_TRUE(closed.contains(5));
+  EXPECT_FALSE(closed.contains(2));
+  EXPECT_FALSE(closed.contains(6));
+
+  const Range open{Limit::opened(3), Limit::opened(5)};
+  EXPECT_FALSE(open.empty());
+  EXPECT_FALSE(open.contains(3));
+  EXPECT_TRUE(open.contains(4));
+  EXPECT_FALSE(open.contains(5));
+  EXPECT_FALSE((Range{Limit::opened(3), Limit::opened(4)}.empty()));  // reals in between
+
+  EXPECT_FALSE(Range::point(3).empty());
+  EXPECT_TRUE(Range::point(3).contains(3));
+  EXPECT_TRUE((Range{Limit::opened(3), Limit::closed(3)}.empty()));
+  EXPECT_TRUE((Range{Limit::closed(3), Limit::opened(3)}.empty()));
+  EXPECT_TRUE((Range{Limit::opened(3), Limit::opened(3)}.empty()));
+  EXPECT_TRUE(Range::closed(5, 3).empty());
+  EXPECT_TRUE((Range{Limit::opened(5), Limit::opened(-3)}.empty()));
+
+  EXPECT_FALSE(Range::all().empty());
+  EXPECT_TRUE(Range::all().contains(-kMaxMagnitude));
+  EXPECT_TRUE(Range::all().contains(kMaxMagnitude));
+  EXPECT_FALSE(Range::positive().empty());
+  EXPECT_FALSE(Range::positive().contains(0));
+  EXPECT_TRUE(Range::positive().contains(1));
+  EXPECT_FALSE((Range{Limit::closed(7), Limit::unbounded()}.empty()));
+  EXPECT_FALSE((Range{Limit::unbounded(), Limit::opened(-7)}.empty()));
+  EXPECT_TRUE((Range{Limit::unbounded(), Limit::opened(-7)}.contains(-8)));
+  EXPECT_FALSE((Range{Limit::unbounded(), Limit::opened(-7)}.contains(-7)));
+}
+
+TEST(Range, ToString) {
+  EXPECT_EQ(Range::closed(5 * kUnit, 20 * kUnit).to_string(), "[5,20]");
+  EXPECT_EQ(Range::positive().to_string(), "(0,inf)");
+  EXPECT_EQ(Range::point(3 * kUnit).to_string(), "[3,3]");
+  EXPECT_EQ(Range::all().to_string(), "(-inf,inf)");
+  EXPECT_EQ((Range{Limit::opened(kUnit * 3 / 2), Limit::closed(2 * kUnit)}.to_string()), "(1.5,2]");
+  EXPECT_EQ((Range{Limit::closed(-kUnit), Limit::opened(0)}.to_string()), "[-1,0)");
+  EXPECT_EQ((Range{Limit::unbounded(), Limit::closed(-1)}.to_string()), "(-inf,-0.000001]");
+}
+
+TEST(Range, Bounds) {
+  const Range r{Limit::opened(-2), Limit::closed(7)};
+  EXPECT_EQ(r.upper_bound(), Bound::le(7));
+  EXPECT_EQ(r.lower_bound(), Bound::lt(2));  // -x < 2
+  EXPECT_EQ(Range::from_bounds(r.lower_bound(), r.upper_bound()), r);
+  EXPECT_EQ(Range::all().upper_bound(), Bound::infinity());
+  EXPECT_EQ(Range::all().lower_bound(), Bound::infinity());
+  EXPECT_EQ(Range::from_bounds(Bound::infinity(), Bound::infinity()), Range::all());
+  EXPECT_EQ(Range::from_bounds(Bound::le(-3), Bound::lt(9)),
+            (Range{Limit::closed(3), Limit::opened(9)}));
+  EXPECT_EQ(Range::from_bounds(Bound::zero(), Bound::zero()), Range::point(0));
+  EXPECT_EQ(Range::from_bounds(Bound::lt(0), Bound::infinity()), Range::positive());
+}
+
+}  // namespace
+}  // namespace araplus

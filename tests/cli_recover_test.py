@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""End-to-end tests of `ara recover` against the format contract: JSON, text,
+exit codes. Run by ctest as `cli_recover_test.py --ara PATH/TO/ara`."""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ARA = "ara"
+HERE = os.path.dirname(os.path.abspath(__file__))
+TABLE = os.path.join(HERE, "..", "examples", "table-setting.ara")
+
+
+def run(*args, stdin=None):
+    p = subprocess.run([ARA, "recover", *args], input=stdin, capture_output=True, text=True)
+    return p.returncode, p.stdout, p.stderr
+
+
+class Scene:
+    """A temporary .ara file."""
+
+    def __init__(self, text):
+        self.text = text
+
+    def __enter__(self):
+        fd, self.path = tempfile.mkstemp(suffix=".ara")
+        with os.fdopen(fd, "w") as f:
+            f.write(self.text)
+        return self.path
+
+    def __exit__(self, *exc):
+        os.unlink(self.path)
+
+
+class TableSetting(unittest.TestCase):
+    def test_reference_rigidity_reproduces_the_authors_numbers(self):
+        code, out, err = run(TABLE, "--json", "--rigidity", "reference", "--grid", "1")
+        self.assertEqual(code, 0, err)
+        r = json.loads(out)
+        self.assertEqual(list(r), ["consistent", "culprits", "candidates", "placement"])
+        self.assertIs(r["consistent"], False)
+        self.assertEqual(r["culprits"], ["knife"])
+        self.assertEqual([c["remove"] for c in r["candidates"]], [["fork"], ["knife"]])
+        self.assertEqual(round(r["candidates"][0]["rigidity"], 6), 0.272078)
+        self.assertEqual(round(r["candidates"][1]["rigidity"], 6), 0.271767)
+        self.assertEqual(list(r["placement"]), ["knife"])
+        self.assertEqual(list(r["placement"]["knife"]), ["x-", "y-", "x+", "y+"])
+
+    def test_knife_in_every_mode(self):
+        for extra in ([], ["--grid", "1"], ["--rigidity", "reference"],
+                      ["--rigidity", "pairwise", "--grid", "0.5"]):
+            with self.subTest(extra=extra):
+                code, out, err = run(TABLE, "--json", *extra)
+                self.assertEqual(code, 0, err)
+                r = json.loads(out)
+                self.assertEqual(r["culprits"], ["knife"])
+                fork, knife = (c["rigidity"] for c in r["candidates"])
+                self.assertLess(knife, fork)
+                k = r["placement"]["knife"]
+                # The knife keeps its size (Size[4,8][18,24]) and moves right.
+                self.assertTrue(4 <= k["x+"] - k["x-"] <= 8)
+                self.assertTrue(18 <= k["y+"] - k["y-"] <= 24)
+                self.assertGreater(k["x-"], 40)
+
+    def test_text_tells_the_story(self):
+        code, out, err = run(TABLE, "--rigidity", "reference", "--grid", "1")
+        self.assertEqual(code, 0, err)
+        self.assertIn(": inconsistent.\n", out)
+        self.assertIn("line 23: fork   At[31,31][11,11][37,37][30,30]", out)
+        self.assertIn("line 24: knife  At[40,40][10,10][46,46][29,29]", out)
+        self.assertIn("In short: the observations of fork and knife cannot both hold", out)
+        self.assertIn("Observed objects that may be moved: fork and knife (table2 is fixed).", out)
+        self.assertIn("  remove fork   rigidity 0.272078\n", out)
+        self.assertIn("  remove knife  rigidity 0.271767   <- chosen\n", out)
+        self.assertIn("Recovery: move knife.\n", out)
+        self.assertIn("  knife   observed at x [40,46], y [10,29]\n", out)
+        self.assertIn("put it at   x [", out)
+        self.assertIn("admissible: lower corner x- [", out)
+        self.assertIn("  Cup     at x [", out)
+        self.assertIn("with knife and Cup placed there, the scene is consistent.\n", out)
+
+    def test_standard_input(self):
+        with open(TABLE) as f:
+            code, out, _ = run("-", "--json", stdin=f.read())
+        self.assertEqual(code, 0)
+        self.assertEqual(json.loads(out)["culprits"], ["knife"])
+
+
+class Outcomes(unittest.TestCase):
+    def test_consistent(self):
+        with Scene("dimensions 1\nA At[0,0][2,2]\nB At[5,5][6,6]\nA <b> B\n") as path:
+            code, out, _ = run(path, "--json")
+            self.assertEqual(code, 0)
+            self.assertEqual(json.loads(out), {"consistent": True, "culprits": []})
+            code, out, _ = run(path)
+            self.assertEqual(code, 0)
+            self.assertEqual(out, path + ": consistent as observed; nothing needs to move.\n")
+
+    def test_no_recovery(self):
+        text = "dimensions 1\nA At[0,0][2,2]\nB At[5,5][6,6]\nB fixed\nB Size[3,4]\n"
+        with Scene(text) as path:
+            code, out, _ = run(path, "--json")
+            self.assertEqual(code, 1)
+            self.assertEqual(json.loads(out), {
+                "consistent": False, "culprits": [], "candidates": [],
+                "conflict": [{"line": 3, "text": "B At[5,5][6,6]"},
+                             {"line": 5, "text": "B Size[3,4]"}]})
+            code, out, _ = run(path)
+            self.assertEqual(code, 1)
+            self.assertIn("No recovery exists: even without the observations of the movable "
+                          "objects (A), the rest conflicts.\n", out)
+
+    def test_two_must_move(self):
+        # b and d are each displaced from the chain a-b-c-d-e (gaps exactly 1).
+        text = ("dimensions 1\n"
+                "a <b[1,1]> b\nb <b[1,1]> c\nc <b[1,1]> d\nd <b[1,1]> e\n"
+                "a At[0,0][1,1]\nb At[5,5][6,6]\nc At[4,4][5,5]\n"
+                "d At[9,9][10,10]\ne At[8,8][9,9]\na fixed\nc fixed\ne fixed\n")
+        with Scene(text) as path:
+            code, out, _ = run(path, "--json")
+            self.assertEqual(code, 0)
+            r = json.loads(out)
+            self.assertEqual(r["culprits"], ["b", "d"])
+            self.assertEqual([c["remove"] for c in r["candidates"]], [["b", "d"]])
+            self.assertEqual(r["placement"], {"b": {"x-": 2, "x+": 3}, "d": {"x-": 6, "x+": 7}})
+
+
+class Errors(unittest.TestCase):
+    def test_bad_rigidity(self):
+        code, out, err = run(TABLE, "--rigidity", "rms")
+        self.assertEqual((code, out), (2, ""))
+        self.assertEqual(err, "ara: unknown rigidity 'rms': expected pairwise or reference\n")
+
+    def test_bad_grid(self):
+        code, _, err = run(TABLE, "--grid", "-1")
+        self.assertEqual(code, 2)
+        self.assertEqual(err, "ara: invalid --grid -1: the grid must not be negative\n")
+        code, _, err = run(TABLE, "--grid", "one")
+        self.assertEqual(code, 2)
+        self.assertTrue(err.startswith("ara: invalid --grid one: "), err)
+
+    def test_unreadable_file(self):
+        with Scene("A At[0,0]\n") as path:
+            code, out, err = run(path)
+            self.assertEqual((code, out), (2, ""))
+            self.assertTrue(err.startswith(path + ":1:"), err)
+
+
+if __name__ == "__main__":
+    if "--ara" in sys.argv:
+        i = sys.argv.index("--ara")
+        ARA = sys.argv[i + 1]
+        del sys.argv[i:i + 2]
+    unittest.main()

@@ -1,0 +1,684 @@
+// SPDX-License-Identifier: MIT
+// The `.ara` reader against the format contract (docs/ara-format.md): every
+// statement to the right Constraint values, every constraint's source location,
+// and every error as `FILE:LINE:COLUMN: error: MESSAGE`, compared verbatim.
+#include "araplus/reader.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+using namespace araplus;
+
+namespace {
+
+constexpr Fixed U = kScale;  // one unit
+
+Range closed(Fixed l, Fixed u) { return Range::closed(l * U, u * U); }
+Range from(Limit lo, Limit hi) { return Range{lo, hi}; }
+Limit cl(Fixed v) { return Limit::closed(v * U); }
+Limit op(Fixed v) { return Limit::opened(v * U); }
+const Limit kInf = Limit::unbounded();
+
+Problem read(const std::string& text) { return read_problem(text, "t.ara"); }
+
+// The diagnostics of a text that must not read, one string each.
+std::vector<std::string> errors(const std::string& text) {
+  try {
+    read_problem(text, "t.ara");
+  } catch (const ParseError& e) {
+    std::vector<std::string> out;
+    for (const Diagnostic& d : e.diagnostics()) out.push_back(d.to_string());
+    EXPECT_EQ(std::string(e.what()), out.empty() ? "" : out.front());
+    return out;
+  }
+  ADD_FAILURE() << "read without error: " << text;
+  return {};
+}
+
+// The single error of a one-line text.
+std::string error(const std::string& text) {
+  auto e = errors(text);
+  EXPECT_EQ(e.size(), 1u) << text;
+  return e.empty() ? "" : e.front();
+}
+
+const BoxRelation& box(const Problem& p, std::size_t i) {
+  return std::get<BoxRelation>(p.constraints.at(i).what);
+}
+
+// The relation on `axis` of the only constraint of `text`.
+AxisRelation axis_of(const std::string& text, int axis = 0) {
+  const Problem p = read(text);
+  EXPECT_EQ(p.constraints.size(), 1u);
+  return box(p, 0).axes[axis];
+}
+
+void expect_unbounded(const AxisRelation& ar, Relation r) {
+  EXPECT_EQ(ar.relation, r);
+  EXPECT_FALSE(ar.bounded);
+}
+
+void expect_bounded(const AxisRelation& ar, Atom a, std::vector<Range> slots) {
+  EXPECT_EQ(ar.relation, Relation(a));
+  EXPECT_TRUE(ar.bounded);
+  for (std::size_t k = 0; k < slots.size(); ++k) EXPECT_EQ(ar.slots[k], slots[k]) << "slot " << k;
+}
+
+Relation set(std::initializer_list<Atom> atoms) {
+  Relation r;
+  for (Atom a : atoms) r = r | Relation(a);
+  return r;
+}
+
+}  // namespace
+
+// --- Relations ---------------------------------------------------------------
+
+TEST(Reader, EveryAtomByShortAndLongName) {
+  struct Name {
+    const char* short_name;
+    const char* long_name;
+    Atom atom;
+  };
+  const Name names[] = {
+      {"b", "before", Atom::b},   {"bi", "after", Atom::bi},
+      {"m", "meets", Atom::m},    {"mi", "met-by", Atom::mi},
+      {"o", "overlaps", Atom::o}, {"oi", "overlapped-by", Atom::oi},
+      {"s", "starts", Atom::s},   {"si", "started-by", Atom::si},
+      {"d", "during", Atom::d},   {"di", "contains", Atom::di},
+      {"f", "finishes", Atom::f}, {"fi", "finished-by", Atom::fi},
+      {"eq", "equals", Atom::eq},
+  };
+  for (const Name& n : names) {
+    SCOPED_TRACE(n.short_name);
+    const std::string s = n.short_name, l = n.long_name;
+    const Problem p = read("A <" + s + ", " + l + "> B\n");
+    ASSERT_EQ(p.constraints.size(), 1u);
+    expect_unbounded(box(p, 0).axes[0], n.atom);
+    expect_unbounded(box(p, 0).axes[1], n.atom);
+  }
+  expect_unbounded(axis_of("A <a, *> B"), Atom::bi);
+  expect_unbounded(axis_of("A <a, *> B", 1), Relation::all());
+}
+
+TEST(Reader, BoxRelationNamesItsObjectsInOrder) {
+  const Problem p = read("Fork <b, d> Cup\nCup <eq, eq> fork\n");
+  EXPECT_EQ(p.names, (std::vector<std::string>{"Fork", "Cup", "fork"}));
+  EXPECT_EQ(p.fixed, (std::vector<bool>{false, false, false}));
+  ASSERT_EQ(p.constraints.size(), 2u);
+  EXPECT_EQ(box(p, 0).a.index(), 0u);
+  EXPECT_EQ(box(p, 0).b.index(), 1u);
+  EXPECT_EQ(box(p, 1).a.index(), 1u);
+  EXPECT_EQ(box(p, 1).b.index(), 2u);  // names are case-sensitive
+}
+
+TEST(Reader, UniversalAndConvexSets) {
+  expect_unbounded(axis_of("A <*, b> B"), Relation::all());
+  expect_unbounded(axis_of("A <{b,m,o}, b> B"), set({Atom::b, Atom::m, Atom::o}));
+  expect_unbounded(axis_of("A <{ o , b,m }, b> B"), set({Atom::b, Atom::m, Atom::o}));
+  expect_unbounded(axis_of("A <{b,b,m}, b> B"), set({Atom::b, Atom::m}));
+  expect_unbounded(axis_of("A <{before,meets}, b> B"), set({Atom::b, Atom::m}));
+  expect_unbounded(axis_of("A <{d}, b> B"), Atom::d);
+  expect_unbounded(axis_of("A <b, {s,eq,si}> B", 1), set({Atom::s, Atom::eq, Atom::si}));
+}
+
+TEST(Reader, BoundsFillTheSlotsInOrder) {
+  expect_bounded(axis_of("A <b[10,15], b> B"), Atom::b, {closed(10, 15)});
+  expect_bounded(axis_of("A <bi[0,5], b> B"), Atom::bi, {closed(0, 5)});
+  expect_bounded(axis_of("A <o[1,2][3,4][5,6], b> B"), Atom::o,
+                 {closed(1, 2), closed(3, 4), closed(5, 6)});
+  expect_bounded(axis_of("A <b, d[5,inf)[5,20]> B", 1), Atom::d,
+                 {from(cl(5), kInf), closed(5, 20)});
+  expect_bounded(axis_of("A <after[1,2], b> B"), Atom::bi, {closed(1, 2)});
+  // Without bounds every slot is the default: the relation is unbounded.
+  expect_unbounded(axis_of("A <o, b> B"), Atom::o);
+}
+
+TEST(Reader, BracketsAndInfinities) {
+  auto slot = [](const std::string& r) { return axis_of("A <b" + r + ", *> B").slots[0]; };
+  EXPECT_EQ(slot("[1,2]"), from(cl(1), cl(2)));
+  EXPECT_EQ(slot("(1,2)"), from(op(1), op(2)));
+  EXPECT_EQ(slot("[1,2)"), from(cl(1), op(2)));
+  EXPECT_EQ(slot("(1,2]"), from(op(1), cl(2)));
+  EXPECT_EQ(slot("[3,3]"), from(cl(3), cl(3)));
+  // Infinities are open whatever the bracket.
+  for (const char* r :
+       {"[5,inf)", "[5,inf]", "[5,+inf)", "[5,+inf]", "[5,\u221e)", "[5,+\u221e]"}) {
+    EXPECT_EQ(slot(r), from(cl(5), kInf)) << r;
+  }
+  for (const char* r : {"(-inf,5]", "[-inf,5]", "[-\u221e,5]"})
+    EXPECT_EQ(slot(r), from(kInf, cl(5))) << r;
+  EXPECT_EQ(slot("[-inf,inf]"), Range::all());
+  EXPECT_EQ(slot("(-inf,+inf)"), Range::all());
+}
+
+TEST(Reader, NumbersAreExactDecimals) {
+  auto lo = [](const std::string& n) { return axis_of("A <b[" + n + ",2000], *> B").slots[0].lo; };
+  EXPECT_EQ(lo("-2"), Limit::closed(-2 * U));
+  EXPECT_EQ(lo("+3"), Limit::closed(3 * U));
+  EXPECT_EQ(lo("0.25"), Limit::closed(250'000));
+  EXPECT_EQ(lo("1e-3"), Limit::closed(1'000));
+  EXPECT_EQ(lo("1E2"), Limit::closed(100 * U));
+  EXPECT_EQ(lo("1.5e1"), Limit::closed(15 * U));
+  EXPECT_EQ(lo("0.000001"), Limit::closed(1));
+  EXPECT_EQ(lo("2.500000000"), Limit::closed(2'500'000));  // trailing zeros are not decimals
+  EXPECT_EQ(lo("-0.1"), Limit::closed(-100'000));
+  EXPECT_EQ(lo("0"), Limit::closed(0));
+  EXPECT_EQ(lo("1e-0"), Limit::closed(U));
+  auto hi = [](const std::string& n) { return axis_of("A <b[0," + n + "], *> B").slots[0].hi; };
+  EXPECT_EQ(hi("1000000000"), Limit::closed(1'000'000'000 * U));
+  EXPECT_EQ(hi("1e9"), Limit::closed(kMaxMagnitude));
+}
+
+TEST(Reader, SetOfAtomsIsAProductOfConvexRelations) {
+  // The paper's notation: {<b,o>, <m,o>} = <{b,m}, o>.
+  auto p = read("A {<b,o>, <m,o>} B");
+  ASSERT_EQ(p.constraints.size(), 1u);
+  expect_unbounded(box(p, 0).axes[0], set({Atom::b, Atom::m}));
+  expect_unbounded(box(p, 0).axes[1], Atom::o);
+  p = read("A {<b,o>,<m,s>,<m,o>,<b,s>} B");
+  expect_unbounded(box(p, 0).axes[0], set({Atom::b, Atom::m}));
+  expect_unbounded(box(p, 0).axes[1], set({Atom::o, Atom::s}));
+  p = read("A {<b,o>, <b,o>} B");  // a repeated atom is the same atom
+  expect_unbounded(box(p, 0).axes[0], Atom::b);
+  expect_unbounded(box(p, 0).axes[1], Atom::o);
+  p = read("A {<before,overlaps>} B");
+  expect_unbounded(box(p, 0).axes[0], Atom::b);
+  expect_unbounded(box(p, 0).axes[1], Atom::o);
+  p = read("dimensions 3\nA {<b,o,eq>, <m,o,eq>} B");
+  expect_unbounded(box(p, 0).axes[0], set({Atom::b, Atom::m}));
+  expect_unbounded(box(p, 0).axes[1], Atom::o);
+  expect_unbounded(box(p, 0).axes[2], Atom::eq);
+  p = read("dimensions 1\nA {b, m} B\nA {<o>, <s>} B");
+  expect_unbounded(box(p, 0).axes[0], set({Atom::b, Atom::m}));
+  expect_unbounded(box(p, 1).axes[0], set({Atom::o, Atom::s}));
+}
+
+// --- Size, At, fixed ---------------------------------------------------------
+
+TEST(Reader, SizeAndAtIn2D) {
+  const Problem p = read("Fork Size[4,8][18,24]\nfork At[31,31][11,11][37,37][30,30]\n");
+  ASSERT_EQ(p.constraints.size(), 2u);
+  const auto& size = std::get<SizeConstraint>(p.constraints[0].what);
+  EXPECT_EQ(size.object.index(), 0u);
+  EXPECT_EQ(size.length[0], closed(4, 8));
+  EXPECT_EQ(size.length[1], closed(18, 24));
+  const auto& at = std::get<AtConstraint>(p.constraints[1].what);
+  EXPECT_EQ(at.object.index(), 1u);
+  EXPECT_EQ(at.start[0], closed(31, 31));  // lower-left corner (x-, y-)
+  EXPECT_EQ(at.start[1], closed(11, 11));
+  EXPECT_EQ(at.end[0], closed(37, 37));  // upper-right corner (x+, y+)
+  EXPECT_EQ(at.end[1], closed(30, 30));
+}
+
+TEST(Reader, SizeAndAtWithOpenAndInfiniteEnds) {
+  const Problem p = read("A Size(0,inf)[1,2)\nA At[-inf,3](1,2][0,inf][5,6]\n");
+  const auto& size = std::get<SizeConstraint>(p.constraints[0].what);
+  EXPECT_EQ(size.length[0], Range::positive());
+  EXPECT_EQ(size.length[1], from(cl(1), op(2)));
+  const auto& at = std::get<AtConstraint>(p.constraints[1].what);
+  EXPECT_EQ(at.start[0], from(kInf, cl(3)));
+  EXPECT_EQ(at.start[1], from(op(1), cl(2)));
+  EXPECT_EQ(at.end[0], from(cl(0), kInf));
+  EXPECT_EQ(at.end[1], closed(5, 6));
+}
+
+TEST(Reader, Dimensions1And3) {
+  Problem p = read("dimensions 1\nA <b[1,2]> B\nA Size[3,4]\nA At[1,2][5,6]\n");
+  EXPECT_EQ(p.dimensions, 1);
+  ASSERT_EQ(p.constraints.size(), 3u);
+  expect_bounded(box(p, 0).axes[0], Atom::b, {closed(1, 2)});
+  EXPECT_EQ(std::get<SizeConstraint>(p.constraints[1].what).length[0], closed(3, 4));
+  EXPECT_EQ(std::get<AtConstraint>(p.constraints[2].what).start[0], closed(1, 2));
+  EXPECT_EQ(std::get<AtConstraint>(p.constraints[2].what).end[0], closed(5, 6));
+
+  p = read(
+      "# a cuboid\n\ndimensions 3\nA <b, m, d[1,2][3,4]> B\nA Size[1,2][3,4][5,6]\n"
+      "A At[1,1][2,2][3,3][4,4][5,5][6,6]\n");
+  EXPECT_EQ(p.dimensions, 3);
+  ASSERT_EQ(p.constraints.size(), 3u);
+  expect_unbounded(box(p, 0).axes[0], Atom::b);
+  expect_unbounded(box(p, 0).axes[1], Atom::m);
+  expect_bounded(box(p, 0).axes[2], Atom::d, {closed(1, 2), closed(3, 4)});
+  const auto& size = std::get<SizeConstraint>(p.constraints[1].what);
+  EXPECT_EQ(size.length[0], closed(1, 2));
+  EXPECT_EQ(size.length[1], closed(3, 4));
+  EXPECT_EQ(size.length[2], closed(5, 6));
+  const auto& at = std::get<AtConstraint>(p.constraints[2].what);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(at.start[a], closed(a + 1, a + 1)) << a;  // [x1][y1][z1], lower corner first
+    EXPECT_EQ(at.end[a], closed(a + 4, a + 4)) << a;
+  }
+  EXPECT_EQ(read("dimensions 2\nA <b, b> B").dimensions, 2);
+  EXPECT_EQ(read("A <b, b> B").dimensions, 2);
+}
+
+TEST(Reader, FixedMarksTheObjectAndIsNoConstraint) {
+  const Problem p = read("table2 At[0,0][0,0][100,100][100,100]\ntable2 fixed\nshelf fixed\n");
+  EXPECT_EQ(p.names, (std::vector<std::string>{"table2", "shelf"}));
+  EXPECT_EQ(p.fixed, (std::vector<bool>{true, true}));
+  EXPECT_EQ(p.constraints.size(), 1u);
+}
+
+// --- Layout ------------------------------------------------------------------
+
+TEST(Reader, CommentsBlankLinesAndWhitespace) {
+  const Problem p = read(
+      "# a comment\n"
+      "\n"
+      "   \t  \n"
+      "  A\t<b ,  m>B   # trailing comment <x, y> with junk \xff\n"
+      "A Size[1,2][3,4]#no space\r\n"
+      "#\n"
+      "B<eq,eq>C");  // no final newline
+  EXPECT_EQ(p.names, (std::vector<std::string>{"A", "B", "C"}));
+  ASSERT_EQ(p.constraints.size(), 3u);
+  expect_unbounded(box(p, 0).axes[0], Atom::b);
+  expect_unbounded(box(p, 0).axes[1], Atom::m);
+  EXPECT_TRUE(read("").constraints.empty());
+  EXPECT_TRUE(read("\n\n# only comments\n").names.empty());
+  EXPECT_EQ(read("\xef\xbb\xbf"
+                 "A <b, b> B\n")
+                .constraints.size(),
+            1u);  // a byte order mark
+}
+
+TEST(Reader, TextCopiedFromThePapersPdf) {
+  const Problem p = read(
+      "Fork \u27e8d[5,+\u221e)[5,+\u221e), d[5,20][5,+\u221e)\u27e9 Table\n"
+      "fork \u2329eq, eq\u232a Fork\n");
+  ASSERT_EQ(p.constraints.size(), 2u);
+  expect_bounded(box(p, 0).axes[0], Atom::d, {from(cl(5), kInf), from(cl(5), kInf)});
+  expect_bounded(box(p, 0).axes[1], Atom::d, {closed(5, 20), from(cl(5), kInf)});
+  expect_unbounded(box(p, 1).axes[0], Atom::eq);
+  // A column counts characters, so a ⟨ is one column.
+  EXPECT_EQ(error("A \u27e8b, x\u27e9 B"),
+            "t.ara:1:7: error: unknown relation 'x'; expected one of b, bi, "
+            "m, mi, o, oi, s, si, d, di, f, fi, eq, a set {...} or *");
+}
+
+TEST(Reader, NamesAndLongNames) {
+  const std::string long_name(5000, 'n');
+  const Problem p = read("table-2 <b, b> cup_1.a\n_x Size[1,2][1,2]\n" + long_name + " fixed\n");
+  EXPECT_EQ(p.names, (std::vector<std::string>{"table-2", "cup_1.a", "_x", long_name}));
+  // Objects may be called like keywords.
+  EXPECT_EQ(read("Size Size[1,2][1,2]\nfixed fixed\nAt <b, b> dimensions").names,
+            (std::vector<std::string>{"Size", "fixed", "At", "dimensions"}));
+}
+
+TEST(Reader, EveryConstraintKnowsWhereItWasWritten) {
+  const Problem p = read_problem(
+      "# header\n"
+      "Fork  <b[10,15], di> Cup   # forks left of cups\n"
+      "\n"
+      "  Cup   Size[4,7][4,7]\n"
+      "\tfork At[31,31][11,11][37,37][30,30]\n"
+      "table2 fixed\n",
+      "scene.ara");
+  ASSERT_EQ(p.constraints.size(), 3u);
+  struct Want {
+    int line, column;
+    const char* text;
+  };
+  const Want want[] = {{2, 1, "Fork  <b[10,15], di> Cup"},
+                       {4, 3, "Cup   Size[4,7][4,7]"},
+                       {5, 2, "fork At[31,31][11,11][37,37][30,30]"}};
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(p.constraints[i].source.has_value());
+    const SourceLocation& s = *p.constraints[i].source;
+    EXPECT_EQ(s.file, "scene.ara");
+    EXPECT_EQ(s.line, want[i].line);
+    EXPECT_EQ(s.column, want[i].column);
+    EXPECT_EQ(s.text, want[i].text);
+  }
+  EXPECT_EQ(read_problem("A <b, b> B").constraints[0].source->file, "<input>");
+}
+
+// --- Errors ------------------------------------------------------------------
+
+TEST(ReaderErrors, UnknownRelation) {
+  const std::string list =
+      "expected one of b, bi, m, mi, o, oi, s, si, d, di, f, fi, eq, a set {...} or *";
+  EXPECT_EQ(error("A <x, b> B"), "t.ara:1:4: error: unknown relation 'x'; " + list);
+  EXPECT_EQ(error("A <b, B> B"), "t.ara:1:7: error: unknown relation 'B'; " + list);
+  EXPECT_EQ(error("A <b, {b,q}> B"), "t.ara:1:10: error: unknown relation 'q'; " + list);
+  EXPECT_EQ(error("A <b, 5> B"), "t.ara:1:7: error: unknown relation '5'; " + list);
+  EXPECT_EQ(
+      error("A <, b> B"),
+      "t.ara:1:4: error: expected a relation (one of b, bi, m, mi, o, oi, s, si, d, di, f, fi, "
+      "eq), found ','");
+  EXPECT_EQ(
+      error("A <b, {}> B"),
+      "t.ara:1:8: error: expected a relation (one of b, bi, m, mi, o, oi, s, si, d, di, f, fi, "
+      "eq), found '}'");
+  EXPECT_EQ(
+      error("A foo B"),
+      "t.ara:1:3: error: expected a relation <...>, Size, At or fixed after 'A', found 'foo'");
+}
+
+TEST(ReaderErrors, WrongSlotCount) {
+  EXPECT_EQ(error("A <b[1,2][3,4], b> B"), "t.ara:1:5: error: relation b takes 1 bound, found 2");
+  EXPECT_EQ(error("A <m[1,2], b> B"), "t.ara:1:5: error: relation m takes no bounds, found 1");
+  EXPECT_EQ(error("A <eq[1,2][3,4], b> B"),
+            "t.ara:1:6: error: relation eq takes no bounds, found 2");
+  EXPECT_EQ(error("A <o[1,2], b> B"), "t.ara:1:5: error: relation o takes 3 bounds, found 1");
+  EXPECT_EQ(error("A <b, d[1,2][3,4][5,6]> B"),
+            "t.ara:1:8: error: relation d takes 2 bounds, found 3");
+  EXPECT_EQ(error("A <during[1,2], b> B"),
+            "t.ara:1:10: error: relation during takes 2 bounds, found 1");
+}
+
+TEST(ReaderErrors, BoundsOnADisjunction) {
+  EXPECT_EQ(
+      error("A <{b,m}[1,2], b> B"),
+      "t.ara:1:9: error: bounds on the disjunction {b,m} are not allowed; bounds go on a single "
+      "atomic relation");
+  EXPECT_EQ(error("A <b, {o,s,d}(0,inf)(0,inf)> B"),
+            "t.ara:1:14: error: bounds on the disjunction {o,s,d} are not allowed; bounds go on a "
+            "single atomic relation");
+  EXPECT_EQ(error("A <*[1,2], b> B"),
+            "t.ara:1:5: error: bounds on the universal relation * are not allowed; bounds go on a "
+            "single atomic relation");
+  EXPECT_EQ(error("A <{b}[1,2], b> B"),
+            "t.ara:1:7: error: bounds on the set {b} are not allowed; write b[...] without braces");
+  EXPECT_EQ(
+      error("A {<b[1,2],o>, <m,o>} B"),
+      "t.ara:1:6: error: bounds are not allowed inside a set of atoms (a disjunction); bounds go "
+      "on a single atomic relation");
+}
+
+TEST(ReaderErrors, NonConvexSetNamesItsClosure) {
+  EXPECT_EQ(error("A <{b,o}, b> B"),
+            "t.ara:1:4: error: relation {b,o} is not convex; its convex closure is {b,m,o}");
+  EXPECT_EQ(error("A <b, {b,bi}> B"),
+            "t.ara:1:7: error: relation {b,bi} is not convex; its convex closure is *");
+  EXPECT_EQ(error("A {<b,o>, <o,o>} B"),
+            "t.ara:1:3: error: relation {b,o} is not convex; its convex closure is {b,m,o}");
+  EXPECT_EQ(error("dimensions 1\nA {b, o} B"),
+            "t.ara:2:3: error: relation {b,o} is not convex; its convex closure is {b,m,o}");
+  // A set that is not a product of per-axis relations.
+  EXPECT_EQ(
+      error("A {<b,o>, <m,d>} B"),
+      "t.ara:1:3: error: the set of atoms is not a product of one relation per axis, so it has "
+      "no convex metric translation; write one relation per axis, such as <{b,m}, {o,s,d}>");
+}
+
+TEST(ReaderErrors, LowerAboveUpperAndEmptyRanges) {
+  EXPECT_EQ(error("A <b[15,10], b> B"), "t.ara:1:6: error: lower bound 15 is above upper bound 10");
+  EXPECT_EQ(error("A Size[1,2][3,-4]"), "t.ara:1:13: error: lower bound 3 is above upper bound -4");
+  EXPECT_EQ(error("A <b[inf,5], b> B"), "t.ara:1:6: error: lower bound inf is above upper bound 5");
+  EXPECT_EQ(error("A <b[+inf,inf], b> B"),
+            "t.ara:1:6: error: lower bound +inf is above upper bound inf");
+  EXPECT_EQ(error("A <b[1,-inf], b> B"),
+            "t.ara:1:6: error: lower bound 1 is above upper bound -inf");
+  EXPECT_EQ(error("A <b[0.5,0.25], b> B"),
+            "t.ara:1:6: error: lower bound 0.5 is above upper bound 0.25");
+  EXPECT_EQ(error("A <b(5,5), b> B"), "t.ara:1:5: error: range (5,5) is empty");
+  EXPECT_EQ(error("A <b[5,5), b> B"), "t.ara:1:5: error: range [5,5) is empty");
+  EXPECT_EQ(error("A <b(5,5], b> B"), "t.ara:1:5: error: range (5,5] is empty");
+}
+
+TEST(ReaderErrors, BadNumbers) {
+  EXPECT_EQ(error("A <b[nan,10], b> B"),
+            "t.ara:1:6: error: expected a number, found 'nan': NaN is not a bound");
+  EXPECT_EQ(error("A <b[0,NaN], b> B"),
+            "t.ara:1:8: error: expected a number, found 'NaN': NaN is not a bound");
+  EXPECT_EQ(error("A <b[-nan,1], b> B"),
+            "t.ara:1:6: error: expected a number, found '-nan': NaN is not a bound");
+  const std::string big = " is out of range: numbers are at most 1e9 in magnitude";
+  EXPECT_EQ(error("A <b[1e400,1e401], b> B"), "t.ara:1:6: error: 1e400" + big);
+  EXPECT_EQ(error("A <b[0,1000000001], b> B"), "t.ara:1:8: error: 1000000001" + big);
+  EXPECT_EQ(error("A <b[0,1e10], b> B"), "t.ara:1:8: error: 1e10" + big);
+  EXPECT_EQ(error("A <b[-1e9999999999999999999,0], b> B"),
+            "t.ara:1:6: error: -1e9999999999999999999" + big);
+  EXPECT_EQ(error("A <b[0,1.5e9], b> B"), "t.ara:1:8: error: 1.5e9" + big);
+  EXPECT_EQ(error("A <b[0,1000000000.1], b> B"), "t.ara:1:8: error: 1000000000.1" + big);
+  EXPECT_EQ(error("A <b[0,1.0000000001e3], b> B"),
+            "t.ara:1:8: error: 1.0000000001e3 has more than 6 decimal places, the resolution of "
+            "coordinates");
+  const std::string fine = " has more than 6 decimal places, the resolution of coordinates";
+  EXPECT_EQ(error("A <b[0.0000001,1], b> B"), "t.ara:1:6: error: 0.0000001" + fine);
+  EXPECT_EQ(error("A <b[1e-7,1], b> B"), "t.ara:1:6: error: 1e-7" + fine);
+  EXPECT_EQ(error("A <b[0,1e-99999999999], b> B"), "t.ara:1:8: error: 1e-99999999999" + fine);
+  EXPECT_EQ(error("A <b[1.2.3,4], b> B"), "t.ara:1:6: error: expected a number, found '1.2.3'");
+  EXPECT_EQ(error("A <b[12abc,14], b> B"), "t.ara:1:6: error: expected a number, found '12abc'");
+  EXPECT_EQ(error("A <b[1e,4], b> B"), "t.ara:1:6: error: expected a number, found '1e'");
+  EXPECT_EQ(error("A <b[-,4], b> B"), "t.ara:1:6: error: expected a number, found '-'");
+  EXPECT_EQ(error("A <b[infinity,4], b> B"),
+            "t.ara:1:6: error: expected a number, found 'infinity'");
+  EXPECT_EQ(error("A <b[,4], b> B"), "t.ara:1:6: error: expected a number, found ','");
+  EXPECT_EQ(error("A <b[1,*], b> B"), "t.ara:1:8: error: expected a number, found '*'");
+}
+
+TEST(ReaderErrors, TruncatedLines) {
+  EXPECT_EQ(error("A <b[10,15"),
+            "t.ara:1:11: error: expected ']' or ')' after 15, found end of line");
+  EXPECT_EQ(error("A <b[10,15 , b> B"),
+            "t.ara:1:12: error: expected ']' or ')' after 15, found ','");
+  EXPECT_EQ(error("A <b[10"), "t.ara:1:8: error: expected ',' after 10, found end of line");
+  EXPECT_EQ(error("A <b[5), b> B"), "t.ara:1:7: error: expected ',' after 5, found ')'");
+  EXPECT_EQ(error("A <b[10,"), "t.ara:1:9: error: expected a number, found end of line");
+  EXPECT_EQ(error("A <b["), "t.ara:1:6: error: expected a number, found end of line");
+  EXPECT_EQ(error("A <b[1,2]"),
+            "t.ara:1:10: error: expected ',' or '>' in the relation, found end of line");
+  EXPECT_EQ(
+      error("A <b,"),
+      "t.ara:1:6: error: expected a relation (one of b, bi, m, mi, o, oi, s, si, d, di, f, fi, "
+      "eq), found end of line");
+  EXPECT_EQ(error("A <b, b>"),
+            "t.ara:1:9: error: expected an object name after the relation, found end of line");
+  EXPECT_EQ(error("A"),
+            "t.ara:1:2: error: expected a relation <...>, Size, At or fixed after 'A', found end "
+            "of line");
+  EXPECT_EQ(error("A <{b,m"),
+            "t.ara:1:8: error: expected '}' to close the set of relations, found end of line");
+  EXPECT_EQ(error("A {<b,o>, <m,o>"),
+            "t.ara:1:16: error: expected '}' to close the set of atoms, found end of line");
+  EXPECT_EQ(error("A {<b,o"),
+            "t.ara:1:8: error: expected ',' or '>' in the atom, found end of line");
+  EXPECT_EQ(error("A Size[4,8][18"), "t.ara:1:15: error: expected ',' after 18, found end of line");
+  EXPECT_EQ(error("A Size[4,8]"), "t.ara:1:3: error: Size takes 2 ranges in 2 dimensions, found 1");
+  EXPECT_EQ(error("A Size"), "t.ara:1:7: error: Size takes 2 ranges in 2 dimensions, found 0");
+  EXPECT_EQ(error("A At[31,31][11,11][37,37]"),
+            "t.ara:1:3: error: At takes 4 ranges in 2 dimensions, found 3");
+}
+
+TEST(ReaderErrors, TrailingAndMisplacedWords) {
+  EXPECT_EQ(error("A <b, b> B C"), "t.ara:1:12: error: expected end of line, found 'C'");
+  EXPECT_EQ(error("A fixed x"), "t.ara:1:9: error: expected end of line, found 'x'");
+  EXPECT_EQ(error("A Size[1,2][3,4] junk"),
+            "t.ara:1:18: error: expected end of line, found 'junk'");
+  EXPECT_EQ(error("1A fixed"),
+            "t.ara:1:1: error: expected an object name or 'dimensions', found '1A'");
+  EXPECT_EQ(error("<b, b> B"),
+            "t.ara:1:1: error: expected an object name or 'dimensions', found '<'");
+  EXPECT_EQ(error("A <b, b> 2B"),
+            "t.ara:1:10: error: expected an object name after the relation, found '2B'");
+  EXPECT_EQ(error("-A <b, b> B"), "t.ara:1:1: error: expected an object name, found '-A'");
+  EXPECT_EQ(error("A <b b> B"), "t.ara:1:6: error: expected ',' or '>' in the relation, found 'b'");
+}
+
+TEST(ReaderErrors, BinaryJunk) {
+  EXPECT_EQ(error(std::string("A <b, b> B\0", 11)),
+            "t.ara:1:11: error: unexpected control byte 0x00");
+  EXPECT_EQ(error(std::string("A <b,\0b> B", 10)),
+            "t.ara:1:6: error: unexpected control byte 0x00");
+  EXPECT_EQ(error("A <b, b> B\x01"), "t.ara:1:11: error: unexpected control byte 0x01");
+  EXPECT_EQ(error("A <b, b> B\xff"), "t.ara:1:11: error: invalid UTF-8 byte 0xff");
+  EXPECT_EQ(error("A <b, b> \xc3"), "t.ara:1:10: error: invalid UTF-8 byte 0xc3");      // cut short
+  EXPECT_EQ(error("A <b, b> \xc0\xaf"), "t.ara:1:10: error: invalid UTF-8 byte 0xc0");  // overlong
+  EXPECT_EQ(error("A <b, b> \xed\xa0\x80"),
+            "t.ara:1:10: error: invalid UTF-8 byte 0xed");  // surrogate
+  EXPECT_EQ(error("A <b, b> B \xc3\xa9"),
+            "t.ara:1:12: error: unexpected character '\xc3\xa9' (U+00E9)");
+  EXPECT_EQ(error("A <b, b> B;"), "t.ara:1:11: error: unexpected character ';'");
+  // A binary file: one error a line, all reported, nothing read.
+  std::string junk;
+  for (int i = 0; i < 256; ++i) {
+    const char c = static_cast<char>((i * 37 + 11) % 256);
+    if (c != '\n' && c != '#') junk += c;
+  }
+  const auto e = errors(junk + "\n" + junk + "\n");
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0].substr(0, 8), "t.ara:1:");
+  EXPECT_EQ(e[1].substr(0, 8), "t.ara:2:");
+}
+
+TEST(ReaderErrors, AxesSizeAndAtForTheDimensions) {
+  EXPECT_EQ(error("A <b> B"),
+            "t.ara:1:3: error: expected 2 axis relations (the network has 2 dimensions), found 1");
+  EXPECT_EQ(error("A <b, b, b> B"),
+            "t.ara:1:3: error: expected 2 axis relations (the network has 2 dimensions), found 3");
+  EXPECT_EQ(error("A {<b>, <m>} B"),
+            "t.ara:1:4: error: expected 2 axis relations (the network has 2 dimensions), found 1");
+  EXPECT_EQ(error("A {b, m} B"),
+            "t.ara:1:4: error: expected '<' to start an atom of the set, found 'b'");
+  EXPECT_EQ(errors("dimensions 1\nA <b, b> B\nA Size[1,2][1,2]\nA At[1,2][1,2][3,4]\nA <b> B\n"),
+            (std::vector<std::string>{
+                "t.ara:2:3: error: expected 1 axis relation (the network has 1 dimension), found 2",
+                "t.ara:3:3: error: Size takes 1 range in 1 dimension, found 2",
+                "t.ara:4:3: error: At takes 2 ranges in 1 dimension, found 3",
+            }));
+  EXPECT_EQ(
+      errors("dimensions 3\nA <b, b> B\nA Size[1,2][1,2]\nA At[1,2][1,2][3,4][5,6]\n"
+             "A {<b,b,b>, <b,b>} B\n"),
+      (std::vector<std::string>{
+          "t.ara:2:3: error: expected 3 axis relations (the network has 3 dimensions), found 2",
+          "t.ara:3:3: error: Size takes 3 ranges in 3 dimensions, found 2",
+          "t.ara:4:3: error: At takes 6 ranges in 3 dimensions, found 4",
+          "t.ara:5:13: error: expected 3 axis relations (the network has 3 dimensions), found 2",
+      }));
+  EXPECT_EQ(error("A Size[1,2][1,2][1,2]"),
+            "t.ara:1:3: error: Size takes 2 ranges in 2 dimensions, found 3");
+}
+
+TEST(ReaderErrors, DimensionsMustComeFirst) {
+  EXPECT_EQ(error("A <b, b> B\ndimensions 3"),
+            "t.ara:2:1: error: 'dimensions' must be the first statement");
+  EXPECT_EQ(error("dimensions 3\ndimensions 3"),
+            "t.ara:2:1: error: 'dimensions' must be the first statement");
+  EXPECT_EQ(error("dimensions 4"), "t.ara:1:12: error: expected 1, 2 or 3 dimensions, found '4'");
+  EXPECT_EQ(error("dimensions 0"), "t.ara:1:12: error: expected 1, 2 or 3 dimensions, found '0'");
+  EXPECT_EQ(error("dimensions 2.5"),
+            "t.ara:1:12: error: expected 1, 2 or 3 dimensions, found '2.5'");
+  EXPECT_EQ(error("dimensions 3 4"), "t.ara:1:14: error: expected end of line, found '4'");
+  EXPECT_EQ(read("\n# first a comment\n\n  dimensions 3 # cuboids\n").dimensions, 3);
+}
+
+TEST(ReaderErrors, EveryErrorIsReportedInOrder) {
+  const std::string text =
+      "Fork <b[10,15], di> Cup\n"  // fine
+      "Knife <x, di> Cup\n"        // 2: unknown relation
+      "Cup Size[4,7][7,4]\n"       // 3: lower above upper
+      "\n"
+      "Cup <{b,o}, b> Plate\n"    // 5: not convex
+      "fork At[31,31][11,11]\n"   // 6: wrong count
+      "knife <b, b> fork # ok\n"  // fine
+      "spoon <b[1,2, b> fork\n";  // 8: truncated
+  EXPECT_EQ(errors(text),
+            (std::vector<std::string>{
+                "t.ara:2:8: error: unknown relation 'x'; expected one of b, bi, m, mi, o, "
+                "oi, s, si, d, di, f, fi, eq, a set {...} or *",
+                "t.ara:3:15: error: lower bound 7 is above upper bound 4",
+                "t.ara:5:6: error: relation {b,o} is not convex; its convex closure is {b,m,o}",
+                "t.ara:6:6: error: At takes 4 ranges in 2 dimensions, found 2",
+                "t.ara:8:13: error: expected ']' or ')' after 2, found ','",
+            }));
+  // The file name is the one given.
+  try {
+    read_problem("A <x, b> B", "dir/scene one.ara");
+    FAIL();
+  } catch (const ParseError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].file, "dir/scene one.ara");
+    EXPECT_EQ(e.diagnostics()[0].line, 1);
+    EXPECT_EQ(e.diagnostics()[0].column, 4);
+  }
+}
+
+TEST(ReaderErrors, LongAndHostileLinesAreCutInMessages) {
+  const std::string digits(100000, '1');
+  EXPECT_EQ(
+      error("A <b[" + digits + ",2], b> B"),
+      "t.ara:1:6: error: 11111111111111111111111111111111...(100000 characters) is out of range: "
+      "numbers are at most 1e9 in magnitude");
+  EXPECT_EQ(
+      error("A <b[0," + digits + "x], b> B"),
+      "t.ara:1:8: error: expected a number, found '11111111111111111111111111111111...(100001 "
+      "characters)'");
+  EXPECT_EQ(error("A <" + std::string(100000, '{') + ", b> B"),
+            "t.ara:1:5: error: expected a relation (one of b, bi, m, mi, o, oi, s, si, d, di, f, "
+            "fi, eq), "
+            "found '{'");
+  EXPECT_EQ(error("A <" + std::string(100000, '<') + ", b> B"),
+            "t.ara:1:4: error: expected a relation (one of b, bi, m, mi, o, oi, s, si, d, di, f, "
+            "fi, eq), "
+            "found '<'");
+  // Many atoms in one set, a long run of commas, many lines.
+  std::string atoms = "A {";
+  for (int i = 0; i < 20000; ++i) atoms += i ? ", <b,o>" : "<b,o>";
+  EXPECT_EQ(read(atoms + "} B").constraints.size(), 1u);
+  EXPECT_EQ(error("A <b" + std::string(50000, ',') + "> B"),
+            "t.ara:1:6: error: expected a relation (one of b, bi, m, mi, o, oi, s, si, d, di, f, "
+            "fi, eq), found ','");
+  std::string lines;
+  for (int i = 0; i < 20000; ++i) {
+    (lines += 'O') += std::to_string(i);
+    (lines += " <b, b> O") += std::to_string(i + 1);
+    lines += '\n';
+  }
+  EXPECT_EQ(read(lines).constraints.size(), 20000u);
+  EXPECT_EQ(read("A <b[0," + std::string(5000, '0') + "1], b> B").constraints.size(), 1u);
+  EXPECT_EQ(read("A <b[0,0e99999999999999999999], b> B").constraints.size(), 1u);
+  std::string runs = "A Size";
+  for (int i = 0; i < 100000; ++i) runs += "[1,2]";
+  EXPECT_EQ(error(runs), "t.ara:1:3: error: Size takes 2 ranges in 2 dimensions, found 100000");
+  runs = "A <b";
+  for (int i = 0; i < 100000; ++i) runs += "(0,inf)";
+  EXPECT_EQ(error(runs + ", b> B"), "t.ara:1:5: error: relation b takes 1 bound, found 100000");
+}
+
+// --- Files -------------------------------------------------------------------
+
+TEST(ReaderFiles, ThePapersScene) {
+  const std::string path = std::string(ARAPLUS_SOURCE_DIR) + "/examples/table-setting.ara";
+  const Problem p = read_problem_file(path);
+  EXPECT_EQ(p.dimensions, 2);
+  EXPECT_EQ(p.names,
+            (std::vector<std::string>{"Fork", "Table", "Knife", "Cup", "fork", "knife", "table2"}));
+  EXPECT_EQ(p.fixed, (std::vector<bool>{false, false, false, false, false, false, true}));
+  ASSERT_EQ(p.constraints.size(), 14u);  // 5 relations, 3 Size, 3 At, 3 unifications
+  const Constraint& knife = p.constraints[4];
+  EXPECT_EQ(knife.source->file, path);
+  EXPECT_EQ(knife.source->line, 17);
+  EXPECT_EQ(knife.source->text, "Knife <bi[10,15], di> Cup");
+  const BoxRelation& r = std::get<BoxRelation>(knife.what);
+  expect_bounded(r.axes[0], Atom::bi, {closed(10, 15)});
+  expect_unbounded(r.axes[1], Atom::di);
+  const Problem printed = read_problem_file(std::string(ARAPLUS_SOURCE_DIR) +
+                                            "/tests/data/table-setting-as-printed.ara");
+  EXPECT_EQ(printed.constraints.size(), 14u);
+  expect_bounded(std::get<BoxRelation>(printed.constraints[4].what).axes[0], Atom::b,
+                 {closed(10, 15)});
+  expect_unbounded(std::get<BoxRelation>(printed.constraints[4].what).axes[1], Atom::d);
+}
+
+TEST(ReaderFiles, UnreadableFilesAreErrorsButNotParseErrors) {
+  const std::string dir = std::string(ARAPLUS_SOURCE_DIR) + "/tests/data";
+  auto message = [](const std::string& path) -> std::string {
+    try {
+      read_problem_file(path);
+    } catch (const ParseError&) {
+      return "ParseError";
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "read";
+  };
+  EXPECT_EQ(message(dir + "/no-such-file.ara"),
+            "cannot read " + dir + "/no-such-file.ara: No such file or directory");
+  EXPECT_EQ(message(dir), "cannot read " + dir + ": it is a directory");
+  EXPECT_EQ(message(dir + "/malformed.ara"), "ParseError");
+}

@@ -1,0 +1,474 @@
+// SPDX-License-Identifier: MIT
+// Rigidity (both definitions), the culprit search against the reference
+// enumeration, and the recovery recommendation on the paper's scene.
+#include "araplus/recover.h"
+
+#include <gtest/gtest.h>
+#include <z3++.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "araplus/reader.h"
+#include "recover-scenes.h"
+
+using namespace araplus;
+
+namespace {
+
+const std::string kTableSetting = ARAPLUS_SOURCE_DIR "/examples/table-setting.ara";
+
+std::vector<std::string> names(const Problem& p, std::span<const ObjectId> ids) {
+  std::vector<std::string> out;
+  for (ObjectId o : ids) out.push_back(p.names[o.index()]);
+  return out;
+}
+
+using Strings = std::vector<std::string>;
+
+Problem parse(const std::string& text) { return read_problem(text, "test.ara"); }
+
+}  // namespace
+
+// --- Rigidity -----------------------------------------------------------------
+
+TEST(Rigidity, Names) {
+  EXPECT_EQ(parse_rigidity("pairwise"), Rigidity::pairwise);
+  EXPECT_EQ(parse_rigidity("reference"), Rigidity::reference);
+  EXPECT_EQ(to_string(Rigidity::reference), "reference");
+  try {
+    parse_rigidity("rms");
+    FAIL() << "no exception";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "unknown rigidity 'rms': expected pairwise or reference");
+  }
+}
+
+TEST(Rigidity, HandComputedValues) {
+  // One fixed interval: its two endpoints are rigid.
+  {
+    Problem p = parse("dimensions 1\nA At[0,0][2,2]\n");
+    Network net = p.network();
+    ASSERT_TRUE(net.add_all(p.constraints));
+    EXPECT_DOUBLE_EQ(rigidity(net, Rigidity::pairwise), 1.0);
+    // N = 4: origin, horizon and the two endpoints, all rigid.
+    EXPECT_DOUBLE_EQ(rigidity(net, Rigidity::reference), std::sqrt(2.0 / 20.0 * 4.0));
+  }
+  // A free interval of length 2 to 4: the pair (A-, A+) has width 2, and neither
+  // point is bounded against the origin.
+  {
+    Problem p = parse("dimensions 1\nA Size[2,4]\n");
+    Network net = p.network();
+    ASSERT_TRUE(net.add_all(p.constraints));
+    EXPECT_DOUBLE_EQ(rigidity(net, Rigidity::pairwise), 1.0 / 3.0);
+    EXPECT_DOUBLE_EQ(rigidity(net, Rigidity::reference), std::sqrt(2.0 / 20.0 * 2.0));
+  }
+  // Two axes: the mean. x: A- in [0,1], A+ in [3,3.5]: pair widths
+  // dmax - dmin = (3.5 - 0) - (3 - 1) = 1.5. y: nothing, so the pair counts 0.5
+  // (A+ - A- > 0 only bounds one side: unbounded, 0).
+  {
+    Problem p = parse("A At[0,1][-inf,inf][3,3.5][-inf,inf]\n");
+    Network net = p.network();
+    ASSERT_TRUE(net.add_all(p.constraints));
+    EXPECT_DOUBLE_EQ(axis_rigidity(net.axis(0), Rigidity::pairwise), 1.0 / 2.5);
+    EXPECT_DOUBLE_EQ(axis_rigidity(net.axis(1), Rigidity::pairwise), 0.0);
+    EXPECT_DOUBLE_EQ(rigidity(net, Rigidity::pairwise), 0.2);
+    const double rx = std::sqrt(2.0 / 20.0 * (2.0 + 1.0 / 4.0 + 1.0 / 2.25));
+    const double ry = std::sqrt(2.0 / 20.0 * 2.0);
+    EXPECT_DOUBLE_EQ(rigidity(net, Rigidity::reference), (rx + ry) / 2.0);
+  }
+  // No objects: no pairs.
+  Network empty(2);
+  EXPECT_EQ(rigidity(empty, Rigidity::pairwise), 0.0);
+}
+
+TEST(Rigidity, PairRigidityIsSymmetricAndOneOnTheDiagonal) {
+  Problem p = parse("dimensions 1\nA Size[2,4]\nB <b[1,5]> A\n");
+  Network net = p.network();
+  ASSERT_TRUE(net.add_all(p.constraints));
+  const Stn& x = net.axis(0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    EXPECT_EQ(pair_rigidity(x, x.point(i), x.point(i)), 1.0);
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      EXPECT_EQ(pair_rigidity(x, x.point(i), x.point(j)), pair_rigidity(x, x.point(j), x.point(i)));
+    }
+  }
+  // B+ to A-: gap in [1,5].
+  const PointId bp = net.point(*p.find("B"), 0, Side::end);
+  const PointId am = net.point(*p.find("A"), 0, Side::start);
+  EXPECT_DOUBLE_EQ(pair_rigidity(x, bp, am), 1.0 / 5.0);
+}
+
+// dmax and dmin of every pair of endpoints by linear optimisation over the same
+// difference constraints (each constraint's metric translation and every
+// interval's positive length), with strict inequalities relaxed to weak ones:
+// the supremum over a non-empty set cut by strict inequalities is the maximum over
+// its closure. Unbounded is reported as nothing.
+namespace {
+
+std::optional<std::int64_t> optimise(z3::context& ctx, const std::vector<z3::expr>& constraints,
+                                     const z3::expr& objective, bool maximise) {
+  z3::optimize opt(ctx);
+  for (const z3::expr& c : constraints) opt.add(c);
+  const z3::optimize::handle h = maximise ? opt.maximize(objective) : opt.minimize(objective);
+  if (opt.check() != z3::sat) throw std::runtime_error("z3: not sat");
+  const z3::expr v = maximise ? opt.upper(h) : opt.lower(h);
+  if (!v.is_numeral()) return std::nullopt;  // oo or -oo
+  std::int64_t num = 0, den = 0;
+  if (!Z3_get_numeral_rational_int64(ctx, v, &num, &den) || den != 1) {
+    throw std::runtime_error("z3: optimum is not an integer: " + v.to_string());
+  }
+  return num;
+}
+
+}  // namespace
+
+TEST(Rigidity, PairwiseMatchesLinearOptimisationOnRandomNetworks) {
+  std::mt19937 rng(20130101);
+  auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  auto range = [&]() {
+    const int l = uniform(-10, 10), u = l + uniform(0, 12);
+    Range r = Range::closed(fixed_from_int(l), fixed_from_int(u));
+    if (uniform(0, 3) == 0) r.hi = Limit::unbounded();
+    if (uniform(0, 3) == 0) r.lo = Limit::unbounded();
+    if (uniform(0, 2) == 0 && !r.lo.infinite && u > l) r.lo.open = true;
+    return r;
+  };
+  int checked = 0, loose = 0;
+  for (int round = 0; round < 30; ++round) {
+    const int dims = 1 + round % 2;
+    const int objects = uniform(2, 4);
+    const Fixed grid = round % 4 == 3 ? fixed_from_int(1) : 0;
+    Problem p;
+    p.dimensions = dims;
+    for (int i = 0; i < objects; ++i) p.object(std::string("o").append(std::to_string(i)));
+    Network net = p.network(grid);
+    for (int c = 0; c < 3 * objects; ++c) {
+      const ObjectId a = p.id(uniform(0, objects - 1));
+      auto make = [&]() -> Constraint {
+        switch (uniform(0, 2)) {
+          case 0: {
+            const ObjectId b = p.id((a.index() + uniform(1, objects - 1)) % objects);
+            BoxRelation r{a, b, {}};
+            for (int x = 0; x < dims; ++x) {
+              const Atom atom = static_cast<Atom>(uniform(0, kAtomCount - 1));
+              if (uniform(0, 1)) {
+                r.axes[x] = AxisRelation::atom(atom, {range(), range(), range()});
+                for (Range& s : r.axes[x].slots) {  // gaps are positive
+                  if (s.lo.infinite || s.lo.value < 0) s.lo = Limit::closed(0);
+                  if (!s.hi.infinite && s.hi.value <= s.lo.value)
+                    s.hi = s.lo = Limit::closed(s.lo.value);
+                }
+              } else {
+                const Atom other = static_cast<Atom>(uniform(0, kAtomCount - 1));
+                r.axes[x] = AxisRelation::of((Relation(atom) | Relation(other)).convex_closure());
+              }
+            }
+            return Constraint{r, std::nullopt};
+          }
+          case 1: {
+            SizeConstraint s{a, {}};
+            for (int x = 0; x < dims; ++x) {
+              s.length[x] =
+                  Range::closed(fixed_from_int(uniform(1, 3)), fixed_from_int(uniform(3, 9)));
+              if (uniform(0, 2) == 0) s.length[x].hi = Limit::unbounded();
+            }
+            return Constraint{s, std::nullopt};
+          }
+          default: {
+            AtConstraint at{a, {}, {}};
+            for (int x = 0; x < dims; ++x) {
+              at.start[x] = range();
+              at.end[x] = range();
+            }
+            return Constraint{at, std::nullopt};
+          }
+        }
+      };
+      net.add(make());  // rejected ones change nothing
+    }
+    for (int x = 0; x < dims; ++x) {
+      z3::context ctx;
+      std::vector<z3::expr> points, constraints;
+      for (std::size_t i = 0; i < net.axis(x).size(); ++i) {
+        points.push_back(ctx.real_const(std::string("p").append(std::to_string(i)).c_str()));
+      }
+      auto impose = [&](const Edge& e) {  // x_to - x_from <= c (strict relaxed)
+        constraints.push_back(points[e.to.index()] - points[e.from.index()] <=
+                              ctx.int_val(static_cast<int64_t>(e.bound.value())));
+      };
+      constraints.push_back(points[0] == 0);
+      for (const Network::Entry& entry : net.constraints()) {
+        const auto metric = net.metric(entry.constraint);
+        for (const Edge& e : metric[x]) impose(e);
+      }
+      for (int i = 0; i < objects; ++i) {  // positive length, as the grid reads it
+        const PointId s = net.point(p.id(i), x, Side::start), e = net.point(p.id(i), x, Side::end);
+        impose(Edge{e, s, Bound::le(-grid), 0});
+      }
+      const std::size_t endpoints = 2 * objects;
+      double sum = 0;
+      for (std::size_t i = 1; i <= endpoints; ++i) {
+        for (std::size_t j = i + 1; j <= endpoints; ++j) {
+          const z3::expr diff = points[j] - points[i];
+          const auto hi = optimise(ctx, constraints, diff, true);
+          const auto lo = optimise(ctx, constraints, diff, false);
+          const Stn& axis = net.axis(x);
+          const Bound up = axis.distance(axis.point(i), axis.point(j));
+          const Bound down = axis.distance(axis.point(j), axis.point(i));
+          ASSERT_EQ(hi.has_value(), up.is_finite());
+          ASSERT_EQ(lo.has_value(), down.is_finite());
+          if (hi) {
+            EXPECT_EQ(*hi, up.value());
+          }
+          if (lo) {
+            EXPECT_EQ(*lo, -down.value());
+          }
+          const double r = hi && lo ? 1.0 / (1.0 + static_cast<double>(*hi - *lo) / kScale) : 0.0;
+          EXPECT_DOUBLE_EQ(pair_rigidity(axis, axis.point(i), axis.point(j)), r);
+          sum += r * r;
+          ++checked;
+          if (r > 0 && r < 1) ++loose;  // bounded both ways, not rigid
+        }
+      }
+      const double expected = std::sqrt(sum / (endpoints * (endpoints - 1) / 2.0));
+      EXPECT_NEAR(axis_rigidity(net.axis(x), Rigidity::pairwise), expected, 1e-12);
+    }
+  }
+  EXPECT_GT(checked, 600);
+  EXPECT_GT(loose, 200);
+}
+
+// --- The paper's scene ------------------------------------------------------------
+
+TEST(Recover, TableSettingReferenceRigidityReproducesTheAuthorsNumbers) {
+  const Problem p = read_problem_file(kTableSetting);
+  const Culprits c = find_culprits(p, {Rigidity::reference, fixed_from_int(1)});
+  ASSERT_EQ(c.outcome, Culprits::Outcome::recovered);
+  EXPECT_EQ(names(p, c.movable), (Strings{"fork", "knife"}));
+  ASSERT_EQ(c.candidates.size(), 2u);
+  EXPECT_EQ(names(p, c.candidates[0].remove), Strings{"fork"});
+  EXPECT_EQ(names(p, c.candidates[1].remove), Strings{"knife"});
+  EXPECT_NEAR(c.candidates[0].rigidity, 0.272078, 5e-7);
+  EXPECT_NEAR(c.candidates[1].rigidity, 0.271767, 5e-7);
+  EXPECT_EQ(names(p, c.culprits()), Strings{"knife"});
+}
+
+TEST(Recover, TableSettingChoosesTheKnifeInEveryMode) {
+  const Problem p = read_problem_file(kTableSetting);
+  for (Rigidity kind : {Rigidity::pairwise, Rigidity::reference}) {
+    for (Fixed grid : {Fixed{0}, fixed_from_int(1)}) {
+      const RecoverOptions o{kind, grid};
+      const Culprits c = find_culprits(p, o);
+      ASSERT_EQ(c.outcome, Culprits::Outcome::recovered);
+      ASSERT_EQ(c.candidates.size(), 2u);
+      EXPECT_LT(c.candidates[1].rigidity, c.candidates[0].rigidity);
+      EXPECT_EQ(names(p, c.culprits()), Strings{"knife"});
+      const Culprits r = find_culprits_reference(p, o);
+      EXPECT_EQ(r.candidates[0].rigidity, c.candidates[0].rigidity);
+      EXPECT_EQ(r.candidates[1].rigidity, c.candidates[1].rigidity);
+    }
+  }
+  // Exact strictness, reference rigidity: slightly different from the grid's.
+  const Culprits exact = find_culprits(p, {Rigidity::reference, 0});
+  EXPECT_NEAR(exact.candidates[0].rigidity, 0.272051, 5e-7);
+  EXPECT_NEAR(exact.candidates[1].rigidity, 0.271734, 5e-7);
+}
+
+TEST(Recover, TableSettingConflictIsTheKnifeAndForkObservations) {
+  const Problem p = read_problem_file(kTableSetting);
+  const Culprits c = find_culprits(p);
+  ASSERT_FALSE(c.conflict.empty());
+  std::vector<int> lines;
+  for (std::size_t i : c.conflict) lines.push_back(p.constraints[i].source->line);
+  // Both observations are in it, since dropping either one repairs the scene.
+  EXPECT_NE(std::find(lines.begin(), lines.end(), 23), lines.end());
+  EXPECT_NE(std::find(lines.begin(), lines.end(), 24), lines.end());
+}
+
+TEST(Recover, TableSettingRecommendationMovesTheKnifeToAnAdmissiblePlace) {
+  const Problem p = read_problem_file(kTableSetting);
+  const ObjectId knife = *p.find("knife");
+  for (Fixed grid : {Fixed{0}, fixed_from_int(1)}) {
+    const Recovery r = recommend_recovery(p, {Rigidity::pairwise, grid});
+    ASSERT_EQ(r.moves.size(), 1u);
+    const Move& m = r.moves[0];
+    EXPECT_EQ(m.object, knife);
+    EXPECT_EQ(m.from.start[0], fixed_from_int(40));
+    EXPECT_EQ(m.from.start[1], fixed_from_int(10));
+    EXPECT_EQ(m.from.end[0], fixed_from_int(46));
+    EXPECT_EQ(m.from.end[1], fixed_from_int(29));
+    for (int a = 0; a < 2; ++a) {
+      EXPECT_TRUE(m.region.lower[a].contains(m.to.start[a]));
+      EXPECT_TRUE(m.region.upper[a].contains(m.to.end[a]));
+    }
+    // The knife goes right of where it was (the fork stays, so there is room).
+    EXPECT_GT(m.to.start[0], m.from.start[0]);
+    // The repaired network admits the knife there, and the cup where the same
+    // solution puts it.
+    Network net = r.repaired;
+    for (const char* name : {"knife", "Cup"}) {
+      const ObjectId o = *p.find(name);
+      const Box& b = r.solution.boxes[o.index()];
+      AtConstraint at{o, {}, {}};
+      for (int a = 0; a < 2; ++a) {
+        at.start[a] = Range::point(b.start[a]);
+        at.end[a] = Range::point(b.end[a]);
+      }
+      EXPECT_TRUE(net.add(Constraint{at, std::nullopt})) << name;
+    }
+    // The repaired network is the problem without the knife's observation.
+    EXPECT_EQ(net.constraints().size(), p.constraints.size() - 1 + 2);
+  }
+}
+
+// --- Outcomes and rules ---------------------------------------------------------------
+
+TEST(Recover, ConsistentProblemNeedsNothing) {
+  const Problem p = parse("dimensions 1\nA At[0,0][2,2]\nB At[5,5][6,6]\nA <b> B\n");
+  for (const Culprits& c : {find_culprits(p), find_culprits_reference(p)}) {
+    EXPECT_EQ(c.outcome, Culprits::Outcome::consistent);
+    EXPECT_EQ(names(p, c.movable), (Strings{"A", "B"}));
+    EXPECT_TRUE(c.culprits().empty());
+    EXPECT_TRUE(c.candidates.empty());
+    EXPECT_TRUE(c.conflict.empty());
+  }
+  const Recovery r = recommend_recovery(p);
+  EXPECT_TRUE(r.moves.empty());
+  EXPECT_EQ(r.solution.boxes.size(), 2u);
+}
+
+TEST(Recover, ImpossibleWhenTheRulesAloneConflict) {
+  // B is fixed, so its observation stays; the rules and B's At conflict whatever A does.
+  const Problem p =
+      parse("dimensions 1\nA At[0,0][2,2]\nB At[5,5][6,6]\nB fixed\nB Size[3,4]\nA <b> B\n");
+  for (const Culprits& c : {find_culprits(p), find_culprits_reference(p)}) {
+    EXPECT_EQ(c.outcome, Culprits::Outcome::impossible);
+    EXPECT_EQ(names(p, c.movable), Strings{"A"});
+    EXPECT_TRUE(c.culprits().empty());
+    // Lines 3 (B At) and 5 (B Size), constraints 1 and 2 (`fixed` is not one).
+    EXPECT_EQ(c.conflict, (std::vector<std::size_t>{1, 2}));
+    EXPECT_EQ(c.conflict_axis, 0);
+  }
+  const Recovery r = recommend_recovery(p);
+  EXPECT_TRUE(r.moves.empty());
+  EXPECT_TRUE(r.solution.boxes.empty());
+}
+
+TEST(Recover, MalformedConstraintsThrowBeforeAnything) {
+  Problem p;
+  p.dimensions = 1;
+  p.object("A");
+  AtConstraint at{p.id(3), {Range::point(0)}, {Range::point(1)}};  // no object 3
+  p.constraints.push_back(Constraint{at, std::nullopt});
+  EXPECT_THROW(find_culprits(p), InvalidConstraint);
+  EXPECT_THROW(find_culprits_reference(p), InvalidConstraint);
+  EXPECT_THROW(recommend_recovery(p), InvalidConstraint);
+}
+
+TEST(Recover, FixedObjectsAreNeverCandidates) {
+  // A and B overlap but must be apart; B is fixed, so only A can move.
+  const Problem p = parse("dimensions 1\nB At[0,0][4,4]\nB fixed\nA At[2,2][6,6]\nA <bi[1,2]> B\n");
+  const Culprits c = find_culprits(p);
+  EXPECT_EQ(names(p, c.movable), Strings{"A"});
+  EXPECT_EQ(names(p, c.culprits()), Strings{"A"});
+}
+
+TEST(Recover, TiesGoToTheFirstSetInNameOrder) {
+  // y meets z but they are observed 1 apart: dropping either frees one endpoint
+  // and leaves the same rigidity. z is declared first; y still comes first.
+  const Problem p = parse("dimensions 1\nz At[3,3][5,5]\ny At[0,0][2,2]\ny <m> z\n");
+  for (Rigidity kind : {Rigidity::pairwise, Rigidity::reference}) {
+    const Culprits c = find_culprits(p, {kind, 0});
+    ASSERT_EQ(c.candidates.size(), 2u);
+    EXPECT_EQ(names(p, c.candidates[0].remove), Strings{"y"});
+    EXPECT_EQ(names(p, c.candidates[1].remove), Strings{"z"});
+    EXPECT_EQ(c.candidates[0].rigidity, c.candidates[1].rigidity);
+    EXPECT_EQ(names(p, c.culprits()), Strings{"y"});
+  }
+  EXPECT_DOUBLE_EQ(find_culprits(p).candidates[0].rigidity, std::sqrt(3.0 / 6.0));
+}
+
+TEST(Recover, InconsistentSetsAreFilteredBeforeTheArgmin) {
+  // a and b collide; c is unrelated. Without c's At, c is free, the least rigid
+  // network of size 1, but still inconsistent: the paper's pseudocode (argmin,
+  // then test) would pick {c} and fail. Here only {a} and {b} are candidates.
+  const Problem p =
+      parse("dimensions 1\na At[0,0][2,2]\nb At[1,1][3,3]\nc At[10,10][11,11]\na <b> b\n");
+  const Culprits c = find_culprits(p);
+  ASSERT_EQ(c.outcome, Culprits::Outcome::recovered);
+  ASSERT_EQ(c.candidates.size(), 2u);
+  EXPECT_EQ(names(p, c.candidates[0].remove), Strings{"a"});
+  EXPECT_EQ(names(p, c.candidates[1].remove), Strings{"b"});
+}
+
+TEST(Recover, AnObjectWithSeveralAtsMovesAsAWhole) {
+  // Two observations of A (x and y separately); A collides with B on x only.
+  const Problem p = parse(
+      "A At[0,0][-inf,inf][2,2][-inf,inf]\nA At[-inf,inf][0,0][-inf,inf][2,2]\n"
+      "B At[1,1][0,0][3,3][2,2]\nB fixed\nA <b, *> B\n");
+  const Culprits c = find_culprits(p);
+  ASSERT_EQ(c.candidates.size(), 1u);
+  EXPECT_EQ(names(p, c.culprits()), Strings{"A"});
+  EXPECT_EQ(without_at(p, c.culprits()).size(), 2u);
+  const Recovery r = recommend_recovery(p);
+  ASSERT_EQ(r.moves.size(), 1u);
+  EXPECT_EQ(r.moves[0].from.start[0], 0);  // the first At's x, the middle of (-inf,inf) on y
+  EXPECT_EQ(r.moves[0].from.start[1], 0);
+}
+
+TEST(Recover, WithoutAtKeepsEverythingElseInOrder) {
+  const Problem p = read_problem_file(kTableSetting);
+  const ObjectId fork = *p.find("fork");
+  const auto cs = without_at(p, std::span(&fork, 1));
+  ASSERT_EQ(cs.size(), p.constraints.size() - 1);
+  std::size_t j = 0;
+  for (const Constraint& c : p.constraints) {
+    if (c.source->line == 23) continue;
+    EXPECT_EQ(cs[j++].source->line, c.source->line);
+  }
+}
+
+// --- Fast search against the reference enumeration ------------------------------------
+
+namespace {
+
+void expect_same(const Problem& p, const Culprits& fast, const Culprits& ref) {
+  ASSERT_EQ(fast.outcome, ref.outcome);
+  EXPECT_EQ(fast.movable, ref.movable);
+  EXPECT_EQ(fast.conflict, ref.conflict);
+  ASSERT_EQ(fast.candidates.size(), ref.candidates.size());
+  for (std::size_t i = 0; i < fast.candidates.size(); ++i) {
+    EXPECT_EQ(names(p, fast.candidates[i].remove), names(p, ref.candidates[i].remove));
+    EXPECT_EQ(fast.candidates[i].rigidity, ref.candidates[i].rigidity);  // bit for bit
+  }
+  EXPECT_EQ(fast.chosen, ref.chosen);
+  EXPECT_EQ(names(p, fast.culprits()), names(p, ref.culprits()));
+}
+
+}  // namespace
+
+TEST(Recover, FastSearchEqualsReferenceOnRandomScenes) {
+  int sizes[4] = {0, 0, 0, 0};  // scenes by culprit-set size
+  int several = 0;              // scenes with more than one candidate
+  for (std::uint32_t seed = 1; seed <= 400; ++seed) {
+    const int objects = 5 + static_cast<int>(seed % 8);  // 5..12
+    const int displaced = 1 + static_cast<int>(seed / 8 % 3);
+    const Problem p = read_problem(scenes::random_scene(objects, displaced, seed), "scene.ara");
+    const RecoverOptions o{seed % 2 ? Rigidity::pairwise : Rigidity::reference,
+                           seed % 3 == 0 ? fixed_from_int(1) : 0};
+    const Culprits ref = find_culprits_reference(p, o);
+    const std::size_t k = ref.culprits().size();
+    if (ref.outcome != Culprits::Outcome::recovered || k > 3) continue;
+    ++sizes[k];
+    if (ref.candidates.size() > 1) ++several;
+    SCOPED_TRACE(std::string("seed ").append(std::to_string(seed)));
+    expect_same(p, find_culprits(p, o), ref);
+  }
+  // The family covers what it should.
+  EXPECT_GT(sizes[1], 40);
+  EXPECT_GT(sizes[2], 40);
+  EXPECT_GT(sizes[3], 20);
+  EXPECT_GT(several, 20);
+}

@@ -1,0 +1,541 @@
+// SPDX-License-Identifier: MIT
+// Tests of solution extraction: window polygons and centroids computed by hand,
+// the frame of unbounded axes, rounding to the grid, the paper's cup, and on
+// 1200 random consistent networks every method's placement checked against the
+// constraints by a checker of its own (its own atom and slot tables, evaluated on
+// the numbers; nothing of the network's metric translation).
+#include "araplus/solve.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "araplus/reader.h"
+
+namespace araplus {
+namespace {
+
+constexpr Fixed U = kScale;  // one unit
+
+Range closed(double lo, double hi) {
+  return Range::closed(fixed_from_double(lo), fixed_from_double(hi));
+}
+Range at_least(double lo) {
+  return Range{Limit::closed(fixed_from_double(lo)), Limit::unbounded()};
+}
+
+// A 1-D network of one object with an At on its start and end and a Size.
+Network one_interval(Range start, Range end, Range length = Range::positive()) {
+  Network net(1);
+  const ObjectId a = net.add_object("A");
+  AtConstraint at{a, {}, {}};
+  at.start[0] = start;
+  at.end[0] = end;
+  EXPECT_TRUE(net.add(Constraint{at, {}}));
+  SizeConstraint size{a, {}};
+  size.length[0] = length;
+  EXPECT_TRUE(net.add(Constraint{size, {}}));
+  return net;
+}
+
+// The centroid of A's window, and the centred placement of A; expected values in units.
+void expect_centred(const Network& net, long double s, long double e, std::size_t vertices) {
+  const ObjectId a = *net.find("A");
+  const std::vector<Vertex> poly = polygon(window(net, a, 0));
+  EXPECT_EQ(poly.size(), vertices);
+  const Centroid c = centroid(poly);
+  EXPECT_NEAR(static_cast<double>(c.start), static_cast<double>(s * U), 1e-6);
+  EXPECT_NEAR(static_cast<double>(c.end), static_cast<double>(e * U), 1e-6);
+  const Solution sol = solve(net, Method::centered);
+  EXPECT_TRUE(sol.exact);
+  EXPECT_EQ(sol.boxes[a.index()].start[0], std::llroundl(s * U));
+  EXPECT_EQ(sol.boxes[a.index()].end[0], std::llroundl(e * U));
+}
+
+// --- Centroids computed by hand ----------------------------------------------
+
+TEST(Centred, TriangleWindow) {
+  // Start and end in [0,6], e > s: the triangle (0,0), (6,6), (0,6); centroid the
+  // mean of the vertices.
+  expect_centred(one_interval(closed(0, 6), closed(0, 6)), 2, 4, 3);
+}
+
+TEST(Centred, QuadrilateralWindow) {
+  // s in [0,4], e in [2,8], e - s >= 2: trapezoid (0,2), (4,6), (4,8), (0,8) =
+  // rectangle [0,4]x[6,8] (area 8, centroid (2,7)) + triangle (0,2),(4,6),(0,6)
+  // (area 8, centroid (4/3, 14/3)): ((2 + 4/3)/2, (7 + 14/3)/2) = (5/3, 35/6).
+  expect_centred(one_interval(closed(0, 4), closed(2, 8), at_least(2)), 5.0L / 3, 35.0L / 6, 4);
+}
+
+TEST(Centred, PentagonWindow) {
+  // s in [0,4], e in [3,7], e > s: the square (area 16, centroid (2,5)) less the
+  // corner triangle (3,3),(4,3),(4,4) (area 1/2, centroid (11/3, 10/3)):
+  // ((32 - 11/6) / 15.5, (80 - 5/3) / 15.5) = (181/93, 470/93).
+  expect_centred(one_interval(closed(0, 4), closed(3, 7)), 181.0L / 93, 470.0L / 93, 5);
+}
+
+TEST(Centred, HexagonWindow) {
+  // s in [0,4], e in [3,7], 1 <= e - s <= 6: the square less (2,3),(4,3),(4,5)
+  // (area 2, centroid (10/3, 11/3)) and (0,6),(0,7),(1,7) (area 1/2, centroid
+  // (1/3, 20/3)): ((32 - 20/3 - 1/6) / 13.5, (80 - 22/3 - 10/3) / 13.5) = (151/81, 416/81).
+  expect_centred(one_interval(closed(0, 4), closed(3, 7), closed(1, 6)), 151.0L / 81, 416.0L / 81,
+                 6);
+}
+
+TEST(Centred, SegmentWindow) {
+  // Length exactly 2, start in [0,4]: the segment (0,2)-(4,6), midpoint (2,4).
+  expect_centred(one_interval(closed(0, 4), Range::all(), closed(2, 2)), 2, 4, 2);
+  // End exactly 5, start in [0,4]: the segment (0,5)-(4,5), midpoint (2,5).
+  expect_centred(one_interval(closed(0, 4), closed(5, 5)), 2, 5, 2);
+}
+
+TEST(Centred, PointWindow) { expect_centred(one_interval(closed(3, 3), closed(8, 8)), 3, 8, 1); }
+
+TEST(Centred, PolygonVerticesAreExactAndCounterClockwise) {
+  const Window w{closed(0, 4), closed(3, 7), closed(1, 6)};
+  const std::vector<Vertex> expected{{2 * U, 3 * U}, {4 * U, 5 * U}, {4 * U, 7 * U},
+                                     {1 * U, 7 * U}, {0, 6 * U},     {0, 3 * U}};
+  std::vector<Vertex> got = polygon(w);
+  // Same cycle, up to the starting vertex.
+  ASSERT_EQ(got.size(), expected.size());
+  std::rotate(got.begin(), std::find(got.begin(), got.end(), expected[0]), got.end());
+  EXPECT_EQ(got, expected);
+  EXPECT_TRUE(polygon(Window{closed(5, 6), closed(0, 1), Range::positive()}).empty());
+  EXPECT_THROW(polygon(Window{at_least(0), closed(0, 1), Range::positive()}), InvalidConstraint);
+  EXPECT_THROW(centroid(std::vector<Vertex>{}), InvalidConstraint);
+}
+
+// --- The frame of unbounded windows ----------------------------------------
+
+TEST(Frame, FreeIntervalIsCentredInTheUnitFrameAroundTheOrigin) {
+  // Nothing bounded: W = [0,0] (the origin), S = 0, frame [-1,1]; the window is
+  // the triangle (-1,-1), (1,1), (-1,1) with centroid (-1/3, 1/3).
+  Network net(1);
+  const ObjectId a = net.add_object("A");
+  const Solution sol = solve(net, Method::centered);
+  EXPECT_TRUE(sol.exact);
+  EXPECT_EQ(sol.boxes[a.index()].start[0], -333333);
+  EXPECT_EQ(sol.boxes[a.index()].end[0], 333333);
+  ASSERT_EQ(sol.notes.size(), 1u);
+  EXPECT_EQ(sol.notes[0], "x axis: unbounded points framed to [-1,1]: A.x-, A.x+");
+  const Solution lo = solve(net, Method::lower), hi = solve(net, Method::upper);
+  EXPECT_EQ(lo.boxes[0].start[0], -U);
+  EXPECT_FALSE(lo.exact);  // A.x+ > A.x- = -1: its infimum -1 is open
+  EXPECT_EQ(hi.boxes[0].end[0], U);
+}
+
+TEST(Frame, HalfBoundedWindowIsCutAtTheFrame) {
+  // Start >= 10, length in [2,3]: W = [0,12] (origin, 10, 12), S = 2 (the length),
+  // frame [-3, 15]. Window: s in [10,13], e in [12,15], 2 <= e - s <= 3: the
+  // trapezoid (10,12), (13,15), (12,15), (10,13) between e = s+2 and e = s+3.
+  // Split along (10,12)-(12,15): triangle (10,12),(13,15),(12,15) (area 3/2,
+  // centroid (35/3, 14)) and (10,12),(12,15),(10,13) (area 1, centroid (32/3, 40/3)):
+  // ((35/3 * 3/2 + 32/3) / (5/2), (14 * 3/2 + 40/3) / (5/2)) = (169/15, 206/15).
+  Network net = one_interval(at_least(10), Range::all(), closed(2, 3));
+  const std::vector<Vertex> framed = polygon(Window{closed(10, 13), closed(12, 15), closed(2, 3)});
+  EXPECT_EQ(framed.size(), 4u);
+  const Centroid c = centroid(framed);
+  EXPECT_NEAR(static_cast<double>(c.start), 169.0 / 15 * U, 1e-6);
+  EXPECT_NEAR(static_cast<double>(c.end), 206.0 / 15 * U, 1e-6);
+  const Solution centred = solve(net, Method::centered);
+  EXPECT_EQ(centred.boxes[0].start[0], 11'266'667);
+  EXPECT_EQ(centred.boxes[0].end[0], 13'733'333);
+  EXPECT_EQ(centred.notes,
+            std::vector<std::string>{"x axis: unbounded points framed to [-3,15]: A.x-, A.x+"});
+  const Solution sol = solve(net, Method::upper);
+  EXPECT_TRUE(sol.exact);
+  EXPECT_EQ(sol.boxes[0].start[0], 13 * U);
+  EXPECT_EQ(sol.boxes[0].end[0], 15 * U);
+}
+
+TEST(Frame, ForcedSeparationWidensTheFrame) {
+  // A before B with a gap of at least 1000, both free: S >= 1000, so the frame
+  // holds both and the centred placement keeps the gap.
+  Network net(1);
+  const ObjectId a = net.add_object("A"), b = net.add_object("B");
+  BoxRelation r{a, b, {}};
+  r.axes[0] = AxisRelation::atom(Atom::b, {at_least(1000), {}, {}});
+  ASSERT_TRUE(net.add(Constraint{r, {}}));
+  for (Method m : {Method::lower, Method::upper, Method::centered}) {
+    const Solution sol = solve(net, m);
+    EXPECT_GE(sol.boxes[b.index()].start[0] - sol.boxes[a.index()].end[0], 1000 * U);
+  }
+  const Solution sol = solve(net, Method::centered);
+  EXPECT_TRUE(sol.exact);
+  EXPECT_LT(sol.boxes[a.index()].start[0], sol.boxes[a.index()].end[0]);
+  EXPECT_LT(sol.boxes[b.index()].start[0], sol.boxes[b.index()].end[0]);
+}
+
+// --- Rounding to the grid ------------------------------------------------------
+
+TEST(Grid, RoundingFollowsTheGridNetworkNotJustTheWindow) {
+  // X.x- in (0, 3e-6), X.x- < Y.x- < 3e-6. The exact window of X.x- is (0, 3e-6);
+  // its centroid rounds to 1e-6 or 2e-6, but only 1e-6 leaves a grid value for Y.
+  Network net(1);
+  const ObjectId x = net.add_object("X"), y = net.add_object("Y");
+  AtConstraint ax{x, {}, {}}, ay{y, {}, {}};
+  ax.start[0] = Range{Limit::opened(0), Limit::opened(3)};
+  ay.start[0] = Range{Limit::unbounded(), Limit::opened(3)};
+  ASSERT_TRUE(net.add(Constraint{ax, {}}));
+  ASSERT_TRUE(net.add(Constraint{ay, {}}));
+  BoxRelation r{x, y, {}};
+  r.axes[0] = AxisRelation::of(Relation(Atom::b) | Atom::m | Atom::o | Atom::fi | Atom::di);
+  ASSERT_TRUE(net.add(Constraint{r, {}}));
+  const Solution sol = solve(net, Method::centered);
+  EXPECT_TRUE(sol.exact);
+  EXPECT_EQ(sol.boxes[x.index()].start[0], 1);
+  EXPECT_EQ(sol.boxes[y.index()].start[0], 2);
+}
+
+TEST(Grid, ThinnerThanTheGridIsReportedNotHidden) {
+  // X.x- in (0, 1e-6): consistent over the reals, no value on the 1e-6 grid.
+  SourceLocation where{"scene.ara", 4, 1, "X At[(0,0.000001)][1,1]"};
+  Network net(1);
+  const ObjectId x = net.add_object("X");
+  AtConstraint at{x, {}, {}};
+  at.start[0] = Range{Limit::opened(0), Limit::opened(1)};
+  at.end[0] = closed(1, 1);
+  ASSERT_TRUE(net.add(Constraint{at, where}));
+  const Solution sol = solve(net, Method::centered);
+  EXPECT_FALSE(sol.exact);
+  ASSERT_EQ(sol.notes.size(), 1u);
+  EXPECT_EQ(sol.notes[0],
+            "x axis: no placement on the 1e-6 grid satisfies every strict constraint (a gap must "
+            "be positive but below 1e-6); centred on the closed network instead, meeting with "
+            "equality: line 4: X At[(0,0.000001)][1,1]");
+  EXPECT_EQ(sol.boxes[0].start[0], 1);  // the centroid 0.5e-6 of [0,1e-6], rounded away from 0
+}
+
+TEST(Grid, GridNetworkNeedsNoSecondCopy) {
+  Network net(1, 1);  // strict x < y read as x + 1e-6 <= y
+  const ObjectId x = net.add_object("X");
+  AtConstraint at{x, {}, {}};
+  at.start[0] = Range{Limit::opened(0), Limit::opened(4)};
+  at.end[0] = closed(3, 3);
+  ASSERT_TRUE(net.add(Constraint{at, {}}));
+  const Solution sol = solve(net, Method::centered);
+  EXPECT_TRUE(sol.exact);
+  EXPECT_EQ(sol.boxes[0].start[0], 2);  // the centre of [1, 2]
+}
+
+// --- Order -------------------------------------------------------------------
+
+TEST(Order, FixedObjectsFirstThenDeclarationOrder) {
+  Network net(2);
+  const ObjectId a = net.add_object("a"), b = net.add_object("b"), c = net.add_object("c");
+  net.set_fixed(c);
+  EXPECT_EQ(centering_order(net), (std::vector<ObjectId>{c, a, b}));
+  EXPECT_EQ(solve(net, Method::centered).order, (std::vector<ObjectId>{c, a, b}));
+}
+
+// --- The paper's scene, the knife's At dropped ---------------------------------
+
+constexpr const char* kCupScene = R"(
+Fork  <d[5,inf)[5,inf), d[5,20][5,inf)> Table
+Knife <d[5,inf)[5,inf), d[5,20][5,inf)> Table
+Cup   <d[5,inf)[5,inf), d[5,20][5,inf)> Table
+Fork  <b[10,15], di> Cup
+Knife <bi[10,15], di> Cup
+Fork  Size[4,8][18,24]
+Knife Size[4,8][18,24]
+Cup   Size[4,7][4,7]
+fork   At[31,31][11,11][37,37][30,30]
+table2 At[0,0][0,0][100,100][100,100]
+table2 fixed
+fork   <eq, eq> Fork
+table2 <eq, eq> Table
+knife  <eq, eq> Knife
+)";
+
+Network cup_scene() {
+  const Problem p = read_problem(kCupScene, "cup.ara");
+  Network net = p.network();
+  EXPECT_TRUE(net.add_all(p.constraints));
+  return net;
+}
+
+Range range(Limit lo, Limit hi) { return Range{lo, hi}; }
+Limit c(Fixed v) { return Limit::closed(v * U); }
+Limit o(Fixed v) { return Limit::opened(v * U); }
+
+TEST(PaperScene, CupWindowsAndRegion) {
+  const Network net = cup_scene();
+  const ObjectId cup = *net.find("Cup");
+  // x: Cup.x- = Fork.x+ + [10,15] = [47,52]; Cup.x+ <= Cup.x- + 7 = 59 and >= 47 + 4.
+  const Window x = window(net, cup, 0);
+  EXPECT_EQ(x.start, range(c(47), c(52)));
+  EXPECT_EQ(x.end, range(c(51), c(59)));
+  EXPECT_EQ(x.length, range(c(4), c(7)));
+  // y: di puts the cup strictly inside the fork's [11,30]: open at 11 and on the
+  // side the fork bounds; the table's [5,20] closes Cup.y- at 20.
+  const Window y = window(net, cup, 1);
+  EXPECT_EQ(y.start, range(o(11), c(20)));
+  EXPECT_EQ(y.end, range(o(15), c(27)));
+  EXPECT_EQ(y.length, range(c(4), c(7)));
+  const Region r = region(net, cup);
+  EXPECT_EQ(r.lower[0], x.start);
+  EXPECT_EQ(r.upper[1], y.end);
+}
+
+TEST(PaperScene, CupCentredPlacement) {
+  const Network net = cup_scene();
+  const ObjectId cup = *net.find("Cup");
+  // x: the parallelogram (47,51), (52,56), (52,59), (47,54): centroid (49.5, 55).
+  // y: the parallelogram (11,15), (20,24), (20,27), (11,18): centroid (15.5, 21).
+  const Placement p = instantiate(net, cup);
+  EXPECT_TRUE(p.exact);
+  EXPECT_EQ(p.centered.start[0], 49'500'000);
+  EXPECT_EQ(p.centered.end[0], 55 * U);
+  EXPECT_EQ(p.centered.start[1], 15'500'000);
+  EXPECT_EQ(p.centered.end[1], 21 * U);
+  EXPECT_EQ(p.windows[0].start, range(c(47), c(52)));
+  // In the full centred solution the knowledge Knife comes first (declared
+  // earlier): fixed at y- = 12.5 it narrows the cup's y window to s in (12.5,20],
+  // e in (16.5,27]: centroid (16.25, 21.75). x is unchanged.
+  const Solution sol = solve(net, Method::centered);
+  EXPECT_TRUE(sol.exact);
+  const Box& b = sol.boxes[cup.index()];
+  EXPECT_EQ(b.start[0], 49'500'000);
+  EXPECT_EQ(b.end[0], 55 * U);
+  EXPECT_EQ(b.start[1], 16'250'000);
+  EXPECT_EQ(b.end[1], 21'750'000);
+}
+
+TEST(PaperScene, LowerSolutionExplainsOpenBounds) {
+  const Solution sol = solve(cup_scene(), Method::lower);
+  EXPECT_FALSE(sol.exact);
+  EXPECT_NE(std::find(sol.notes.begin(), sol.notes.end(),
+                      "Cup.y- = 11 is the infimum of (11,20], not attainable"),
+            sol.notes.end());
+}
+
+// --- Random consistent networks against an independent checker -----------------
+
+// Concrete endpoints of A and B on one axis.
+struct Pair {
+  Fixed a1, a2, b1, b2;
+};
+
+// The atom holding between [a1,a2] and [b1,b2], from endpoint comparisons.
+Atom which(const Pair& p) {
+  const auto [a1, a2, b1, b2] = p;
+  if (a2 < b1) return Atom::b;
+  if (b2 < a1) return Atom::bi;
+  if (a2 == b1) return Atom::m;
+  if (b2 == a1) return Atom::mi;
+  if (a1 == b1 && a2 == b2) return Atom::eq;
+  if (a1 == b1) return a2 < b2 ? Atom::s : Atom::si;
+  if (a2 == b2) return a1 < b1 ? Atom::fi : Atom::f;
+  if (a1 < b1) return a2 > b2 ? Atom::di : Atom::o;
+  return a2 < b2 ? Atom::d : Atom::oi;
+}
+
+// The contract's table, written out: the equalities and the gaps of each atom.
+struct Meaning {
+  std::vector<std::pair<int, int>> equal;  // endpoint indices 0 a1, 1 a2, 2 b1, 3 b2
+  std::vector<std::pair<int, int>> gaps;   // (from, to): to - from
+};
+Meaning meaning(Atom a) {
+  switch (a) {
+    case Atom::b:
+      return {{}, {{1, 2}}};
+    case Atom::bi:
+      return {{}, {{3, 0}}};
+    case Atom::m:
+      return {{{1, 2}}, {}};
+    case Atom::mi:
+      return {{{3, 0}}, {}};
+    case Atom::o:
+      return {{}, {{0, 2}, {2, 1}, {1, 3}}};
+    case Atom::oi:
+      return {{}, {{2, 0}, {0, 3}, {3, 1}}};
+    case Atom::s:
+      return {{{0, 2}}, {{1, 3}}};
+    case Atom::si:
+      return {{{0, 2}}, {{3, 1}}};
+    case Atom::d:
+      return {{}, {{2, 0}, {1, 3}}};
+    case Atom::di:
+      return {{}, {{0, 2}, {3, 1}}};
+    case Atom::f:
+      return {{{1, 3}}, {{2, 0}}};
+    case Atom::fi:
+      return {{{1, 3}}, {{0, 2}}};
+    case Atom::eq:
+      return {{{0, 2}, {1, 3}}, {}};
+  }
+  return {};
+}
+
+bool inside(const Range& r, Fixed x) {
+  if (!r.lo.infinite && (x < r.lo.value || (r.lo.open && x == r.lo.value))) return false;
+  if (!r.hi.infinite && (x > r.hi.value || (r.hi.open && x == r.hi.value))) return false;
+  return true;
+}
+
+// How many constraints (and positive lengths) `boxes` violates.
+int violations(const Network& net, const std::vector<Box>& boxes) {
+  int bad = 0;
+  const int dims = net.dimensions();
+  for (const Box& b : boxes) {
+    for (int a = 0; a < dims; ++a) bad += b.start[a] < b.end[a] ? 0 : 1;
+  }
+  for (const auto& entry : net.constraints()) {
+    const auto& what = entry.constraint.what;
+    bool ok = true;
+    if (const auto* r = std::get_if<BoxRelation>(&what)) {
+      const Box &A = boxes[r->a.index()], &B = boxes[r->b.index()];
+      for (int a = 0; a < dims; ++a) {
+        const Pair p{A.start[a], A.end[a], B.start[a], B.end[a]};
+        const AxisRelation& ar = r->axes[a];
+        if (!ar.bounded) {
+          ok = ok && ar.relation.contains(which(p));
+          continue;
+        }
+        const Fixed v[4] = {p.a1, p.a2, p.b1, p.b2};
+        const Meaning m = meaning(ar.relation.atom());
+        for (auto [x, y] : m.equal) ok = ok && v[x] == v[y];
+        for (std::size_t k = 0; k < m.gaps.size(); ++k) {
+          ok = ok && inside(ar.slots[k], v[m.gaps[k].second] - v[m.gaps[k].first]);
+        }
+      }
+    } else if (const auto* s = std::get_if<SizeConstraint>(&what)) {
+      const Box& A = boxes[s->object.index()];
+      for (int a = 0; a < dims; ++a) ok = ok && inside(s->length[a], A.end[a] - A.start[a]);
+    } else {
+      const auto& at = std::get<AtConstraint>(what);
+      const Box& A = boxes[at.object.index()];
+      for (int a = 0; a < dims; ++a) {
+        ok = ok && inside(at.start[a], A.start[a]) && inside(at.end[a], A.end[a]);
+      }
+    }
+    bad += ok ? 0 : 1;
+  }
+  return bad;
+}
+
+struct Random {
+  std::mt19937_64 rng;
+  int uniform(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+  bool chance(int percent) { return uniform(1, 100) <= percent; }
+  // A value in units, sometimes with a half.
+  Fixed value(int lo, int hi) { return uniform(lo, hi) * U + (chance(20) ? U / 2 : 0); }
+  Range range(int lo, int hi, int width) {
+    Range r;
+    if (!chance(15))
+      r.lo = chance(30) ? Limit::opened(value(lo, hi)) : Limit::closed(value(lo, hi));
+    if (!chance(15)) {
+      const Fixed base = r.lo.infinite ? value(lo, hi) : r.lo.value;
+      const Fixed v = base + value(0, width);
+      r.hi = chance(30) ? Limit::opened(v) : Limit::closed(v);
+    }
+    if (r.empty()) r.hi.open = r.lo.open = false;
+    return r;
+  }
+  Relation relation() {
+    if (chance(10)) return Relation::all();
+    Relation r;
+    for (int k = uniform(1, 3); k > 0; --k) r = r | static_cast<Atom>(uniform(0, 12));
+    return r.convex_closure();
+  }
+};
+
+Network random_network(Random& g) {
+  const int dims = g.uniform(1, 3);
+  const int pick = g.uniform(1, 100);
+  Network net(dims, pick <= 85 ? 0 : pick <= 95 ? 1 : U);
+  const int n = g.uniform(1, 6);
+  for (int i = 0; i < n; ++i) net.add_object(std::string("o").append(std::to_string(i)));
+  for (int i = 0; i < n; ++i) net.set_fixed(net.object(i), g.chance(20));
+  for (int k = g.uniform(0, 14); k > 0; --k) {
+    const ObjectId a = net.object(g.uniform(0, n - 1));
+    const int kind = g.uniform(1, 100);
+    const Constraint c = [&]() -> Constraint {
+      if (kind <= 55 && n > 1) {
+        ObjectId b = net.object(g.uniform(0, n - 1));
+        while (b == a) b = net.object(g.uniform(0, n - 1));
+        BoxRelation r{a, b, {}};
+        for (int ax = 0; ax < dims; ++ax) {
+          if (g.chance(30)) {
+            const Atom atom = static_cast<Atom>(g.uniform(0, 12));
+            std::array<Range, 3> slots{};
+            for (auto& s : slots) s = g.range(0, 5, 8);
+            r.axes[ax] = AxisRelation::atom(atom, slots);
+          } else {
+            r.axes[ax] = AxisRelation::of(g.relation());
+          }
+        }
+        return Constraint{r, {}};
+      } else if (kind <= 75) {
+        SizeConstraint s{a, {}};
+        for (int ax = 0; ax < dims; ++ax) s.length[ax] = g.range(0, 6, 6);
+        return Constraint{s, {}};
+      } else {
+        AtConstraint at{a, {}, {}};
+        for (int ax = 0; ax < dims; ++ax) {
+          at.start[ax] = g.range(-5, 20, 10);
+          at.end[ax] = g.range(-5, 30, 10);
+        }
+        return Constraint{at, {}};
+      }
+    }();
+    net.add(c);  // rejected ones change nothing
+  }
+  return net;
+}
+
+TEST(Random, EveryMethodSatisfiesEveryConstraint) {
+  Random g{std::mt19937_64(20130603)};
+  int inexact_bounds = 0, framed = 0;
+  for (int round = 0; round < 1200; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    const Network net = random_network(g);
+    const Solution centred = solve(net, Method::centered);
+    ASSERT_TRUE(centred.exact);
+    ASSERT_EQ(violations(net, centred.boxes), 0);
+    framed += centred.notes.empty() ? 0 : 1;
+    for (Method m : {Method::lower, Method::upper}) {
+      const Solution sol = solve(net, m);
+      // Exact exactly when every constraint holds; otherwise the notes say why.
+      ASSERT_EQ(sol.exact, violations(net, sol.boxes) == 0);
+      if (!sol.exact) {
+        ASSERT_FALSE(sol.notes.empty());
+        ++inexact_bounds;
+      }
+    }
+    // The first object of the order is placed as instantiate places it alone.
+    if (net.object_count() > 0) {
+      const ObjectId first = centred.order.front();
+      const Placement p = instantiate(net, first);
+      ASSERT_TRUE(p.exact);
+      for (int a = 0; a < net.dimensions(); ++a) {
+        ASSERT_EQ(p.centered.start[a], centred.boxes[first.index()].start[a]);
+        ASSERT_EQ(p.centered.end[a], centred.boxes[first.index()].end[a]);
+      }
+    }
+  }
+  // The family exercises both the open bounds and the frame.
+  EXPECT_GT(inexact_bounds, 100);
+  EXPECT_GT(framed, 100);
+}
+
+TEST(Random, CentredPointsLieInsideTheirWindows) {
+  Random g{std::mt19937_64(7)};
+  for (int round = 0; round < 300; ++round) {
+    const Network net = random_network(g);
+    const Solution sol = solve(net, Method::centered);
+    for (std::size_t i = 0; i < net.object_count(); ++i) {
+      for (int a = 0; a < net.dimensions(); ++a) {
+        const Window w = window(net, net.object(i), a);
+        ASSERT_TRUE(inside(w.start, sol.boxes[i].start[a]));
+        ASSERT_TRUE(inside(w.end, sol.boxes[i].end[a]));
+        ASSERT_TRUE(inside(w.length, sol.boxes[i].end[a] - sol.boxes[i].start[a]));
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace araplus

@@ -1,0 +1,505 @@
+// SPDX-License-Identifier: MIT
+// Tests of the STN: incremental and batch addition against a naive closure
+// written here over (value, strict) pairs, on 1000 seeded random graphs; undo,
+// remove, conflicts and the magnitude guard.
+#include "araplus/stn.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <optional>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace araplus {
+namespace {
+
+// --- The oracle: a bound as a plain pair, closed by the textbook algorithm ----
+
+struct Gap {
+  bool infinite = true;
+  std::int64_t value = 0;
+  bool strict = false;
+};
+bool operator<(const Gap& x, const Gap& y) {
+  if (x.infinite || y.infinite) return !x.infinite && y.infinite;
+  if (x.value != y.value) return x.value < y.value;
+  return x.strict && !y.strict;
+}
+Gap plus(const Gap& x, const Gap& y) {
+  if (x.infinite || y.infinite) return {};
+  return {false, x.value + y.value, x.strict || y.strict};
+}
+Gap gap_of(Bound b) {
+  if (b.is_infinite()) return {};
+  return {false, b.value(), b.strict()};
+}
+bool same(const Gap& g, Bound b) {
+  const Gap h = gap_of(b);
+  return !(g < h) && !(h < g);
+}
+
+struct Closure {
+  bool consistent = true;
+  std::vector<std::vector<Gap>> d;
+};
+
+// Floyd-Warshall over every edge; inconsistent when some point reaches itself
+// below `<= 0`.
+Closure naive_closure(std::size_t n, const std::vector<Edge>& edges) {
+  Closure c;
+  c.d.assign(n, std::vector<Gap>(n));
+  for (std::size_t i = 0; i < n; ++i) c.d[i][i] = {false, 0, false};
+  for (const Edge& e : edges) {
+    const Gap g = gap_of(e.bound);
+    Gap& d = c.d[e.from.index()][e.to.index()];
+    if (g < d) d = g;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        const Gap via = plus(c.d[i][k], c.d[k][j]);
+        if (via < c.d[i][j]) c.d[i][j] = via;
+      }
+    }
+  }
+  const Gap zero{false, 0, false};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (c.d[i][i] < zero) c.consistent = false;
+  }
+  return c;
+}
+
+// The edges whose tag is in `tags`, and every internal edge.
+std::vector<Edge> tagged(const std::vector<Edge>& edges, const std::vector<std::uint32_t>& tags) {
+  std::vector<Edge> out;
+  for (const Edge& e : edges) {
+    if (e.tag == Stn::kInternal || std::count(tags.begin(), tags.end(), e.tag)) out.push_back(e);
+  }
+  return out;
+}
+
+// --- Helpers ------------------------------------------------------------------
+
+std::vector<std::int64_t> snapshot(const Stn& s) {
+  std::vector<std::int64_t> out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      out.push_back(s.distance(s.point(i), s.point(j)).raw());
+    }
+  }
+  return out;
+}
+
+// Every distance of `s` equals the oracle's closure of `edges`.
+::testing::AssertionResult matches(const Stn& s, const std::vector<Edge>& edges) {
+  const Closure c = naive_closure(s.size(), edges);
+  if (!c.consistent) return ::testing::AssertionFailure() << "the oracle says inconsistent";
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      const Bound b = s.distance(s.point(i), s.point(j));
+      if (!same(c.d[i][j], b)) {
+        return ::testing::AssertionFailure()
+               << "distance(" << i << "," << j << ") is " << b.to_string() << ", oracle "
+               << (c.d[i][j].infinite
+                       ? std::string("inf")
+                       : (c.d[i][j].strict ? "< " : "<= ") + std::to_string(c.d[i][j].value));
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+Stn with_points(std::size_t n) {
+  Stn s;
+  while (s.size() < n) s.add_point();
+  return s;
+}
+
+Edge make(const Stn& s, std::size_t from, std::size_t to, Bound b, std::uint32_t tag) {
+  return Edge{s.point(from), s.point(to), b, tag};
+}
+
+// A random graph: few points, small values so that cycles sum to exactly zero
+// often, both strictnesses, some infinite and some internal edges.
+struct Graph {
+  std::size_t points;
+  std::vector<Edge> edges;
+};
+
+Graph random_graph(std::mt19937_64& rng, std::size_t points) {
+  Graph g{points, {}};
+  std::uniform_int_distribution<std::size_t> pick(0, points - 1);
+  std::uniform_int_distribution<int> count(1, static_cast<int>(3 * points));
+  std::uniform_int_distribution<std::int64_t> value(-4, 6);
+  std::uniform_int_distribution<int> kind(0, 19);
+  const int m = count(rng);
+  const Stn shape = with_points(points);
+  for (int k = 0; k < m; ++k) {
+    const std::size_t from = pick(rng), to = pick(rng);
+    const int c = kind(rng);
+    Bound b = c == 0 ? Bound::infinity() : Bound::of(value(rng), c % 2 == 0);
+    const std::uint32_t tag = c == 1 ? Stn::kInternal : static_cast<std::uint32_t>(k);
+    g.edges.push_back(make(shape, from, to, b, tag));
+    if (c == 3 && from != to) {  // the reverse edge with the negated value: equal bounds or a
+                                 // zero cycle, strict or not
+      g.edges.push_back(make(shape, to, from, Bound::of(-b.value(), (rng() & 1) != 0),
+                             static_cast<std::uint32_t>(1000 + k)));
+    }
+  }
+  return g;
+}
+
+TEST(Stn, Basics) {
+  Stn s;
+  EXPECT_EQ(s.size(), 1u);
+  EXPECT_EQ(s.origin().index(), 0u);
+  EXPECT_EQ(s.distance(s.origin(), s.origin()), Bound::zero());
+  const PointId p = s.add_point();
+  EXPECT_EQ(p.index(), 1u);
+  EXPECT_EQ(s.size(), 2u);
+  EXPECT_EQ(s.distance(s.origin(), p), Bound::infinity());
+  EXPECT_EQ(s.range(p), Range::all());
+  const Edge e[] = {{s.origin(), p, Bound::le(5), 1}, {p, s.origin(), Bound::lt(-2), 2}};
+  ASSERT_TRUE(s.add(e));
+  EXPECT_EQ(s.range(p), (Range{Limit::opened(2), Limit::closed(5)}));
+  EXPECT_EQ(s.distance(p, s.origin()), Bound::lt(-2));
+  EXPECT_EQ(s.edges().size(), 2u);
+  // Growing past the initial capacity keeps every distance.
+  for (int k = 0; k < 40; ++k) s.add_point();
+  EXPECT_EQ(s.range(p), (Range{Limit::opened(2), Limit::closed(5)}));
+  EXPECT_EQ(s.distance(s.point(41), s.point(41)), Bound::zero());
+  EXPECT_EQ(s.distance(s.point(41), p), Bound::infinity());
+}
+
+TEST(Stn, StrictZeroCycleIsInconsistent) {
+  for (bool batch : {false, true}) {
+    Stn s = with_points(3);
+    const Edge e[] = {make(s, 1, 2, Bound::le(0), 7), make(s, 2, 1, Bound::lt(0), 9)};
+    const Status st = batch ? s.add_batch(e) : s.add(e);
+    EXPECT_FALSE(st);
+    EXPECT_EQ(st.conflict(), (std::vector<std::uint32_t>{7, 9}));
+    EXPECT_TRUE(s.edges().empty());
+    EXPECT_EQ(s.distance(s.point(1), s.point(2)), Bound::infinity());
+  }
+  Stn s = with_points(3);
+  const Edge e[] = {make(s, 1, 2, Bound::le(3), 7), make(s, 2, 1, Bound::le(-3), 9)};
+  ASSERT_TRUE(s.add(e));  // equal bounds: x2 = x1 + 3
+  EXPECT_EQ(s.distance(s.point(1), s.point(2)), Bound::le(3));
+  EXPECT_EQ(s.distance(s.point(2), s.point(1)), Bound::le(-3));
+}
+
+// Incremental, one call per edge, against the oracle on the accepted prefix.
+TEST(Stn, RandomIncrementalMatchesNaiveClosure) {
+  std::mt19937_64 rng(1);
+  int accepted = 0, rejected = 0;
+  for (int round = 0; round < 1000; ++round) {
+    const std::size_t n = 1 + round % 7;
+    const Graph g = random_graph(rng, n);
+    Stn s = with_points(n);
+    std::vector<Edge> kept;
+    for (const Edge& e : g.edges) {
+      const std::vector<std::int64_t> before = snapshot(s);
+      std::vector<Edge> trial = kept;
+      trial.push_back(e);
+      const Closure c = naive_closure(n, trial);
+      const Status st = s.add(std::span(&e, 1));
+      ASSERT_EQ(static_cast<bool>(st), c.consistent) << "round " << round;
+      if (st) {
+        kept = trial;
+        ++accepted;
+        ASSERT_TRUE(matches(s, kept)) << "round " << round;
+      } else {
+        ++rejected;
+        ASSERT_EQ(snapshot(s), before) << "round " << round;
+        ASSERT_EQ(s.edges().size(), kept.size());
+        for (std::uint32_t t : st.conflict()) ASSERT_NE(t, Stn::kInternal);
+        ASSERT_TRUE(std::is_sorted(st.conflict().begin(), st.conflict().end()));
+        ASSERT_FALSE(naive_closure(n, tagged(trial, st.conflict())).consistent)
+            << "round " << round;
+      }
+    }
+  }
+  // Both outcomes are common in the sample.
+  EXPECT_GT(accepted, 2000);
+  EXPECT_GT(rejected, 1000);
+}
+
+// All edges in one `add` and in one `add_batch`: the same answer as the oracle,
+// the same matrix, and nothing changed on a rejection.
+TEST(Stn, RandomAddAndBatchAgree) {
+  std::mt19937_64 rng(2);
+  int consistent = 0, inconsistent = 0;
+  for (int round = 0; round < 1000; ++round) {
+    const std::size_t n = 2 + round % 8;
+    // A consistent base of a few edges first, so the batch lands on a non-trivial matrix.
+    const Graph base = random_graph(rng, n);
+    Stn inc = with_points(n);
+    std::vector<Edge> kept;
+    for (const Edge& e : base.edges) {
+      if (inc.add(std::span(&e, 1))) kept.push_back(e);
+      if (kept.size() >= 3) break;
+    }
+    Stn bat = inc;
+    const Graph g = random_graph(rng, n);
+    std::vector<Edge> all = kept;
+    all.insert(all.end(), g.edges.begin(), g.edges.end());
+    const Closure c = naive_closure(n, all);
+    const std::vector<std::int64_t> before = snapshot(inc);
+    const Status si = inc.add(g.edges);
+    const Status sb = bat.add_batch(g.edges);
+    ASSERT_EQ(static_cast<bool>(si), c.consistent) << "round " << round;
+    ASSERT_EQ(static_cast<bool>(sb), c.consistent) << "round " << round;
+    if (c.consistent) {
+      ++consistent;
+      ASSERT_TRUE(matches(inc, all)) << "round " << round;
+      ASSERT_EQ(snapshot(inc), snapshot(bat)) << "round " << round;
+      ASSERT_EQ(inc.edges().size(), all.size());
+      ASSERT_EQ(bat.edges().size(), all.size());
+    } else {
+      ++inconsistent;
+      ASSERT_EQ(snapshot(inc), before) << "round " << round;
+      ASSERT_EQ(snapshot(bat), before) << "round " << round;
+      ASSERT_EQ(inc.edges().size(), kept.size());
+      ASSERT_EQ(bat.edges().size(), kept.size());
+      for (const Status* st : {&si, &sb}) {
+        // (Empty only when internal edges alone close the cycle.)
+        for (std::uint32_t t : st->conflict()) ASSERT_NE(t, Stn::kInternal);
+        ASSERT_FALSE(naive_closure(n, tagged(all, st->conflict())).consistent) << "round " << round;
+      }
+    }
+  }
+  EXPECT_GT(consistent, 200);
+  EXPECT_GT(inconsistent, 200);
+}
+
+// After a rejection, later additions behave as if it had never been tried.
+TEST(Stn, RejectedAddLeavesNoTrace) {
+  std::mt19937_64 rng(3);
+  int checked = 0;
+  for (int round = 0; round < 1000; ++round) {
+    const std::size_t n = 2 + round % 6;
+    const Graph g = random_graph(rng, n);
+    Stn tried = with_points(n), clean = with_points(n);
+    for (const Edge& e : g.edges) {
+      const bool ok_tried = static_cast<bool>(tried.add(std::span(&e, 1)));
+      if (ok_tried) {
+        ASSERT_TRUE(clean.add(std::span(&e, 1)));
+      } else {
+        ++checked;
+      }
+      ASSERT_EQ(snapshot(tried), snapshot(clean)) << "round " << round;
+    }
+    // And for a rejected batch.
+    const Graph h = random_graph(rng, n);
+    if (!tried.add_batch(h.edges)) {
+      ASSERT_EQ(snapshot(tried), snapshot(clean));
+      ASSERT_EQ(tried.edges().size(), clean.edges().size());
+    }
+  }
+  EXPECT_GT(checked, 500);
+}
+
+// Long sequences of small groups of edges, mixing add, add_batch and undo, so
+// that rejected groups have changed rows before their cycle shows up.
+TEST(Stn, RandomSequencesOfGroups) {
+  std::mt19937_64 rng(7);
+  int rejected = 0;
+  for (int round = 0; round < 1000; ++round) {
+    const std::size_t n = 2 + round % 7;
+    const Graph g = random_graph(rng, n);
+    Stn s = with_points(n);
+    std::vector<Edge> kept, previous;
+    bool can_undo = false;
+    std::size_t k = 0;
+    while (k < g.edges.size()) {
+      if (can_undo && rng() % 5 == 0) {
+        s.undo();
+        kept = previous;
+        can_undo = false;
+        ASSERT_TRUE(matches(s, kept)) << "round " << round;
+        continue;
+      }
+      const std::size_t m = std::min<std::size_t>(1 + rng() % 4, g.edges.size() - k);
+      const std::vector<Edge> group(g.edges.begin() + k, g.edges.begin() + k + m);
+      k += m;
+      std::vector<Edge> trial = kept;
+      trial.insert(trial.end(), group.begin(), group.end());
+      const bool expected = naive_closure(n, trial).consistent;
+      const Status st = rng() % 2 ? s.add(group) : s.add_batch(group);
+      ASSERT_EQ(static_cast<bool>(st), expected) << "round " << round;
+      if (st) {
+        previous = kept;
+        kept = trial;
+        can_undo = true;
+      } else {
+        ++rejected;
+        can_undo = false;
+      }
+      ASSERT_TRUE(matches(s, kept)) << "round " << round;
+      ASSERT_EQ(s.edges().size(), kept.size());
+    }
+  }
+  EXPECT_GT(rejected, 1000);
+}
+
+TEST(Stn, Undo) {
+  std::mt19937_64 rng(4);
+  for (int round = 0; round < 300; ++round) {
+    const std::size_t n = 2 + round % 6;
+    const Graph g = random_graph(rng, n);
+    Stn s = with_points(n);
+    for (const Edge& e : g.edges) {
+      const std::vector<std::int64_t> before = snapshot(s);
+      const std::size_t edges = s.edges().size();
+      const bool batch = (rng() & 1) != 0;
+      const Status st = batch ? s.add_batch(std::span(&e, 1)) : s.add(std::span(&e, 1));
+      if (!st) continue;
+      if (rng() % 3 == 0) {
+        s.undo();
+        ASSERT_EQ(snapshot(s), before) << "round " << round;
+        ASSERT_EQ(s.edges().size(), edges);
+        s.undo();  // nothing left to undo
+        ASSERT_EQ(snapshot(s), before);
+        // And the undone edge can be added again.
+        ASSERT_TRUE(s.add(std::span(&e, 1)));
+      }
+    }
+  }
+  // Undo of a multi-edge add, and no undo after add_point.
+  Stn s = with_points(4);
+  const Edge e[] = {make(s, 0, 1, Bound::le(4), 1), make(s, 1, 2, Bound::lt(1), 2),
+                    make(s, 2, 3, Bound::le(-1), 3)};
+  const std::vector<std::int64_t> before = snapshot(s);
+  ASSERT_TRUE(s.add(e));
+  EXPECT_EQ(s.distance(s.point(0), s.point(3)), Bound::lt(4));
+  s.undo();
+  EXPECT_EQ(snapshot(s), before);
+  EXPECT_TRUE(s.edges().empty());
+  ASSERT_TRUE(s.add(e));
+  s.add_point();
+  const std::vector<std::int64_t> grown = snapshot(s);
+  s.undo();
+  EXPECT_EQ(snapshot(s), grown);
+}
+
+TEST(Stn, Remove) {
+  std::mt19937_64 rng(5);
+  for (int round = 0; round < 300; ++round) {
+    const std::size_t n = 2 + round % 6;
+    const Graph g = random_graph(rng, n);
+    Stn s = with_points(n);
+    std::vector<Edge> kept;
+    for (const Edge& e : g.edges) {
+      if (s.add(std::span(&e, 1))) kept.push_back(e);
+    }
+    while (!kept.empty()) {
+      const std::uint32_t tag = kept[rng() % kept.size()].tag;
+      s.remove(tag);
+      std::erase_if(kept, [tag](const Edge& e) { return e.tag == tag; });
+      ASSERT_TRUE(matches(s, kept)) << "round " << round;
+      ASSERT_EQ(s.edges().size(), kept.size());
+    }
+    ASSERT_EQ(snapshot(s), snapshot(with_points(n)));
+  }
+  // Removing a tag that is not there changes nothing.
+  Stn s = with_points(2);
+  const Edge e = make(s, 0, 1, Bound::le(3), 4);
+  ASSERT_TRUE(s.add(std::span(&e, 1)));
+  s.remove(5);
+  EXPECT_EQ(s.distance(s.origin(), s.point(1)), Bound::le(3));
+}
+
+TEST(Stn, NegativeCycleOnEdges) {
+  std::mt19937_64 rng(6);
+  int found = 0;
+  for (int round = 0; round < 1000; ++round) {
+    const std::size_t n = 1 + round % 8;
+    const Graph g = random_graph(rng, n);
+    const Closure c = naive_closure(n, g.edges);
+    const std::vector<std::uint32_t> tags = Stn::negative_cycle(g.edges, n);
+    if (c.consistent) {
+      ASSERT_TRUE(tags.empty()) << "round " << round;
+      continue;
+    }
+    ++found;
+    ASSERT_TRUE(std::is_sorted(tags.begin(), tags.end()));
+    ASSERT_EQ(std::set<std::uint32_t>(tags.begin(), tags.end()).size(), tags.size());
+    for (std::uint32_t t : tags) ASSERT_NE(t, Stn::kInternal);
+    ASSERT_FALSE(naive_closure(n, tagged(g.edges, tags)).consistent) << "round " << round;
+  }
+  EXPECT_GT(found, 300);
+
+  // An exact cycle: 0 -> 1 -> 2 -> 0 of weight 2 + 3 - 5 = 0, one edge strict.
+  const Stn s = with_points(3);
+  const std::vector<Edge> cycle{make(s, 0, 1, Bound::le(2), 30), make(s, 1, 2, Bound::lt(3), 10),
+                                make(s, 2, 0, Bound::le(-5), Stn::kInternal),
+                                make(s, 0, 2, Bound::le(100), 20)};
+  EXPECT_EQ(Stn::negative_cycle(cycle, 3), (std::vector<std::uint32_t>{10, 30}));
+  const std::vector<Edge> weak{make(s, 0, 1, Bound::le(2), 30), make(s, 1, 2, Bound::le(3), 10),
+                               make(s, 2, 0, Bound::le(-5), 40)};
+  EXPECT_TRUE(Stn::negative_cycle(weak, 3).empty());
+  // A self-loop below zero is a cycle of its own.
+  const std::vector<Edge> loop{make(s, 1, 1, Bound::lt(0), 8)};
+  EXPECT_EQ(Stn::negative_cycle(loop, 3), (std::vector<std::uint32_t>{8}));
+}
+
+TEST(Stn, MagnitudeGuard) {
+  Stn s = with_points(3);
+  const std::int64_t big = std::int64_t{1} << 57;  // raw 2^58 + 1
+  const Edge first = make(s, 0, 1, Bound::le(big), 1);
+  ASSERT_TRUE(s.add(std::span(&first, 1)));
+  const Edge second = make(s, 1, 2, Bound::le(big), 2);
+  ASSERT_TRUE(s.add_batch(std::span(&second, 1)));
+  const Edge third = make(s, 2, 0, Bound::le(-big / 4), 3);
+  ASSERT_TRUE(s.add(std::span(&third, 1)));  // the total is now 2^59 + 2^56 + 1
+  const std::vector<std::int64_t> before = snapshot(s);
+  const Edge too_much[] = {make(s, 0, 2, Bound::le(big), 4),
+                           make(s, 2, 1, Bound::lt(-big), 5)};  // 2^59 more: past 2^60
+  for (bool batch : {false, true}) {
+    try {
+      batch ? s.add_batch(too_much) : s.add(too_much);
+      ADD_FAILURE() << "no RangeError";
+    } catch (const RangeError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "the bounds of the network sum past the exact range (2^60 millionths)");
+    }
+    EXPECT_EQ(snapshot(s), before);
+    EXPECT_EQ(s.edges().size(), 3u);
+  }
+  // The refused edges were not counted: an edge that fits still fits.
+  const Edge fits = make(s, 0, 2, Bound::le(big), 6);  // the total is now 3 * 2^58 + 2^56 + 2
+  EXPECT_TRUE(s.add(std::span(&fits, 1)));
+  // Infinite edges count nothing.
+  const Edge none = make(s, 1, 0, Bound::infinity(), 7);
+  for (int k = 0; k < 10; ++k) EXPECT_TRUE(s.add(std::span(&none, 1)));
+  // Removal gives the magnitude back: 2^59 more would not fit without it.
+  s.remove(1);
+  s.remove(2);
+  s.remove(6);
+  const Edge again[] = {make(s, 0, 1, Bound::le(big), 8), make(s, 1, 2, Bound::le(big), 9)};
+  EXPECT_TRUE(s.add(again));
+  // A single edge past the limit.
+  Stn t = with_points(2);
+  const Edge huge = make(t, 0, 1, Bound::le(std::int64_t{1} << 60), 1);
+  EXPECT_THROW(t.add(std::span(&huge, 1)), RangeError);
+  EXPECT_THROW(t.add_batch(std::span(&huge, 1)), RangeError);
+  EXPECT_EQ(t.distance(t.origin(), t.point(1)), Bound::infinity());
+  EXPECT_TRUE(t.edges().empty());
+}
+
+TEST(Stn, CopiesAreDeep) {
+  Stn s = with_points(3);
+  const Edge e = make(s, 0, 1, Bound::le(3), 1);
+  ASSERT_TRUE(s.add(std::span(&e, 1)));
+  Stn t = s;
+  const Edge f = make(t, 1, 2, Bound::lt(2), 2);
+  ASSERT_TRUE(t.add(std::span(&f, 1)));
+  EXPECT_EQ(t.distance(t.origin(), t.point(2)), Bound::lt(5));
+  EXPECT_EQ(s.distance(s.origin(), s.point(2)), Bound::infinity());
+  EXPECT_EQ(s.edges().size(), 1u);
+}
+
+}  // namespace
+}  // namespace araplus
