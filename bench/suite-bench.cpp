@@ -150,15 +150,19 @@ BENCHMARK(BM_Closure<true>)->Name("BM_ClosureFast")->Apply([](auto* b) { closure
 
 // --- The paper's scene --------------------------------------------------------
 
-// The reference's row: build, add all constraints, rigidity.
+// The reference's row: build, add all constraints, rigidity. The scene is
+// inconsistent by design (the observed fork and knife leave no room for the cup),
+// so the batch is rejected with its conflict; then every constraint is added in
+// turn, keeping those that hold, and the rigidity of that network is taken.
 void BM_SceneCheck(benchmark::State& state) {
   for (auto _ : state) {
     const Problem p = read_problem(kTableSettingScene, "table-setting.ara");
     Network net = p.network();
-    if (!net.add_all(p.constraints)) state.SkipWithError("inconsistent");
+    if (net.add_all(p.constraints)) state.SkipWithError("the scene should be inconsistent");
+    for (const Constraint& c : p.constraints) benchmark::DoNotOptimize(net.add(c));
     benchmark::DoNotOptimize(rigidity(net, Rigidity::pairwise));
   }
-  state.SetLabel("read, check, rigidity");
+  state.SetLabel("read, check, add in turn, rigidity");
 }
 BENCHMARK(BM_SceneCheck)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
@@ -167,9 +171,9 @@ void BM_SceneEndToEnd(benchmark::State& state) {
   for (auto _ : state) {
     const Problem p = read_problem(kTableSettingScene, "table-setting.ara");
     Network net = p.network();
-    const bool ok = static_cast<bool>(net.add_all(p.constraints));
-    benchmark::DoNotOptimize(ok);
+    if (net.add_all(p.constraints)) state.SkipWithError("the scene should be inconsistent");
     Recovery r = recommend_recovery(p);
+    if (r.search.outcome != Culprits::Outcome::recovered) state.SkipWithError("not recovered");
     benchmark::DoNotOptimize(r.solution.boxes.data());
   }
   state.SetLabel("read, check, recover, centred placement");

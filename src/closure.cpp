@@ -25,8 +25,9 @@ constexpr std::int64_t kZero = 1;  // Bound::zero().raw()
 constexpr std::int64_t kBig = std::int64_t{3} << 60;
 constexpr std::int64_t kThreshold = std::int64_t{3} << 59;
 
-constexpr int kB = 32;                 // tile side
-constexpr std::size_t kTiledMin = 64;  // smaller matrices use the direct loop
+constexpr int kB = 32;                  // tile side
+constexpr std::size_t kVectorMin = 32;  // smaller matrices use the plain loop
+constexpr std::size_t kTiledMin = 64;   // smaller ones the direct vectorised loop
 constexpr std::size_t kThreadMin = 256;
 
 // The raw sum of two finite raw bounds (strict when either is).
@@ -249,22 +250,31 @@ struct AlignedFree {
   void operator()(std::int64_t* p) const { ::operator delete[](p, std::align_val_t{64}); }
 };
 
-// The matrix as nb x nb tiles of kB x kB, padded with isolated points.
+// The matrix as nb x nb tiles of kB x kB, padded with isolated points. The
+// storage is kept per thread and reused, so that repeated closures of the same
+// size touch no fresh pages (page faults cost more than the copy itself).
 class Tiles {
  public:
   explicit Tiles(std::size_t n) : nb_((n + kB - 1) / kB) {
+    thread_local std::unique_ptr<std::int64_t[], AlignedFree> storage;
+    thread_local std::size_t capacity = 0;
     const std::size_t count = nb_ * nb_ * kB * kB;
-    data_.reset(static_cast<std::int64_t*>(
-        ::operator new[](count * sizeof(std::int64_t), std::align_val_t{64})));
+    if (count > capacity) {
+      storage.reset();
+      storage.reset(static_cast<std::int64_t*>(
+          ::operator new[](count * sizeof(std::int64_t), std::align_val_t{64})));
+      capacity = count;
+    }
+    data_ = storage.get();
   }
   std::size_t blocks() const { return nb_; }
   std::int64_t* tile(std::size_t ib, std::size_t jb) const {
-    return data_.get() + (ib * nb_ + jb) * kB * kB;
+    return data_ + (ib * nb_ + jb) * kB * kB;
   }
 
  private:
   std::size_t nb_;
-  std::unique_ptr<std::int64_t[], AlignedFree> data_;
+  std::int64_t* data_;
 };
 
 bool all_infinite(const std::int64_t* t) {
@@ -352,6 +362,7 @@ bool close_tiled(Tiles& t, unsigned threads) {
 }  // namespace
 
 bool close_matrix(std::int64_t* m, std::size_t n, std::size_t stride, ClosureOptions opt) {
+  if (n < kVectorMin) return close_matrix_plain(m, n, stride);  // a call per row costs more
   if (n < kTiledMin) return close_direct(m, n, stride);
   Tiles t(n);
   const std::size_t nb = t.blocks();

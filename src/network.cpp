@@ -215,7 +215,9 @@ AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
     }
     if (!s) {
       for (int b = 0; b < a; ++b) axes_[b].undo();
-      for (std::uint32_t tag : s.conflict()) result.conflict_.push_back(ConstraintId(tag));
+      for (std::uint32_t tag : irreducible(a, s.conflict(), edges[a])) {
+        result.conflict_.push_back(ConstraintId(tag));
+      }
       result.conflict_axis_ = a;
       return result;
     }
@@ -224,6 +226,38 @@ AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
     entries_.push_back(Entry{result.ids_[i], std::move(cs[i])});
   }
   return result;
+}
+
+std::vector<std::uint32_t> Network::irreducible(int axis, std::vector<std::uint32_t> conflict,
+                                                std::span<const Edge> added) const {
+  std::vector<Edge> pool(axes_[axis].edges().begin(), axes_[axis].edges().end());
+  pool.insert(pool.end(), added.begin(), added.end());
+  auto cycle_among = [&](const std::vector<std::uint32_t>& tags) {
+    std::vector<Edge> edges;
+    for (const Edge& e : pool) {
+      if (e.tag == Stn::kInternal || std::binary_search(tags.begin(), tags.end(), e.tag)) {
+        edges.push_back(e);
+      }
+    }
+    return Stn::negative_cycle(edges, axes_[axis].size());
+  };
+  // Deletion filter: a constraint whose removal leaves the rest consistent is
+  // needed, and stays needed in every inconsistent subset; any other one goes.
+  std::vector<std::uint32_t> needed;
+  for (;;) {
+    auto next = std::find_if(conflict.begin(), conflict.end(), [&](std::uint32_t t) {
+      return std::find(needed.begin(), needed.end(), t) == needed.end();
+    });
+    if (next == conflict.end()) return conflict;
+    std::vector<std::uint32_t> trial = conflict;
+    trial.erase(trial.begin() + (next - conflict.begin()));
+    std::vector<std::uint32_t> smaller = cycle_among(trial);
+    if (smaller.empty()) {
+      needed.push_back(*next);
+    } else {
+      conflict = std::move(smaller);
+    }
+  }
 }
 
 void Network::remove(ConstraintId id) {

@@ -10,6 +10,7 @@ function(araplus_test name)
 endfunction()
 
 araplus_test(relation)
+araplus_test(anchored)
 araplus_test(bound)
 araplus_test(stn)
 araplus_test(network)

@@ -51,11 +51,13 @@ TEST(Match, PaperSceneDoesNotAdhere) {
   const MatchResult r = match(k, obs);
   EXPECT_FALSE(r);
   EXPECT_EQ(r.axis, 0);
-  // The fork and the knife: 3 + 10..15 + 4..7 + 10..15 > 40 - 37.
+  // The fork and the knife: the gap 40 - 37 = 3 cannot hold 10 + (a cup of
+  // positive width) + 10. The conflict is irreducible, so the cup's Size (line 8)
+  // is not in it: the cup's positive length alone is enough.
   EXPECT_EQ(r.conflicting_observations, (std::vector<std::size_t>{0, 1}));
   std::vector<int> lines;
   for (ConstraintId id : r.conflicting_rules) lines.push_back(r.network.find(id)->source->line);
-  EXPECT_EQ(lines, (std::vector<int>{4, 5, 8}));
+  EXPECT_EQ(lines, (std::vector<int>{4, 5}));
   // The knowledge is untouched and the observations' objects exist, unconstrained.
   EXPECT_EQ(k.object_count(), 4u);
   EXPECT_EQ(r.network.object_count(), 7u);

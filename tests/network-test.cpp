@@ -81,6 +81,13 @@ std::vector<std::int64_t> snapshot(const Network& n) {
   return out;
 }
 
+// `O3`; appended, since `"O" + std::string` trips GCC 12's -Wrestrict.
+std::string object_name(int k) {
+  std::string s(1, 'O');
+  s += std::to_string(k);
+  return s;
+}
+
 // --- The oracle: relations of concrete intervals ------------------------------
 
 struct Interval {
@@ -479,12 +486,13 @@ TEST(Network, RejectionIsTransactionalAcrossAxes) {
     EXPECT_EQ(n.find(r.ids()[0]), nullptr);
     // Later additions behave as if the rejected one had never been tried.
     Network clean;
-    const ObjectId ca = clean.add_object("A"), cb = clean.add_object("B");
+    clean.add_object("A");
+    clean.add_object("B");
     for (const auto& e : n.constraints()) ASSERT_TRUE(clean.add(e.constraint));
-    (void)ca, (void)cb;
     for (Network* m : {&n, &clean}) {
-      ASSERT_TRUE(m->add(box(a, b, {ax(Atom::b), kAny})) || axis == 0);
-      ASSERT_TRUE(m->add(box(a, b, {kAny, ax(Atom::b)})) || axis == 1);
+      // `b` holds only on the axis where A is not after B.
+      EXPECT_EQ(static_cast<bool>(m->add(box(a, b, {ax(Atom::b), kAny}))), axis != 0);
+      EXPECT_EQ(static_cast<bool>(m->add(box(a, b, {kAny, ax(Atom::b)}))), axis != 1);
     }
     EXPECT_EQ(snapshot(n), snapshot(clean));
   }
@@ -511,8 +519,8 @@ TEST(Network, RandomRejectionsLeaveNoTrace) {
     Network tried(dims), clean(dims);
     std::vector<ObjectId> objects;
     for (int k = 0; k < 4; ++k) {
-      objects.push_back(tried.add_object("O" + std::to_string(k)));
-      clean.add_object("O" + std::to_string(k));
+      objects.push_back(tried.add_object(object_name(k)));
+      clean.add_object(object_name(k));
     }
     for (int step = 0; step < 12; ++step) {
       const ObjectId o = objects[rng() % objects.size()], p = objects[rng() % objects.size()];
@@ -591,7 +599,7 @@ TEST(Network, Remove) {
   for (int round = 0; round < 100; ++round) {
     Network n;
     std::vector<ObjectId> o;
-    for (int k = 0; k < 3; ++k) o.push_back(n.add_object("O" + std::to_string(k)));
+    for (int k = 0; k < 3; ++k) o.push_back(n.add_object(object_name(k)));
     const std::vector<Constraint> pool{
         box(o[0], o[1], {ax(Atom::b, {closed(1, 3)}), ax(Atom::o)}),
         box(o[1], o[2], {ax(Relation(Atom::m) | Relation(Atom::o)), kAny}),
@@ -614,7 +622,7 @@ TEST(Network, Remove) {
     n.remove(gone);
     EXPECT_EQ(n.find(gone), nullptr);
     Network fresh;
-    for (int k = 0; k < 3; ++k) fresh.add_object("O" + std::to_string(k));
+    for (int k = 0; k < 3; ++k) fresh.add_object(object_name(k));
     for (const auto& e : n.constraints()) ASSERT_TRUE(fresh.add(e.constraint));
     ASSERT_EQ(snapshot(n), snapshot(fresh)) << "round " << round;
     EXPECT_THROW_MSG(n.remove(gone), InvalidConstraint,
@@ -782,6 +790,52 @@ TEST(Network, MetricIsTaggedInternalAndChangesNothing) {
   EXPECT_TRUE(edges[1].empty());
   EXPECT_TRUE(edges[2].empty());
   EXPECT_EQ(snapshot(n), before);
+}
+
+// A conflict is irreducible: its constraints are inconsistent together (in a
+// fresh network), and dropping any one of them leaves a consistent rest.
+TEST(Network, ConflictsAreIrreducible) {
+  int inconsistent = 0;
+  for (unsigned seed = 0; seed < 400; ++seed) {
+    std::mt19937 rng(seed);
+    const int n = 3 + static_cast<int>(rng() % 4);
+    Network net(1);
+    for (int k = 0; k < n; ++k) net.add_object(object_name(k));
+    std::vector<Constraint> cs;
+    const Atom atoms[] = {Atom::b, Atom::m, Atom::o, Atom::d, Atom::s, Atom::f, Atom::eq};
+    for (int k = 0; k < 2 * n; ++k) {
+      const ObjectId a = net.object(rng() % n), b = net.object(rng() % n);
+      if (rng() % 3 == 0) {
+        const std::int64_t v = static_cast<std::int64_t>(rng() % 10);
+        cs.push_back(at(a, {closed(v, v + 2)}, {at_least(v + 1)}));
+      } else if (rng() % 2 == 0) {
+        cs.push_back(box(a, b, {ax(Relation(atoms[rng() % 7]))}));
+      } else {
+        cs.push_back(size(a, {closed(1 + rng() % 3, 4 + rng() % 3)}));
+      }
+    }
+    Network trial = net;
+    const AddResult r = trial.add_all(cs);
+    if (r) continue;
+    ++inconsistent;
+    std::vector<Constraint> conflict;
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      if (std::binary_search(r.conflict().begin(), r.conflict().end(), r.ids()[i])) {
+        conflict.push_back(cs[i]);
+      }
+    }
+    ASSERT_FALSE(conflict.empty());
+    Network together = net;
+    EXPECT_FALSE(together.add_all(conflict)) << "seed " << seed;
+    for (std::size_t drop = 0; drop < conflict.size(); ++drop) {
+      std::vector<Constraint> rest = conflict;
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(drop));
+      Network fresh = net;
+      EXPECT_TRUE(fresh.add_all(rest))
+          << "seed " << seed << ": constraint " << drop << " of the conflict is not needed";
+    }
+  }
+  EXPECT_GT(inconsistent, 100);
 }
 
 }  // namespace

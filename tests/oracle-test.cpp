@@ -458,7 +458,7 @@ z3::context& z3ctx() {
 // asserted under its own indicator, so that any subset can be decided.
 class Oracle {
  public:
-  Oracle(const Case& k)
+  explicit Oracle(const Case& k)
       : k_(k), solver_(z3ctx(), z3::solver::simple()), points_(z3ctx()), indicators_(z3ctx()) {
     z3::context& c = z3ctx();
     z3::params no_model(c);  // only the answers are wanted
@@ -802,6 +802,7 @@ TEST(Oracle, RandomNetworksAgreeWithZ3) {
   std::map<int, int> by_dims;
   std::set<std::uint16_t> relations_used;
   int bounded_atoms = 0;
+  std::map<std::string, int> slot_shapes;  // of the bound slots of bounded atoms
   auto fail = [&](const Case& k, const std::string& what) {
     ++failures;
     const std::vector<int> small = minimise(k);
@@ -819,6 +820,21 @@ TEST(Oracle, RandomNetworksAgreeWithZ3) {
         for (int a = 0; a < k.dims; ++a) {
           relations_used.insert(r->axes[a].relation.bits());
           bounded_atoms += r->axes[a].bounded;
+          if (!r->axes[a].bounded) continue;
+          const AtomSpec& atom = spec(r->axes[a].relation.atom());
+          for (std::size_t g = 0; g < atom.slots.size(); ++g) {
+            const Range& range = r->axes[a].slots[g];
+            const Limit& lo = range.lo;
+            const Limit& hi = range.hi;
+            if (lo.infinite || hi.infinite) ++slot_shapes["infinite"];
+            if (!lo.infinite && !hi.infinite) {
+              ++slot_shapes[lo.open && hi.open     ? "open"
+                            : !lo.open && !hi.open ? "closed"
+                                                   : "half-open"];
+              if (lo.value == hi.value) ++slot_shapes["equal ends"];
+            }
+            if (range.contains(0) && !(lo.infinite && hi.infinite)) ++slot_shapes["zero gap"];
+          }
         }
       }
     }
@@ -969,6 +985,9 @@ TEST(Oracle, RandomNetworksAgreeWithZ3) {
             << " inconsistent; one by one " << accepted_adds << " accepted, " << rejected_adds
             << " rejected; " << relations_used.size() << " distinct relations, " << bounded_atoms
             << " bounded atoms; " << queries << " z3 queries\n";
+  std::cout << "[ oracle   ] bound slots:";
+  for (const auto& [shape, count] : slot_shapes) std::cout << " " << count << " " << shape << ",";
+  std::cout << "\n";
   RecordProperty("consistent", consistent);
   RecordProperty("inconsistent", inconsistent);
   EXPECT_EQ(failures, 0);
@@ -977,6 +996,10 @@ TEST(Oracle, RandomNetworksAgreeWithZ3) {
   EXPECT_GE(4 * inconsistent, total) << "too few inconsistent networks";
   if (cases >= 1000) {
     EXPECT_EQ(relations_used.size(), 82u) << "not every convex relation occurred";
+    for (const char* shape :
+         {"open", "closed", "half-open", "infinite", "equal ends", "zero gap"}) {
+      EXPECT_GE(slot_shapes[shape], 50) << "too few bound slots " << shape;
+    }
   }
 }
 

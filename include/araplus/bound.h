@@ -29,8 +29,9 @@ inline constexpr Fixed kScale = 1'000'000;
 inline constexpr int kDecimals = 6;
 inline constexpr Fixed kMaxMagnitude = 1'000'000'000 * kScale;
 
-/// `value` units as a Fixed. Throws RangeError when it is not a multiple of 1e-6
-/// within the range.
+/// `value` units as a Fixed, rounded to the nearest millionth (a double rarely
+/// holds a decimal exactly). Throws RangeError for NaN, infinities and values
+/// beyond `kMaxMagnitude`.
 Fixed fixed_from_double(double value);
 constexpr Fixed fixed_from_int(std::int64_t units) { return units * kScale; }
 constexpr double to_double(Fixed f) { return static_cast<double>(f) / kScale; }

@@ -28,7 +28,9 @@ struct ClosureOptions {
 ///
 /// Cache-blocked (32 x 32 tiles in a padded copy), vectorised for the best of
 /// x86-64-v4 (AVX-512), v3 (AVX2) and the baseline that the processor runs,
-/// chosen once at run time, and threaded by tile rows for large matrices.
+/// chosen once at run time, and threaded by tile rows for large matrices (n >= 256
+/// with `threads == 0`). The padded copy is kept per calling thread and reused
+/// (about 8 (n + 31)^2 bytes, freed when the thread ends).
 bool close_matrix(std::int64_t* m, std::size_t n, std::size_t stride, ClosureOptions opt = {});
 
 /// The plain triple loop (k, i, j), skipping infinite entries, with a negative

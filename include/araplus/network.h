@@ -21,8 +21,8 @@ enum class Side : std::uint8_t { start, end };
 
 /// The outcome of adding constraints: the ids the network gave them, in order
 /// (also when rejected, so a conflict can be traced back to the input), and on
-/// rejection the ids of an inconsistent subset: the constraints whose edges form
-/// one negative cycle, sorted.
+/// rejection the ids of an irreducible inconsistent subset: the constraints
+/// cannot all hold, and without any one of them the rest can. Sorted.
 class AddResult {
  public:
   explicit operator bool() const { return conflict_.empty(); }
@@ -113,6 +113,10 @@ class Network {
                  std::array<std::vector<Edge>, kMaxDimensions>& out) const;
   Edge edge(PointId from, PointId to, Bound b, std::uint32_t tag) const;
   AddResult commit(std::vector<Constraint> cs, bool batch);
+  // Shrinks the tags of a negative cycle on `axis` (among the kept edges and
+  // `added`) to an irreducible inconsistent set: without any one, the rest holds.
+  std::vector<std::uint32_t> irreducible(int axis, std::vector<std::uint32_t> conflict,
+                                         std::span<const Edge> added) const;
 
   int dimensions_;
   Fixed grid_;

@@ -72,12 +72,14 @@ struct Culprits {
 /// How: the network of every constraint but the candidates' `At`s is closed once;
 /// a depth-first search over the candidates, in name order, decides for each
 /// whether it is kept (its `At`s added incrementally, O(D N^2), to the network
-/// of the decisions so far) or dropped (the network is copied). Every rejected
-/// add names a conflict: a set of candidates that cannot all be kept. A branch
-/// is cut as soon as the candidates it may still drop cannot hit every known
-/// conflict (a set of pairwise disjoint unhit conflicts larger than the drops
-/// left), so most subsets are never closed. The result is exactly that of
-/// `find_culprits_reference`.
+/// of the decisions so far) or dropped (that network copied; k + 1 copies live at
+/// once); once no drop is left, the remaining `At`s are added in one go. Every
+/// rejected add names a conflict: a set of candidates that cannot all be kept.
+/// A branch is cut as soon as the drops it has left cannot hit every known
+/// conflict (more pairwise disjoint unhit conflicts than drops left; with at most
+/// four drops left, an exact hitting-set test), so most subsets are never closed.
+/// The result is exactly that of `find_culprits_reference`, rigidities bit for bit
+/// (both come from the same unique closure).
 ///
 /// Throws InvalidConstraint for a malformed constraint, RangeError when the
 /// bounds leave the exact range; nothing else.

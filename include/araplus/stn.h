@@ -86,8 +86,9 @@ class Stn {
   /// Adds the edges and recloses the whole matrix (Floyd-Warshall, O(N^3)); for
   /// large batches. All or nothing, like `add`.
   Status add_batch(std::span<const Edge> edges);
-  /// Reverts the last successful `add` or `add_batch`. Valid until the next change;
-  /// lets a caller make one change across several Stns atomic.
+  /// Reverts the last `add` or `add_batch`, when it succeeded and nothing else was
+  /// tried since (a failed addition has nothing to revert, and discards the earlier
+  /// undo). Lets a caller make one change across several Stns atomic.
   void undo();
   /// Removes every edge with this tag and recloses from scratch (O(N^3)).
   void remove(std::uint32_t tag);

@@ -1,0 +1,74 @@
+// AnchoredStn against the Stn itself: the same origin edges added to both give
+// the same answers and the same distance between every pair of points.
+#include "araplus/anchored.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace araplus;
+
+namespace {
+
+Bound random_bound(std::mt19937& rng, int lo, int hi) {
+  std::uniform_int_distribution<int> value(lo, hi);
+  return Bound::of(fixed_from_int(value(rng)), rng() % 2 == 0);
+}
+
+}  // namespace
+
+TEST(AnchoredStn, AgreesWithIncrementalStnOnRandomOriginEdges) {
+  int rejected = 0, accepted = 0;
+  for (unsigned seed = 0; seed < 300; ++seed) {
+    std::mt19937 rng(seed);
+    const int n = 2 + static_cast<int>(rng() % 8);
+    Stn base;
+    for (int i = 0; i < n; ++i) base.add_point();
+    // A consistent base: random edges between non-origin points, rejected ones skipped.
+    for (int k = 0; k < 3 * n; ++k) {
+      const PointId a = base.point(1 + rng() % n), b = base.point(1 + rng() % n);
+      const Edge e{a, b, random_bound(rng, -3, 8), static_cast<std::uint32_t>(k)};
+      base.add(std::span(&e, 1));
+    }
+    Stn full = base;
+    AnchoredStn anchored(base);
+    for (int k = 0; k < 2 * n; ++k) {
+      const PointId p = base.point(1 + rng() % n);
+      const bool into = rng() % 2 == 0;
+      const Edge e = into ? Edge{p, base.origin(), random_bound(rng, -10, 4), 100u}
+                          : Edge{base.origin(), p, random_bound(rng, -4, 10), 100u};
+      const bool ok = anchored.add(e);
+      ASSERT_EQ(ok, bool(full.add(std::span(&e, 1)))) << "seed " << seed;
+      ok ? ++accepted : ++rejected;
+      for (std::size_t i = 0; i < base.size(); ++i) {
+        for (std::size_t j = 0; j < base.size(); ++j) {
+          ASSERT_EQ(anchored.distance(base.point(i), base.point(j)),
+                    full.distance(base.point(i), base.point(j)))
+              << "seed " << seed << " pair " << i << "," << j;
+        }
+        ASSERT_EQ(anchored.range(base.point(i)), full.range(base.point(i)));
+      }
+    }
+  }
+  // Both outcomes must be exercised for the comparison to mean anything.
+  EXPECT_GT(accepted, 500);
+  EXPECT_GT(rejected, 200);
+}
+
+TEST(AnchoredStn, BatchIsAllOrNothing) {
+  Stn base;
+  const PointId a = base.add_point(), b = base.add_point();
+  const Edge gap{a, b, Bound::le(fixed_from_int(-2)), 0};  // x_b - x_a <= -2
+  ASSERT_TRUE(base.add(std::span(&gap, 1)));
+  AnchoredStn s(base);
+  const std::array<Edge, 3> edges{Edge{base.origin(), a, Bound::le(fixed_from_int(5)), 1},
+                                  Edge{a, base.origin(), Bound::le(fixed_from_int(-5)), 1},
+                                  Edge{b, base.origin(), Bound::lt(fixed_from_int(-3)), 2}};
+  // x_a = 5 forces x_b <= 3, so x_b > 3 is impossible: nothing may be kept.
+  EXPECT_FALSE(s.add(edges));
+  EXPECT_EQ(s.range(a), Range::all());
+  EXPECT_EQ(s.range(b), Range::all());
+  EXPECT_TRUE(s.add(std::span(edges).first(2)));
+  EXPECT_EQ(s.range(a), Range::point(fixed_from_int(5)));
+  EXPECT_EQ(s.range(b).hi, Limit::closed(fixed_from_int(3)));
+}
