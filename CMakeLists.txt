@@ -42,7 +42,7 @@ target_compile_features(araplus PUBLIC cxx_std_20)
 target_compile_options(araplus PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(ara tools/ara/main.cpp tools/ara/json.cpp tools/ara/commands.cpp tools/ara/report.cpp tools/ara/solve.cpp
-  tools/ara/recover.cpp)
+  tools/ara/recover.cpp tools/ara/render.cpp)
 target_compile_options(ara PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(ara PRIVATE araplus::araplus)
 

@@ -26,6 +26,13 @@ std::string num(double v) {
   return s == "-0" ? "0" : s;
 }
 
+// Full precision, for the transform readers recompute coordinates with.
+std::string exact_num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -140,6 +147,11 @@ class Svg {
     }
     return nullptr;
   }
+  bool moving(ObjectId o) const {
+    return std::any_of(d_.moves.begin(), d_.moves.end(),
+                       [&](const Drawing::Move& m) { return m.object == o; });
+  }
+
   // Fixed objects (the table) and what the scene unifies with them (the
   // knowledge's Table, same box) are drawn as the background they are.
   bool background(ObjectId o) const {
@@ -225,7 +237,10 @@ class Svg {
       left += v.width + kMarginLeft + kGap;
       tallest = std::max(tallest, v.height);
     }
-    width_ = std::max(left - kGap, 480.0);
+    // Wide enough for the title and the legend, at about 7.5 pixels a character.
+    std::size_t text = d_.title.size() + 6;
+    for (const std::string& line : legend_lines()) text = std::max(text, line.size());
+    width_ = std::max({left - kGap, 480.0, kMarginLeft + 7.5 * static_cast<double>(text)});
     key_top_ = kMarginTop + tallest + kMarginBottom;
     legend_top_ = key_top_ + kLine * key_rows(width_) + 8;
     height_ = legend_top_ + kLine * static_cast<double>(legend_lines().size()) + 16;
@@ -256,8 +271,14 @@ class Svg {
   }
 
   std::string view(const View& v) {
+    // The view transform, for readers of the picture: pixel x = left + (x - x0) * scale,
+    // pixel y = bottom - (y - y0) * scale.
     std::string s = "<g class=\"view\" data-axes=\"" + std::string(1, axis_name(v.ax)) +
-                    (v.ay >= 0 ? std::string(1, axis_name(v.ay)) : std::string()) + "\">\n";
+                    (v.ay >= 0 ? std::string(1, axis_name(v.ay)) : std::string()) +
+                    "\" data-scale=\"" + exact_num(v.scale) + "\" data-left=\"" +
+                    exact_num(v.left) + "\" data-bottom=\"" + exact_num(v.top + v.height) +
+                    "\" data-x0=\"" + exact_num(v.ex->lo) + "\" data-y0=\"" + exact_num(v.ey->lo) +
+                    "\">\n";
     s += "<rect class=\"frame\" x=\"" + num(v.left) + "\" y=\"" + num(v.top) + "\" width=\"" +
          num(v.width) + "\" height=\"" + num(v.height) + "\" fill=\"none\" stroke=\"#bdbdbd\"/>\n";
     std::vector<bool> involved(p_.names.size(), false);
@@ -288,9 +309,7 @@ class Svg {
         const double x0 = at(o, v.ax, Side::start), x1 = at(o, v.ax, Side::end);
         auto [y0, y1] = v.ay >= 0 ? std::pair{at(o, v.ay, Side::start), at(o, v.ay, Side::end)}
                                   : yspan(v, i, 0, 0);
-        const bool moving = std::any_of(d_.moves.begin(), d_.moves.end(),
-                                        [&](const Drawing::Move& m) { return m.object == o; });
-        if (moving) continue;  // drawn with the recovery
+        if (moving(o)) continue;  // drawn with the recovery
         if (background(o)) {
           fixed += rect(v, x0, x1, y0, y1, "object fixed", name,
                         "fill=\"#f0f0f0\" stroke=\"#969696\" stroke-width=\"1.5\"");
@@ -327,6 +346,7 @@ class Svg {
           rect(v, ex.clip(exr.lo, false), ex.clip(exr.hi, true), ey0, ey1, "region upper", name,
                "fill=\"#fdae6b\" fill-opacity=\"0.55\" stroke=\"#a63603\" stroke-width=\"0.8\" "
                "stroke-dasharray=\"2,2\"");
+      if (moving(o)) continue;  // its new place is drawn with the recovery
       if (d_.placement) {
         const Box& b = d_.placement->boxes[i];
         const double x0 = to_double(b.start[v.ax]), x1 = to_double(b.end[v.ax]);
@@ -363,10 +383,21 @@ class Svg {
                "\" stroke=\"#b2182b\" stroke-width=\"2\" marker-end=\"url(#arrow)\"/>\n";
       label(tx0, tx1, ty0, ty1, name + " (moved)");
     }
+    // Labels go inside a box tall enough, else above it; one that would cover an
+    // earlier label moves up a line until it is clear.
+    std::vector<std::array<double, 4>> taken;  // x0, x1, y0, y1 in pixels
     for (const auto& [box, text] : label_at) {
       const double cx = v.px((box[0] + box[1]) / 2);
       double cy = v.ay >= 0 ? v.py(box[3]) - 5 : v.top + box[2] * kRow + kRow / 2 + 4;
       if (v.ay >= 0 && v.py(box[2]) - v.py(box[3]) > 30) cy = (v.py(box[2]) + v.py(box[3])) / 2 + 4;
+      const double half = 3.4 * static_cast<double>(text.size()) + 3;
+      auto clash = [&](double y) {
+        return std::any_of(taken.begin(), taken.end(), [&](const std::array<double, 4>& t) {
+          return cx - half < t[1] && cx + half > t[0] && y - 12 < t[3] && y + 2 > t[2];
+        });
+      };
+      for (int tries = 0; tries < 8 && clash(cy); ++tries) cy -= 14;
+      taken.push_back({cx - half, cx + half, cy - 12, cy + 2});
       labels += "<text class=\"label\" x=\"" + num(cx) + "\" y=\"" + num(cy) +
                 "\" font-size=\"12\" text-anchor=\"middle\" fill=\"#111\" stroke=\"white\" "
                 "stroke-width=\"3\" paint-order=\"stroke\">" +

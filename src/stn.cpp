@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "araplus/stn.h"
 
-#include "araplus/closure.h"
-
 #include <algorithm>
 #include <cassert>
 #include <cstring>
+
+#include "araplus/closure.h"
 
 namespace araplus {
 namespace {

@@ -803,16 +803,21 @@ TEST(Oracle, RandomNetworksAgreeWithZ3) {
   std::set<std::uint16_t> relations_used;
   int bounded_atoms = 0;
   std::map<std::string, int> slot_shapes;  // of the bound slots of bounded atoms
+  int t = 0;  // the network's number, to reproduce it with ARAPLUS_ORACLE_CASES=t+1
   auto fail = [&](const Case& k, const std::string& what) {
     ++failures;
-    const std::vector<int> small = minimise(k);
-    ADD_FAILURE() << what << "\nnetwork:\n"
-                  << text_of(k, all_of(k)) << "minimised (add_all disagrees with z3: "
-                  << (small.size() < k.cs.size() ? disagreement(k, small) : "no") << "):\n"
-                  << text_of(k, small);
+    std::ostringstream out;
+    out << "network #" << t << ": " << what << "\n" << text_of(k, all_of(k));
+    if (!disagreement(k, all_of(k)).empty()) {
+      const std::vector<int> small = minimise(k);
+      out << "minimised, where add_all still disagrees with z3 (" << disagreement(k, small)
+          << "):\n"
+          << text_of(k, small);
+    }
+    ADD_FAILURE() << out.str();
   };
 
-  for (int t = 0; t < cases && failures < 5; ++t) {
+  for (t = 0; t < cases && failures < 5; ++t) {
     const Case k = random_case(rng, ids);
     ++by_dims[k.dims];
     for (const Constraint& c : k.cs) {
@@ -986,7 +991,11 @@ TEST(Oracle, RandomNetworksAgreeWithZ3) {
             << " rejected; " << relations_used.size() << " distinct relations, " << bounded_atoms
             << " bounded atoms; " << queries << " z3 queries\n";
   std::cout << "[ oracle   ] bound slots:";
-  for (const auto& [shape, count] : slot_shapes) std::cout << " " << count << " " << shape << ",";
+  const char* separator = " ";
+  for (const auto& [shape, count] : slot_shapes) {
+    std::cout << separator << count << " " << shape;
+    separator = ", ";
+  }
   std::cout << "\n";
   RecordProperty("consistent", consistent);
   RecordProperty("inconsistent", inconsistent);

@@ -7,6 +7,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "araplus/recover.h"
+
 namespace ara {
 
 /// Every option of every command; each command reads the ones it takes.
@@ -33,5 +35,10 @@ int describe(const Options& o, std::ostream& out);
 /// (tools/ara/recover.cpp). 0 when recovered or already consistent, 1 when no
 /// recovery exists.
 int recover(const Options& o, std::ostream& out);
+/// The search options of `recover` and `render --recover` (--rigidity, --grid).
+araplus::RecoverOptions recover_options(const Options& o);
+/// `ara render FILE -o OUT.svg [--solve|--recover] [--png]` (tools/ara/render.cpp):
+/// 0 when consistent or recovered, 1 otherwise.
+int render(const Options& o, std::ostream& out);
 
 }  // namespace ara

@@ -13,10 +13,8 @@ namespace {
 using Command = int (*)(const ara::Options&, std::ostream&);
 
 const std::map<std::string, Command> kCommands = {
-    {"check", ara::check},
-    {"solve", ara::solve},
-    {"describe", ara::describe},
-    {"recover", ara::recover},
+    {"check", ara::check},     {"solve", ara::solve},   {"describe", ara::describe},
+    {"recover", ara::recover}, {"render", ara::render},
 };
 
 constexpr const char* kUsage =
@@ -31,6 +29,9 @@ constexpr const char* kUsage =
     "                          which observed objects to move (culprit At constraints), each\n"
     "                          candidate's rigidity, and where to put them; --grid G reads\n"
     "                          strict x < y as x + G <= y\n"
+    "  render FILE -o OUT.svg [--solve|--recover] [--png]\n"
+    "                          a picture: objects, admissible regions, the centred placement\n"
+    "                          (--solve) or the recovery (--recover); --png also writes OUT.png\n"
     "exit status: 0 yes (consistent, solved, recovered), 1 no, 2 bad input or usage\n";
 
 int usage(const std::string& why) {

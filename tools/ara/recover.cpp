@@ -15,7 +15,6 @@
 #include "json.h"
 
 namespace ara {
-namespace {
 
 using namespace araplus;
 
@@ -31,6 +30,8 @@ RecoverOptions recover_options(const Options& o) {
   }
   return r;
 }
+
+namespace {
 
 std::string list(const Problem& p, std::span<const ObjectId> objects) {
   std::string s;

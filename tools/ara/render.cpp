@@ -6,10 +6,13 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
+#include <optional>
 #include <ostream>
 
 #include "araplus/reader.h"
+#include "araplus/recover.h"
 #include "araplus/solve.h"
 #include "commands.h"
 
@@ -19,6 +22,12 @@ namespace ara {
 namespace {
 
 using namespace araplus;
+
+std::string format_rigidity(double r) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6f", r);
+  return buf;
+}
 
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -50,21 +59,47 @@ int render(const Options& o, std::ostream& out) {
   if (o.output.empty()) throw Error("render needs -o OUT.svg");
   if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
   const Problem p = read_problem_file(o.file);
-  Network net = p.network();
-  const AddResult r = net.add_all(p.constraints);
   Drawing d;
   d.problem = &p;
+  int status = 0;
+  Network net = p.network();
   Solution placement;
-  int status = r ? 0 : 1;
+  std::optional<Recovery> recovery;
+  const AddResult r = net.add_all(p.constraints);
   if (r) {
     d.network = &net;
     d.title = o.file + ": consistent";
-    if (o.solve) {
+    if (o.solve || o.recover) {
       placement = solve(net, Method::centered);
       d.placement = &placement;
-      d.title += ", centred placement";
+      d.title += o.recover ? ", nothing to recover; centred placement" : ", centred placement";
+    }
+  } else if (o.recover) {
+    recovery = recommend_recovery(p, recover_options(o));
+    const Culprits& c = recovery->search;
+    if (c.outcome == Culprits::Outcome::recovered) {
+      d.network = &recovery->repaired;
+      d.placement = &recovery->solution;
+      std::string names, rigidities;
+      for (ObjectId id : c.culprits()) names += (names.empty() ? "" : ", ") + p.names[id.index()];
+      for (const Candidate& k : c.candidates) {
+        std::string set;
+        for (ObjectId id : k.remove) set += (set.empty() ? "" : "+") + p.names[id.index()];
+        rigidities += (rigidities.empty() ? "" : ", ") + set + " " + format_rigidity(k.rigidity);
+      }
+      d.title = o.file + ": inconsistent; recovered by moving " + names;
+      d.legend.push_back("Culprits: " + names + " (least rigidity " +
+                         format_rigidity(c.candidates[c.chosen].rigidity) + ")");
+      d.legend.push_back("Candidate sets and the rigidity of the network without them: " +
+                         rigidities);
+      for (const Move& m : recovery->moves) d.moves.push_back({m.object, m.from, m.to});
+    } else {
+      status = 1;
+      d.title = o.file + ": inconsistent, and no recovery exists";
+      d.conflict = c.conflict;
     }
   } else {
+    status = 1;
     d.title = o.file + ": inconsistent";
     for (std::size_t i = 0; i < p.constraints.size(); ++i) {
       if (std::binary_search(r.conflict().begin(), r.conflict().end(), r.ids()[i]))
