@@ -215,10 +215,11 @@ AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
     }
     if (!s) {
       for (int b = 0; b < a; ++b) axes_[b].undo();
-      for (std::uint32_t tag : irreducible(a, s.conflict(), edges[a])) {
+      int axis = a;  // the shrunk conflict's cycle may lie on another axis
+      for (std::uint32_t tag : irreducible(axis, s.conflict(), edges)) {
         result.conflict_.push_back(ConstraintId(tag));
       }
-      result.conflict_axis_ = a;
+      result.conflict_axis_ = axis;
       return result;
     }
   }
@@ -228,18 +229,28 @@ AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
   return result;
 }
 
-std::vector<std::uint32_t> Network::irreducible(int axis, std::vector<std::uint32_t> conflict,
-                                                std::span<const Edge> added) const {
-  std::vector<Edge> pool(axes_[axis].edges().begin(), axes_[axis].edges().end());
-  pool.insert(pool.end(), added.begin(), added.end());
+std::vector<std::uint32_t> Network::irreducible(
+    int& axis, std::vector<std::uint32_t> conflict,
+    const std::array<std::vector<Edge>, kMaxDimensions>& added) const {
+  // A negative cycle among the edges of `tags` on any axis (a constraint's other
+  // axes can make a subset inconsistent too); sets `axis` when it finds one.
   auto cycle_among = [&](const std::vector<std::uint32_t>& tags) {
-    std::vector<Edge> edges;
-    for (const Edge& e : pool) {
-      if (e.tag == Stn::kInternal || std::binary_search(tags.begin(), tags.end(), e.tag)) {
-        edges.push_back(e);
+    for (int b = 0; b < dimensions_; ++b) {
+      std::vector<Edge> edges;
+      for (const std::span<const Edge> pool : {axes_[b].edges(), std::span<const Edge>(added[b])}) {
+        for (const Edge& e : pool) {
+          if (e.tag == Stn::kInternal || std::binary_search(tags.begin(), tags.end(), e.tag)) {
+            edges.push_back(e);
+          }
+        }
+      }
+      std::vector<std::uint32_t> cycle = Stn::negative_cycle(edges, axes_[b].size());
+      if (!cycle.empty()) {
+        axis = b;
+        return cycle;
       }
     }
-    return Stn::negative_cycle(edges, axes_[axis].size());
+    return std::vector<std::uint32_t>{};
   };
   // Deletion filter: a constraint whose removal leaves the rest consistent is
   // needed, and stays needed in every inconsistent subset; any other one goes.

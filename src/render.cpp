@@ -107,6 +107,8 @@ class Svg {
     std::string body;
     for (const View& v : views_) body += view(v);
     body += legend();
+    width_ = std::ceil(width_);  // whole pixels, so a PNG has the same size
+    height_ = std::ceil(height_);
     std::string head = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width_) +
                        "\" height=\"" + num(height_) + "\" viewBox=\"0 0 " + num(width_) + " " +
                        num(height_) + "\" font-family=\"DejaVu Sans, Arial, sans-serif\">\n";

@@ -53,3 +53,6 @@ target_link_libraries(recover-test PRIVATE ${Z3_LIBRARY})
 target_compile_definitions(recover-test PRIVATE ARAPLUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME cli-recover
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_recover_test.py --ara $<TARGET_FILE:ara>)
+
+add_test(NAME cli-render
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.py --ara $<TARGET_FILE:ara>)

@@ -700,6 +700,31 @@ std::vector<int> indices_of(const std::vector<ConstraintId>& conflict,
   return out;
 }
 
+// Empty when `conflict` (ids, mapped to constraint indices by `index_of_id`) is
+// what AddResult promises: sorted, known ids of constraints that cannot all hold
+// while, without any one of them, the rest can.
+std::string judge_conflict(const Case& k, Oracle& z, const std::vector<ConstraintId>& conflict,
+                           const std::map<std::uint32_t, int>& index_of_id) {
+  bool unknown = false;
+  const std::vector<int> which = indices_of(conflict, index_of_id, &unknown);
+  if (unknown) return "the conflict names an id that is not in the network";
+  if (which.empty()) return "the conflict is empty";
+  if (!std::is_sorted(conflict.begin(), conflict.end()) ||
+      std::adjacent_find(conflict.begin(), conflict.end()) != conflict.end()) {
+    return "the conflict's ids are not sorted and distinct";
+  }
+  if (z.sat(which)) return "the conflict is consistent in z3:\n" + text_of(k, which);
+  for (std::size_t i = 0; i < which.size(); ++i) {
+    std::vector<int> rest = which;
+    rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+    if (!z.sat(rest)) {
+      return "the conflict is not irreducible: without [" + std::to_string(which[i]) +
+             "] it is still inconsistent in z3:\n" + text_of(k, which);
+    }
+  }
+  return "";
+}
+
 // Empty when the library's `add_all` of `which` agrees with z3 on the answer and
 // on every range; otherwise the first disagreement.
 std::string disagreement(const Case& k, const std::vector<int>& which) {
@@ -868,10 +893,9 @@ TEST(Oracle, RandomNetworksAgreeWithZ3) {
         continue;
       }
     } else {
-      bool unknown = false;
-      const std::vector<int> conflict = indices_of(all.conflict(), index_of_id, &unknown);
-      if (unknown || conflict.empty() || z.sat(conflict)) {
-        fail(k, "the conflict of add_all is not an inconsistent subset:\n" + text_of(k, conflict));
+      const std::string why = judge_conflict(k, z, all.conflict(), index_of_id);
+      if (!why.empty()) {
+        fail(k, "add_all: " + why);
         continue;
       }
       if (state(whole) != empty_state || !whole.constraints().empty()) {
@@ -900,10 +924,9 @@ TEST(Oracle, RandomNetworksAgreeWithZ3) {
       for (std::size_t i = 0; i < again.ids().size(); ++i) {
         shuffled_index[again.ids()[i].value()] = order[i];
       }
-      bool unknown = false;
-      const std::vector<int> conflict = indices_of(again.conflict(), shuffled_index, &unknown);
-      if (unknown || conflict.empty() || z.sat(conflict)) {
-        fail(k, "the conflict of a shuffled add_all is not an inconsistent subset");
+      const std::string why = judge_conflict(k, z, again.conflict(), shuffled_index);
+      if (!why.empty()) {
+        fail(k, "shuffled add_all: " + why);
         continue;
       }
     }
@@ -949,12 +972,14 @@ TEST(Oracle, RandomNetworksAgreeWithZ3) {
           why = "the rejected add of [" + std::to_string(i) + "] changed the network";
           break;
         }
-        bool unknown = false;
-        const std::vector<int> conflict = indices_of(r.conflict(), inc_index, &unknown);
-        const bool names_new = std::find(conflict.begin(), conflict.end(), i) != conflict.end();
-        if (unknown || !names_new || z.sat(conflict)) {
-          why = "the conflict of the add of [" + std::to_string(i) +
-                "] is not an inconsistent subset with it:\n" + text_of(k, conflict);
+        why = judge_conflict(k, z, r.conflict(), inc_index);
+        if (!why.empty()) {
+          why = "add of [" + std::to_string(i) + "]: " + why;
+          break;
+        }
+        const auto& ids_named = r.conflict();
+        if (std::find(ids_named.begin(), ids_named.end(), r.ids()[0]) == ids_named.end()) {
+          why = "the conflict of the rejected add of [" + std::to_string(i) + "] does not name it";
           break;
         }
         Network copy = shadow;

@@ -114,9 +114,11 @@ class Network {
   Edge edge(PointId from, PointId to, Bound b, std::uint32_t tag) const;
   AddResult commit(std::vector<Constraint> cs, bool batch);
   // Shrinks the tags of a negative cycle on `axis` (among the kept edges and
-  // `added`) to an irreducible inconsistent set: without any one, the rest holds.
-  std::vector<std::uint32_t> irreducible(int axis, std::vector<std::uint32_t> conflict,
-                                         std::span<const Edge> added) const;
+  // `added`) to an irreducible inconsistent set: without any one, the rest holds
+  // on every axis. Sets `axis` to the axis of the final set's cycle.
+  std::vector<std::uint32_t> irreducible(
+      int& axis, std::vector<std::uint32_t> conflict,
+      const std::array<std::vector<Edge>, kMaxDimensions>& added) const;
 
   int dimensions_;
   Fixed grid_;
