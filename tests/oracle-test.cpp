@@ -817,6 +817,40 @@ TEST(Oracle, DecidesTheContractsExamples) {
   }
 }
 
+// Found by the random test: a conflict found on the x axis ({At, Size}) must
+// shrink to the At alone, which is inconsistent by itself on the y axis.
+TEST(Oracle, ConflictIsIrreducibleAcrossAxes) {
+  Network ids = fresh(Case{2, 1, {}});
+  const ObjectId a = ids.object(0);
+  const Fixed two = fixed_from_int(2), three = fixed_from_int(3), five = fixed_from_int(5);
+  const Constraint size{SizeConstraint{a, {Range::point(three), Range::point(kScale)}},
+                        std::nullopt};
+  const Constraint at{
+      AtConstraint{
+          a, {Range::point(0), Range::point(five)}, {Range::point(two), Range::point(three)}},
+      std::nullopt};
+  const Case k{2, 1, {size, at}};
+  Oracle z(k);
+  for (bool batch : {true, false}) {
+    Network n = fresh(k);
+    AddResult r;
+    if (batch) {
+      r = n.add_all(k.cs);
+    } else {
+      ASSERT_TRUE(n.add(size));
+      r = n.add(at);
+    }
+    ASSERT_FALSE(r);
+    const ConstraintId at_id = r.ids().back();
+    EXPECT_EQ(r.conflict(), std::vector<ConstraintId>{at_id});
+    EXPECT_EQ(r.conflict_axis(), 1);
+    std::map<std::uint32_t, int> index_of_id{{at_id.value(), 1}};
+    if (batch) index_of_id[r.ids()[0].value()] = 0;
+    if (!batch) index_of_id[n.constraints()[0].id.value()] = 0;
+    EXPECT_EQ(judge_conflict(k, z, r.conflict(), index_of_id), "");
+  }
+}
+
 TEST(Oracle, RandomNetworksAgreeWithZ3) {
   const int cases = case_count();
   Rng rng(20130611);
