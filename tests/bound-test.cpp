@@ -10,21 +10,12 @@
 #include <random>
 #include <string>
 
+#include "expect-throw.h"
+
 namespace araplus {
 namespace {
 
 constexpr Fixed kUnit = kScale;
-
-// Expects `stmt` to throw exactly type `E` with exactly message `msg`.
-#define EXPECT_THROW_MSG(stmt, E, msg)             \
-  do {                                             \
-    try {                                          \
-      stmt;                                        \
-      ADD_FAILURE() << "no exception from " #stmt; \
-    } catch (const E& e) {                         \
-      EXPECT_EQ(std::string(e.what()), msg);       \
-    }                                              \
-  } while (false)
 
 // The model: a bound as a plain pair, compared and added by the definition.
 struct Model {

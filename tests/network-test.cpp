@@ -14,22 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "expect-throw.h"
+
 namespace araplus {
 
 // Ranges in failure messages as `[5,20]`.
 void PrintTo(const Range& r, std::ostream* os) { *os << r.to_string(); }
 
 namespace {
-
-#define EXPECT_THROW_MSG(stmt, E, msg)             \
-  do {                                             \
-    try {                                          \
-      stmt;                                        \
-      ADD_FAILURE() << "no exception from " #stmt; \
-    } catch (const E& e) {                         \
-      EXPECT_EQ(std::string(e.what()), msg);       \
-    }                                              \
-  } while (false)
 
 constexpr Fixed U(std::int64_t units) { return units * kScale; }
 

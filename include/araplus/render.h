@@ -37,7 +37,8 @@ struct Drawing {
 
 /// The picture as an SVG document. A 1-D scene is drawn as bars on one axis, a
 /// 2-D one as the x-y plane, a 3-D one as three orthogonal views side by side.
-/// Elements carry classes and `data-object` attributes (see docs/render.md).
+/// Elements carry classes, `data-object` attributes and the view transform
+/// (docs/render.md).
 std::string render_svg(const Drawing& d);
 
 }  // namespace araplus
