@@ -23,6 +23,7 @@ add_library(araplus
   src/stn.cpp
   src/anchored.cpp
   src/closure.cpp
+  src/sparse.cpp
   src/network.cpp
   src/problem.cpp
   src/reader.cpp

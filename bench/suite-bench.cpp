@@ -15,6 +15,7 @@
 #include "araplus/recover.h"
 #include "araplus/rigidity.h"
 #include "araplus/solve.h"
+#include "araplus/sparse.h"
 #include "generator.h"
 #include "scene.h"
 
@@ -147,6 +148,25 @@ BENCHMARK(BM_Closure<false>)->Name("BM_ClosurePlain")->Apply([](auto* b) {
   closure_args(b, false);
 });
 BENCHMARK(BM_Closure<true>)->Name("BM_ClosureFast")->Apply([](auto* b) { closure_args(b, true); });
+
+// Johnson's closure (sparse.h) of the same axis, from its edge list.
+void BM_ClosureSparse(benchmark::State& state) {
+  const Network& net = closed(static_cast<std::size_t>(state.range(0)));
+  const unsigned threads = static_cast<unsigned>(state.range(1));
+  const Stn& axis = net.axis(0);
+  const std::size_t size = axis.size();
+  std::vector<std::int64_t> m(size * size);
+  for (auto _ : state) {
+    if (!close_sparse(axis.edges(), {}, size, m.data(), size, ClosureOptions{threads})) {
+      state.SkipWithError("inconsistent");
+    }
+    benchmark::ClobberMemory();
+  }
+  state.counters["N"] = static_cast<double>(size);
+  state.counters["E"] = static_cast<double>(axis.edges().size());
+  state.counters["sparse_rule"] = prefer_sparse_closure(size, axis.edges().size()) ? 1 : 0;
+}
+BENCHMARK(BM_ClosureSparse)->Apply([](auto* b) { closure_args(b, true); });
 
 // --- The paper's scene --------------------------------------------------------
 

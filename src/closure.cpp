@@ -102,6 +102,59 @@ ARAPLUS_INLINE void relax_row_impl(std::int64_t* row, const std::int64_t* throug
   }
 }
 
+// relax_row_impl, logging each lowered entry (column and old value). A vector
+// of lanes with no change costs one test; changed lanes are logged one by one.
+template <class L>
+ARAPLUS_INLINE std::size_t relax_row_log_impl(std::int64_t* row, const std::int64_t* through,
+                                              std::int64_t via, std::size_t n,
+                                              std::uint32_t* columns, std::int64_t* old) {
+  using S = typename L::S;
+  using U = typename L::U;
+  constexpr int W = L::W;
+  U even;
+  splat<L>(even, via & ~std::int64_t{1});
+  U mask;
+  splat<L>(mask, via | ~std::int64_t{1});
+  U inf;
+  splat<L>(inf, kInf);
+  std::size_t j = 0, k = 0;
+  for (; j + W <= n; j += W) {
+    U t;
+    S c;
+    std::memcpy(&t, through + j, sizeof t);
+    std::memcpy(&c, row + j, sizeof c);
+    const S s = reinterpret_cast<S>((t & mask) + even);
+    const S lower = (t != inf) & (s < c);
+    U any = reinterpret_cast<U>(lower);
+#pragma GCC unroll 8
+    for (int h = W / 2; h >= 1; h /= 2) {
+      U shifted{};
+#pragma GCC unroll 8
+      for (int l = 0; l < h; ++l) shifted[l] = any[l + h];
+      any |= shifted;
+    }
+    if (any[0] == 0) continue;
+#pragma GCC unroll 8
+    for (int l = 0; l < W; ++l) {
+      if (lower[l]) {
+        columns[k] = static_cast<std::uint32_t>(j + l);
+        old[k++] = c[l];
+        row[j + l] = s[l];
+      }
+    }
+  }
+  for (; j < n; ++j) {
+    if (through[j] == kInf) continue;
+    const std::int64_t s = add_raw(via, through[j]);
+    if (s < row[j]) {
+      columns[k] = static_cast<std::uint32_t>(j);
+      old[k++] = row[j];
+      row[j] = s;
+    }
+  }
+  return k;
+}
+
 // C = min(C, A ⊗ B) on kB x kB tiles (row-major, kB wide), stand-in infinities.
 // C may alias A or B: an entry read after its update is still a valid bound,
 // and the min-plus product with a closed diagonal tile needs no order.
@@ -179,6 +232,8 @@ ARAPLUS_INLINE bool close_tile_impl(std::int64_t* d) {
 
 struct Kernels {
   void (*relax_row)(std::int64_t*, const std::int64_t*, std::int64_t, std::size_t);
+  std::size_t (*relax_row_log)(std::int64_t*, const std::int64_t*, std::int64_t, std::size_t,
+                               std::uint32_t*, std::int64_t*);
   void (*minplus)(std::int64_t*, const std::int64_t*, const std::int64_t*);
   bool (*close_tile)(std::int64_t*);
   const char* name;
@@ -187,6 +242,12 @@ struct Kernels {
 [[gnu::target("arch=x86-64-v4")]] void relax_row_v4(std::int64_t* r, const std::int64_t* t,
                                                     std::int64_t v, std::size_t n) {
   relax_row_impl<Lanes8>(r, t, v, n);
+}
+[[gnu::target("arch=x86-64-v4")]] std::size_t relax_row_log_v4(std::int64_t* r,
+                                                               const std::int64_t* t,
+                                                               std::int64_t v, std::size_t n,
+                                                               std::uint32_t* c, std::int64_t* o) {
+  return relax_row_log_impl<Lanes8>(r, t, v, n, c, o);
 }
 [[gnu::target("arch=x86-64-v4")]] void minplus_v4(std::int64_t* c, const std::int64_t* a,
                                                   const std::int64_t* b) {
@@ -199,6 +260,12 @@ struct Kernels {
                                                     std::int64_t v, std::size_t n) {
   relax_row_impl<Lanes4>(r, t, v, n);
 }
+[[gnu::target("arch=x86-64-v3")]] std::size_t relax_row_log_v3(std::int64_t* r,
+                                                               const std::int64_t* t,
+                                                               std::int64_t v, std::size_t n,
+                                                               std::uint32_t* c, std::int64_t* o) {
+  return relax_row_log_impl<Lanes4>(r, t, v, n, c, o);
+}
 [[gnu::target("arch=x86-64-v3")]] void minplus_v3(std::int64_t* c, const std::int64_t* a,
                                                   const std::int64_t* b) {
   minplus_impl<Lanes4, 1>(c, a, b);
@@ -209,14 +276,19 @@ struct Kernels {
 void relax_row_base(std::int64_t* r, const std::int64_t* t, std::int64_t v, std::size_t n) {
   relax_row_impl<Lanes2>(r, t, v, n);
 }
+std::size_t relax_row_log_base(std::int64_t* r, const std::int64_t* t, std::int64_t v,
+                               std::size_t n, std::uint32_t* c, std::int64_t* o) {
+  return relax_row_log_impl<Lanes2>(r, t, v, n, c, o);
+}
 void minplus_base(std::int64_t* c, const std::int64_t* a, const std::int64_t* b) {
   minplus_impl<Lanes2, 1>(c, a, b);
 }
 bool close_tile_base(std::int64_t* d) { return close_tile_impl<Lanes2>(d); }
 
-constexpr Kernels kV4{relax_row_v4, minplus_v4, close_tile_v4, "x86-64-v4"};
-constexpr Kernels kV3{relax_row_v3, minplus_v3, close_tile_v3, "x86-64-v3"};
-constexpr Kernels kBase{relax_row_base, minplus_base, close_tile_base, "baseline"};
+constexpr Kernels kV4{relax_row_v4, relax_row_log_v4, minplus_v4, close_tile_v4, "x86-64-v4"};
+constexpr Kernels kV3{relax_row_v3, relax_row_log_v3, minplus_v3, close_tile_v3, "x86-64-v3"};
+constexpr Kernels kBase{relax_row_base, relax_row_log_base, minplus_base, close_tile_base,
+                        "baseline"};
 
 bool supports(const char* isa) {
   __builtin_cpu_init();
@@ -362,8 +434,21 @@ bool close_tiled(Tiles& t, unsigned threads) {
 }  // namespace
 
 bool close_matrix(std::int64_t* m, std::size_t n, std::size_t stride, ClosureOptions opt) {
-  if (n < kVectorMin) return close_matrix_plain(m, n, stride);  // a call per row costs more
-  if (n < kTiledMin) return close_direct(m, n, stride);
+  return close_matrix(m, m, n, stride, opt);
+}
+
+bool close_matrix(const std::int64_t* in, std::int64_t* out, std::size_t n, std::size_t stride,
+                  ClosureOptions opt) {
+  if (n < kTiledMin) {
+    if (in != out) {
+      for (std::size_t i = 0; i < n; ++i) {
+        std::memcpy(out + i * stride, in + i * stride, n * sizeof(std::int64_t));
+      }
+    }
+    // A call per row costs more than the plain loop below kVectorMin.
+    return n < kVectorMin ? close_matrix_plain(out, n, stride) : close_direct(out, n, stride);
+  }
+  const std::int64_t* m = in;
   Tiles t(n);
   const std::size_t nb = t.blocks();
   for (std::size_t i = 0; i < nb * kB; ++i) {
@@ -393,7 +478,7 @@ bool close_matrix(std::int64_t* m, std::size_t n, std::size_t stride, ClosureOpt
     const std::size_t ib = i / kB, r = i % kB;
     for (std::size_t j = 0; j < n; ++j) {
       const std::int64_t v = t.tile(ib, j / kB)[r * kB + j % kB];
-      m[i * stride + j] = v >= kThreshold ? kInf : v;
+      out[i * stride + j] = v >= kThreshold ? kInf : v;
     }
   }
   return true;
@@ -421,6 +506,11 @@ bool close_matrix_plain(std::int64_t* m, std::size_t n, std::size_t stride) {
 
 void relax_row(std::int64_t* row, const std::int64_t* through, std::int64_t via, std::size_t n) {
   kernels().relax_row(row, through, via, n);
+}
+
+std::size_t relax_row_log(std::int64_t* row, const std::int64_t* through, std::int64_t via,
+                          std::size_t n, std::uint32_t* columns, std::int64_t* old) {
+  return kernels().relax_row_log(row, through, via, n, columns, old);
 }
 
 const char* closure_isa() { return kernels().name; }

@@ -28,6 +28,10 @@ Network::Network(int dimensions, Fixed grid) : dimensions_(dimensions), grid_(gr
   if (grid < 0) throw InvalidConstraint("the grid must not be negative");
 }
 
+void Network::reserve(std::size_t objects) {
+  for (int a = 0; a < dimensions_; ++a) axes_[a].reserve(2 * objects + 1);
+}
+
 ObjectId Network::add_object(std::string name) {
   if (find(name)) throw InvalidConstraint("object " + name + " exists already");
   const ObjectId o(static_cast<std::uint32_t>(names_.size()));
@@ -234,9 +238,10 @@ std::vector<std::uint32_t> Network::irreducible(
     const std::array<std::vector<Edge>, kMaxDimensions>& added) const {
   // A negative cycle among the edges of `tags` on any axis (a constraint's other
   // axes can make a subset inconsistent too); sets `axis` when it finds one.
+  std::vector<Edge> edges;  // reused by every trial
   auto cycle_among = [&](const std::vector<std::uint32_t>& tags) {
     for (int b = 0; b < dimensions_; ++b) {
-      std::vector<Edge> edges;
+      edges.clear();
       for (const std::span<const Edge> pool : {axes_[b].edges(), std::span<const Edge>(added[b])}) {
         for (const Edge& e : pool) {
           if (e.tag == Stn::kInternal || std::binary_search(tags.begin(), tags.end(), e.tag)) {

@@ -19,6 +19,7 @@ std::optional<ObjectId> Problem::find(std::string_view name) const {
 
 Network Problem::network(Fixed grid) const {
   Network net(dimensions, grid);
+  net.reserve(names.size());
   for (std::size_t i = 0; i < names.size(); ++i) {
     const ObjectId o = net.add_object(names[i]);
     net.set_fixed(o, fixed[i]);

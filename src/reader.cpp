@@ -28,8 +28,23 @@ struct LineError {
   std::string message;
 };
 
+// ASCII only, whatever the C locale says (the format is ASCII outside comments).
+bool is_ascii_alnum(unsigned char c) {
+  return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
 bool is_word_byte(unsigned char c) {
-  return std::isalnum(c) || c == '_' || c == '.' || c == '-' || c == '+';
+  return is_ascii_alnum(c) || c == '_' || c == '.' || c == '-' || c == '+';
+}
+
+bool is_punct_byte(unsigned char c) {
+  switch (c) {
+    case '<': case '>': case '{': case '}': case '[': case ']':
+    case '(': case ')': case ',': case '*':
+      return true;
+    default:
+      return false;
+  }
 }
 
 // The length of the well-formed UTF-8 sequence at the start of `s` (2 to 4
@@ -106,10 +121,14 @@ class Lexer {
         continue;
       }
       if (c == '#') break;
-      if (at("\u27e8") || at("\u2329")) return symbol("<", 3);
-      if (at("\u27e9") || at("\u232a")) return symbol(">", 3);
-      if (c != 0 && std::strchr("<>{}[](),*", c) != nullptr) return symbol(line_.substr(i_, 1), 1);
-      if (is_word_byte(c) || at("\u221e")) return word();
+      if (is_punct_byte(c)) return symbol(line_.substr(i_, 1), 1);
+      if (is_word_byte(c)) return word();
+      // The UTF-8 forms all start with 0xe2.
+      if (c == 0xe2) {
+        if (at("\u27e8") || at("\u2329")) return symbol("<", 3);
+        if (at("\u27e9") || at("\u232a")) return symbol(">", 3);
+        if (at("\u221e")) return word();
+      }
       throw LineError{column_, describe_stray(line_.substr(i_))};
     }
     return {Token::end, "", column_};

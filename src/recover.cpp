@@ -8,10 +8,6 @@
 namespace araplus {
 namespace {
 
-// Tags of the candidates' edges in the search's own Stns: above every
-// constraint id of the base network, below Stn::kInternal.
-constexpr std::uint32_t kTagBase = 0x80000000u;
-
 const AtConstraint* at_of(const Constraint& c) { return std::get_if<AtConstraint>(&c.what); }
 
 // Indices into `ids` of the rejected constraints of `r` (ids are in input order).
@@ -30,13 +26,15 @@ std::vector<std::size_t> positions(const AddResult& r) {
 struct Prelude {
   Culprits result;
   bool done = false;
-  Network base;
-  // Per movable object: the indices of its `At` constraints.
+  // When `consistent`: the whole problem; when `recovered`: the base (every
+  // constraint but the candidates' `At`s), closed; when `impossible`: the objects only.
+  Network net;
+  // Per movable object: the indices of its `At` constraints, ascending.
   std::vector<std::vector<std::size_t>> ats;
 
-  Prelude(const Problem& p, const RecoverOptions& o) : base(p.network(o.grid)) {
+  Prelude(const Problem& p, const RecoverOptions& o) : net(p.network(o.grid)) {
     // First, as given; this also rejects a malformed constraint before anything else.
-    Network full = p.network(o.grid);
+    Network full = net;
     const AddResult whole = full.add_all(p.constraints);
 
     std::vector<char> has_at(p.names.size(), 0);
@@ -60,6 +58,7 @@ struct Prelude {
     }
 
     if (whole) {
+      net = std::move(full);
       done = true;
       return;
     }
@@ -74,7 +73,7 @@ struct Prelude {
       kept.push_back(i);
       cs.push_back(p.constraints[i]);
     }
-    const AddResult r = base.add_all(std::move(cs));
+    const AddResult r = net.add_all(std::move(cs));
     if (!r) {
       result.outcome = Culprits::Outcome::impossible;
       result.conflict.clear();
@@ -94,7 +93,96 @@ void choose(Culprits& c) {
   }
 }
 
-using Axes = std::array<Stn, kMaxDimensions>;
+// The network of one search node: the closed base plus the `At` edges of the
+// candidates kept so far. Those edges all touch the origin, so (as AnchoredStn
+// explains) the node is the base's matrix plus, per axis and point, the tightest
+// bounds `up[i]` on x_i - x_0 and `down[i]` on x_0 - x_i: an edge costs O(N) and
+// the node's distance d'(i,j) = min(d(i,j), down[i] + up[j]) is exactly the
+// closure's. Each bound remembers which candidate's edge set it (`kBase` for the
+// base's own), so that a rejected edge names the (at most two) candidates on its
+// negative cycle. Copies are flat vectors of D N entries, reused between nodes.
+class Node {
+ public:
+  static constexpr std::int32_t kBase = -1;
+
+  explicit Node(const Network& base)
+      : base_(&base), dims_(base.dimensions()), n_(base.axis(0).size()) {
+    up_.resize(dims_ * n_);
+    down_.resize(dims_ * n_);
+    up_by_.assign(dims_ * n_, kBase);
+    down_by_.assign(dims_ * n_, kBase);
+    for (int a = 0; a < dims_; ++a) {
+      const Stn& stn = base.axis(a);
+      for (std::size_t i = 0; i < n_; ++i) {
+        up_[a * n_ + i] = stn.distance(stn.origin(), stn.point(i));
+        down_[a * n_ + i] = stn.distance(stn.point(i), stn.origin());
+      }
+    }
+  }
+
+  // Adds edge `e` of candidate `by` on `axis` (e starts or ends at the origin).
+  // On a negative cycle returns false and sets `other` to the candidate (or
+  // kBase) whose bound closed it; the node is then spent (partly updated).
+  bool add(int axis, const Edge& e, std::int32_t by, std::int32_t& other) {
+    if (e.bound.is_infinite()) return true;
+    const Stn& stn = base_->axis(axis);
+    const std::size_t off = static_cast<std::size_t>(axis) * n_;
+    Bound* up = &up_[off];
+    Bound* down = &down_[off];
+    if (e.from == stn.origin()) {  // x_q - x_0 <= w: a path 0 -> q -> j
+      const std::size_t q = e.to.index();
+      if (e.bound + down[q] < Bound::zero()) {
+        other = down_by_[off + q];
+        return false;
+      }
+      if (e.bound >= up[q]) return true;
+      for (std::size_t j = 0; j < n_; ++j) {
+        const Bound b = e.bound + stn.distance(e.to, stn.point(j));
+        if (b < up[j]) {
+          up[j] = b;
+          up_by_[off + j] = by;
+        }
+      }
+    } else {  // x_0 - x_p <= w: a path i -> p -> 0
+      const std::size_t p = e.from.index();
+      if (up[p] + e.bound < Bound::zero()) {
+        other = up_by_[off + p];
+        return false;
+      }
+      if (e.bound >= down[p]) return true;
+      for (std::size_t i = 0; i < n_; ++i) {
+        const Bound b = stn.distance(stn.point(i), e.from) + e.bound;
+        if (b < down[i]) {
+          down[i] = b;
+          down_by_[off + i] = by;
+        }
+      }
+    }
+    return true;
+  }
+
+  // The rigidity of the node's network, the same double as `rigidity` of that
+  // network closed as a Network.
+  double rigidity(Rigidity kind) const {
+    double sum = 0.0;
+    for (int a = 0; a < dims_; ++a) {
+      const Stn& stn = base_->axis(a);
+      const Bound* up = &up_[static_cast<std::size_t>(a) * n_];
+      const Bound* down = &down_[static_cast<std::size_t>(a) * n_];
+      sum += axis_rigidity_of(n_, kind, [&](std::size_t i, std::size_t j) {
+        return std::min(stn.distance(stn.point(i), stn.point(j)), down[i] + up[j]);
+      });
+    }
+    return sum / dims_;
+  }
+
+ private:
+  const Network* base_;
+  int dims_;
+  std::size_t n_;  // points per axis
+  std::vector<Bound> up_, down_;               // [axis * n_ + point]
+  std::vector<std::int32_t> up_by_, down_by_;  // the candidate that set each bound
+};
 
 // The depth-first search of `find_culprits`, for one size k at a time.
 //
@@ -105,16 +193,13 @@ using Axes = std::array<Stn, kMaxDimensions>;
 class Search {
  public:
   Search(const Problem& p, const RecoverOptions& o, Prelude& pre)
-      : options_(o), pre_(pre), dims_(p.dimensions), m_(pre.result.movable.size()) {
+      : options_(o), pre_(pre), m_(pre.result.movable.size()) {
     edges_.resize(m_);
     for (std::size_t j = 0; j < m_; ++j) {
       for (std::size_t i : pre.ats[j]) {
-        const auto metric = pre.base.metric(p.constraints[i]);
-        for (int a = 0; a < dims_; ++a) {
-          for (Edge e : metric[a]) {
-            e.tag = kTagBase + static_cast<std::uint32_t>(j);
-            edges_[j][a].push_back(e);
-          }
+        const auto metric = pre.net.metric(p.constraints[i]);
+        for (int a = 0; a < pre.net.dimensions(); ++a) {
+          for (const Edge& e : metric[a]) edges_[j].push_back(AxisEdge{a, e});
         }
       }
     }
@@ -124,27 +209,31 @@ class Search {
 
   // Every culprit set of the least size, in name order.
   void run() {
+    const Node root(pre_.net);
     for (std::size_t k = 1; k <= m_ && pre_.result.candidates.empty(); ++k) {
-      nets_.resize(k + 1);
-      for (int a = 0; a < dims_; ++a) nets_[0][a] = pre_.base.axis(a);
+      nets_.resize(k + 1, root);
+      nets_[0] = root;
       if (feasible(0, k)) visit(0, 0, k);
     }
   }
 
  private:
   enum : char { kUndecided, kKept, kDropped };
+  struct AxisEdge {
+    int axis;
+    Edge edge;
+  };
 
   // Precondition: `feasible(i, budget)`.
   void visit(std::size_t i, std::size_t drops, std::size_t budget) {
-    Axes& net = nets_[drops];
+    Node& net = nets_[drops];
     if (budget == 0) {  // keep all the rest
       if (keep(net, i, m_)) record(net);
       return;
     }
     state_[i] = kDropped;
     if (feasible(i + 1, budget - 1)) {
-      Axes& copy = nets_[drops + 1];
-      for (int a = 0; a < dims_; ++a) copy[a] = net[a];
+      nets_[drops + 1] = net;
       visit(i + 1, drops + 1, budget - 1);
     }
     state_[i] = kKept;
@@ -153,33 +242,30 @@ class Search {
     // `net` is spent now: an ancestor's keep branch, if any, adds to it next.
   }
 
-  void record(const Axes& net) {
+  void record(const Node& net) {
     Candidate c;
     for (std::size_t j = 0; j < m_; ++j) {
       if (state_[j] == kDropped) c.remove.push_back(pre_.result.movable[j]);
     }
-    c.rigidity = rigidity(std::span<const Stn>(net.data(), dims_), options_.rigidity);
+    c.rigidity = net.rigidity(options_.rigidity);
     pre_.result.candidates.push_back(std::move(c));
   }
 
-  // Adds the edges of candidates [from, to); on a conflict learns it (and `net`
-  // is left spent, possibly with some axes changed).
-  bool keep(Axes& net, std::size_t from, std::size_t to) {
-    for (int a = 0; a < dims_; ++a) {
-      scratch_.clear();
-      for (std::size_t j = from; j < to; ++j) {
-        scratch_.insert(scratch_.end(), edges_[j][a].begin(), edges_[j][a].end());
-      }
-      if (scratch_.empty()) continue;
-      const Status s =
-          scratch_.size() >= net[a].size() ? net[a].add_batch(scratch_) : net[a].add(scratch_);
-      if (!s) {
-        std::vector<std::uint32_t> conflict;
-        for (std::uint32_t tag : s.conflict()) {
-          if (tag >= kTagBase) conflict.push_back(tag - kTagBase);
+  // Adds the edges of candidates [from, to); on a conflict learns it (the
+  // rejecting candidate and the one whose bound it hit) and `net` is left spent.
+  bool keep(Node& net, std::size_t from, std::size_t to) {
+    for (std::size_t j = from; j < to; ++j) {
+      const auto by = static_cast<std::int32_t>(j);
+      for (const AxisEdge& ae : edges_[j]) {
+        std::int32_t other = Node::kBase;
+        if (!net.add(ae.axis, ae.edge, by, other)) {
+          std::vector<std::uint32_t> conflict{static_cast<std::uint32_t>(j)};
+          if (other != Node::kBase && other != by) {
+            conflict.push_back(static_cast<std::uint32_t>(other));
+          }
+          learn(std::move(conflict));
+          return false;
         }
-        learn(std::move(conflict));
-        return false;
       }
     }
     return true;
@@ -248,14 +334,12 @@ class Search {
 
   const RecoverOptions& options_;
   Prelude& pre_;
-  int dims_;
   std::size_t m_;
-  std::vector<std::array<std::vector<Edge>, kMaxDimensions>> edges_;  // per candidate
-  std::vector<std::vector<std::uint32_t>> conflicts_;                 // candidate indices, sorted
+  std::vector<std::vector<AxisEdge>> edges_;           // per candidate: its `At` edges
+  std::vector<std::vector<std::uint32_t>> conflicts_;  // candidate indices, sorted
   std::vector<char> state_;  // per candidate; i.. are undecided at node i
   std::vector<char> used_;
-  std::vector<Axes> nets_;  // nets_[d]: the network of a node with d drops
-  std::vector<Edge> scratch_;
+  std::vector<Node> nets_;  // nets_[d]: the network of a node with d drops
 };
 
 // Fills the middle of a range into `out`: see Move::from.
@@ -315,11 +399,30 @@ Culprits find_culprits_reference(const Problem& problem, const RecoverOptions& o
 }
 
 Recovery recommend_recovery(const Problem& problem, const RecoverOptions& options) {
-  Recovery out{find_culprits(problem, options), problem.network(options.grid), {}, {}};
+  Prelude pre(problem, options);
+  if (!pre.done) {
+    Search(problem, options, pre).run();
+    choose(pre.result);
+  }
+  Recovery out{std::move(pre.result), std::move(pre.net), {}, {}};
   if (out.search.outcome == Culprits::Outcome::impossible) return out;
   const std::span<const ObjectId> culprits = out.search.culprits();
-  const AddResult r = out.repaired.add_all(without_at(problem, culprits));
-  if (!r) throw Error("internal error: the repaired network is inconsistent");
+  if (out.search.outcome == Culprits::Outcome::recovered) {
+    // The base plus the `At`s of the movable objects that stay, in problem order.
+    std::vector<std::size_t> keep;
+    for (std::size_t j = 0; j < out.search.movable.size(); ++j) {
+      if (std::find(culprits.begin(), culprits.end(), out.search.movable[j]) == culprits.end()) {
+        keep.insert(keep.end(), pre.ats[j].begin(), pre.ats[j].end());
+      }
+    }
+    std::sort(keep.begin(), keep.end());
+    std::vector<Constraint> ats;
+    ats.reserve(keep.size());
+    for (std::size_t i : keep) ats.push_back(problem.constraints[i]);
+    if (!out.repaired.add_all(std::move(ats))) {
+      throw Error("internal error: the repaired network is inconsistent");
+    }
+  }
   out.solution = solve(out.repaired, Method::centered);
   for (ObjectId o : culprits) {
     Move move{o, {}, out.solution.boxes[o.index()], region(out.repaired, o)};

@@ -133,8 +133,12 @@ std::vector<Edge> frame_edges(const Network& net, int axis, const Frame& f,
   return edges;
 }
 
+// One edge at a time: a failure is an internal error, so the all-or-nothing
+// `add(span)` and its copy of the bounds are not needed.
 void must_add(AnchoredStn& stn, std::span<const Edge> edges) {
-  if (!stn.add(edges)) throw Error("internal error: a placement the closure admits was rejected");
+  for (const Edge& e : edges) {
+    if (!stn.add(e)) throw Error("internal error: a placement the closure admits was rejected");
+  }
 }
 
 // --- Centring one axis -----------------------------------------------------
@@ -328,11 +332,43 @@ Window window(const Network& net, ObjectId o, int axis) {
   return window_of(net.axis(axis), net.point(o, axis, Side::start), net.point(o, axis, Side::end));
 }
 
+namespace {
+
+// The vertices of a polygon in `polygon`, without allocating: a box has 4, and
+// each of the two clips adds at most one (a convex polygon cut by a half-plane).
+class Vertices {
+ public:
+  Vertices() = default;
+  Vertices(std::initializer_list<Vertex> vs) {
+    for (const Vertex& v : vs) push_back(v);
+  }
+  void push_back(const Vertex& v) { v_[n_++] = v; }
+  std::size_t size() const { return n_; }
+  bool empty() const { return n_ == 0; }
+  const Vertex& operator[](std::size_t i) const { return v_[i]; }
+  const Vertex& back() const { return v_[n_ - 1]; }
+  const Vertex& front() const { return v_[0]; }
+  void pop_back() { --n_; }
+  void erase(std::size_t i) {
+    std::copy(v_.begin() + static_cast<std::ptrdiff_t>(i + 1),
+              v_.begin() + static_cast<std::ptrdiff_t>(n_), v_.begin() + static_cast<std::ptrdiff_t>(i));
+    --n_;
+  }
+  const Vertex* begin() const { return v_.data(); }
+  const Vertex* end() const { return v_.data() + n_; }
+
+ private:
+  std::array<Vertex, 8> v_{};
+  std::size_t n_ = 0;
+};
+
+}  // namespace
+
 std::vector<Vertex> polygon(const Window& w) {
   if (!w.bounded()) throw InvalidConstraint("the window of an unbounded interval has no polygon");
   const Fixed a = w.start.lo.value, b = w.start.hi.value, c = w.end.lo.value, d = w.end.hi.value;
   if (a > b || c > d) return {};
-  std::vector<Vertex> poly{{a, c}, {b, c}, {b, d}, {a, d}};
+  Vertices poly{{a, c}, {b, c}, {b, d}, {a, d}};
   // Sutherland-Hodgman against `sign * (e - s - k) >= 0`. Every edge is horizontal,
   // vertical or parallel to the line (never crossing it), so cuts are exact.
   auto clip = [&](Fixed k, int sign) {
@@ -340,7 +376,7 @@ std::vector<Vertex> polygon(const Window& w) {
     auto cut = [&](const Vertex& p, const Vertex& q) {
       return p.end == q.end ? Vertex{p.end - k, p.end} : Vertex{p.start, p.start + k};
     };
-    std::vector<Vertex> out;
+    Vertices out;
     for (std::size_t i = 0; i < poly.size(); ++i) {
       const Vertex& p = poly[i];
       const Vertex& q = poly[(i + 1) % poly.size()];
@@ -351,11 +387,11 @@ std::vector<Vertex> polygon(const Window& w) {
         out.push_back(cut(p, q));
       }
     }
-    poly = std::move(out);
+    poly = out;
   };
   if (!w.length.lo.infinite) clip(w.length.lo.value, 1);
   if (!w.length.hi.infinite && !poly.empty()) clip(w.length.hi.value, -1);
-  if (poly.empty()) return poly;
+  if (poly.empty()) return {};
   // Repeats and collinear vertices out; a zero-area polygon becomes its two ends.
   Wide area2 = 0;
   for (std::size_t i = 1; i + 1 < poly.size(); ++i) area2 += cross(poly[0], poly[i], poly[i + 1]);
@@ -366,7 +402,7 @@ std::vector<Vertex> polygon(const Window& w) {
     if (*lo == *hi) return {*lo};
     return {*lo, *hi};
   }
-  std::vector<Vertex> clean;
+  Vertices clean;
   for (const Vertex& v : poly) {
     if (clean.empty() || clean.back() != v) clean.push_back(v);
   }
@@ -376,13 +412,13 @@ std::vector<Vertex> polygon(const Window& w) {
     for (std::size_t i = 0; i < clean.size(); ++i) {
       const Vertex& prev = clean[(i + clean.size() - 1) % clean.size()];
       if (cross(prev, clean[i], clean[(i + 1) % clean.size()]) == 0) {
-        clean.erase(clean.begin() + static_cast<std::ptrdiff_t>(i));
+        clean.erase(i);
         removed = true;
         break;
       }
     }
   }
-  return clean;
+  return std::vector<Vertex>(clean.begin(), clean.end());
 }
 
 Centroid centroid(std::span<const Vertex> v) {

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "araplus/closure.h"
+#include "araplus/sparse.h"
 
 namespace araplus {
 namespace {
@@ -26,10 +27,38 @@ std::uint64_t magnitude(Bound b) {
 }  // namespace
 
 Stn::Stn() {
-  reserve(8);
+  grow(8);
   size_ = 1;
   at(0, 0) = kZero;
-  row_saved_.assign(1, 0);
+}
+
+Stn::Stn(const Stn& other)
+    : size_(other.size_),
+      stride_(other.stride_),
+      matrix_(other.matrix_),
+      edges_(other.edges_),
+      magnitude_(other.magnitude_),
+      undo_(other.undo_),
+      undo_edges_(other.undo_edges_),
+      undo_magnitude_(other.undo_magnitude_),
+      log_(other.log_) {
+  if (undo_ == Undo::matrix) spare_ = other.spare_;
+}
+
+Stn& Stn::operator=(const Stn& other) {
+  if (this != &other) {
+    size_ = other.size_;
+    stride_ = other.stride_;
+    matrix_ = other.matrix_;
+    edges_ = other.edges_;
+    magnitude_ = other.magnitude_;
+    undo_ = other.undo_;
+    undo_edges_ = other.undo_edges_;
+    undo_magnitude_ = other.undo_magnitude_;
+    log_ = other.log_;
+    if (undo_ == Undo::matrix) spare_ = other.spare_;
+  }
+  return *this;
 }
 
 PointId Stn::point(std::size_t index) const {
@@ -37,7 +66,14 @@ PointId Stn::point(std::size_t index) const {
   return PointId(static_cast<std::uint32_t>(index));
 }
 
-void Stn::reserve(std::size_t capacity) {
+void Stn::reserve(std::size_t points) {
+  if (points <= stride_) return;
+  clear_undo();
+  spare_ = {};
+  grow(points);
+}
+
+void Stn::grow(std::size_t capacity) {
   if (capacity <= stride_) return;
   std::vector<std::int64_t> grown(capacity * capacity, kInf);
   for (std::size_t i = 0; i < size_; ++i) {
@@ -49,18 +85,19 @@ void Stn::reserve(std::size_t capacity) {
 
 PointId Stn::add_point() {
   clear_undo();
-  if (size_ == stride_) reserve(2 * stride_);
+  if (size_ == stride_) {
+    spare_ = {};  // sized for the old stride
+    grow(2 * stride_);
+  }
   const std::size_t p = size_++;
   for (std::size_t i = 0; i < size_; ++i) at(p, i) = at(i, p) = kInf;
   at(p, p) = kZero;
-  row_saved_.push_back(0);
   return PointId(static_cast<std::uint32_t>(p));
 }
 
 void Stn::clear_undo() {
   undo_ = Undo::none;
-  saved_rows_.clear();
-  saved_data_.clear();
+  log_.clear();  // keeps its capacity; `spare_` stays allocated as scratch
 }
 
 void Stn::count_magnitudes(std::span<const Edge> edges) {
@@ -73,13 +110,6 @@ void Stn::count_magnitudes(std::span<const Edge> edges) {
     }
   }
   magnitude_ = total;
-}
-
-void Stn::save_row(std::size_t i) {
-  if (row_saved_[i]) return;
-  row_saved_[i] = 1;
-  saved_rows_.push_back(static_cast<std::uint32_t>(i));
-  saved_data_.insert(saved_data_.end(), &matrix_[i * stride_], &matrix_[i * stride_] + size_);
 }
 
 bool Stn::propagate(const Edge& e) {
@@ -103,19 +133,29 @@ bool Stn::propagate(const Edge& e) {
     }
   }
   const bool dense = columns.size() * 4 > size_;
+  thread_local std::vector<std::uint32_t> changed;
+  thread_local std::vector<std::int64_t> old;
+  if (dense && changed.size() < size_) {
+    changed.resize(size_);
+    old.resize(size_);
+  }
   for (std::size_t i = 0; i < size_; ++i) {
     const std::int64_t d_iu = at(i, u);
     if (d_iu == kInf) continue;
     const std::int64_t via = add_raw(d_iu, w);  // the new bound on x_v - x_i
     if (via >= at(i, v)) continue;              // then no entry of row i improves
-    save_row(i);
-    std::int64_t* row_i = &matrix_[i * stride_];
+    const std::size_t base = i * stride_;
+    std::int64_t* row_i = &matrix_[base];
     if (dense) {
-      relax_row(row_i, row_v, via, size_);
+      const std::size_t k = relax_row_log(row_i, row_v, via, size_, changed.data(), old.data());
+      for (std::size_t t = 0; t < k; ++t) log_.push_back(Change{base + changed[t], old[t]});
     } else {
       for (const std::uint32_t j : columns) {
         const std::int64_t s = add_raw(via, row_v[j]);
-        if (s < row_i[j]) row_i[j] = s;
+        if (s < row_i[j]) {
+          log_.push_back(Change{base + j, row_i[j]});
+          row_i[j] = s;
+        }
       }
     }
   }
@@ -127,7 +167,7 @@ Status Stn::add(std::span<const Edge> edges) {
   undo_edges_ = edges_.size();
   undo_magnitude_ = magnitude_;
   count_magnitudes(edges);
-  undo_ = Undo::rows;
+  undo_ = Undo::log;
   for (std::size_t k = 0; k < edges.size(); ++k) {
     if (!propagate(edges[k])) {
       undo();
@@ -135,7 +175,6 @@ Status Stn::add(std::span<const Edge> edges) {
     }
   }
   edges_.insert(edges_.end(), edges.begin(), edges.end());
-  std::fill(row_saved_.begin(), row_saved_.end(), 0);
   return {};
 }
 
@@ -151,30 +190,43 @@ Status Stn::add_batch(std::span<const Edge> edges) {
   undo_edges_ = edges_.size();
   undo_magnitude_ = magnitude_;
   count_magnitudes(edges);
-  saved_data_ = matrix_;
-  undo_ = Undo::matrix;
-  for (const Edge& e : edges) {
-    std::int64_t& d = at(e.from.index(), e.to.index());
-    d = std::min(d, e.bound.raw());
+  // The closure goes to `spare_`; `matrix_` stays as it was, for the undo.
+  spare_.resize(matrix_.size());
+  std::size_t finite = 0;
+  for (const std::span<const Edge> part : {std::span<const Edge>(edges_), edges}) {
+    for (const Edge& e : part) finite += e.bound.is_finite() ? 1 : 0;
   }
-  if (!close()) {
-    undo();
+  bool ok;
+  if (prefer_sparse_closure(size_, finite)) {
+    ok = close_sparse(edges_, edges, size_, spare_.data(), stride_);
+  } else {
+    // The new edges go into `matrix_` for the copy-in only, logged and taken out again.
+    for (const Edge& e : edges) {
+      const std::size_t pos = e.from.index() * stride_ + e.to.index();
+      if (e.bound.raw() < matrix_[pos]) {
+        log_.push_back(Change{pos, matrix_[pos]});
+        matrix_[pos] = e.bound.raw();
+      }
+    }
+    ok = close_matrix(matrix_.data(), spare_.data(), size_, stride_);
+    for (auto it = log_.rbegin(); it != log_.rend(); ++it) matrix_[it->position] = it->old;
+    log_.clear();
+  }
+  if (!ok) {
+    magnitude_ = undo_magnitude_;
     return reject(edges);
   }
+  matrix_.swap(spare_);
+  undo_ = Undo::matrix;
   edges_.insert(edges_.end(), edges.begin(), edges.end());
   return {};
 }
 
 void Stn::undo() {
   if (undo_ == Undo::matrix) {
-    matrix_.swap(saved_data_);
-  } else if (undo_ == Undo::rows) {
-    const std::int64_t* data = saved_data_.data();
-    for (std::uint32_t i : saved_rows_) {
-      std::memcpy(&matrix_[i * stride_], data, size_ * sizeof(std::int64_t));
-      data += size_;
-      row_saved_[i] = 0;
-    }
+    matrix_.swap(spare_);
+  } else if (undo_ == Undo::log) {
+    for (auto it = log_.rbegin(); it != log_.rend(); ++it) matrix_[it->position] = it->old;
   } else {
     return;
   }

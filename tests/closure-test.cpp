@@ -156,6 +156,64 @@ TEST(Closure, RelaxRowMatchesScalarLoop) {
   levels();
 }
 
+// relax_row_log: the same row as relax_row, and the log lists exactly the
+// entries lowered, in order, with their old values.
+TEST(Closure, RelaxRowLogRecordsEveryChange) {
+  bench::Rng rng(98);
+  for (const std::string& isa : levels()) {
+    ASSERT_TRUE(set_closure_isa(isa.c_str()));
+    for (int c = 0; c < 300; ++c) {
+      const std::size_t n = static_cast<std::size_t>(rng.uniform(0, 70));
+      std::vector<std::int64_t> row(n), through(n);
+      for (std::size_t j = 0; j < n; ++j) {
+        row[j] = rng.uniform(0, 4) == 0 ? kInf : rng.uniform(-1000, 1000);
+        through[j] = rng.uniform(0, 3) == 0 ? kInf : rng.uniform(-1000, 1000);
+      }
+      const std::int64_t via = rng.uniform(-1000, 1000);
+      std::vector<std::int64_t> expected = row, logged = row;
+      relax_row(expected.data(), through.data(), via, n);
+      std::vector<std::uint32_t> columns(n + 1, 7777);
+      std::vector<std::int64_t> old(n + 1, 7777);
+      const std::size_t k =
+          relax_row_log(logged.data(), through.data(), via, n, columns.data(), old.data());
+      ASSERT_EQ(logged, expected) << isa << " case " << c;
+      std::vector<std::uint32_t> want_columns;
+      std::vector<std::int64_t> want_old;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (expected[j] != row[j]) {
+          want_columns.push_back(static_cast<std::uint32_t>(j));
+          want_old.push_back(row[j]);
+        }
+      }
+      ASSERT_EQ(std::vector<std::uint32_t>(columns.begin(), columns.begin() + k), want_columns);
+      ASSERT_EQ(std::vector<std::int64_t>(old.begin(), old.begin() + k), want_old);
+      ASSERT_EQ(columns[k], 7777u);
+    }
+  }
+  levels();
+}
+
+// The out-of-place closure leaves its input alone and writes what the in-place
+// one does.
+TEST(Closure, OutOfPlaceEqualsInPlace) {
+  bench::Rng rng(97);
+  for (int c = 0; c < 40; ++c) {
+    const std::size_t n = static_cast<std::size_t>(rng.uniform(1, 150));
+    const Matrix input =
+        random_matrix(rng, n, static_cast<int>(rng.uniform(0, 100)), rng.uniform(0, 3) == 0, 1000);
+    Matrix in_place = input;
+    const bool ok = close_matrix(in_place.data.data(), n, in_place.stride);
+    std::vector<std::int64_t> out(input.data.size(), 5);
+    ASSERT_EQ(close_matrix(input.data.data(), out.data(), n, input.stride), ok);
+    if (!ok) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        ASSERT_EQ(out[i * input.stride + j], in_place.data[i * input.stride + j]);
+      }
+    }
+  }
+}
+
 TEST(Closure, BestLevelIsReported) {
   const std::string isa = closure_isa();
   EXPECT_TRUE(isa == "x86-64-v4" || isa == "x86-64-v3" || isa == "baseline") << isa;

@@ -1,18 +1,24 @@
 // SPDX-License-Identifier: MIT
 // Property test of the ARA+ network against an independent oracle: z3 decides the
 // same random networks over the reals, each relation encoded as a disjunction of
-// its atoms' point relations (no metric translation, no Ligozat lattice).
+// its atoms' point relations (no metric translation), and the test compares the
+// answer, every endpoint's range (strictness included), conflicts, insertion order
+// and the transactionality of a rejected `add`. ARAPLUS_ORACLE_CASES sets the count.
 #include <gtest/gtest.h>
 #include <z3++.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "araplus/network.h"

@@ -33,6 +33,14 @@ struct ClosureOptions {
 /// (about 8 (n + 31)^2 bytes, freed when the thread ends).
 bool close_matrix(std::int64_t* m, std::size_t n, std::size_t stride, ClosureOptions opt = {});
 
+/// Like `close_matrix`, but reads the open matrix at `in` and writes the closure
+/// to `out` (both `n x n`, row `i` at `+ i * stride`), leaving `in` unchanged;
+/// `in == out` is allowed and is `close_matrix`. On false `out` holds unspecified
+/// bounds and `in` is still unchanged. Lets a caller keep the old matrix for an
+/// undo without copying it.
+bool close_matrix(const std::int64_t* in, std::int64_t* out, std::size_t n, std::size_t stride,
+                  ClosureOptions opt = {});
+
 /// The plain triple loop (k, i, j), skipping infinite entries, with a negative
 /// cycle check on the diagonal after each k; the reference for `close_matrix`.
 /// Same precondition; on false the matrix holds the state at that stage.
@@ -42,6 +50,13 @@ bool close_matrix_plain(std::int64_t* m, std::size_t n, std::size_t stride);
 /// (raw bound addition: strict when either is). Precondition: `via` finite and the
 /// sums within range (the magnitude invariant). Vectorised like `close_matrix`.
 void relax_row(std::int64_t* row, const std::int64_t* through, std::int64_t via, std::size_t n);
+
+/// `relax_row`, recording what it changes: for each entry `row[j]` it lowers,
+/// `columns[k] = j` and `old[k]` = the value before, in increasing `j`. Returns
+/// the number of entries changed. Precondition: as `relax_row`, and `columns` and
+/// `old` have room for `n` entries. Used for the undo log of incremental addition.
+std::size_t relax_row_log(std::int64_t* row, const std::int64_t* through, std::int64_t via,
+                          std::size_t n, std::uint32_t* columns, std::int64_t* old);
 
 /// The name of the instruction level the kernels run at: "x86-64-v4",
 /// "x86-64-v3" or "baseline".

@@ -37,6 +37,7 @@ class ConstraintId {
 
  private:
   friend class Network;
+  friend class SparseScene;
   constexpr explicit ConstraintId(std::uint32_t value) : value_(value) {}
   std::uint32_t value_;
 };

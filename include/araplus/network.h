@@ -33,6 +33,7 @@ class AddResult {
 
  private:
   friend class Network;
+  friend class SparseScene;  // the same answers from the sparse path (sparse.h)
   std::vector<ConstraintId> ids_;
   std::vector<ConstraintId> conflict_;
   int conflict_axis_ = -1;
@@ -62,6 +63,9 @@ class Network {
   Fixed grid() const { return grid_; }
 
   // --- Objects -------------------------------------------------------------
+  /// Makes room for `objects` objects in all, so that adding them does not regrow
+  /// the axes' matrices (see Stn::reserve). Changes nothing else.
+  void reserve(std::size_t objects);
   /// A new object. Throws InvalidConstraint when the name is taken. O(D N) amortised.
   ObjectId add_object(std::string name);
   std::optional<ObjectId> find(std::string_view name) const;

@@ -69,12 +69,16 @@ struct Culprits {
 /// the inconsistent sets are filtered out first and the argmin is taken over the
 /// consistent ones.
 ///
-/// How: the network of every constraint but the candidates' `At`s is closed once;
-/// a depth-first search over the candidates, in name order, decides for each
-/// whether it is kept (its `At`s added incrementally, O(D N^2), to the network
-/// of the decisions so far) or dropped (that network copied; k + 1 copies live at
-/// once); once no drop is left, the remaining `At`s are added in one go. Every
-/// rejected add names a conflict: a set of candidates that cannot all be kept.
+/// How: the network of every constraint but the candidates' `At`s (the base) is
+/// closed once; a depth-first search over the candidates, in name order, decides
+/// for each whether it is kept or dropped. `At` edges all touch the origin, so a
+/// node's network is the base plus each point's tightest bounds against the
+/// origin (as in AnchoredStn): keeping a candidate adds its edges in O(N) each,
+/// dropping copies O(D N) bounds (k + 1 copies live at once), and rigidity reads
+/// d'(p,q) = min(d(p,q), down[p] + up[q]) in O(1). Once no drop is left, the
+/// remaining `At`s are added in one go. Every rejected edge names a conflict: its
+/// candidate and the one (if any) whose edge set the bound it hit, which cannot
+/// both be kept.
 /// A branch is cut as soon as the drops it has left cannot hit every known
 /// conflict (more pairwise disjoint unhit conflicts than drops left; with at most
 /// four drops left, an exact hitting-set test), so most subsets are never closed.
@@ -110,7 +114,9 @@ struct Move {
 struct Recovery {
   Culprits search;
   /// The problem without the culprits' `At`s (the problem itself when consistent);
-  /// empty, with the problem's objects only, when `impossible`.
+  /// empty, with the problem's objects only, when `impossible`. When `recovered`,
+  /// its constraints are those of the problem in order, except that the `At`s of
+  /// the movable objects that stay come last (still in problem order).
   Network repaired;
   /// The centred solution (Section V) of `repaired`; no boxes when `impossible`.
   Solution solution;

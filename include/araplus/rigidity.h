@@ -4,6 +4,8 @@
 // least rigid network.
 #pragma once
 
+#include <cmath>
+#include <cstddef>
 #include <span>
 #include <string_view>
 
@@ -49,14 +51,47 @@ Rigidity parse_rigidity(std::string_view name);
 /// The name `parse_rigidity` reads.
 std::string_view to_string(Rigidity kind);
 
-/// The relative rigidity 1 / (1 + dmax - dmin) of two points of a closed Stn, or 0
-/// when their distance is unbounded either way. 1 for a point with itself.
+/// The relative rigidity 1 / (1 + dmax - dmin) of two points p, q given the
+/// closure's bounds `up` on x_q - x_p (dmax) and `down` on x_p - x_q (-dmin), or 0
+/// when either is infinite.
+double pair_rigidity(Bound up, Bound down);
+
+/// The same for two points of a closed Stn. 1 for a point with itself.
 double pair_rigidity(const Stn& axis, PointId p, PointId q);
 
 /// Rig(S_x) of one axis of a network: an Stn whose point 0 is the origin and
 /// whose points 2k+1, 2k+2 are object k's endpoints (so `size()` is odd).
 /// An axis without objects has rigidity 0 under `pairwise` (no pairs).
 double axis_rigidity(const Stn& axis, Rigidity kind);
+
+/// `axis_rigidity` of an axis known only through its closed distances: `points`
+/// points laid out as above, `distance(i, j)` the tightest bound (a Bound) on
+/// x_j - x_i for point indices i, j. Same arithmetic in the same order as
+/// `axis_rigidity`, so the same distances give the same double bit for bit. For
+/// closures kept outside an Stn (an AnchoredStn, the culprit search's nodes).
+template <class Distance>
+double axis_rigidity_of(std::size_t points, Rigidity kind, const Distance& distance) {
+  const std::size_t endpoints = points - 1;
+  if (kind == Rigidity::reference) {
+    double sum = 2.0;  // the origin and the horizon, both rigid
+    for (std::size_t i = 1; i <= endpoints; ++i) {
+      const double r = pair_rigidity(distance(0, i), distance(i, 0));
+      sum += r * r;
+    }
+    const double n = static_cast<double>(endpoints + 2);
+    return std::sqrt(2.0 / (n * (n + 1.0)) * sum);
+  }
+  if (endpoints < 2) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = 1; i <= endpoints; ++i) {
+    for (std::size_t j = i + 1; j <= endpoints; ++j) {
+      const double r = pair_rigidity(distance(i, j), distance(j, i));
+      sum += r * r;
+    }
+  }
+  const double pairs = static_cast<double>(endpoints) * static_cast<double>(endpoints - 1) / 2.0;
+  return std::sqrt(sum / pairs);
+}
 
 /// The mean of `axis_rigidity` over the axes given (one per dimension).
 /// Precondition: `axes` is not empty.

@@ -19,6 +19,7 @@ class PointId {
 
  private:
   friend class Stn;
+  friend class SparseScene;  // builds the edges of scenes too large for an Stn
   constexpr explicit PointId(std::uint32_t index) : index_(index) {}
   std::uint32_t index_;
 };
@@ -57,6 +58,10 @@ class Status {
 /// implied by the edges. Every operation that fails leaves the network exactly as
 /// it was; the network is always consistent. Copies are deep and cost O(N^2).
 ///
+/// Undo: `add` logs each matrix entry it lowers (position and old value), so a
+/// rejection or `undo()` costs what the addition changed. `add_batch` closes into
+/// a second matrix and keeps the old one for the undo (a swap, no copy).
+///
 /// Exactness and range: bounds are exact integers. Every edge added is counted in
 /// a running total of magnitudes; an edge that would take the total past 2^60 is
 /// refused with RangeError. Every matrix entry is a simple-path sum, so no entry
@@ -70,6 +75,16 @@ class Stn {
 
   /// The network of the origin alone.
   Stn();
+  /// Deep copy of the network and of a pending undo (scratch space is not copied).
+  Stn(const Stn& other);
+  Stn& operator=(const Stn& other);
+  Stn(Stn&&) noexcept = default;
+  Stn& operator=(Stn&&) noexcept = default;
+
+  /// Makes room for `points` points in all, so that adding up to that many does
+  /// not regrow the matrix (each growth allocates and fills a new one). Changes
+  /// no distance and keeps a pending undo. O(points^2) memory.
+  void reserve(std::size_t points);
 
   PointId origin() const { return PointId(0); }
   /// A new point, unconstrained. Amortised O(N).
@@ -83,8 +98,11 @@ class Stn {
   /// nothing: on a conflict the network is unchanged and the Status names the
   /// tags of the cycle.
   Status add(std::span<const Edge> edges);
-  /// Adds the edges and recloses the whole matrix (Floyd-Warshall, O(N^3)); for
-  /// large batches. All or nothing, like `add`.
+  /// Adds the edges and recloses the whole matrix; for large batches. All or
+  /// nothing, like `add`, with identical results. The closure is either the dense
+  /// kernel (`close_matrix`, O(N^3)) or, for sparse graphs, Johnson's method on the
+  /// edge list (`close_sparse`, O(N E log N)), chosen by `prefer_sparse_closure`
+  /// (sparse.h) from the number of points and of finite edges.
   Status add_batch(std::span<const Edge> edges);
   /// Reverts the last `add` or `add_batch`, when it succeeded and nothing else was
   /// tried since (a failed addition has nothing to revert, and discards the earlier
@@ -111,11 +129,11 @@ class Stn {
 
  private:
   std::int64_t& at(std::size_t i, std::size_t j) { return matrix_[i * stride_ + j]; }
-  void reserve(std::size_t capacity);
+  void grow(std::size_t capacity);
   void count_magnitudes(std::span<const Edge> edges);
-  // Relaxes the matrix through one edge; false (nothing changed) on a negative cycle.
+  // Relaxes the matrix through one edge, logging what it lowers; false (nothing
+  // changed) on a negative cycle.
   bool propagate(const Edge& e);
-  void save_row(std::size_t i);
   bool close();  // Floyd-Warshall; false on a negative cycle
   Status reject(std::span<const Edge> added);
   void clear_undo();
@@ -126,13 +144,17 @@ class Stn {
   std::vector<Edge> edges_;
   std::uint64_t magnitude_ = 0;  // sum of |raw| over finite edges
 
-  // Undo of the last change: rows saved before their first write, or the whole matrix.
-  enum class Undo { none, rows, matrix } undo_ = Undo::none;
+  // Undo of the last change: a log of the entries lowered (in order; undone in
+  // reverse), or the whole old matrix in `spare_`.
+  struct Change {
+    std::size_t position;  // i * stride_ + j
+    std::int64_t old;
+  };
+  enum class Undo { none, log, matrix } undo_ = Undo::none;
   std::size_t undo_edges_ = 0;  // edges_.size() before the change
   std::uint64_t undo_magnitude_ = 0;
-  std::vector<std::uint32_t> saved_rows_;
-  std::vector<std::int64_t> saved_data_;
-  std::vector<char> row_saved_;
+  std::vector<Change> log_;
+  std::vector<std::int64_t> spare_;  // the other matrix of add_batch (stride_^2 when in use)
 };
 
 }  // namespace araplus

@@ -1,0 +1,409 @@
+// SPDX-License-Identifier: MIT
+#include "araplus/sparse.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace araplus {
+namespace {
+
+constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max();
+constexpr std::int64_t kZero = 1;  // Bound::zero().raw()
+constexpr std::uint64_t kMaxTotal = std::uint64_t{1} << 60;
+constexpr std::size_t kThreadMin = 256;
+
+// A path weight (sum, strict count) as one integer `sum * 2^32 - count`: the
+// order of the integers is the lexicographic order (smaller sum, then more
+// strict edges), and addition is addition, as long as counts stay below 2^31
+// (a path has fewer than 2^31 edges; reduced weights differ from path weights by
+// two potentials).
+__extension__ using Key = __int128;
+
+constexpr Key kFar = Key{1} << 120;  // beyond every reduced distance
+
+Key key_of(std::int64_t raw) {
+  return (static_cast<Key>(raw >> 1) << 32) - ((raw & 1) == 0 ? 1 : 0);
+}
+
+std::int64_t raw_of(Key k) {
+  const Key sum = -((-k) >> 32);
+  const Key count = (sum << 32) - k;
+  return 2 * static_cast<std::int64_t>(sum) + (count > 0 ? 0 : 1);
+}
+
+// The finite edges as adjacency lists (compressed rows), forward or reversed.
+struct Graph {
+  std::size_t n = 0;
+  std::vector<std::uint32_t> first;  // n + 1 offsets
+  std::vector<std::uint32_t> head;
+  std::vector<Key> weight;
+  bool negative_loop = false;  // an edge from a point to itself below zero
+
+  Graph(std::span<const std::span<const Edge>> parts, std::size_t points, bool reversed)
+      : n(points) {
+    first.assign(n + 1, 0);
+    for (const auto part : parts) {
+      for (const Edge& e : part) {
+        if (e.bound.is_infinite()) continue;
+        if (e.from == e.to) {
+          if (e.bound.raw() < kZero) negative_loop = true;
+          continue;
+        }
+        ++first[(reversed ? e.to : e.from).index() + 1];
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+    head.resize(first[n]);
+    weight.resize(first[n]);
+    std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+    for (const auto part : parts) {
+      for (const Edge& e : part) {
+        if (e.bound.is_infinite() || e.from == e.to) continue;
+        const std::uint32_t u = (reversed ? e.to : e.from).index();
+        const std::uint32_t k = next[u]++;
+        head[k] = (reversed ? e.from : e.to).index();
+        weight[k] = key_of(e.bound.raw());
+      }
+    }
+  }
+};
+
+// Potentials h with h(v) <= h(u) + w(u, v) for every edge, from a virtual source
+// at weight 0 from every point (SPFA, a FIFO queue). False on a negative cycle:
+// a point whose current path from the virtual source has n or more real edges.
+bool potentials(const Graph& g, std::vector<Key>& h) {
+  if (g.negative_loop) return false;
+  const std::size_t n = g.n;
+  h.assign(n, 0);
+  std::vector<std::uint32_t> length(n, 0), queue(n + 1);
+  std::vector<char> queued(n, 1);
+  std::size_t front = 0, back = 0, count = n;
+  for (std::size_t i = 0; i < n; ++i) queue[back++] = static_cast<std::uint32_t>(i);
+  back %= queue.size();
+  while (count > 0) {
+    const std::uint32_t u = queue[front];
+    front = (front + 1) % queue.size();
+    --count;
+    queued[u] = 0;
+    const Key hu = h[u];
+    for (std::uint32_t k = g.first[u]; k < g.first[u + 1]; ++k) {
+      const std::uint32_t v = g.head[k];
+      const Key c = hu + g.weight[k];
+      if (c < h[v]) {
+        h[v] = c;
+        length[v] = length[u] + 1;
+        if (length[v] >= n) return false;
+        if (!queued[v]) {
+          queued[v] = 1;
+          queue[back] = v;
+          back = (back + 1) % queue.size();
+          ++count;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+// One Dijkstra from `s` on the reduced weights w(u, v) + h(u) - h(v) >= 0, with a
+// binary heap of (key, point): a point is pushed again only when its tentative
+// distance improves, and stale entries are skipped when popped. Every point
+// pushed is settled, so the points reached are the ones to reset for the next run.
+class Dijkstra {
+ public:
+  explicit Dijkstra(const Graph& g, const std::vector<Key>& h) : g_(g), h_(h), dist_(g.n, kFar) {
+    reduced_.resize(g.head.size());
+    for (std::size_t u = 0; u < g.n; ++u) {
+      for (std::uint32_t k = g.first[u]; k < g.first[u + 1]; ++k) {
+        reduced_[k] = g.weight[k] + h[u] - h[g.head[k]];
+      }
+    }
+    done_.assign(g.n, 0);
+  }
+
+  void run(std::uint32_t s) {
+    for (std::uint32_t v : reached_) {
+      done_[v] = 0;
+      dist_[v] = kFar;
+    }
+    reached_.clear();
+    heap_.clear();
+    dist_[s] = 0;
+    push(0, s);
+    while (!heap_.empty()) {
+      const Item top = pop();
+      const std::uint32_t u = top.point;
+      if (done_[u]) continue;
+      done_[u] = 1;
+      reached_.push_back(u);
+      for (std::uint32_t k = g_.first[u]; k < g_.first[u + 1]; ++k) {
+        const std::uint32_t v = g_.head[k];
+        const Key c = top.key + reduced_[k];
+        if (c < dist_[v]) {
+          dist_[v] = c;
+          push(c, v);
+        }
+      }
+    }
+  }
+
+  // The bound of the path from the last source `s` to `t` (reached).
+  std::int64_t bound(std::uint32_t s, std::uint32_t t) const {
+    return raw_of(dist_[t] - h_[s] + h_[t]);
+  }
+  const std::vector<std::uint32_t>& reached() const { return reached_; }
+
+ private:
+  struct Item {
+    Key key;
+    std::uint32_t point;
+  };
+  void push(Key key, std::uint32_t point) {
+    std::size_t i = heap_.size();
+    heap_.push_back(Item{key, point});
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 2;
+      if (!(key < heap_[parent].key)) break;
+      heap_[i] = heap_[parent];
+      i = parent;
+    }
+    heap_[i] = Item{key, point};
+  }
+  Item pop() {
+    const Item top = heap_[0];
+    const Item last = heap_.back();
+    heap_.pop_back();
+    const std::size_t size = heap_.size();
+    if (size > 0) {
+      std::size_t i = 0;
+      for (;;) {
+        std::size_t c = 2 * i + 1;
+        if (c >= size) break;
+        if (c + 1 < size && heap_[c + 1].key < heap_[c].key) ++c;
+        if (!(heap_[c].key < last.key)) break;
+        heap_[i] = heap_[c];
+        i = c;
+      }
+      heap_[i] = last;
+    }
+    return top;
+  }
+
+  const Graph& g_;
+  const std::vector<Key>& h_;
+  std::vector<Key> reduced_;
+  std::vector<Key> dist_;
+  std::vector<char> done_;
+  std::vector<std::uint32_t> reached_;
+  std::vector<Item> heap_;
+};
+
+}  // namespace
+
+bool close_sparse(std::span<const Edge> edges, std::span<const Edge> more, std::size_t n,
+                  std::int64_t* out, std::size_t stride, ClosureOptions opt) {
+  const std::span<const Edge> parts[2] = {edges, more};
+  const Graph g(parts, n, false);
+  std::vector<Key> h;
+  if (!potentials(g, h)) return false;
+  unsigned threads = opt.threads;
+  if (threads == 0) {
+    threads = n >= kThreadMin ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
+  }
+  threads =
+      static_cast<unsigned>(std::clamp<std::size_t>(threads, 1, std::min<std::size_t>(n, 64)));
+  std::atomic<std::size_t> next{0};
+  constexpr std::size_t kChunk = 8;
+  auto work = [&] {
+    Dijkstra d(g, h);
+    for (;;) {
+      const std::size_t begin = next.fetch_add(kChunk, std::memory_order_relaxed);
+      if (begin >= n) return;
+      for (std::size_t s = begin; s < std::min(n, begin + kChunk); ++s) {
+        std::int64_t* row = out + s * stride;
+        std::fill(row, row + n, kInf);
+        d.run(static_cast<std::uint32_t>(s));
+        for (const std::uint32_t t : d.reached())
+          row[t] = d.bound(static_cast<std::uint32_t>(s), t);
+      }
+    }
+  };
+  std::vector<std::jthread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  pool.clear();  // joins
+  return true;
+}
+
+bool prefer_sparse_closure(std::size_t n, std::size_t e) { return n >= 96 && e * 64 <= n * n; }
+
+OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n) {
+  OriginBounds b;
+  const std::span<const Edge> parts[1] = {edges};
+  std::vector<Key> h;
+  {
+    const Graph forward(parts, n, false);
+    if (!potentials(forward, h)) {
+      b.consistent = false;
+      return b;
+    }
+    b.up.assign(n, Bound::infinity());
+    Dijkstra d(forward, h);
+    d.run(0);
+    for (const std::uint32_t t : d.reached()) b.up[t] = Bound::from_raw(d.bound(0, t));
+  }
+  const Graph backward(parts, n, true);
+  // Potentials of the reversed graph: -h (w(u, v) + h(u) - h(v) >= 0 read backwards).
+  std::vector<Key> minus(h.size());
+  for (std::size_t i = 0; i < h.size(); ++i) minus[i] = -h[i];
+  b.down.assign(n, Bound::infinity());
+  Dijkstra d(backward, minus);
+  d.run(0);
+  for (const std::uint32_t t : d.reached()) b.down[t] = Bound::from_raw(d.bound(0, t));
+  return b;
+}
+
+// --- SparseScene ----------------------------------------------------------------
+
+namespace {
+
+bool consistent(std::span<const Edge> edges, std::size_t n) {
+  const std::span<const Edge> parts[1] = {edges};
+  const Graph g(parts, n, false);
+  std::vector<Key> h;
+  return potentials(g, h);
+}
+
+std::uint64_t magnitude(Bound b) {
+  if (b.is_infinite()) return 0;
+  const std::int64_t r = b.raw();
+  return r < 0 ? 0ull - static_cast<std::uint64_t>(r) : static_cast<std::uint64_t>(r);
+}
+
+}  // namespace
+
+SparseScene::SparseScene(const Problem& p, Fixed grid)
+    : dimensions_(p.dimensions), objects_(p.names.size()) {
+  // Two objects stand for the two a constraint names: the pair's edges, mapped
+  // back to the real points, are exactly the Network's translation.
+  Network pair(p.dimensions, grid);  // also checks the dimensions and the grid
+  const ObjectId a = pair.add_object("a"), b = pair.add_object("b");
+  const std::size_t points = 2 * objects_ + 1;
+  const Bound positive = grid > 0 ? Bound::le(-grid) : Bound::lt(0);
+  for (int ax = 0; ax < dimensions_; ++ax) {
+    std::vector<Edge>& out = edges_[ax];
+    out.reserve(objects_ + 4 * p.constraints.size());
+    for (std::size_t k = 0; k < objects_; ++k) {
+      out.push_back(Edge{PointId(static_cast<std::uint32_t>(2 * k + 2)),
+                         PointId(static_cast<std::uint32_t>(2 * k + 1)), positive, Stn::kInternal});
+    }
+  }
+  for (std::size_t i = 0; i < p.constraints.size(); ++i) {
+    const Constraint& c = p.constraints[i];
+    std::uint32_t real[2] = {0, 0};
+    Constraint local{c.what, std::nullopt};
+    auto known = [&](ObjectId o) {
+      if (o.index() >= objects_) throw InvalidConstraint("unknown object");
+    };
+    if (auto* r = std::get_if<BoxRelation>(&local.what)) {
+      known(r->a);
+      known(r->b);
+      real[0] = r->a.index();
+      real[1] = r->b.index();
+      const bool same = r->a == r->b;
+      r->a = a;
+      r->b = same ? a : b;
+    } else if (auto* s = std::get_if<SizeConstraint>(&local.what)) {
+      known(s->object);
+      real[0] = s->object.index();
+      s->object = a;
+    } else {
+      auto& at = std::get<AtConstraint>(local.what);
+      known(at.object);
+      real[0] = at.object.index();
+      at.object = a;
+    }
+    const auto metric = pair.metric(local);
+    auto map = [&](PointId q) {
+      if (q.index() == 0) return q;
+      const std::uint32_t k = q.index() - 1;
+      return PointId(2 * real[k / 2] + 1 + k % 2);
+    };
+    const auto tag = static_cast<std::uint32_t>(i);
+    for (int ax = 0; ax < dimensions_; ++ax) {
+      for (const Edge& e : metric[ax])
+        edges_[ax].push_back(Edge{map(e.from), map(e.to), e.bound, tag});
+    }
+    result_.ids_.push_back(ConstraintId(tag));
+  }
+  // Axis by axis as Network::commit does: the magnitude guard, then consistency;
+  // the first inconsistent axis gives the conflict.
+  for (int ax = 0; ax < dimensions_; ++ax) {
+    const std::span<const Edge> all = edges_[ax];
+    std::uint64_t total = 0;
+    for (const Edge& e : all) {
+      total += magnitude(e.bound);
+      if (total > kMaxTotal) {
+        throw RangeError("the bounds of the network sum past the exact range (2^60 millionths)");
+      }
+    }
+    bounds_[ax] = origin_bounds(all, points);
+    if (bounds_[ax].consistent) continue;
+    // The edges Stn::reject would search: all of them after a batch, or, when the
+    // Network propagates one at a time (fewer constraint edges than points), those
+    // up to the first one that closes a cycle.
+    std::size_t used = all.size();
+    if (all.size() - objects_ < points) {
+      std::size_t lo = objects_, hi = all.size();  // prefix of `lo` consistent, of `hi` not
+      while (hi - lo > 1) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        (consistent(all.first(mid), points) ? lo : hi) = mid;
+      }
+      used = hi;
+    }
+    std::vector<std::uint32_t> conflict = Stn::negative_cycle(all.first(used), points);
+    // The deletion filter of Network::irreducible, over the internal edges and
+    // the tagged ones of every axis.
+    int axis = ax;
+    auto cycle_among = [&](const std::vector<std::uint32_t>& tags) {
+      for (int bx = 0; bx < dimensions_; ++bx) {
+        std::vector<Edge> chosen;
+        for (const Edge& e : edges_[bx]) {
+          if (e.tag == Stn::kInternal || std::binary_search(tags.begin(), tags.end(), e.tag)) {
+            chosen.push_back(e);
+          }
+        }
+        std::vector<std::uint32_t> cycle = Stn::negative_cycle(chosen, points);
+        if (!cycle.empty()) {
+          axis = bx;
+          return cycle;
+        }
+      }
+      return std::vector<std::uint32_t>{};
+    };
+    std::vector<std::uint32_t> needed;
+    for (;;) {
+      auto next = std::find_if(conflict.begin(), conflict.end(), [&](std::uint32_t t) {
+        return std::find(needed.begin(), needed.end(), t) == needed.end();
+      });
+      if (next == conflict.end()) break;
+      std::vector<std::uint32_t> trial = conflict;
+      trial.erase(trial.begin() + (next - conflict.begin()));
+      std::vector<std::uint32_t> smaller = cycle_among(trial);
+      if (smaller.empty()) {
+        needed.push_back(*next);
+      } else {
+        conflict = std::move(smaller);
+      }
+    }
+    for (std::uint32_t t : conflict) result_.conflict_.push_back(ConstraintId(t));
+    result_.conflict_axis_ = axis;
+    for (int bx = 0; bx < dimensions_; ++bx) bounds_[bx] = {};
+    return;
+  }
+}
+
+}  // namespace araplus
