@@ -8,6 +8,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Before any target: the install include path below reads its variables.
+include(GNUInstallDirs)
+
 option(ARAPLUS_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(ARAPLUS_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(ARAPLUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -47,7 +50,6 @@ add_executable(ara tools/ara/main.cpp tools/ara/json.cpp tools/ara/commands.cpp 
 target_compile_options(ara PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(ara PRIVATE araplus::araplus)
 
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS araplus EXPORT araplusTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -39,8 +39,16 @@ bool is_word_byte(unsigned char c) {
 
 bool is_punct_byte(unsigned char c) {
   switch (c) {
-    case '<': case '>': case '{': case '}': case '[': case ']':
-    case '(': case ')': case ',': case '*':
+    case '<':
+    case '>':
+    case '{':
+    case '}':
+    case '[':
+    case ']':
+    case '(':
+    case ')':
+    case ',':
+    case '*':
       return true;
     default:
       return false;

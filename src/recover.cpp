@@ -179,7 +179,7 @@ class Node {
  private:
   const Network* base_;
   int dims_;
-  std::size_t n_;  // points per axis
+  std::size_t n_;                              // points per axis
   std::vector<Bound> up_, down_;               // [axis * n_ + point]
   std::vector<std::int32_t> up_by_, down_by_;  // the candidate that set each bound
 };
@@ -337,7 +337,7 @@ class Search {
   std::size_t m_;
   std::vector<std::vector<AxisEdge>> edges_;           // per candidate: its `At` edges
   std::vector<std::vector<std::uint32_t>> conflicts_;  // candidate indices, sorted
-  std::vector<char> state_;  // per candidate; i.. are undecided at node i
+  std::vector<char> state_;                            // per candidate; i.. are undecided at node i
   std::vector<char> used_;
   std::vector<Node> nets_;  // nets_[d]: the network of a node with d drops
 };

@@ -351,7 +351,8 @@ class Vertices {
   void pop_back() { --n_; }
   void erase(std::size_t i) {
     std::copy(v_.begin() + static_cast<std::ptrdiff_t>(i + 1),
-              v_.begin() + static_cast<std::ptrdiff_t>(n_), v_.begin() + static_cast<std::ptrdiff_t>(i));
+              v_.begin() + static_cast<std::ptrdiff_t>(n_),
+              v_.begin() + static_cast<std::ptrdiff_t>(i));
     --n_;
   }
   const Vertex* begin() const { return v_.data(); }

@@ -472,3 +472,40 @@ TEST(Recover, FastSearchEqualsReferenceOnRandomScenes) {
   EXPECT_GT(sizes[3], 20);
   EXPECT_GT(several, 20);
 }
+
+TEST(Recover, RepairedNetworkIsTheProblemWithoutTheCulpritsAts) {
+  // `repaired` is built from the search's base plus the kept `At`s; its closure
+  // and its centred solution must be those of the problem without the culprits'
+  // `At`s closed from scratch.
+  int recovered = 0;
+  for (std::uint32_t seed = 1; seed <= 120; ++seed) {
+    const int objects = 5 + static_cast<int>(seed % 8);
+    const int displaced = 1 + static_cast<int>(seed / 8 % 3);
+    const Problem p = read_problem(scenes::random_scene(objects, displaced, seed), "scene.ara");
+    const RecoverOptions o{Rigidity::pairwise, seed % 3 == 0 ? fixed_from_int(1) : 0};
+    const Recovery r = recommend_recovery(p, o);
+    if (r.search.outcome == Culprits::Outcome::impossible) continue;
+    SCOPED_TRACE(std::string("seed ").append(std::to_string(seed)));
+    Network scratch = p.network(o.grid);
+    ASSERT_TRUE(scratch.add_all(without_at(p, r.search.culprits())));
+    ASSERT_EQ(r.repaired.constraints().size(), scratch.constraints().size());
+    for (int a = 0; a < p.dimensions; ++a) {
+      const Stn& x = r.repaired.axis(a);
+      const Stn& y = scratch.axis(a);
+      ASSERT_EQ(x.size(), y.size());
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        for (std::size_t j = 0; j < x.size(); ++j) {
+          ASSERT_EQ(x.distance(x.point(i), x.point(j)), y.distance(y.point(i), y.point(j)));
+        }
+      }
+    }
+    const Solution s = solve(scratch, Method::centered);
+    ASSERT_EQ(r.solution.boxes.size(), s.boxes.size());
+    for (std::size_t i = 0; i < s.boxes.size(); ++i) {
+      EXPECT_EQ(r.solution.boxes[i].start, s.boxes[i].start);
+      EXPECT_EQ(r.solution.boxes[i].end, s.boxes[i].end);
+    }
+    if (r.search.outcome == Culprits::Outcome::recovered) ++recovered;
+  }
+  EXPECT_GT(recovered, 40);
+}
