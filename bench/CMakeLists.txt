@@ -12,6 +12,12 @@ target_link_libraries(suite-bench PRIVATE araplus::araplus benchmark::benchmark)
 target_compile_options(suite-bench PRIVATE -Wall -Wextra -Wpedantic)
 add_dependencies(bench suite-bench)
 
+# A scene of the random family as a `.ara` file (for `ara check` on large scenes).
+add_executable(write-scene write-scene.cpp generator.cpp)
+target_link_libraries(write-scene PRIVATE araplus::araplus)
+target_compile_options(write-scene PRIVATE -Wall -Wextra -Wpedantic)
+add_dependencies(bench write-scene)
+
 # The culprit search against the reference enumeration (issue 4).
 find_package(benchmark REQUIRED)
 add_executable(recover-bench recover-bench.cpp)

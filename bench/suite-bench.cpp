@@ -168,6 +168,32 @@ void BM_ClosureSparse(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosureSparse)->Apply([](auto* b) { closure_args(b, true); });
 
+// The sparse path (SparseScene): consistency and every endpoint's bounds of a
+// large scene from its edges alone, in-process (the problem already read). Arg 1:
+// the constraints kept, 0 for all (3n pairs, n sizes, n / 10 ats).
+void BM_SparseScene(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Problem p = scene(n).problem;
+  const auto kept = static_cast<std::size_t>(state.range(1));
+  if (kept > 0 && kept < p.constraints.size()) {
+    p.constraints.erase(p.constraints.begin() + static_cast<std::ptrdiff_t>(kept),
+                        p.constraints.end());
+  }
+  for (auto _ : state) {
+    const SparseScene sparse(p);
+    if (!sparse) state.SkipWithError("inconsistent");
+    benchmark::DoNotOptimize(sparse.range(p.id(0), 0, Side::start));
+  }
+  state.counters["constraints"] = static_cast<double>(p.constraints.size());
+}
+BENCHMARK(BM_SparseScene)
+    ->Args({1000, 0})
+    ->Args({10000, 30000})
+    ->Args({10000, 0})
+    ->ArgNames({"n", "kept"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // --- The paper's scene --------------------------------------------------------
 
 // The reference's row: build, add all constraints, rigidity. The scene is

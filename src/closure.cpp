@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "araplus/closure.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <atomic>
 #include <barrier>
@@ -102,47 +104,11 @@ ARAPLUS_INLINE void relax_row_impl(std::int64_t* row, const std::int64_t* throug
   }
 }
 
-// relax_row_impl, logging each lowered entry (column and old value). A vector
-// of lanes with no change costs one test; changed lanes are logged one by one.
-template <class L>
-ARAPLUS_INLINE std::size_t relax_row_log_impl(std::int64_t* row, const std::int64_t* through,
-                                              std::int64_t via, std::size_t n,
-                                              std::uint32_t* columns, std::int64_t* old) {
-  using S = typename L::S;
-  using U = typename L::U;
-  constexpr int W = L::W;
-  U even;
-  splat<L>(even, via & ~std::int64_t{1});
-  U mask;
-  splat<L>(mask, via | ~std::int64_t{1});
-  U inf;
-  splat<L>(inf, kInf);
-  std::size_t j = 0, k = 0;
-  for (; j + W <= n; j += W) {
-    U t;
-    S c;
-    std::memcpy(&t, through + j, sizeof t);
-    std::memcpy(&c, row + j, sizeof c);
-    const S s = reinterpret_cast<S>((t & mask) + even);
-    const S lower = (t != inf) & (s < c);
-    U any = reinterpret_cast<U>(lower);
-#pragma GCC unroll 8
-    for (int h = W / 2; h >= 1; h /= 2) {
-      U shifted{};
-#pragma GCC unroll 8
-      for (int l = 0; l < h; ++l) shifted[l] = any[l + h];
-      any |= shifted;
-    }
-    if (any[0] == 0) continue;
-#pragma GCC unroll 8
-    for (int l = 0; l < W; ++l) {
-      if (lower[l]) {
-        columns[k] = static_cast<std::uint32_t>(j + l);
-        old[k++] = c[l];
-        row[j + l] = s[l];
-      }
-    }
-  }
+// The scalar loop of relax_row, logging each lowered entry (column, old value).
+ARAPLUS_INLINE std::size_t relax_log_scalar(std::int64_t* row, const std::int64_t* through,
+                                            std::int64_t via, std::size_t j, std::size_t n,
+                                            std::uint32_t* columns, std::int64_t* old,
+                                            std::size_t k) {
   for (; j < n; ++j) {
     if (through[j] == kInf) continue;
     const std::int64_t s = add_raw(via, through[j]);
@@ -243,11 +209,63 @@ struct Kernels {
                                                     std::int64_t v, std::size_t n) {
   relax_row_impl<Lanes8>(r, t, v, n);
 }
-[[gnu::target("arch=x86-64-v4")]] std::size_t relax_row_log_v4(std::int64_t* r,
-                                                               const std::int64_t* t,
-                                                               std::int64_t v, std::size_t n,
-                                                               std::uint32_t* c, std::int64_t* o) {
-  return relax_row_log_impl<Lanes8>(r, t, v, n, c, o);
+// relax_row with a log of what it lowers. Intrinsics here, since GCC
+// scalarises the vector-extension form of the mask test.
+[[gnu::target("arch=x86-64-v4")]] std::size_t relax_row_log_v4(std::int64_t* row,
+                                                               const std::int64_t* through,
+                                                               std::int64_t via, std::size_t n,
+                                                               std::uint32_t* columns,
+                                                               std::int64_t* old) {
+  const __m512i even = _mm512_set1_epi64(via & ~std::int64_t{1});
+  const __m512i mask = _mm512_set1_epi64(via | ~std::int64_t{1});
+  const __m512i inf = _mm512_set1_epi64(kInf);
+  std::size_t j = 0, k = 0;
+  for (; j + 8 <= n; j += 8) {
+    const __m512i t = _mm512_loadu_si512(through + j);
+    const __m512i c = _mm512_loadu_si512(row + j);
+    const __m512i s = _mm512_add_epi64(_mm512_and_si512(t, mask), even);
+    unsigned lower = _mm512_mask_cmplt_epi64_mask(_mm512_cmpneq_epi64_mask(t, inf), s, c);
+    if (lower == 0) continue;
+    const __mmask8 m = static_cast<__mmask8>(lower);
+    while (lower != 0) {
+      const int l = __builtin_ctz(lower);
+      lower &= lower - 1;
+      columns[k] = static_cast<std::uint32_t>(j + l);
+      old[k++] = row[j + l];
+    }
+    _mm512_mask_storeu_epi64(row + j, m, s);
+  }
+  return relax_log_scalar(row, through, via, j, n, columns, old, k);
+}
+[[gnu::target("arch=x86-64-v3")]] std::size_t relax_row_log_v3(std::int64_t* row,
+                                                               const std::int64_t* through,
+                                                               std::int64_t via, std::size_t n,
+                                                               std::uint32_t* columns,
+                                                               std::int64_t* old) {
+  const __m256i even = _mm256_set1_epi64x(via & ~std::int64_t{1});
+  const __m256i mask = _mm256_set1_epi64x(via | ~std::int64_t{1});
+  const __m256i inf = _mm256_set1_epi64x(kInf);
+  std::size_t j = 0, k = 0;
+  for (; j + 4 <= n; j += 4) {
+    const __m256i t = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(through + j));
+    const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row + j));
+    const __m256i s = _mm256_add_epi64(_mm256_and_si256(t, mask), even);
+    const __m256i upd = _mm256_andnot_si256(_mm256_cmpeq_epi64(t, inf), _mm256_cmpgt_epi64(c, s));
+    unsigned lower = static_cast<unsigned>(_mm256_movemask_pd(_mm256_castsi256_pd(upd)));
+    if (lower == 0) continue;
+    while (lower != 0) {
+      const int l = __builtin_ctz(lower);
+      lower &= lower - 1;
+      columns[k] = static_cast<std::uint32_t>(j + l);
+      old[k++] = row[j + l];
+    }
+    _mm256_maskstore_epi64(reinterpret_cast<long long*>(row + j), upd, s);
+  }
+  return relax_log_scalar(row, through, via, j, n, columns, old, k);
+}
+std::size_t relax_row_log_base(std::int64_t* row, const std::int64_t* through, std::int64_t via,
+                               std::size_t n, std::uint32_t* columns, std::int64_t* old) {
+  return relax_log_scalar(row, through, via, 0, n, columns, old, 0);
 }
 [[gnu::target("arch=x86-64-v4")]] void minplus_v4(std::int64_t* c, const std::int64_t* a,
                                                   const std::int64_t* b) {
@@ -260,12 +278,6 @@ struct Kernels {
                                                     std::int64_t v, std::size_t n) {
   relax_row_impl<Lanes4>(r, t, v, n);
 }
-[[gnu::target("arch=x86-64-v3")]] std::size_t relax_row_log_v3(std::int64_t* r,
-                                                               const std::int64_t* t,
-                                                               std::int64_t v, std::size_t n,
-                                                               std::uint32_t* c, std::int64_t* o) {
-  return relax_row_log_impl<Lanes4>(r, t, v, n, c, o);
-}
 [[gnu::target("arch=x86-64-v3")]] void minplus_v3(std::int64_t* c, const std::int64_t* a,
                                                   const std::int64_t* b) {
   minplus_impl<Lanes4, 1>(c, a, b);
@@ -275,10 +287,6 @@ struct Kernels {
 }
 void relax_row_base(std::int64_t* r, const std::int64_t* t, std::int64_t v, std::size_t n) {
   relax_row_impl<Lanes2>(r, t, v, n);
-}
-std::size_t relax_row_log_base(std::int64_t* r, const std::int64_t* t, std::int64_t v,
-                               std::size_t n, std::uint32_t* c, std::int64_t* o) {
-  return relax_row_log_impl<Lanes2>(r, t, v, n, c, o);
 }
 void minplus_base(std::int64_t* c, const std::int64_t* a, const std::int64_t* b) {
   minplus_impl<Lanes2, 1>(c, a, b);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -108,43 +109,96 @@ bool potentials(const Graph& g, std::vector<Key>& h) {
   return true;
 }
 
-// One Dijkstra from `s` on the reduced weights w(u, v) + h(u) - h(v) >= 0, with a
-// binary heap of (key, point): a point is pushed again only when its tentative
-// distance improves, and stale entries are skipped when popped. Every point
-// pushed is settled, so the points reached are the ones to reset for the next run.
-class Dijkstra {
- public:
-  explicit Dijkstra(const Graph& g, const std::vector<Key>& h) : g_(g), h_(h), dist_(g.n, kFar) {
-    reduced_.resize(g.head.size());
+// The reduced weights w(u, v) + h(u) - h(v) >= 0 of every arc, and the same in
+// 64 bits when they fit. A reduced weight is a pair (sum, count) with |count| <=
+// n + 1 (a weight's count plus a difference of two potentials'), and a reduced
+// path's count is a path's count plus such a difference, so within [-n, 2n + 1]:
+// `sum * 2^shift - count` keeps the order with 2^(shift-1) > 2n + 1. Every
+// Dijkstra distance is the reduced weight of a simple path, at most the sum of
+// all reduced weights; when that is below 2^62, 64-bit keys are exact.
+struct Reduced {
+  std::vector<Key> wide;
+  std::vector<std::int64_t> narrow;
+  int shift = 0;
+  Reduced(const Graph& g, const std::vector<Key>& h) : wide(g.head.size()) {
     for (std::size_t u = 0; u < g.n; ++u) {
       for (std::uint32_t k = g.first[u]; k < g.first[u + 1]; ++k) {
-        reduced_[k] = g.weight[k] + h[u] - h[g.head[k]];
+        wide[k] = g.weight[k] + h[u] - h[g.head[k]];
       }
     }
-    done_.assign(g.n, 0);
+    shift = static_cast<int>(std::bit_width(2 * g.n + 2)) + 1;
+    Key total = 0;
+    narrow.resize(wide.size());
+    for (std::size_t k = 0; k < wide.size(); ++k) {
+      const Key sum = (wide[k] + (Key{1} << 31)) >> 32;
+      const Key count = (sum << 32) - wide[k];
+      const Key x = (sum << shift) - count;
+      total += x;
+      if (total >= (Key{1} << 62)) {
+        narrow.clear();
+        return;
+      }
+      narrow[k] = static_cast<std::int64_t>(x);
+    }
+  }
+  bool fits() const { return narrow.size() == wide.size(); }
+  // A 64-bit key back to the pair encoding of Key.
+  Key widen(std::int64_t x) const {
+    const std::int64_t sum = (x + (std::int64_t{1} << (shift - 1))) >> shift;
+    const std::int64_t count = (sum << shift) - x;
+    return (static_cast<Key>(sum) << 32) - count;
+  }
+  Key widen(Key x) const { return x; }
+};
+
+// One Dijkstra from `s` on the reduced weights, keys of type K (std::int64_t
+// when `Reduced::narrow`, else Key): a 4-ary heap of (key, point), a point pushed
+// again only when its tentative distance improves and stale entries skipped when
+// popped; points reached at the current minimum through zero-weight arcs are
+// settled from a stack without the heap. Every point pushed is settled, so the
+// points reached are the ones to reset for the next run.
+template <class K>
+class Dijkstra {
+ public:
+  Dijkstra(const Graph& g, const std::vector<Key>& h, const Reduced& r)
+      : g_(g), h_(h), r_(r), dist_(g.n, far()), done_(g.n, 0) {
+    if constexpr (sizeof(K) == 8) {
+      reduced_ = r.narrow.data();
+    } else {
+      reduced_ = r.wide.data();
+    }
   }
 
   void run(std::uint32_t s) {
     for (std::uint32_t v : reached_) {
       done_[v] = 0;
-      dist_[v] = kFar;
+      dist_[v] = far();
     }
     reached_.clear();
     heap_.clear();
     dist_[s] = 0;
-    push(0, s);
+    heap_.push_back(Item{0, s});
     while (!heap_.empty()) {
       const Item top = pop();
-      const std::uint32_t u = top.point;
-      if (done_[u]) continue;
-      done_[u] = 1;
-      reached_.push_back(u);
-      for (std::uint32_t k = g_.first[u]; k < g_.first[u + 1]; ++k) {
-        const std::uint32_t v = g_.head[k];
-        const Key c = top.key + reduced_[k];
-        if (c < dist_[v]) {
+      if (done_[top.point]) continue;
+      const K key = top.key;
+      same_.push_back(top.point);
+      done_[top.point] = 1;
+      while (!same_.empty()) {
+        const std::uint32_t u = same_.back();
+        same_.pop_back();
+        reached_.push_back(u);
+        for (std::uint32_t k = g_.first[u]; k < g_.first[u + 1]; ++k) {
+          const std::uint32_t v = g_.head[k];
+          const K c = key + reduced_[k];
+          if (!(c < dist_[v])) continue;
           dist_[v] = c;
-          push(c, v);
+          if (c == key) {  // at the minimum: settled now
+            done_[v] = 1;
+            same_.push_back(v);
+          } else {
+            push(c, v);
+          }
         }
       }
     }
@@ -152,20 +206,27 @@ class Dijkstra {
 
   // The bound of the path from the last source `s` to `t` (reached).
   std::int64_t bound(std::uint32_t s, std::uint32_t t) const {
-    return raw_of(dist_[t] - h_[s] + h_[t]);
+    return raw_of(r_.widen(dist_[t]) - h_[s] + h_[t]);
   }
   const std::vector<std::uint32_t>& reached() const { return reached_; }
 
  private:
+  static constexpr K far() {
+    if constexpr (sizeof(K) == 8) {
+      return std::numeric_limits<std::int64_t>::max();
+    } else {
+      return kFar;
+    }
+  }
   struct Item {
-    Key key;
+    K key;
     std::uint32_t point;
   };
-  void push(Key key, std::uint32_t point) {
+  void push(K key, std::uint32_t point) {
     std::size_t i = heap_.size();
     heap_.push_back(Item{key, point});
     while (i > 0) {
-      const std::size_t parent = (i - 1) / 2;
+      const std::size_t parent = (i - 1) / 4;
       if (!(key < heap_[parent].key)) break;
       heap_[i] = heap_[parent];
       i = parent;
@@ -180,9 +241,13 @@ class Dijkstra {
     if (size > 0) {
       std::size_t i = 0;
       for (;;) {
-        std::size_t c = 2 * i + 1;
-        if (c >= size) break;
-        if (c + 1 < size && heap_[c + 1].key < heap_[c].key) ++c;
+        const std::size_t c0 = 4 * i + 1;
+        if (c0 >= size) break;
+        std::size_t c = c0;
+        const std::size_t end = std::min(size, c0 + 4);
+        for (std::size_t d = c0 + 1; d < end; ++d) {
+          if (heap_[d].key < heap_[c].key) c = d;
+        }
         if (!(heap_[c].key < last.key)) break;
         heap_[i] = heap_[c];
         i = c;
@@ -194,12 +259,25 @@ class Dijkstra {
 
   const Graph& g_;
   const std::vector<Key>& h_;
-  std::vector<Key> reduced_;
-  std::vector<Key> dist_;
+  const Reduced& r_;
+  const K* reduced_;
+  std::vector<K> dist_;
   std::vector<char> done_;
-  std::vector<std::uint32_t> reached_;
+  std::vector<std::uint32_t> reached_, same_;
   std::vector<Item> heap_;
 };
+
+// Runs `f(dijkstra)` with the narrowest keys that are exact for `r`.
+template <class F>
+void with_dijkstra(const Graph& g, const std::vector<Key>& h, const Reduced& r, F&& f) {
+  if (r.fits()) {
+    Dijkstra<std::int64_t> d(g, h, r);
+    f(d);
+  } else {
+    Dijkstra<Key> d(g, h, r);
+    f(d);
+  }
+}
 
 }  // namespace
 
@@ -217,19 +295,22 @@ bool close_sparse(std::span<const Edge> edges, std::span<const Edge> more, std::
       static_cast<unsigned>(std::clamp<std::size_t>(threads, 1, std::min<std::size_t>(n, 64)));
   std::atomic<std::size_t> next{0};
   constexpr std::size_t kChunk = 8;
+  const Reduced reduced(g, h);
   auto work = [&] {
-    Dijkstra d(g, h);
-    for (;;) {
-      const std::size_t begin = next.fetch_add(kChunk, std::memory_order_relaxed);
-      if (begin >= n) return;
-      for (std::size_t s = begin; s < std::min(n, begin + kChunk); ++s) {
-        std::int64_t* row = out + s * stride;
-        std::fill(row, row + n, kInf);
-        d.run(static_cast<std::uint32_t>(s));
-        for (const std::uint32_t t : d.reached())
-          row[t] = d.bound(static_cast<std::uint32_t>(s), t);
+    with_dijkstra(g, h, reduced, [&](auto& d) {
+      for (;;) {
+        const std::size_t begin = next.fetch_add(kChunk, std::memory_order_relaxed);
+        if (begin >= n) return;
+        for (std::size_t s = begin; s < std::min(n, begin + kChunk); ++s) {
+          std::int64_t* row = out + s * stride;
+          std::fill(row, row + n, kInf);
+          d.run(static_cast<std::uint32_t>(s));
+          for (const std::uint32_t t : d.reached()) {
+            row[t] = d.bound(static_cast<std::uint32_t>(s), t);
+          }
+        }
       }
-    }
+    });
   };
   std::vector<std::jthread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
@@ -238,7 +319,9 @@ bool close_sparse(std::span<const Edge> edges, std::span<const Edge> more, std::
   return true;
 }
 
-bool prefer_sparse_closure(std::size_t n, std::size_t e) { return n >= 96 && e * 64 <= n * n; }
+bool prefer_sparse_closure(std::size_t n, std::size_t e) {
+  return n >= 96 && 25 * (e + n) * static_cast<std::size_t>(std::bit_width(n)) < n * n;
+}
 
 OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n) {
   OriginBounds b;
@@ -251,18 +334,20 @@ OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n) {
       return b;
     }
     b.up.assign(n, Bound::infinity());
-    Dijkstra d(forward, h);
-    d.run(0);
-    for (const std::uint32_t t : d.reached()) b.up[t] = Bound::from_raw(d.bound(0, t));
+    with_dijkstra(forward, h, Reduced(forward, h), [&](auto& d) {
+      d.run(0);
+      for (const std::uint32_t t : d.reached()) b.up[t] = Bound::from_raw(d.bound(0, t));
+    });
   }
   const Graph backward(parts, n, true);
   // Potentials of the reversed graph: -h (w(u, v) + h(u) - h(v) >= 0 read backwards).
   std::vector<Key> minus(h.size());
   for (std::size_t i = 0; i < h.size(); ++i) minus[i] = -h[i];
   b.down.assign(n, Bound::infinity());
-  Dijkstra d(backward, minus);
-  d.run(0);
-  for (const std::uint32_t t : d.reached()) b.down[t] = Bound::from_raw(d.bound(0, t));
+  with_dijkstra(backward, minus, Reduced(backward, minus), [&](auto& d) {
+    d.run(0);
+    for (const std::uint32_t t : d.reached()) b.down[t] = Bound::from_raw(d.bound(0, t));
+  });
   return b;
 }
 

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "araplus/stn.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cassert>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 
 #include "araplus/closure.h"
 #include "araplus/sparse.h"
@@ -25,6 +29,25 @@ std::uint64_t magnitude(Bound b) {
 }
 
 }  // namespace
+
+namespace detail {
+
+void* matrix_allocate(std::size_t bytes) {
+  constexpr std::size_t kHuge = std::size_t{1} << 21;
+  if (bytes < kHuge) {
+    if (void* p = std::malloc(bytes == 0 ? 1 : bytes)) return p;
+    throw std::bad_alloc();
+  }
+  const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+  void* p = std::aligned_alloc(kHuge, rounded);
+  if (p == nullptr) throw std::bad_alloc();
+  madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure changes nothing
+  return p;
+}
+
+void matrix_free(void* p) noexcept { std::free(p); }
+
+}  // namespace detail
 
 Stn::Stn() {
   grow(8);
@@ -75,7 +98,7 @@ void Stn::reserve(std::size_t points) {
 
 void Stn::grow(std::size_t capacity) {
   if (capacity <= stride_) return;
-  std::vector<std::int64_t> grown(capacity * capacity, kInf);
+  Matrix grown(capacity * capacity, kInf);
   for (std::size_t i = 0; i < size_; ++i) {
     std::memcpy(&grown[i * capacity], &matrix_[i * stride_], size_ * sizeof(std::int64_t));
   }

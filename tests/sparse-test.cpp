@@ -30,16 +30,15 @@ Stn with_points(std::size_t n) {
 }
 
 // A random edge list over `n` points: potentials p and edges w >= p_to - p_from
-// (slack 0 often, so that zero cycles abound; strict only with slack, unless
-// `strict_zero`), some infinite, parallel or self-loop edges; `break_it` adds
-// edges at or below the potentials' difference, which close negative or strict
-// zero cycles with high probability. About `degree` edges per point.
-std::vector<Edge> random_edges(bench::Rng& rng, const Stn& shape, std::size_t n, int degree,
+// (slack 0 often, so that zero cycles abound; strict only with slack), some
+// infinite, parallel or self-loop edges; `break_it` adds edges at or below the
+// potentials' difference, which close negative or strict zero cycles with high
+// probability. `m` edges, plus the breaking ones.
+std::vector<Edge> random_edges(bench::Rng& rng, const Stn& shape, std::size_t n, std::size_t m,
                                bool break_it, std::int64_t scale) {
   std::vector<std::int64_t> p(n);
   for (auto& x : p) x = rng.uniform(-scale, scale);
   std::vector<Edge> edges;
-  const std::size_t m = static_cast<std::size_t>(degree) * n;
   auto pick = [&] {
     return static_cast<std::size_t>(rng.uniform(0, static_cast<std::int64_t>(n) - 1));
   };
@@ -84,10 +83,10 @@ TEST(Sparse, JohnsonEqualsThePlainLoop) {
   for (int round = 0; round < 400; ++round) {
     const std::size_t n = 1 + static_cast<std::size_t>(rng.uniform(0, round < 300 ? 40 : 200));
     const Stn shape = with_points(n);
-    const int degree = static_cast<int>(rng.uniform(1, 6));
+    const auto degree = static_cast<std::size_t>(rng.uniform(1, 6));
     const bool break_it = rng.uniform(0, 1) == 0;
     const std::int64_t scale = rng.uniform(0, 3) == 0 ? (std::int64_t{1} << 40) : 8;
-    const std::vector<Edge> edges = random_edges(rng, shape, n, degree, break_it, scale);
+    const std::vector<Edge> edges = random_edges(rng, shape, n, degree * n, break_it, scale);
     std::vector<std::int64_t> plain = open_matrix(edges, n);
     const bool ok = close_matrix_plain(plain.data(), n, n);
     (ok ? consistent : inconsistent)++;
@@ -131,8 +130,10 @@ TEST(Sparse, SelfLoops) {
 
 TEST(Sparse, TheRule) {
   EXPECT_FALSE(prefer_sparse_closure(50, 10));       // small: the dense kernel
-  EXPECT_TRUE(prefer_sparse_closure(801, 6000));     // the family at n = 400
-  EXPECT_FALSE(prefer_sparse_closure(801, 100000));  // dense graphs
+  EXPECT_FALSE(prefer_sparse_closure(801, 4284));    // the family at n = 400
+  EXPECT_TRUE(prefer_sparse_closure(2001, 10416));   // and at n = 1000
+  EXPECT_FALSE(prefer_sparse_closure(2001, 40000));  // denser graphs
+  EXPECT_TRUE(prefer_sparse_closure(500, 300));
   EXPECT_FALSE(use_sparse_check(kSparseObjects));
   EXPECT_TRUE(use_sparse_check(kSparseObjects + 1));
 }
@@ -141,50 +142,54 @@ TEST(Sparse, TheRule) {
 // kernel), against incremental addition, with undo and rejection.
 TEST(Sparse, BatchPathsAgreeWithIncremental) {
   bench::Rng rng(12);
-  int sparse = 0;
-  for (int round = 0; round < 30; ++round) {
-    const std::size_t n = 96 + static_cast<std::size_t>(rng.uniform(0, 150));
+  int sparse = 0, dense = 0, rejected = 0;
+  for (int round = 0; round < 16; ++round) {
+    const bool go_sparse = round % 2 == 0;
+    const std::size_t n =
+        static_cast<std::size_t>(go_sparse ? rng.uniform(400, 600) : rng.uniform(96, 200));
     Stn inc = with_points(n);
-    const int degree = static_cast<int>(rng.uniform(1, round % 3 == 0 ? 60 : 4));
-    const std::vector<Edge> base = random_edges(rng, inc, n, 1, false, 1000);
+    const std::vector<Edge> base = random_edges(rng, inc, n, n / 8, false, 1000);
     ASSERT_TRUE(inc.add(base));
     Stn bat = inc;
-    const std::vector<Edge> more = random_edges(rng, inc, n, degree, rng.uniform(0, 2) == 0, 1000);
-    std::vector<std::int64_t> before(n * n), after_inc(n * n), after_bat(n * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = 0; j < n; ++j)
-        before[i * n + j] = inc.distance(inc.point(i), inc.point(j)).raw();
-    }
+    const std::size_t m = go_sparse ? n / 4 + static_cast<std::size_t>(rng.uniform(0, 100))
+                                    : n * static_cast<std::size_t>(rng.uniform(1, 8));
+    const std::vector<Edge> more = random_edges(rng, inc, n, m, round % 3 == 0, 1000);
     std::size_t finite = 0;
     for (const Edge& e : base) finite += e.bound.is_finite();
     for (const Edge& e : more) finite += e.bound.is_finite();
-    sparse += prefer_sparse_closure(n, finite);
+    ASSERT_EQ(prefer_sparse_closure(n, finite), go_sparse) << round;
+    (go_sparse ? sparse : dense)++;
+    std::vector<std::int64_t> before(n * n), after_inc(n * n), after_bat(n * n);
+    auto snapshot = [n](const Stn& s, std::vector<std::int64_t>& out) {
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = 0; j < n; ++j)
+          out[i * n + j] = s.distance(s.point(i), s.point(j)).raw();
+      }
+    };
+    snapshot(inc, before);
     const Status si = inc.add(more);
     const Status sb = bat.add_batch(more);
     ASSERT_EQ(static_cast<bool>(si), static_cast<bool>(sb)) << round;
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = 0; j < n; ++j) {
-        after_inc[i * n + j] = inc.distance(inc.point(i), inc.point(j)).raw();
-        after_bat[i * n + j] = bat.distance(bat.point(i), bat.point(j)).raw();
-      }
-    }
+    snapshot(inc, after_inc);
+    snapshot(bat, after_bat);
     ASSERT_EQ(after_inc, after_bat) << round;
     if (!sb) {
+      ++rejected;
       ASSERT_EQ(after_bat, before) << round;
+      ASSERT_EQ(bat.edges().size(), base.size());
       continue;
     }
     inc.undo();
     bat.undo();
-    for (const Stn* s : {&inc, &bat}) {
-      for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t j = 0; j < n; ++j) {
-          ASSERT_EQ(s->distance(s->point(i), s->point(j)).raw(), before[i * n + j]) << round;
-        }
-      }
-      ASSERT_EQ(s->edges().size(), base.size());
-    }
+    snapshot(inc, after_inc);
+    snapshot(bat, after_bat);
+    ASSERT_EQ(after_inc, before) << round;
+    ASSERT_EQ(after_bat, before) << round;
+    ASSERT_EQ(bat.edges().size(), base.size());
   }
-  EXPECT_GT(sparse, 10);
+  EXPECT_EQ(sparse, 8);
+  EXPECT_EQ(dense, 8);
+  EXPECT_GT(rejected, 2);
 }
 
 TEST(Sparse, OriginBoundsEqualTheClosedStn) {
@@ -193,8 +198,8 @@ TEST(Sparse, OriginBoundsEqualTheClosedStn) {
   for (int round = 0; round < 300; ++round) {
     const std::size_t n = 1 + static_cast<std::size_t>(rng.uniform(0, 60));
     Stn s = with_points(n);
-    const std::vector<Edge> edges =
-        random_edges(rng, s, n, static_cast<int>(rng.uniform(1, 4)), rng.uniform(0, 3) == 0, 9);
+    const std::vector<Edge> edges = random_edges(
+        rng, s, n, n * static_cast<std::size_t>(rng.uniform(1, 4)), rng.uniform(0, 3) == 0, 9);
     const OriginBounds b = origin_bounds(edges, n);
     const bool ok = static_cast<bool>(s.add_batch(edges));
     ASSERT_EQ(b.consistent, ok) << round;

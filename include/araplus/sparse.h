@@ -39,11 +39,12 @@ bool close_sparse(std::span<const Edge> edges, std::span<const Edge> more, std::
                   std::int64_t* out, std::size_t stride, ClosureOptions opt = {});
 
 /// The rule `Stn::add_batch` uses to choose between the dense kernel and
-/// `close_sparse`, from the number of points `n` and of finite edges `e` (old
-/// and new): sparse when `n >= 96` and `e <= n * n / 64`, that is on average at most one edge
-/// in 64 entries of the matrix. Measured on this project's 2-core machine (see
-/// bench/RESULTS.md): the dense kernel costs about n^3 / 15e9 s, Johnson about
-/// n (e + n) log2(n) / 4e8 s.
+/// `close_sparse`, from the number of points `n` and of finite edges `e` (old and
+/// new): sparse when `n >= 96` and `25 (e + n) log2(n) < n^2`. It compares the
+/// two costs measured on this project's 2-core machine (bench/RESULTS.md): the
+/// dense kernel about n^3 / 15e9 s, Johnson about n (e + n) log2(n) / 6e8 s. On
+/// the family (e about 5.3 n per axis) it picks Johnson from about 2,000
+/// points (1,000 objects) on.
 bool prefer_sparse_closure(std::size_t n, std::size_t e);
 
 /// The tightest bounds of every point against the origin (point 0), from the

@@ -11,6 +11,28 @@
 
 namespace araplus {
 
+namespace detail {
+/// Memory for Stn matrices: blocks of 2 MiB and more are 2 MiB aligned and
+/// advised for transparent huge pages (Linux `madvise`), so that walking a column
+/// (one row apart per entry) does not miss the TLB on every entry. Throws
+/// std::bad_alloc when out of memory.
+void* matrix_allocate(std::size_t bytes);
+void matrix_free(void* p) noexcept;
+template <class T>
+struct MatrixAllocator {
+  using value_type = T;
+  MatrixAllocator() = default;
+  template <class U>
+  MatrixAllocator(const MatrixAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(matrix_allocate(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t) noexcept { matrix_free(p); }
+  template <class U>
+  bool operator==(const MatrixAllocator<U>&) const {
+    return true;
+  }
+};
+}  // namespace detail
+
 /// A point of one Stn. Created only by the Stn (`add_point`, `point`).
 class PointId {
  public:
@@ -83,7 +105,7 @@ class Stn {
 
   /// Makes room for `points` points in all, so that adding up to that many does
   /// not regrow the matrix (each growth allocates and fills a new one). Changes
-  /// no distance and keeps a pending undo. O(points^2) memory.
+  /// no distance; discards a pending undo when it grows. O(points^2) memory.
   void reserve(std::size_t points);
 
   PointId origin() const { return PointId(0); }
@@ -140,7 +162,8 @@ class Stn {
 
   std::size_t size_ = 0;
   std::size_t stride_ = 0;
-  std::vector<std::int64_t> matrix_;  // raw bounds, row-major, `stride_` wide
+  using Matrix = std::vector<std::int64_t, detail::MatrixAllocator<std::int64_t>>;
+  Matrix matrix_;  // raw bounds, row-major, `stride_` wide
   std::vector<Edge> edges_;
   std::uint64_t magnitude_ = 0;  // sum of |raw| over finite edges
 
@@ -154,7 +177,7 @@ class Stn {
   std::size_t undo_edges_ = 0;  // edges_.size() before the change
   std::uint64_t undo_magnitude_ = 0;
   std::vector<Change> log_;
-  std::vector<std::int64_t> spare_;  // the other matrix of add_batch (stride_^2 when in use)
+  Matrix spare_;  // the other matrix of add_batch (stride_^2 when in use)
 };
 
 }  // namespace araplus

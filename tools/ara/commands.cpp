@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 
 #include "araplus/explain.h"
 #include "araplus/reader.h"
+#include "araplus/sparse.h"
 #include "json.h"
 #include "report.h"
 
@@ -16,8 +18,21 @@ using namespace araplus;
 
 int check(const Options& o, std::ostream& out) {
   const Problem p = read_problem_file(o.file);
-  Network net = p.network();
-  const AddResult r = net.add_all(p.constraints);
+  // Large scenes take the sparse path (sparse.h): only consistency, conflicts
+  // and bounds against the origin are asked, and those need no N^2 matrix.
+  std::optional<Network> net;
+  std::optional<SparseScene> sparse;
+  AddResult r;
+  if (use_sparse_check(p.names.size())) {
+    sparse.emplace(p);
+    r = sparse->result();
+  } else {
+    net.emplace(p.network());
+    r = net->add_all(p.constraints);
+  }
+  auto range = [&](std::size_t i, int a, int s) {
+    return sparse ? sparse->range(p.id(i), a, Side(s)) : net->range(p.id(i), a, Side(s));
+  };
   if (o.json) {
     JsonWriter j;
     j.begin_object().key("consistent").boolean(bool(r));
@@ -27,7 +42,7 @@ int check(const Options& o, std::ostream& out) {
         j.key(p.names[i]).begin_object();
         for (int a = 0; a < p.dimensions; ++a) {
           for (int s = 0; s < 2; ++s) {
-            j.key(std::string(1, axis_name(a)) + kSide[s]).range(net.range(p.id(i), a, Side(s)));
+            j.key(std::string(1, axis_name(a)) + kSide[s]).range(range(i, a, s));
           }
         }
         j.end_object();
@@ -53,7 +68,7 @@ int check(const Options& o, std::ostream& out) {
     for (int a = 0; a < p.dimensions; ++a) {
       for (int s = 0; s < 2; ++s) {
         out << "  " << axis_name(a) << kSide[s] << " " << std::setw(14)
-            << net.range(p.id(i), a, Side(s)).to_string();
+            << range(i, a, s).to_string();
       }
     }
     out << "\n";
