@@ -84,10 +84,6 @@ Stn& Stn::operator=(const Stn& other) {
   return *this;
 }
 
-PointId Stn::point(std::size_t index) const {
-  assert(index < size_);
-  return PointId(static_cast<std::uint32_t>(index));
-}
 
 void Stn::reserve(std::size_t points) {
   if (points <= stride_) return;

@@ -4,6 +4,7 @@
 // least rigid network.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -82,11 +83,18 @@ double axis_rigidity_of(std::size_t points, Rigidity kind, const Distance& dista
     return std::sqrt(2.0 / (n * (n + 1.0)) * sum);
   }
   if (endpoints < 2) return 0.0;
+  // Pairs in tiles, so that the reads of distance(j, i), a column of a
+  // row-major matrix, stay in cache.
+  constexpr std::size_t kTile = 32;
   double sum = 0.0;
-  for (std::size_t i = 1; i <= endpoints; ++i) {
-    for (std::size_t j = i + 1; j <= endpoints; ++j) {
-      const double r = pair_rigidity(distance(i, j), distance(j, i));
-      sum += r * r;
+  for (std::size_t ti = 1; ti <= endpoints; ti += kTile) {
+    for (std::size_t tj = ti; tj <= endpoints; tj += kTile) {
+      for (std::size_t i = ti; i < ti + kTile && i <= endpoints; ++i) {
+        for (std::size_t j = std::max(tj, i + 1); j < tj + kTile && j <= endpoints; ++j) {
+          const double r = pair_rigidity(distance(i, j), distance(j, i));
+          sum += r * r;
+        }
+      }
     }
   }
   const double pairs = static_cast<double>(endpoints) * static_cast<double>(endpoints - 1) / 2.0;

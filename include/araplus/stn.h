@@ -3,6 +3,7 @@
 // `x_to - x_from <= c` (or `< c`), kept closed as a dense all-pairs matrix.
 #pragma once
 
+#include <cassert>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -113,7 +114,10 @@ class Stn {
   PointId add_point();
   std::size_t size() const { return size_; }
   /// The point with this index. Precondition: `index < size()`.
-  PointId point(std::size_t index) const;
+  PointId point(std::size_t index) const {
+    assert(index < size_);
+    return PointId(static_cast<std::uint32_t>(index));
+  }
 
   /// Adds the edges one after the other, each propagated incrementally in O(N^2):
   /// an edge is first tested against the matrix for a negative cycle. All or
