@@ -84,7 +84,6 @@ Stn& Stn::operator=(const Stn& other) {
   return *this;
 }
 
-
 void Stn::reserve(std::size_t points) {
   if (points <= stride_) return;
   clear_undo();
