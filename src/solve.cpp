@@ -25,6 +25,7 @@ __extension__ typedef __int128 Wide;
 template <class F>
 std::optional<Stn> rebuild(const Stn& src, F f) {
   Stn out;
+  out.reserve(src.size());
   for (std::size_t i = 1; i < src.size(); ++i) out.add_point();
   std::vector<Edge> edges;
   edges.reserve(src.edges().size());
@@ -89,8 +90,8 @@ Extent extent_of(const Stn& stn) {
     }
   }
   if (!x.needed) return x;
-  for (std::size_t p = 1; p < stn.size(); ++p) {
-    for (std::size_t q = 1; q < stn.size(); ++q) {
+  for (std::size_t q = 1; q < stn.size(); ++q) {  // row by row: the matrix's order
+    for (std::size_t p = 1; p < stn.size(); ++p) {
       const Bound b = stn.distance(stn.point(q), stn.point(p));  // x_p - x_q <= b
       if (p != q && b.is_finite()) x.separation = std::max(x.separation, -b.value());
     }
