@@ -67,7 +67,8 @@ int check(const Options& o, std::ostream& out) {
     out << "  " << std::left << std::setw(static_cast<int>(width)) << p.names[i];
     for (int a = 0; a < p.dimensions; ++a) {
       for (int s = 0; s < 2; ++s) {
-        out << "  " << axis_name(a) << kSide[s] << " " << std::setw(14)
+        const bool last = a + 1 == p.dimensions && s == 1;  // no trailing blanks
+        out << "  " << axis_name(a) << kSide[s] << " " << std::setw(last ? 0 : 14)
             << range(i, a, s).to_string();
       }
     }
