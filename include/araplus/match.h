@@ -39,8 +39,8 @@ struct MatchResult {
   Network network;
   /// The object made for each observation, in order.
   std::vector<ObjectId> observed;
-  /// When the scene does not adhere, one inconsistent subset of the constraints
-  /// (a negative cycle on axis `axis`): the observations it involves (indices into
+  /// When the scene does not adhere, an irreducible inconsistent subset of the
+  /// constraints (on axis `axis`; see AddResult): the observations it involves (indices into
   /// the input, sorted) and the knowledge constraints (ids in `network`, whose
   /// `source` gives the rule's line), sorted.
   std::vector<std::size_t> conflicting_observations;
