@@ -236,44 +236,12 @@ AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
 std::vector<std::uint32_t> Network::irreducible(
     int& axis, std::vector<std::uint32_t> conflict,
     const std::array<std::vector<Edge>, kMaxDimensions>& added) const {
-  // A negative cycle among the edges of `tags` on any axis (a constraint's other
-  // axes can make a subset inconsistent too); sets `axis` when it finds one.
-  std::vector<Edge> edges;  // reused by every trial
-  auto cycle_among = [&](const std::vector<std::uint32_t>& tags) {
-    for (int b = 0; b < dimensions_; ++b) {
-      edges.clear();
-      for (const std::span<const Edge> pool : {axes_[b].edges(), std::span<const Edge>(added[b])}) {
-        for (const Edge& e : pool) {
-          if (e.tag == Stn::kInternal || std::binary_search(tags.begin(), tags.end(), e.tag)) {
-            edges.push_back(e);
-          }
-        }
-      }
-      std::vector<std::uint32_t> cycle = Stn::negative_cycle(edges, axes_[b].size());
-      if (!cycle.empty()) {
-        axis = b;
-        return cycle;
-      }
-    }
-    return std::vector<std::uint32_t>{};
-  };
-  // Deletion filter: a constraint whose removal leaves the rest consistent is
-  // needed, and stays needed in every inconsistent subset; any other one goes.
-  std::vector<std::uint32_t> needed;
-  for (;;) {
-    auto next = std::find_if(conflict.begin(), conflict.end(), [&](std::uint32_t t) {
-      return std::find(needed.begin(), needed.end(), t) == needed.end();
-    });
-    if (next == conflict.end()) return conflict;
-    std::vector<std::uint32_t> trial = conflict;
-    trial.erase(trial.begin() + (next - conflict.begin()));
-    std::vector<std::uint32_t> smaller = cycle_among(trial);
-    if (smaller.empty()) {
-      needed.push_back(*next);
-    } else {
-      conflict = std::move(smaller);
-    }
+  std::vector<std::vector<Edge>> pools(static_cast<std::size_t>(dimensions_));
+  for (int b = 0; b < dimensions_; ++b) {
+    pools[b].assign(axes_[b].edges().begin(), axes_[b].edges().end());
+    pools[b].insert(pools[b].end(), added[b].begin(), added[b].end());
   }
+  return Stn::irreducible(std::move(conflict), pools, axes_[0].size(), axis);
 }
 
 void Network::remove(ConstraintId id) {

@@ -450,40 +450,11 @@ SparseScene::SparseScene(const Problem& p, Fixed grid)
       used = hi;
     }
     std::vector<std::uint32_t> conflict = Stn::negative_cycle(all.first(used), points);
-    // The deletion filter of Network::irreducible, over the internal edges and
-    // the tagged ones of every axis.
+    // The same irreducible conflict as Network::add_all, from the same edges.
     int axis = ax;
-    auto cycle_among = [&](const std::vector<std::uint32_t>& tags) {
-      for (int bx = 0; bx < dimensions_; ++bx) {
-        std::vector<Edge> chosen;
-        for (const Edge& e : edges_[bx]) {
-          if (e.tag == Stn::kInternal || std::binary_search(tags.begin(), tags.end(), e.tag)) {
-            chosen.push_back(e);
-          }
-        }
-        std::vector<std::uint32_t> cycle = Stn::negative_cycle(chosen, points);
-        if (!cycle.empty()) {
-          axis = bx;
-          return cycle;
-        }
-      }
-      return std::vector<std::uint32_t>{};
-    };
-    std::vector<std::uint32_t> needed;
-    for (;;) {
-      auto next = std::find_if(conflict.begin(), conflict.end(), [&](std::uint32_t t) {
-        return std::find(needed.begin(), needed.end(), t) == needed.end();
-      });
-      if (next == conflict.end()) break;
-      std::vector<std::uint32_t> trial = conflict;
-      trial.erase(trial.begin() + (next - conflict.begin()));
-      std::vector<std::uint32_t> smaller = cycle_among(trial);
-      if (smaller.empty()) {
-        needed.push_back(*next);
-      } else {
-        conflict = std::move(smaller);
-      }
-    }
+    conflict = Stn::irreducible(std::move(conflict),
+                                std::span(edges_.data(), static_cast<std::size_t>(dimensions_)),
+                                points, axis);
     for (std::uint32_t t : conflict) result_.conflict_.push_back(ConstraintId(t));
     result_.conflict_axis_ = axis;
     for (int bx = 0; bx < dimensions_; ++bx) bounds_[bx] = {};

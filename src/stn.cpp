@@ -319,4 +319,43 @@ std::vector<std::uint32_t> Stn::negative_cycle(std::span<const Edge> edges, std:
   return tags;
 }
 
+std::vector<std::uint32_t> Stn::irreducible(std::vector<std::uint32_t> conflict,
+                                            std::span<const std::vector<Edge>> axes,
+                                            std::size_t points, int& axis) {
+  std::vector<Edge> edges;  // reused by every trial
+  auto cycle_among = [&](const std::vector<std::uint32_t>& tags) {
+    for (std::size_t b = 0; b < axes.size(); ++b) {
+      edges.clear();
+      for (const Edge& e : axes[b]) {
+        if (e.tag == kInternal || std::binary_search(tags.begin(), tags.end(), e.tag)) {
+          edges.push_back(e);
+        }
+      }
+      std::vector<std::uint32_t> cycle = negative_cycle(edges, points);
+      if (!cycle.empty()) {
+        axis = static_cast<int>(b);
+        return cycle;
+      }
+    }
+    return std::vector<std::uint32_t>{};
+  };
+  // A tag whose removal leaves the rest consistent is needed, and stays needed
+  // in every inconsistent subset; any other one goes.
+  std::vector<std::uint32_t> needed;
+  for (;;) {
+    auto next = std::find_if(conflict.begin(), conflict.end(), [&](std::uint32_t t) {
+      return std::find(needed.begin(), needed.end(), t) == needed.end();
+    });
+    if (next == conflict.end()) return conflict;
+    std::vector<std::uint32_t> trial = conflict;
+    trial.erase(trial.begin() + (next - conflict.begin()));
+    std::vector<std::uint32_t> smaller = cycle_among(trial);
+    if (smaller.empty()) {
+      needed.push_back(*next);
+    } else {
+      conflict = std::move(smaller);
+    }
+  }
+}
+
 }  // namespace araplus

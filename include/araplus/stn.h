@@ -153,6 +153,17 @@ class Stn {
   /// zero-sum cycle through a strict edge counts as negative. O(points * edges).
   static std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size_t points);
 
+  /// Shrinks `conflict`, the tags of an inconsistent set of edges, to an
+  /// irreducible one: without any one of its tags the rest is consistent.
+  /// `axes[b]` holds the edges of axis b (all over the same `points`); an edge
+  /// tagged kInternal always stays, and a trial set is inconsistent when a
+  /// negative cycle closes on any axis (a constraint's other axes can make a
+  /// subset inconsistent too). Sets `axis` to the axis of the final cycle.
+  /// Deletion filter: O(|conflict|) runs of `negative_cycle` per axis.
+  static std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
+                                                std::span<const std::vector<Edge>> axes,
+                                                std::size_t points, int& axis);
+
  private:
   std::int64_t& at(std::size_t i, std::size_t j) { return matrix_[i * stride_ + j]; }
   void grow(std::size_t capacity);
