@@ -5,7 +5,6 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -15,6 +14,7 @@
 #include "araplus/recover.h"
 #include "araplus/solve.h"
 #include "commands.h"
+#include "report.h"
 
 extern char** environ;
 
@@ -101,10 +101,7 @@ int render(const Options& o, std::ostream& out) {
   } else {
     status = 1;
     d.title = o.file + ": inconsistent";
-    for (std::size_t i = 0; i < p.constraints.size(); ++i) {
-      if (std::binary_search(r.conflict().begin(), r.conflict().end(), r.ids()[i]))
-        d.conflict.push_back(i);
-    }
+    d.conflict = conflict_indices(p, r);
   }
   write_file(o.output, render_svg(d));
   out << "wrote " << o.output << "\n";

@@ -10,13 +10,17 @@ namespace ara {
 
 using namespace araplus;
 
+std::vector<std::size_t> conflict_indices(const Problem& p, const AddResult& r) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < p.constraints.size(); ++i) {
+    if (std::binary_search(r.conflict().begin(), r.conflict().end(), r.ids()[i])) out.push_back(i);
+  }
+  return out;
+}
+
 std::vector<const Constraint*> conflicting(const Problem& p, const AddResult& r) {
   std::vector<const Constraint*> out;
-  for (std::size_t i = 0; i < p.constraints.size(); ++i) {
-    if (std::binary_search(r.conflict().begin(), r.conflict().end(), r.ids()[i])) {
-      out.push_back(&p.constraints[i]);
-    }
-  }
+  for (std::size_t i : conflict_indices(p, r)) out.push_back(&p.constraints[i]);
   return out;
 }
 

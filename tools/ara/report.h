@@ -16,6 +16,10 @@ namespace ara {
 /// `-` and `+`, the sides of an interval as the format names them.
 inline constexpr const char* kSide[2] = {"-", "+"};
 
+/// The indices in `p.constraints` of the constraints named by a rejected
+/// AddResult (from `Network::add_all(p.constraints)`), in input order.
+std::vector<std::size_t> conflict_indices(const araplus::Problem& p, const araplus::AddResult& r);
+
 /// The constraints of the problem named by a rejected AddResult (from
 /// `Network::add_all(p.constraints)`), in input order.
 std::vector<const araplus::Constraint*> conflicting(const araplus::Problem& p,
