@@ -5,7 +5,13 @@ set -euo pipefail
 
 packages=(
   g++ cmake ninja-build pkg-config   # toolchain
-  libgtest-dev                       # unit tests (GoogleTest, CTest)
+  libgtest-dev libgmock-dev          # unit tests (GoogleTest, gmock matchers, CTest)
+  libcli11-dev                       # the command line's options
+  nlohmann-json3-dev                 # JSON results
+  libfmt-dev                         # formatting of numbers and text
+  pybind11-dev python3-pybind11 python3-dev   # the Python bindings
+  python3-pytest python3-jsonschema  # Python tests; the JSON Schema of the results
+  clang                              # the second compiler that CI builds with
   libbenchmark-dev                   # bench/ (Google Benchmark)
   libz3-dev                          # the independent oracle of the property tests
   clang-format                       # layout check
