@@ -19,16 +19,16 @@ using namespace araplus;
 Network random_network(int n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
-  constexpr Fixed U = kScale;
+  constexpr Fixed U = Fixed(1);
   Network net(2);
   std::vector<std::array<Fixed, 4>> boxes;  // x1, y1, x2, y2
   for (int i = 0; i < n; ++i) {
     net.add_object(std::string("o").append(std::to_string(i)));
-    const Fixed x = uniform(0, 900), y = uniform(0, 900);
+    const std::int64_t x = uniform(0, 900), y = uniform(0, 900);
     boxes.push_back({x * U, y * U, (x + uniform(10, 100)) * U, (y + uniform(10, 100)) * U});
   }
   auto widen = [&](Fixed gap) {
-    return Range::closed(std::max<Fixed>(0, gap - uniform(0, 3) * U), gap + uniform(0, 3) * U);
+    return Range::closed(std::max(Fixed(), gap - uniform(0, 3) * U), gap + uniform(0, 3) * U);
   };
   std::vector<Constraint> cs;
   for (int k = 0; k < 3 * n; ++k) {

@@ -4,18 +4,51 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <numeric>
+#include <ostream>
 
 namespace araplus {
 
-Fixed fixed_from_double(double value) {
-  if (!std::isfinite(value) || std::fabs(value) > to_double(kMaxMagnitude)) {
+Fixed::Fixed(double units) {
+  if (!std::isfinite(units) || std::fabs(units) > kMaxMagnitude.to_double()) {
     throw RangeError("coordinate out of range: at most 1e9 in magnitude");
   }
-  const double scaled = value * static_cast<double>(kScale);
-  return static_cast<Fixed>(std::llround(scaled));
+  millionths_ = std::llround(units * static_cast<double>(kScale));
 }
 
-std::string format_fixed(Fixed f) {
+Fixed::Fixed(std::string_view decimal) {
+  std::string why;
+  const std::optional<Fixed> f = parse_fixed(decimal, &why);
+  if (!f) throw RangeError(why);
+  *this = *f;
+}
+
+Fixed Fixed::ratio(std::int64_t numerator, std::int64_t denominator) {
+  if (denominator == 0) throw RangeError("a ratio with denominator 0");
+  __extension__ using Wide = __int128;
+  const Wide scaled = static_cast<Wide>(numerator) * kScale;
+  if (scaled % denominator != 0) {
+    throw RangeError(std::to_string(numerator) + "/" + std::to_string(denominator) +
+                     " is not a whole number of millionths, the resolution of coordinates");
+  }
+  const Wide m = scaled / denominator;
+  if (m > kMaxMagnitude.millionths() || m < -kMaxMagnitude.millionths()) {
+    throw RangeError("coordinate out of range: at most 1e9 in magnitude");
+  }
+  return from_millionths(static_cast<std::int64_t>(m));
+}
+
+Fixed::Fraction Fixed::fraction() const {
+  const std::int64_t g = std::gcd(millionths_, kScale);
+  return {millionths_ / g, kScale / g};
+}
+
+std::string Fixed::to_string() const { return format_fixed(*this); }
+
+std::ostream& operator<<(std::ostream& out, Fixed f) { return out << format_fixed(f); }
+
+std::string format_fixed(Fixed value) {
+  const std::int64_t f = value.millionths();
   const bool negative = f < 0;
   // kMaxMagnitude keeps |f| far from the int64 edge, but format any value safely.
   const unsigned long long mag =
@@ -76,7 +109,7 @@ std::optional<Fixed> parse_fixed(std::string_view text, std::string* why) {
 
   // value = digits * 10^(exponent - fraction_digits); in units: * 10^kDecimals.
   std::size_t first = digits.find_first_not_of('0');
-  if (first == std::string::npos) return Fixed{0};
+  if (first == std::string::npos) return Fixed();
   digits.erase(0, first);
   long shift = exponent - fraction_digits + kDecimals;
   while (shift < 0 && !digits.empty() && digits.back() == '0') {
@@ -91,8 +124,9 @@ std::optional<Fixed> parse_fixed(std::string_view text, std::string* why) {
   if (static_cast<long>(digits.size()) + shift > 16) return fail(out_of_range);
   unsigned long long units = std::stoull(digits);
   for (long k = 0; k < shift; ++k) units *= 10;
-  if (units > static_cast<unsigned long long>(kMaxMagnitude)) return fail(out_of_range);
-  const Fixed v = static_cast<Fixed>(units);
+  if (units > static_cast<unsigned long long>(kMaxMagnitude.millionths()))
+    return fail(out_of_range);
+  const Fixed v = Fixed::from_millionths(static_cast<std::int64_t>(units));
   return negative ? -v : v;
 }
 

@@ -9,7 +9,7 @@ namespace {
 
 void check_range(const Range& r, const char* what) {
   for (const Limit* l : {&r.lo, &r.hi}) {
-    if (!l->infinite && std::llabs(l->value) > kMaxMagnitude) {
+    if (!l->infinite && abs(l->value) > kMaxMagnitude) {
       throw InvalidConstraint(std::string(what) + " bound " + format_fixed(l->value) +
                               " is out of range: at most 1e9 in magnitude");
     }
@@ -25,7 +25,7 @@ Network::Network(int dimensions, Fixed grid) : dimensions_(dimensions), grid_(gr
     throw InvalidConstraint("a network has 1, 2 or 3 dimensions, not " +
                             std::to_string(dimensions));
   }
-  if (grid < 0) throw InvalidConstraint("the grid must not be negative");
+  if (grid < Fixed()) throw InvalidConstraint("the grid must not be negative");
 }
 
 void Network::reserve(std::size_t objects) {
@@ -42,7 +42,7 @@ ObjectId Network::add_object(std::string name) {
     const PointId s = axes_[a].add_point();
     const PointId e = axes_[a].add_point();
     // Every interval has positive length: x- - x+ < 0.
-    const Edge positive = edge(e, s, Bound::lt(0), Stn::kInternal);
+    const Edge positive = edge(e, s, Bound::lt(Fixed()), Stn::kInternal);
     axes_[a].add(std::span(&positive, 1));
   }
   return o;
@@ -59,7 +59,7 @@ ObjectId Network::object(std::size_t index) const {
 }
 
 Edge Network::edge(PointId from, PointId to, Bound b, std::uint32_t tag) const {
-  if (grid_ > 0 && b.is_finite() && b.strict()) b = Bound::le(b.value() - grid_);
+  if (grid_ > Fixed() && b.is_finite() && b.strict()) b = Bound::le(b.value() - grid_);
   return Edge{from, to, b, tag};
 }
 
@@ -116,7 +116,7 @@ void Network::translate(const Constraint& c, std::uint32_t tag,
       if (ar.bounded) {
         const AtomInfo& atom = info(ar.relation.atom());
         for (int k = 0; k < atom.equal_count; ++k) {
-          gap(edges, at(atom.equal[k].from), at(atom.equal[k].to), Range::point(0));
+          gap(edges, at(atom.equal[k].from), at(atom.equal[k].to), Range::point(Fixed()));
         }
         for (int k = 0; k < atom.slot_count; ++k) {
           gap(edges, at(atom.slots[k].from), at(atom.slots[k].to), ar.slots[k]);
@@ -139,32 +139,32 @@ void Network::translate(const Constraint& c, std::uint32_t tag,
         const PointId x = p[k];
         switch (lo[k]) {  // x above its lowest place
           case 1:
-            edges.push_back(edge(x, bs, Bound::le(0), tag));
+            edges.push_back(edge(x, bs, Bound::le(Fixed()), tag));
             break;
           case 2:
-            edges.push_back(edge(x, bs, Bound::lt(0), tag));
+            edges.push_back(edge(x, bs, Bound::lt(Fixed()), tag));
             break;
           case 3:
-            edges.push_back(edge(x, be, Bound::le(0), tag));
+            edges.push_back(edge(x, be, Bound::le(Fixed()), tag));
             break;
           case 4:
-            edges.push_back(edge(x, be, Bound::lt(0), tag));
+            edges.push_back(edge(x, be, Bound::lt(Fixed()), tag));
             break;
           default:
             break;
         }
         switch (hi[k]) {  // x below its highest place
           case 0:
-            edges.push_back(edge(bs, x, Bound::lt(0), tag));
+            edges.push_back(edge(bs, x, Bound::lt(Fixed()), tag));
             break;
           case 1:
-            edges.push_back(edge(bs, x, Bound::le(0), tag));
+            edges.push_back(edge(bs, x, Bound::le(Fixed()), tag));
             break;
           case 2:
-            edges.push_back(edge(be, x, Bound::lt(0), tag));
+            edges.push_back(edge(be, x, Bound::lt(Fixed()), tag));
             break;
           case 3:
-            edges.push_back(edge(be, x, Bound::le(0), tag));
+            edges.push_back(edge(be, x, Bound::le(Fixed()), tag));
             break;
           default:
             break;

@@ -344,10 +344,11 @@ class Search {
 
 // Fills the middle of a range into `out`: see Move::from.
 Fixed middle(const Range& r) {
-  if (r.lo.infinite && r.hi.infinite) return 0;
+  if (r.lo.infinite && r.hi.infinite) return Fixed();
   if (r.lo.infinite) return r.hi.value;
   if (r.hi.infinite) return r.lo.value;
-  return r.lo.value + (r.hi.value - r.lo.value) / 2;
+  // Halved in millionths, rounded toward the lower end.
+  return r.lo.value + Fixed::from_millionths((r.hi.value - r.lo.value).millionths() / 2);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ std::string_view to_string(Rigidity kind) {
 
 double pair_rigidity(Bound up, Bound down) {
   if (up.is_infinite() || down.is_infinite()) return 0.0;
-  const std::int64_t width = up.value() + down.value();  // dmax - dmin, in millionths
+  const std::int64_t width = (up.value() + down.value()).millionths();  // dmax - dmin
   return 1.0 / (1.0 + static_cast<double>(width) / static_cast<double>(kScale));
 }
 

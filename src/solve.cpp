@@ -14,7 +14,9 @@ namespace {
 
 // A stand-in for an infinite end of an integer range; sums with coordinates
 // (at most ~2^52 after framing) stay far from the int64 limits.
-constexpr Fixed kHuge = Fixed{1} << 61;
+constexpr Fixed kHuge = Fixed::from_millionths(std::int64_t{1} << 61);
+// One step of the 1e-6 grid.
+constexpr Fixed kTick = Fixed::from_millionths(1);
 
 // Exact products of two coordinates (up to 2^104) and their sums over a hexagon.
 __extension__ typedef __int128 Wide;
@@ -35,7 +37,7 @@ std::optional<Stn> rebuild(const Stn& src, F f) {
 }
 
 // Grid semantics on the 1e-6 grid: `x < c` becomes `x <= c - 1e-6`.
-Bound on_grid(Bound b) { return b.is_finite() && b.strict() ? Bound::le(b.value() - 1) : b; }
+Bound on_grid(Bound b) { return b.is_finite() && b.strict() ? Bound::le(b.value() - kTick) : b; }
 // The closure: `x < c` read as `x <= c`.
 Bound closed(Bound b) { return b.is_finite() && b.strict() ? Bound::le(b.value()) : b; }
 
@@ -52,8 +54,8 @@ struct IntRange {
   Fixed hi;
 };
 IntRange grid_values(const Range& r) {
-  return {r.lo.infinite ? -kHuge : r.lo.value + (r.lo.open ? 1 : 0),
-          r.hi.infinite ? kHuge : r.hi.value - (r.hi.open ? 1 : 0)};
+  return {r.lo.infinite ? -kHuge : r.lo.value + (r.lo.open ? kTick : Fixed()),
+          r.hi.infinite ? kHuge : r.hi.value - (r.hi.open ? kTick : Fixed())};
 }
 
 std::string point_name(const Network& net, ObjectId o, int axis, Side side) {
@@ -64,16 +66,16 @@ std::string point_name(const Network& net, ObjectId o, int axis, Side side) {
 
 struct Frame {
   bool needed = false;
-  Fixed lo = 0;
-  Fixed hi = 0;
+  Fixed lo;
+  Fixed hi;
 };
 
 // What a frame must span on one Stn: W = [wlo, whi] and the forced separation S.
 struct Extent {
   bool needed = false;
-  Fixed wlo = 0;
-  Fixed whi = 0;
-  Fixed separation = 0;
+  Fixed wlo;
+  Fixed whi;
+  Fixed separation;
 };
 
 Extent extent_of(const Stn& stn) {
@@ -101,7 +103,7 @@ Extent extent_of(const Stn& stn) {
 
 // See `solve`: L = W_lo - S - 1, H = W_hi + S + 1.
 Frame frame_of(const Extent& x) {
-  return {x.needed, x.wlo - x.separation - kScale, x.whi + x.separation + kScale};
+  return {x.needed, x.wlo - x.separation - Fixed(1), x.whi + x.separation + Fixed(1)};
 }
 
 // True when `f` is consistent with the Stn of extent `x`: it spans W, strictly
@@ -149,7 +151,7 @@ void must_add(AnchoredStn& stn, std::span<const Edge> edges) {
 std::string strict_ties(const Network& net, int axis, const std::vector<Box>& boxes) {
   const Stn& stn = net.axis(axis);
   auto value = [&](PointId p) -> Fixed {
-    if (p.index() == 0) return 0;
+    if (p.index() == 0) return Fixed();
     const Box& b = boxes[(p.index() - 1) / 2];
     return (p.index() - 1) % 2 == 0 ? b.start[axis] : b.end[axis];
   };
@@ -193,7 +195,7 @@ bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
   std::optional<Stn> admit_base, closed_base;
   const Stn* shape_base = &original;
   bool on_grid_ok = true;
-  if (net.grid() == 0) {
+  if (net.grid() == Fixed()) {
     admit_base = rebuild(original, on_grid);
     if (!admit_base) {
       on_grid_ok = false;
@@ -229,9 +231,9 @@ bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
     const Window g = window_of(chooser, s, e);
     const IntRange gs = grid_values(g.start), ge = grid_values(g.end), gl = grid_values(g.length);
     const Fixed s_lo = std::max(gs.lo, ge.lo - gl.hi), s_hi = std::min(gs.hi, ge.hi - gl.lo);
-    const Fixed sv = std::clamp<Fixed>(std::llroundl(c.start), s_lo, s_hi);
+    const Fixed sv = std::clamp(Fixed::from_millionths(std::llroundl(c.start)), s_lo, s_hi);
     const Fixed e_lo = std::max(ge.lo, sv + gl.lo), e_hi = std::min(ge.hi, sv + gl.hi);
-    const Fixed ev = std::clamp<Fixed>(std::llroundl(c.end), e_lo, e_hi);
+    const Fixed ev = std::clamp(Fixed::from_millionths(std::llroundl(c.end)), e_lo, e_hi);
     const std::array<Edge, 4> fix{
         Edge{original.origin(), s, Bound::le(sv), Stn::kInternal},
         Edge{s, original.origin(), Bound::le(-sv), Stn::kInternal},
@@ -247,8 +249,8 @@ bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
 }
 
 Wide cross(const Vertex& o, const Vertex& a, const Vertex& b) {
-  return static_cast<Wide>(a.start - o.start) * (b.end - o.end) -
-         static_cast<Wide>(a.end - o.end) * (b.start - o.start);
+  return static_cast<Wide>((a.start - o.start).millionths()) * (b.end - o.end).millionths() -
+         static_cast<Wide>((a.end - o.end).millionths()) * (b.start - o.start).millionths();
 }
 
 }  // namespace
@@ -374,7 +376,7 @@ std::vector<Vertex> polygon(const Window& w) {
   // Sutherland-Hodgman against `sign * (e - s - k) >= 0`. Every edge is horizontal,
   // vertical or parallel to the line (never crossing it), so cuts are exact.
   auto clip = [&](Fixed k, int sign) {
-    auto inside = [&](const Vertex& v) { return sign * (v.end - v.start - k) >= 0; };
+    auto inside = [&](const Vertex& v) { return sign * (v.end - v.start - k) >= Fixed(); };
     auto cut = [&](const Vertex& p, const Vertex& q) {
       return p.end == q.end ? Vertex{p.end - k, p.end} : Vertex{p.start, p.start + k};
     };
@@ -432,18 +434,20 @@ Centroid centroid(std::span<const Vertex> v) {
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end(), [](auto& x, auto& y) {
       return std::pair(x.start, x.end) < std::pair(y.start, y.end);
     });
-    return {(static_cast<long double>(lo->start) + hi->start) / 2,
-            (static_cast<long double>(lo->end) + hi->end) / 2};
+    return {(static_cast<long double>(lo->start.millionths()) + hi->start.millionths()) / 2,
+            (static_cast<long double>(lo->end.millionths()) + hi->end.millionths()) / 2};
   }
   // Triangles fanned from the first vertex: the area-weighted mean of their centroids.
   long double sx = 0, sy = 0;
   for (std::size_t i = 1; i + 1 < v.size(); ++i) {
     const long double w = static_cast<long double>(cross(o, v[i], v[i + 1]));
-    sx += w * (static_cast<long double>(v[i].start - o.start) + (v[i + 1].start - o.start));
-    sy += w * (static_cast<long double>(v[i].end - o.end) + (v[i + 1].end - o.end));
+    sx += w * (static_cast<long double>((v[i].start - o.start).millionths()) +
+               (v[i + 1].start - o.start).millionths());
+    sy += w * (static_cast<long double>((v[i].end - o.end).millionths()) +
+               (v[i + 1].end - o.end).millionths());
   }
   const long double a3 = 3 * static_cast<long double>(area2);
-  return {o.start + sx / a3, o.end + sy / a3};
+  return {o.start.millionths() + sx / a3, o.end.millionths() + sy / a3};
 }
 
 Placement instantiate(const Network& net, ObjectId o) {

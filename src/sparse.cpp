@@ -377,7 +377,7 @@ SparseScene::SparseScene(const Problem& p, Fixed grid)
   Network pair(p.dimensions, grid);  // also checks the dimensions and the grid
   const ObjectId a = pair.add_object("a"), b = pair.add_object("b");
   const std::size_t points = 2 * objects_ + 1;
-  const Bound positive = grid > 0 ? Bound::le(-grid) : Bound::lt(0);
+  const Bound positive = grid > Fixed() ? Bound::le(-grid) : Bound::lt(Fixed());
   for (int ax = 0; ax < dimensions_; ++ax) {
     std::vector<Edge>& out = edges_[ax];
     out.reserve(objects_ + 4 * p.constraints.size());

@@ -295,7 +295,8 @@ std::vector<std::uint32_t> Stn::negative_cycle(std::span<const Edge> edges, std:
       const Edge& e = edges[k];
       if (e.bound.is_infinite()) continue;
       const Weight& from = dist[e.from.index()];
-      Weight cand{from.sum + e.bound.value(), from.strict + (e.bound.strict() ? 1 : 0)};
+      Weight cand{from.sum + e.bound.value().millionths(),
+                  from.strict + (e.bound.strict() ? 1 : 0)};
       if (cand < dist[e.to.index()]) {
         dist[e.to.index()] = cand;
         parent[e.to.index()] = static_cast<std::int64_t>(k);

@@ -8,14 +8,17 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "expect-throw.h"
+#include "units.h"
 
 namespace araplus {
 namespace {
 
-constexpr Fixed kUnit = kScale;
+using test::M;
+constexpr Fixed kUnit = test::U(1);
 
 // The model: a bound as a plain pair, compared and added by the definition.
 struct Model {
@@ -29,7 +32,7 @@ bool model_less(const Model& x, const Model& y) {
   return x.strict && !y.strict;
 }
 Model model_sum(const Model& x, const Model& y) {
-  if (x.infinite || y.infinite) return {true, 0, true};
+  if (x.infinite || y.infinite) return {true, Fixed(), true};
   return {false, x.value + y.value, x.strict || y.strict};
 }
 Bound to_bound(const Model& m) {
@@ -37,14 +40,14 @@ Bound to_bound(const Model& m) {
 }
 
 TEST(Bound, Encoding) {
-  EXPECT_EQ(Bound::le(3).raw(), 7);
-  EXPECT_EQ(Bound::lt(3).raw(), 6);
-  EXPECT_EQ(Bound::le(-3).raw(), -5);
-  EXPECT_EQ(Bound::zero(), Bound::le(0));
+  EXPECT_EQ(Bound::le(M(3)).raw(), 7);
+  EXPECT_EQ(Bound::lt(M(3)).raw(), 6);
+  EXPECT_EQ(Bound::le(M(-3)).raw(), -5);
+  EXPECT_EQ(Bound::zero(), Bound::le(M(0)));
   EXPECT_EQ(Bound(), Bound::infinity());
   EXPECT_TRUE(Bound::infinity().is_infinite());
   EXPECT_TRUE(Bound::infinity().strict());
-  for (Fixed v : {Fixed{-7}, Fixed{0}, Fixed{5}, kMaxMagnitude, -kMaxMagnitude}) {
+  for (Fixed v : {M(-7), M(0), M(5), kMaxMagnitude, -kMaxMagnitude}) {
     EXPECT_EQ(Bound::le(v).value(), v);
     EXPECT_EQ(Bound::lt(v).value(), v);
     EXPECT_FALSE(Bound::le(v).strict());
@@ -57,38 +60,39 @@ TEST(Bound, Encoding) {
 }
 
 TEST(Bound, Order) {
-  EXPECT_LT(Bound::lt(5), Bound::le(5));
-  EXPECT_LT(Bound::le(5), Bound::lt(6));
-  EXPECT_LT(Bound::le(4), Bound::lt(5));
-  EXPECT_LT(Bound::lt(-1), Bound::lt(0));
-  EXPECT_LT(Bound::le(0), Bound::infinity());
-  EXPECT_LT(Bound::le(std::int64_t{1} << 61), Bound::infinity());
+  EXPECT_LT(Bound::lt(M(5)), Bound::le(M(5)));
+  EXPECT_LT(Bound::le(M(5)), Bound::lt(M(6)));
+  EXPECT_LT(Bound::le(M(4)), Bound::lt(M(5)));
+  EXPECT_LT(Bound::lt(M(-1)), Bound::lt(M(0)));
+  EXPECT_LT(Bound::le(M(0)), Bound::infinity());
+  EXPECT_LT(Bound::le(M(std::int64_t{1} << 61)), Bound::infinity());
   EXPECT_FALSE(Bound::infinity() < Bound::infinity());
   EXPECT_EQ(Bound::infinity(), Bound::infinity());
 }
 
 TEST(Bound, AddExamples) {
-  EXPECT_EQ(Bound::le(2) + Bound::le(3), Bound::le(5));
-  EXPECT_EQ(Bound::lt(2) + Bound::le(3), Bound::lt(5));
-  EXPECT_EQ(Bound::le(2) + Bound::lt(3), Bound::lt(5));
-  EXPECT_EQ(Bound::lt(2) + Bound::lt(3), Bound::lt(5));
-  EXPECT_EQ(Bound::le(-2) + Bound::le(2), Bound::zero());
-  EXPECT_EQ(Bound::lt(-2) + Bound::le(2), Bound::lt(0));
-  EXPECT_EQ(Bound::infinity() + Bound::le(-100), Bound::infinity());
-  EXPECT_EQ(Bound::lt(-100) + Bound::infinity(), Bound::infinity());
+  EXPECT_EQ(Bound::le(M(2)) + Bound::le(M(3)), Bound::le(M(5)));
+  EXPECT_EQ(Bound::lt(M(2)) + Bound::le(M(3)), Bound::lt(M(5)));
+  EXPECT_EQ(Bound::le(M(2)) + Bound::lt(M(3)), Bound::lt(M(5)));
+  EXPECT_EQ(Bound::lt(M(2)) + Bound::lt(M(3)), Bound::lt(M(5)));
+  EXPECT_EQ(Bound::le(M(-2)) + Bound::le(M(2)), Bound::zero());
+  EXPECT_EQ(Bound::lt(M(-2)) + Bound::le(M(2)), Bound::lt(M(0)));
+  EXPECT_EQ(Bound::infinity() + Bound::le(M(-100)), Bound::infinity());
+  EXPECT_EQ(Bound::lt(M(-100)) + Bound::infinity(), Bound::infinity());
   EXPECT_EQ(Bound::infinity() + Bound::infinity(), Bound::infinity());
-  EXPECT_EQ(Bound::zero() + Bound::lt(7), Bound::lt(7));
+  EXPECT_EQ(Bound::zero() + Bound::lt(M(7)), Bound::lt(M(7)));
 }
 
 TEST(Bound, OrderAndSumMatchTheModel) {
   std::mt19937_64 rng(20130101);
   auto random_model = [&]() {
     std::uniform_int_distribution<int> kind(0, 9);
-    std::uniform_int_distribution<Fixed> small(-6, 6);
-    std::uniform_int_distribution<Fixed> large(-kMaxMagnitude, kMaxMagnitude);
+    std::uniform_int_distribution<std::int64_t> small(-6, 6);
+    std::uniform_int_distribution<std::int64_t> large(-kMaxMagnitude.millionths(),
+                                                      kMaxMagnitude.millionths());
     const int k = kind(rng);
-    if (k == 0) return Model{true, 0, true};
-    const Fixed v = k < 6 ? small(rng) : large(rng);
+    if (k == 0) return Model{true, Fixed(), true};
+    const Fixed v = M(k < 6 ? small(rng) : large(rng));
     return Model{false, v, (rng() & 1) != 0};
   };
   for (int n = 0; n < 100000; ++n) {
@@ -108,7 +112,8 @@ TEST(Bound, OrderAndSumMatchTheModel) {
 }
 
 TEST(Bound, OverflowThrowsInsteadOfWrapping) {
-  const Fixed huge = std::int64_t{1} << 61;  // raw 2^62 + 1
+  const Fixed huge = M(std::int64_t{1} << 61);  // raw 2^62 + 1
+  const Fixed one = M(1);
   EXPECT_THROW_MSG(Bound::le(huge) + Bound::le(huge), RangeError,
                    "a sum of bounds exceeds the exact range");
   EXPECT_THROW(Bound::lt(huge) + Bound::le(huge), RangeError);
@@ -116,22 +121,24 @@ TEST(Bound, OverflowThrowsInsteadOfWrapping) {
   EXPECT_EQ(Bound::lt(-huge) + Bound::lt(-huge), Bound::lt(-2 * huge));  // the smallest word
   // The weak sum whose raw total is exactly the smallest word: its true value
   // -2^62 - 1 is not representable, and must not wrap around to infinity.
-  EXPECT_THROW(Bound::le(-huge) + Bound::le(-huge - 1), RangeError);
-  EXPECT_EQ(Bound::le(-huge + 1) + Bound::le(-huge - 1), Bound::le(-2 * huge));
+  EXPECT_THROW(Bound::le(-huge) + Bound::le(-huge - one), RangeError);
+  EXPECT_EQ(Bound::le(-huge + one) + Bound::le(-huge - one), Bound::le(-2 * huge));
   // A finite sum never turns into infinity.
-  EXPECT_THROW(Bound::le(huge - 1) + Bound::le(huge), RangeError);
-  EXPECT_EQ(Bound::lt(huge) + Bound::le(huge - 1), Bound::lt(2 * huge - 1));  // largest finite
+  EXPECT_THROW(Bound::le(huge - one) + Bound::le(huge), RangeError);
+  EXPECT_EQ(Bound::lt(huge) + Bound::le(huge - one), Bound::lt(2 * huge - one));  // largest finite
   // The largest sums that fit are exact.
-  EXPECT_EQ(Bound::le(huge / 2) + Bound::le(huge / 2), Bound::le(huge));
-  EXPECT_EQ(Bound::lt(-huge / 2) + Bound::le(-huge / 2), Bound::lt(-huge));
+  EXPECT_EQ(Bound::le(M((std::int64_t{1} << 61) / 2)) + Bound::le(M((std::int64_t{1} << 61) / 2)),
+            Bound::le(huge));
+  EXPECT_EQ(Bound::lt(-M((std::int64_t{1} << 61) / 2)) + Bound::le(-M((std::int64_t{1} << 61) / 2)),
+            Bound::lt(-huge));
   EXPECT_EQ(Bound::le(kMaxMagnitude) + Bound::lt(kMaxMagnitude), Bound::lt(2 * kMaxMagnitude));
 }
 
 TEST(Bound, ToString) {
   EXPECT_EQ(Bound::lt(5 * kUnit).to_string(), "< 5");
-  EXPECT_EQ(Bound::le(-2 * kUnit - kUnit / 2).to_string(), "<= -2.5");
+  EXPECT_EQ(Bound::le(-2 * kUnit - M(500000)).to_string(), "<= -2.5");
   EXPECT_EQ(Bound::infinity().to_string(), "< inf");
-  EXPECT_EQ(Bound::le(1).to_string(), "<= 0.000001");
+  EXPECT_EQ(Bound::le(M(1)).to_string(), "<= 0.000001");
 }
 
 // --- Decimals ---------------------------------------------------------------
@@ -144,28 +151,28 @@ std::string why_not(std::string_view text) {
 }
 
 TEST(Fixed, ParseExamples) {
-  EXPECT_EQ(parse_fixed("0.1"), 100000);
-  EXPECT_EQ(parse_fixed("1e-3"), 1000);
-  EXPECT_EQ(parse_fixed("1E-3"), 1000);
+  EXPECT_EQ(parse_fixed("0.1"), M(100000));
+  EXPECT_EQ(parse_fixed("1e-3"), M(1000));
+  EXPECT_EQ(parse_fixed("1E-3"), M(1000));
   EXPECT_EQ(parse_fixed("-2"), -2 * kUnit);
   EXPECT_EQ(parse_fixed("+2"), 2 * kUnit);
-  EXPECT_EQ(parse_fixed("12.5"), 12500000);
-  EXPECT_EQ(parse_fixed("0.25"), 250000);
-  EXPECT_EQ(parse_fixed("0.000001"), 1);
-  EXPECT_EQ(parse_fixed("-0.000001"), -1);
+  EXPECT_EQ(parse_fixed("12.5"), M(12500000));
+  EXPECT_EQ(parse_fixed("0.25"), M(250000));
+  EXPECT_EQ(parse_fixed("0.000001"), M(1));
+  EXPECT_EQ(parse_fixed("-0.000001"), M(-1));
   EXPECT_EQ(parse_fixed("1.5e2"), 150 * kUnit);
   EXPECT_EQ(parse_fixed("1e+3"), 1000 * kUnit);
-  EXPECT_EQ(parse_fixed("1234.5e-3"), 1234500);
-  EXPECT_EQ(parse_fixed(".5"), kUnit / 2);
+  EXPECT_EQ(parse_fixed("1234.5e-3"), M(1234500));
+  EXPECT_EQ(parse_fixed(".5"), M(500000));
   EXPECT_EQ(parse_fixed("5."), 5 * kUnit);
   EXPECT_EQ(parse_fixed("007"), 7 * kUnit);
-  EXPECT_EQ(parse_fixed("0"), 0);
-  EXPECT_EQ(parse_fixed("-0"), 0);
-  EXPECT_EQ(parse_fixed("0e999999999"), 0);
+  EXPECT_EQ(parse_fixed("0"), M(0));
+  EXPECT_EQ(parse_fixed("-0"), M(0));
+  EXPECT_EQ(parse_fixed("0e999999999"), M(0));
   EXPECT_EQ(parse_fixed("1.0000000000"), kUnit);  // zeros beyond 6 places are exact
   EXPECT_EQ(parse_fixed("1e9"), kMaxMagnitude);
   EXPECT_EQ(parse_fixed("-1e9"), -kMaxMagnitude);
-  EXPECT_EQ(parse_fixed("999999999.999999"), kMaxMagnitude - 1);
+  EXPECT_EQ(parse_fixed("999999999.999999"), kMaxMagnitude - M(1));
 }
 
 TEST(Fixed, ParseRejects) {
@@ -202,14 +209,14 @@ TEST(Fixed, ParseRejects) {
 
 TEST(Fixed, Format) {
   EXPECT_EQ(format_fixed(47 * kUnit), "47");
-  EXPECT_EQ(format_fixed(12500000), "12.5");
-  EXPECT_EQ(format_fixed(-1), "-0.000001");
-  EXPECT_EQ(format_fixed(0), "0");
-  EXPECT_EQ(format_fixed(100000), "0.1");
+  EXPECT_EQ(format_fixed(M(12500000)), "12.5");
+  EXPECT_EQ(format_fixed(M(-1)), "-0.000001");
+  EXPECT_EQ(format_fixed(M(0)), "0");
+  EXPECT_EQ(format_fixed(M(100000)), "0.1");
   EXPECT_EQ(format_fixed(-2 * kUnit), "-2");
   EXPECT_EQ(format_fixed(kMaxMagnitude), "1000000000");
-  EXPECT_EQ(format_fixed(1000010), "1.00001");
-  EXPECT_EQ(format_fixed(std::numeric_limits<Fixed>::min()), "-9223372036854.775808");
+  EXPECT_EQ(format_fixed(M(1000010)), "1.00001");
+  EXPECT_EQ(format_fixed(M(std::numeric_limits<std::int64_t>::min())), "-9223372036854.775808");
 }
 
 TEST(Fixed, RoundTrips) {
@@ -220,19 +227,20 @@ TEST(Fixed, RoundTrips) {
     EXPECT_EQ(format_fixed(*v), text);
   }
   std::mt19937_64 rng(7);
-  std::uniform_int_distribution<Fixed> any(-kMaxMagnitude, kMaxMagnitude);
-  std::uniform_int_distribution<Fixed> small(-3 * kUnit, 3 * kUnit);
+  std::uniform_int_distribution<std::int64_t> any(-kMaxMagnitude.millionths(),
+                                                  kMaxMagnitude.millionths());
+  std::uniform_int_distribution<std::int64_t> small(-3 * kScale, 3 * kScale);
   for (int n = 0; n < 20000; ++n) {
-    const Fixed f = n % 2 ? any(rng) : small(rng);
+    const Fixed f = M(n % 2 ? any(rng) : small(rng));
     const std::string s = format_fixed(f);
     ASSERT_EQ(parse_fixed(s), f) << s;
   }
 }
 
 TEST(Fixed, FromDouble) {
-  EXPECT_EQ(fixed_from_double(0.5), kUnit / 2);
+  EXPECT_EQ(fixed_from_double(0.5), M(500000));
   EXPECT_EQ(fixed_from_double(-2.0), -2 * kUnit);
-  EXPECT_EQ(fixed_from_double(0.1), 100000);
+  EXPECT_EQ(fixed_from_double(0.1), M(100000));
   EXPECT_EQ(fixed_from_double(1e9), kMaxMagnitude);
   EXPECT_EQ(fixed_from_int(3), 3 * kUnit);
   EXPECT_EQ(to_double(fixed_from_int(-4)), -4.0);
@@ -242,41 +250,108 @@ TEST(Fixed, FromDouble) {
   EXPECT_THROW(fixed_from_double(-HUGE_VAL), RangeError);
 }
 
+// --- User units -------------------------------------------------------------
+
+// The misuses a new user made compile no more: a plain number is never taken
+// for a Fixed (it used to mean millionths).
+template <class... A>
+concept RangeClosedTakes = requires(A... a) {
+  Range::closed(a...);
+};
+template <class A>
+concept LimitClosedTakes = requires(A a) {
+  Limit::closed(a);
+};
+static_assert(!RangeClosedTakes<double, int>);  // Range::closed(2.5, 5)
+static_assert(!RangeClosedTakes<int, int>);
+static_assert(!LimitClosedTakes<int>);  // Range{Limit::opened(0), Limit::closed(10)}
+static_assert(!std::is_convertible_v<int, Fixed>);
+static_assert(!std::is_convertible_v<double, Fixed>);
+static_assert(!std::is_convertible_v<std::int64_t, Fixed>);
+static_assert(!std::is_convertible_v<Fixed, std::int64_t>);
+static_assert(!std::is_convertible_v<Fixed, double>);
+static_assert(!std::is_constructible_v<Fixed, bool>);
+static_assert(RangeClosedTakes<Fixed, Fixed>);
+
+TEST(Fixed, ConstructorsTakeUserUnits) {
+  using namespace literals;
+  EXPECT_EQ(Fixed(5).millionths(), 5'000'000);
+  EXPECT_EQ(Fixed(2.5).millionths(), 2'500'000);
+  EXPECT_EQ(Fixed(-0.1).millionths(), -100'000);
+  EXPECT_EQ(Fixed("0.1").millionths(), 100'000);
+  EXPECT_EQ(Fixed(std::string_view("1e-3")).millionths(), 1'000);
+  EXPECT_EQ(Fixed::ratio(5, 2), Fixed(2.5));
+  EXPECT_EQ(Fixed::ratio(-1, 8).millionths(), -125'000);
+  EXPECT_EQ(Fixed::from_millionths(7).millionths(), 7);
+  EXPECT_EQ(2.5_u, Fixed(2.5));
+  EXPECT_EQ(5_u, Fixed(5));
+  EXPECT_EQ(1e-3_u, Fixed("0.001"));
+  EXPECT_EQ(0.000001_u, M(1));
+  EXPECT_EQ(12.5e1_u, Fixed(125));
+  EXPECT_EQ(Fixed(3) + Fixed(0.5), Fixed(3.5));
+  EXPECT_EQ(3 * Fixed(0.5), Fixed(1.5));
+  EXPECT_EQ(abs(Fixed(-2)), Fixed(2));
+  EXPECT_EQ(Fixed(7.25).to_double(), 7.25);
+  EXPECT_EQ(Fixed(2.5).fraction().numerator, 5);
+  EXPECT_EQ(Fixed(2.5).fraction().denominator, 2);
+  EXPECT_EQ(Fixed(-3).fraction().denominator, 1);
+  EXPECT_EQ(Fixed(71.999995).to_string(), "71.999995");
+  std::ostringstream out;
+  out << Fixed(71.999995) << " " << Range::closed(Fixed(2.5), Fixed(5)).to_string();
+  EXPECT_EQ(out.str(), "71.999995 [2.5,5]");
+}
+
+TEST(Fixed, ConstructorsRejectWhatIsNotAValue) {
+  EXPECT_THROW_MSG(Fixed("0.0000001"), RangeError,
+                   "0.0000001 has more than 6 decimal places, the resolution of coordinates");
+  EXPECT_THROW_MSG(Fixed("abc"), RangeError, "expected a number, found 'abc'");
+  EXPECT_THROW_MSG(Fixed(std::nan("")), RangeError,
+                   "coordinate out of range: at most 1e9 in magnitude");
+  EXPECT_THROW(Fixed{HUGE_VAL}, RangeError);
+  EXPECT_THROW(Fixed(2'000'000'000), RangeError);
+  EXPECT_THROW(Fixed(-2'000'000'000LL), RangeError);
+  EXPECT_THROW(Fixed(std::uint64_t{1} << 63), RangeError);
+  EXPECT_THROW_MSG(Fixed::ratio(1, 3), RangeError,
+                   "1/3 is not a whole number of millionths, the resolution of coordinates");
+  EXPECT_THROW_MSG(Fixed::ratio(1, 0), RangeError, "a ratio with denominator 0");
+  EXPECT_THROW(Fixed::ratio(std::int64_t{1} << 40, 1), RangeError);
+}
+
 // --- Ranges -----------------------------------------------------------------
 
 TEST(Range, EmptyAndContains) {
-  const Range closed = Range::closed(3, 5);
+  const Range closed = Range::closed(M(3), M(5));
   EXPECT_FALSE(closed.empty());
-  EXPECT_TRUE(closed.contains(3));
-  EXPECT_TRUE(closed.contains(5));
-  EXPECT_FALSE(closed.contains(2));
-  EXPECT_FALSE(closed.contains(6));
+  EXPECT_TRUE(closed.contains(M(3)));
+  EXPECT_TRUE(closed.contains(M(5)));
+  EXPECT_FALSE(closed.contains(M(2)));
+  EXPECT_FALSE(closed.contains(M(6)));
 
-  const Range open{Limit::opened(3), Limit::opened(5)};
+  const Range open{Limit::opened(M(3)), Limit::opened(M(5))};
   EXPECT_FALSE(open.empty());
-  EXPECT_FALSE(open.contains(3));
-  EXPECT_TRUE(open.contains(4));
-  EXPECT_FALSE(open.contains(5));
-  EXPECT_FALSE((Range{Limit::opened(3), Limit::opened(4)}.empty()));  // reals in between
+  EXPECT_FALSE(open.contains(M(3)));
+  EXPECT_TRUE(open.contains(M(4)));
+  EXPECT_FALSE(open.contains(M(5)));
+  EXPECT_FALSE((Range{Limit::opened(M(3)), Limit::opened(M(4))}.empty()));  // reals in between
 
-  EXPECT_FALSE(Range::point(3).empty());
-  EXPECT_TRUE(Range::point(3).contains(3));
-  EXPECT_TRUE((Range{Limit::opened(3), Limit::closed(3)}.empty()));
-  EXPECT_TRUE((Range{Limit::closed(3), Limit::opened(3)}.empty()));
-  EXPECT_TRUE((Range{Limit::opened(3), Limit::opened(3)}.empty()));
-  EXPECT_TRUE(Range::closed(5, 3).empty());
-  EXPECT_TRUE((Range{Limit::opened(5), Limit::opened(-3)}.empty()));
+  EXPECT_FALSE(Range::point(M(3)).empty());
+  EXPECT_TRUE(Range::point(M(3)).contains(M(3)));
+  EXPECT_TRUE((Range{Limit::opened(M(3)), Limit::closed(M(3))}.empty()));
+  EXPECT_TRUE((Range{Limit::closed(M(3)), Limit::opened(M(3))}.empty()));
+  EXPECT_TRUE((Range{Limit::opened(M(3)), Limit::opened(M(3))}.empty()));
+  EXPECT_TRUE(Range::closed(M(5), M(3)).empty());
+  EXPECT_TRUE((Range{Limit::opened(M(5)), Limit::opened(M(-3))}.empty()));
 
   EXPECT_FALSE(Range::all().empty());
   EXPECT_TRUE(Range::all().contains(-kMaxMagnitude));
   EXPECT_TRUE(Range::all().contains(kMaxMagnitude));
   EXPECT_FALSE(Range::positive().empty());
-  EXPECT_FALSE(Range::positive().contains(0));
-  EXPECT_TRUE(Range::positive().contains(1));
-  EXPECT_FALSE((Range{Limit::closed(7), Limit::unbounded()}.empty()));
-  EXPECT_FALSE((Range{Limit::unbounded(), Limit::opened(-7)}.empty()));
-  EXPECT_TRUE((Range{Limit::unbounded(), Limit::opened(-7)}.contains(-8)));
-  EXPECT_FALSE((Range{Limit::unbounded(), Limit::opened(-7)}.contains(-7)));
+  EXPECT_FALSE(Range::positive().contains(M(0)));
+  EXPECT_TRUE(Range::positive().contains(M(1)));
+  EXPECT_FALSE((Range{Limit::closed(M(7)), Limit::unbounded()}.empty()));
+  EXPECT_FALSE((Range{Limit::unbounded(), Limit::opened(M(-7))}.empty()));
+  EXPECT_TRUE((Range{Limit::unbounded(), Limit::opened(M(-7))}.contains(M(-8))));
+  EXPECT_FALSE((Range{Limit::unbounded(), Limit::opened(M(-7))}.contains(M(-7))));
 }
 
 TEST(Range, ToString) {
@@ -284,23 +359,23 @@ TEST(Range, ToString) {
   EXPECT_EQ(Range::positive().to_string(), "(0,inf)");
   EXPECT_EQ(Range::point(3 * kUnit).to_string(), "[3,3]");
   EXPECT_EQ(Range::all().to_string(), "(-inf,inf)");
-  EXPECT_EQ((Range{Limit::opened(kUnit * 3 / 2), Limit::closed(2 * kUnit)}.to_string()), "(1.5,2]");
-  EXPECT_EQ((Range{Limit::closed(-kUnit), Limit::opened(0)}.to_string()), "[-1,0)");
-  EXPECT_EQ((Range{Limit::unbounded(), Limit::closed(-1)}.to_string()), "(-inf,-0.000001]");
+  EXPECT_EQ((Range{Limit::opened(M(1500000)), Limit::closed(2 * kUnit)}.to_string()), "(1.5,2]");
+  EXPECT_EQ((Range{Limit::closed(-kUnit), Limit::opened(M(0))}.to_string()), "[-1,0)");
+  EXPECT_EQ((Range{Limit::unbounded(), Limit::closed(M(-1))}.to_string()), "(-inf,-0.000001]");
 }
 
 TEST(Range, Bounds) {
-  const Range r{Limit::opened(-2), Limit::closed(7)};
-  EXPECT_EQ(r.upper_bound(), Bound::le(7));
-  EXPECT_EQ(r.lower_bound(), Bound::lt(2));  // -x < 2
+  const Range r{Limit::opened(M(-2)), Limit::closed(M(7))};
+  EXPECT_EQ(r.upper_bound(), Bound::le(M(7)));
+  EXPECT_EQ(r.lower_bound(), Bound::lt(M(2)));  // -x < 2
   EXPECT_EQ(Range::from_bounds(r.lower_bound(), r.upper_bound()), r);
   EXPECT_EQ(Range::all().upper_bound(), Bound::infinity());
   EXPECT_EQ(Range::all().lower_bound(), Bound::infinity());
   EXPECT_EQ(Range::from_bounds(Bound::infinity(), Bound::infinity()), Range::all());
-  EXPECT_EQ(Range::from_bounds(Bound::le(-3), Bound::lt(9)),
-            (Range{Limit::closed(3), Limit::opened(9)}));
-  EXPECT_EQ(Range::from_bounds(Bound::zero(), Bound::zero()), Range::point(0));
-  EXPECT_EQ(Range::from_bounds(Bound::lt(0), Bound::infinity()), Range::positive());
+  EXPECT_EQ(Range::from_bounds(Bound::le(M(-3)), Bound::lt(M(9))),
+            (Range{Limit::closed(M(3)), Limit::opened(M(9))}));
+  EXPECT_EQ(Range::from_bounds(Bound::zero(), Bound::zero()), Range::point(M(0)));
+  EXPECT_EQ(Range::from_bounds(Bound::lt(M(0)), Bound::infinity()), Range::positive());
 }
 
 }  // namespace

@@ -15,22 +15,23 @@ namespace araplus {
 namespace {
 
 // The place of x against [4,8]: 0 before, 1 at 4, 2 inside, 3 at 8, 4 after.
-int place(Fixed x) { return x < 4 ? 0 : x == 4 ? 1 : x < 8 ? 2 : x == 8 ? 3 : 4; }
+int place(std::int64_t x) { return x < 4 ? 0 : x == 4 ? 1 : x < 8 ? 2 : x == 8 ? 3 : 4; }
+Fixed M(std::int64_t m) { return Fixed::from_millionths(m); }
 
 TEST(Describe, AtomOfEveryConcretePair) {
   // Every interval [a1,a2] with ends in 0..12 against B = [4,8]: the atom's
   // lattice places must be the measured ones.
   int seen = 0;
-  for (Fixed a1 = 0; a1 <= 12; ++a1) {
-    for (Fixed a2 = a1 + 1; a2 <= 12; ++a2) {
-      const Atom atom = atom_between(a1, a2, 4, 8);
+  for (std::int64_t a1 = 0; a1 <= 12; ++a1) {
+    for (std::int64_t a2 = a1 + 1; a2 <= 12; ++a2) {
+      const Atom atom = atom_between(M(a1), M(a2), M(4), M(8));
       EXPECT_EQ(info(atom).start_place, place(a1));
       EXPECT_EQ(info(atom).end_place, place(a2));
       seen |= 1 << static_cast<int>(atom);
     }
   }
   EXPECT_EQ(seen, (1 << kAtomCount) - 1);
-  EXPECT_THROW(atom_between(3, 3, 4, 8), InvalidConstraint);
+  EXPECT_THROW(atom_between(M(3), M(3), M(4), M(8)), InvalidConstraint);
 }
 
 TEST(Describe, RandomExactScenesRoundTrip) {
@@ -68,7 +69,7 @@ TEST(Describe, RandomExactScenesRoundTrip) {
       const auto& A = boxes[r.a.index()];
       const auto& B = boxes[r.b.index()];
       for (int a = 0; a < dims; ++a) {
-        EXPECT_EQ(r.atoms[a], atom_between(A[a], A[3 + a], B[a], B[3 + a]));
+        EXPECT_EQ(r.atoms[a], atom_between(M(A[a]), M(A[3 + a]), M(B[a]), M(B[3 + a])));
       }
       text += net.name(r.a) + " " + to_string(r, dims) + " " + net.name(r.b) + "\n";
     }

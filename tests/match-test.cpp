@@ -11,7 +11,7 @@
 namespace araplus {
 namespace {
 
-constexpr Fixed U = kScale;
+constexpr Fixed U = Fixed(1);
 
 constexpr const char* kKnowledge = R"(Fork  <d[5,inf)[5,inf), d[5,20][5,inf)> Table
 Knife <d[5,inf)[5,inf), d[5,20][5,inf)> Table
@@ -30,10 +30,10 @@ Network knowledge() {
   return net;
 }
 
-Box box(Fixed x1, Fixed y1, Fixed x2, Fixed y2) {
+Box box(std::int64_t x1, std::int64_t y1, std::int64_t x2, std::int64_t y2) {
   Box b;
-  b.start = {x1 * U, y1 * U, 0};
-  b.end = {x2 * U, y2 * U, 0};
+  b.start = {x1 * U, y1 * U, Fixed()};
+  b.end = {x2 * U, y2 * U, Fixed()};
   return b;
 }
 

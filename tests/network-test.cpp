@@ -23,7 +23,7 @@ void PrintTo(const Range& r, std::ostream* os) { *os << r.to_string(); }
 
 namespace {
 
-constexpr Fixed U(std::int64_t units) { return units * kScale; }
+constexpr Fixed U(std::int64_t units) { return Fixed::from_millionths(units * kScale); }
 
 // --- Building constraints -----------------------------------------------------
 
@@ -133,7 +133,7 @@ const std::vector<Row> kTable{
 
 // Whether A <atom slots> B holds for the concrete intervals, by the table.
 bool holds(const Row& row, const std::array<Range, 3>& slots, Interval a, Interval b) {
-  const std::int64_t p[4] = {U(a.lo), U(a.hi), U(b.lo), U(b.hi)};
+  const Fixed p[4] = {U(a.lo), U(a.hi), U(b.lo), U(b.hi)};
   for (auto [x, y] : row.equal) {
     if (p[x] != p[y]) return false;
   }
@@ -354,7 +354,7 @@ TEST(Network, GapBounds) {
   const std::vector<Case> cases{
       {ax(Atom::b), after1, after1},
       {ax(Atom::b, {closed(0, 5)}), closed(1, 6), after1},
-      {ax(Atom::b, {{Limit::opened(0), Limit::closed(U(5))}}),
+      {ax(Atom::b, {{Limit::opened(U(0)), Limit::closed(U(5))}}),
        {Limit::opened(U(1)), Limit::closed(U(6))},
        after1},
       {ax(Atom::b, {{Limit::closed(U(2)), Limit::opened(U(4))}}),
@@ -408,7 +408,7 @@ TEST(Network, SizeAndAt) {
   EXPECT_EQ(n.range(a, 1, Side::start), open(4, 5));
   EXPECT_FALSE(n.is_exact(a));
   ASSERT_TRUE(n.add(at(a, {}, {{}, {}})));  // no bounds at all
-  const Range half{Limit::closed(U(9) / 2), Limit::closed(U(9) / 2)};
+  const Range half{Limit::closed(Fixed(4.5)), Limit::closed(Fixed(4.5))};
   ASSERT_TRUE(n.add(at(a, {point(0), half}, {})));
   EXPECT_TRUE(n.is_exact(a));
   // A zero length contradicts the positive length of every interval.
@@ -716,7 +716,8 @@ TEST(Network, Grid) {
   EXPECT_FALSE(h.add(size(c, {open(0, 1)})));
   EXPECT_TRUE(h.add(size(c, {closed(0, 1)})));
   EXPECT_EQ(h.length(c, 0), point(1));
-  EXPECT_THROW_MSG(Network(2, -1), InvalidConstraint, "the grid must not be negative");
+  EXPECT_THROW_MSG(Network(2, Fixed::from_millionths(-1)), InvalidConstraint,
+                   "the grid must not be negative");
 }
 
 // --- Malformed constraints ----------------------------------------------------

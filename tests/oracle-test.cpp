@@ -27,6 +27,10 @@ using namespace araplus;
 
 namespace {
 
+constexpr Fixed kOne = Fixed(1);
+constexpr Fixed kHalf = Fixed::from_millionths(500000);
+constexpr Fixed kTick = Fixed::from_millionths(1);  // one millionth
+
 // --- The atoms, written from the format contract's table -------------------
 
 // The four endpoints of `A r B`.
@@ -205,11 +209,11 @@ Fixed coordinate(Rng& rng, int lo, int hi) {
   Fixed v = fixed_from_int(rng.between(lo, hi));
   const int r = rng.below(100);
   if (r < 8)
-    v += kScale / 2;
+    v += kHalf;
   else if (r < 11)
-    v += 1;
+    v += kTick;
   else if (r < 14)
-    v -= 1;
+    v -= kTick;
   return v;
 }
 
@@ -225,7 +229,7 @@ Range random_range(Rng& rng, int lo, int hi) {
   } else if (shape < 40) {
     r = Range::point(l);
   } else if (shape < 65) {  // open or half-open: needs l < u
-    if (l == u) u += kScale;
+    if (l == u) u += kOne;
     const int ends = rng.below(3);
     r = {ends == 1 ? Limit::closed(l) : Limit::opened(l),
          ends == 2 ? Limit::closed(u) : Limit::opened(u)};
@@ -242,8 +246,8 @@ Range random_range(Rng& rng, int lo, int hi) {
 // A gap range for a bound slot: mostly non-negative, with zero gaps.
 Range random_gap(Rng& rng) {
   if (rng.chance(12)) return Range::positive();
-  if (rng.chance(8)) return Range::closed(0, std::max<Fixed>(0, coordinate(rng, 0, 3)));
-  if (rng.chance(5)) return Range::point(0);
+  if (rng.chance(8)) return Range::closed(Fixed(), std::max(Fixed(), coordinate(rng, 0, 3)));
+  if (rng.chance(5)) return Range::point(Fixed());
   return random_range(rng, rng.chance(15) ? -1 : 0, 4);
 }
 
@@ -311,32 +315,33 @@ Case wild_case(Rng& rng, const Network& ids) {
 // A range that contains `v`: a point, closed, open or half-open around it (open
 // only at an end away from `v`), half-infinite, or everything.
 Range around(Rng& rng, Fixed v) {
-  auto step = [&] { return rng.chance(15) ? kScale / 2 : fixed_from_int(rng.between(0, 2)); };
+  auto step = [&] { return rng.chance(15) ? kHalf : fixed_from_int(rng.between(0, 2)); };
   const Fixed below = step(), above = step();
   const int shape = rng.below(100);
   if (shape < 18) return Range::point(v);
   if (shape < 45) return Range::closed(v - below, v + above);
   if (shape < 68) {
-    return {below > 0 && rng.chance(60) ? Limit::opened(v - below) : Limit::closed(v - below),
-            above > 0 && rng.chance(60) ? Limit::opened(v + above) : Limit::closed(v + above)};
+    return {
+        below > Fixed() && rng.chance(60) ? Limit::opened(v - below) : Limit::closed(v - below),
+        above > Fixed() && rng.chance(60) ? Limit::opened(v + above) : Limit::closed(v + above)};
   }
   if (shape < 80) {
-    return {below > 0 && rng.chance(50) ? Limit::opened(v - below) : Limit::closed(v - below),
+    return {below > Fixed() && rng.chance(50) ? Limit::opened(v - below) : Limit::closed(v - below),
             Limit::unbounded()};
   }
   if (shape < 92) {
-    return {Limit::unbounded(),
-            above > 0 && rng.chance(50) ? Limit::opened(v + above) : Limit::closed(v + above)};
+    return {Limit::unbounded(), above > Fixed() && rng.chance(50) ? Limit::opened(v + above)
+                                                                  : Limit::closed(v + above)};
   }
   return Range::all();
 }
 
 // A range that just misses `v`: it ends at `v` open, or a millionth or more away.
 Range missing(Rng& rng, Fixed v) {
-  const Fixed near = rng.chance(50) ? 0 : rng.chance(50) ? 1 : kScale;
+  const Fixed near = rng.chance(50) ? Fixed() : rng.chance(50) ? kTick : kOne;
   const Fixed wide = fixed_from_int(rng.between(0, 2));
   const bool up = rng.chance(50);
-  const Limit at = near == 0 ? Limit::opened(v) : Limit::closed(up ? v + near : v - near);
+  const Limit at = near == Fixed() ? Limit::opened(v) : Limit::closed(up ? v + near : v - near);
   if (up) {
     Limit far = rng.chance(30) ? Limit::unbounded() : Limit::closed(at.value + wide);
     if (far.value == at.value && at.open) far = Limit::unbounded();
@@ -372,7 +377,7 @@ Case planted_case(Rng& rng, const Network& ids) {
   for (auto& o : place) {
     for (int a = 0; a < k.dims; ++a) {
       o[a][0] = fixed_from_int(rng.between(0, 5));
-      o[a][1] = o[a][0] + (rng.chance(10) ? kScale / 2 : fixed_from_int(rng.between(1, 3)));
+      o[a][1] = o[a][0] + (rng.chance(10) ? kHalf : fixed_from_int(rng.between(1, 3)));
     }
   }
   const int relations = rng.between(k.objects - 1, 2 * k.objects);
@@ -509,7 +514,7 @@ class Oracle {
   long queries = 0;
 
  private:
-  static z3::expr num(Fixed v) { return z3ctx().real_val(static_cast<int64_t>(v)); }
+  static z3::expr num(Fixed v) { return z3ctx().real_val(static_cast<int64_t>(v.millionths())); }
 
   static z3::expr within(const z3::expr& x, const Range& r) {
     z3::expr e = z3ctx().bool_val(true);
@@ -570,7 +575,7 @@ class Oracle {
 z3::expr outside(const z3::expr& x, const Range& r) {
   z3::context& c = z3ctx();
   z3::expr e = c.bool_val(false);
-  auto val = [&](Fixed v) { return c.real_val(static_cast<int64_t>(v)); };
+  auto val = [&](Fixed v) { return c.real_val(static_cast<int64_t>(v.millionths())); };
   if (!r.lo.infinite) e = e || (r.lo.open ? x <= val(r.lo.value) : x < val(r.lo.value));
   if (!r.hi.infinite) e = e || (r.hi.open ? x >= val(r.hi.value) : x > val(r.hi.value));
   return e;
@@ -586,8 +591,8 @@ std::string compare_range(Oracle& z, const std::vector<int>& which, const z3::ex
                           const Range& r, bool sound = false) {
   z3::context& c = z3ctx();
   const z3::expr tenth = c.real_val(1, 10);  // 1e-7 units
-  const z3::expr far = c.real_val(static_cast<int64_t>(kMaxMagnitude));
-  auto val = [&](Fixed v) { return c.real_val(static_cast<int64_t>(v)); };
+  const z3::expr far = c.real_val(static_cast<int64_t>(kMaxMagnitude.millionths()));
+  auto val = [&](Fixed v) { return c.real_val(static_cast<int64_t>(v.millionths())); };
   auto need = [&](bool want, const z3::expr& q, const char* what) -> std::string {
     if ((!want && sound) || z.sat(which, &q) == want) return "";
     return std::string(what) + " is " + (want ? "unsat" : "sat") + " in z3";
@@ -798,7 +803,7 @@ TEST(Oracle, DecidesTheContractsExamples) {
   auto rel = [&](AxisRelation ar) {
     return Constraint{BoxRelation{a, b, {ar, {}, {}}}, std::nullopt};
   };
-  const Range up_to_5 = Range::closed(0, fixed_from_int(5));
+  const Range up_to_5 = Range::closed(Fixed(), fixed_from_int(5));
   Case k{1,
          2,
          {rel(AxisRelation::of(Atom::m)), rel(AxisRelation::of(Atom::b)),
@@ -810,10 +815,11 @@ TEST(Oracle, DecidesTheContractsExamples) {
   // Under `b[0,5]` alone, B- - A+ ranges over [0,5] exactly; A+'s range is unbounded.
   const z3::expr gap = z.point(b, 0, Side::start) - z.point(a, 0, Side::end);
   EXPECT_EQ(compare_range(z, {2}, gap, up_to_5), "");
-  EXPECT_NE(compare_range(z, {2}, gap, Range::closed(0, fixed_from_int(4))), "");
-  EXPECT_NE(compare_range(z, {2}, gap, {Limit::opened(0), Limit::closed(fixed_from_int(5))}), "");
+  EXPECT_NE(compare_range(z, {2}, gap, Range::closed(Fixed(), fixed_from_int(4))), "");
+  EXPECT_NE(compare_range(z, {2}, gap, {Limit::opened(Fixed()), Limit::closed(fixed_from_int(5))}),
+            "");
   EXPECT_EQ(compare_range(z, {2}, z.point(a, 0, Side::end), Range::all()), "");
-  EXPECT_NE(compare_range(z, {2}, z.point(a, 0, Side::end), Range::closed(0, 0)), "");
+  EXPECT_NE(compare_range(z, {2}, z.point(a, 0, Side::end), Range::closed(Fixed(), Fixed())), "");
   // The network agrees on these three.
   for (auto [which, want] :
        {std::pair{std::vector<int>{0, 1}, false}, {{0, 2}, true}, {{1, 2}, true}}) {
@@ -829,11 +835,10 @@ TEST(Oracle, ConflictIsIrreducibleAcrossAxes) {
   Network ids = fresh(Case{2, 1, {}});
   const ObjectId a = ids.object(0);
   const Fixed two = fixed_from_int(2), three = fixed_from_int(3), five = fixed_from_int(5);
-  const Constraint size{SizeConstraint{a, {Range::point(three), Range::point(kScale)}},
-                        std::nullopt};
+  const Constraint size{SizeConstraint{a, {Range::point(three), Range::point(kOne)}}, std::nullopt};
   const Constraint at{
       AtConstraint{
-          a, {Range::point(0), Range::point(five)}, {Range::point(two), Range::point(three)}},
+          a, {Range::point(Fixed()), Range::point(five)}, {Range::point(two), Range::point(three)}},
       std::nullopt};
   const Case k{2, 1, {size, at}};
   Oracle z(k);
@@ -903,7 +908,7 @@ TEST(Oracle, RandomNetworksAgreeWithZ3) {
                                                    : "half-open"];
               if (lo.value == hi.value) ++slot_shapes["equal ends"];
             }
-            if (range.contains(0) && !(lo.infinite && hi.infinite)) ++slot_shapes["zero gap"];
+            if (range.contains(Fixed()) && !(lo.infinite && hi.infinite)) ++slot_shapes["zero gap"];
           }
         }
       }

@@ -9,16 +9,20 @@
 #include <string>
 #include <vector>
 
+#include "units.h"
+
 using namespace araplus;
 
 namespace {
 
-constexpr Fixed U = kScale;  // one unit
+using test::M;
 
-Range closed(Fixed l, Fixed u) { return Range::closed(l * U, u * U); }
+constexpr Fixed U = Fixed(1);  // one unit
+
+Range closed(std::int64_t l, std::int64_t u) { return Range::closed(l * U, u * U); }
 Range from(Limit lo, Limit hi) { return Range{lo, hi}; }
-Limit cl(Fixed v) { return Limit::closed(v * U); }
-Limit op(Fixed v) { return Limit::opened(v * U); }
+Limit cl(std::int64_t v) { return Limit::closed(v * U); }
+Limit op(std::int64_t v) { return Limit::opened(v * U); }
 const Limit kInf = Limit::unbounded();
 
 Problem read(const std::string& text) { return read_problem(text, "t.ara"); }
@@ -158,14 +162,14 @@ TEST(Reader, NumbersAreExactDecimals) {
   auto lo = [](const std::string& n) { return axis_of("A <b[" + n + ",2000], *> B").slots[0].lo; };
   EXPECT_EQ(lo("-2"), Limit::closed(-2 * U));
   EXPECT_EQ(lo("+3"), Limit::closed(3 * U));
-  EXPECT_EQ(lo("0.25"), Limit::closed(250'000));
-  EXPECT_EQ(lo("1e-3"), Limit::closed(1'000));
+  EXPECT_EQ(lo("0.25"), Limit::closed(M(250'000)));
+  EXPECT_EQ(lo("1e-3"), Limit::closed(M(1'000)));
   EXPECT_EQ(lo("1E2"), Limit::closed(100 * U));
   EXPECT_EQ(lo("1.5e1"), Limit::closed(15 * U));
-  EXPECT_EQ(lo("0.000001"), Limit::closed(1));
-  EXPECT_EQ(lo("2.500000000"), Limit::closed(2'500'000));  // trailing zeros are not decimals
-  EXPECT_EQ(lo("-0.1"), Limit::closed(-100'000));
-  EXPECT_EQ(lo("0"), Limit::closed(0));
+  EXPECT_EQ(lo("0.000001"), Limit::closed(M(1)));
+  EXPECT_EQ(lo("2.500000000"), Limit::closed(M(2'500'000)));  // trailing zeros are not decimals
+  EXPECT_EQ(lo("-0.1"), Limit::closed(M(-100'000)));
+  EXPECT_EQ(lo("0"), Limit::closed(M(0)));
   EXPECT_EQ(lo("1e-0"), Limit::closed(U));
   auto hi = [](const std::string& n) { return axis_of("A <b[0," + n + "], *> B").slots[0].hi; };
   EXPECT_EQ(hi("1000000000"), Limit::closed(1'000'000'000 * U));

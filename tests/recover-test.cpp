@@ -139,7 +139,7 @@ TEST(Rigidity, PairwiseMatchesLinearOptimisationOnRandomNetworks) {
   for (int round = 0; round < 30; ++round) {
     const int dims = 1 + round % 2;
     const int objects = uniform(2, 4);
-    const Fixed grid = round % 4 == 3 ? fixed_from_int(1) : 0;
+    const Fixed grid = round % 4 == 3 ? fixed_from_int(1) : Fixed();
     Problem p;
     p.dimensions = dims;
     for (int i = 0; i < objects; ++i) p.object(std::string("o").append(std::to_string(i)));
@@ -156,7 +156,7 @@ TEST(Rigidity, PairwiseMatchesLinearOptimisationOnRandomNetworks) {
               if (uniform(0, 1)) {
                 r.axes[x] = AxisRelation::atom(atom, {range(), range(), range()});
                 for (Range& s : r.axes[x].slots) {  // gaps are positive
-                  if (s.lo.infinite || s.lo.value < 0) s.lo = Limit::closed(0);
+                  if (s.lo.infinite || s.lo.value < Fixed()) s.lo = Limit::closed(Fixed());
                   if (!s.hi.infinite && s.hi.value <= s.lo.value)
                     s.hi = s.lo = Limit::closed(s.lo.value);
                 }
@@ -196,7 +196,7 @@ TEST(Rigidity, PairwiseMatchesLinearOptimisationOnRandomNetworks) {
       }
       auto impose = [&](const Edge& e) {  // x_to - x_from <= c (strict relaxed)
         constraints.push_back(points[e.to.index()] - points[e.from.index()] <=
-                              ctx.int_val(static_cast<int64_t>(e.bound.value())));
+                              ctx.int_val(static_cast<int64_t>(e.bound.value().millionths())));
       };
       constraints.push_back(points[0] == 0);
       for (const Network::Entry& entry : net.constraints()) {
@@ -220,10 +220,10 @@ TEST(Rigidity, PairwiseMatchesLinearOptimisationOnRandomNetworks) {
           ASSERT_EQ(hi.has_value(), up.is_finite());
           ASSERT_EQ(lo.has_value(), down.is_finite());
           if (hi) {
-            EXPECT_EQ(*hi, up.value());
+            EXPECT_EQ(*hi, up.value().millionths());
           }
           if (lo) {
-            EXPECT_EQ(*lo, -down.value());
+            EXPECT_EQ(*lo, -down.value().millionths());
           }
           const double r = hi && lo ? 1.0 / (1.0 + static_cast<double>(*hi - *lo) / kScale) : 0.0;
           EXPECT_DOUBLE_EQ(pair_rigidity(axis, axis.point(i), axis.point(j)), r);
@@ -271,7 +271,7 @@ TEST(Recover, TableSettingChoosesTheKnifeInEveryMode) {
     }
   }
   // Exact strictness, reference rigidity: slightly different from the grid's.
-  const Culprits exact = find_culprits(p, {Rigidity::reference, 0});
+  const Culprits exact = find_culprits(p, {Rigidity::reference, Fixed()});
   EXPECT_NEAR(exact.candidates[0].rigidity, 0.272051, 5e-7);
   EXPECT_NEAR(exact.candidates[1].rigidity, 0.271734, 5e-7);
 }
@@ -360,7 +360,7 @@ TEST(Recover, MalformedConstraintsThrowBeforeAnything) {
   Problem p;
   p.dimensions = 1;
   p.object("A");
-  AtConstraint at{p.id(3), {Range::point(0)}, {Range::point(1)}};  // no object 3
+  AtConstraint at{p.id(3), {Range::point(Fixed())}, {Range::point(Fixed(1))}};  // no object 3
   p.constraints.push_back(Constraint{at, std::nullopt});
   EXPECT_THROW(find_culprits(p), InvalidConstraint);
   EXPECT_THROW(find_culprits_reference(p), InvalidConstraint);
@@ -380,7 +380,7 @@ TEST(Recover, TiesGoToTheFirstSetInNameOrder) {
   // and leaves the same rigidity. z is declared first; y still comes first.
   const Problem p = parse("dimensions 1\nz At[3,3][5,5]\ny At[0,0][2,2]\ny <m> z\n");
   for (Rigidity kind : {Rigidity::pairwise, Rigidity::reference}) {
-    const Culprits c = find_culprits(p, {kind, 0});
+    const Culprits c = find_culprits(p, {kind, Fixed()});
     ASSERT_EQ(c.candidates.size(), 2u);
     EXPECT_EQ(names(p, c.candidates[0].remove), Strings{"y"});
     EXPECT_EQ(names(p, c.candidates[1].remove), Strings{"z"});
@@ -414,8 +414,8 @@ TEST(Recover, AnObjectWithSeveralAtsMovesAsAWhole) {
   EXPECT_EQ(without_at(p, c.culprits()).size(), 2u);
   const Recovery r = recommend_recovery(p);
   ASSERT_EQ(r.moves.size(), 1u);
-  EXPECT_EQ(r.moves[0].from.start[0], 0);  // the first At's x, the middle of (-inf,inf) on y
-  EXPECT_EQ(r.moves[0].from.start[1], 0);
+  EXPECT_EQ(r.moves[0].from.start[0], Fixed());  // the first At's x, the middle of (-inf,inf) on y
+  EXPECT_EQ(r.moves[0].from.start[1], Fixed());
 }
 
 TEST(Recover, WithoutAtKeepsEverythingElseInOrder) {
@@ -457,7 +457,7 @@ TEST(Recover, FastSearchEqualsReferenceOnRandomScenes) {
     const int displaced = 1 + static_cast<int>(seed / 8 % 3);
     const Problem p = read_problem(scenes::random_scene(objects, displaced, seed), "scene.ara");
     const RecoverOptions o{seed % 2 ? Rigidity::pairwise : Rigidity::reference,
-                           seed % 3 == 0 ? fixed_from_int(1) : 0};
+                           seed % 3 == 0 ? fixed_from_int(1) : Fixed()};
     const Culprits ref = find_culprits_reference(p, o);
     const std::size_t k = ref.culprits().size();
     if (ref.outcome != Culprits::Outcome::recovered || k > 3) continue;
@@ -482,7 +482,7 @@ TEST(Recover, RepairedNetworkIsTheProblemWithoutTheCulpritsAts) {
     const int objects = 5 + static_cast<int>(seed % 8);
     const int displaced = 1 + static_cast<int>(seed / 8 % 3);
     const Problem p = read_problem(scenes::random_scene(objects, displaced, seed), "scene.ara");
-    const RecoverOptions o{Rigidity::pairwise, seed % 3 == 0 ? fixed_from_int(1) : 0};
+    const RecoverOptions o{Rigidity::pairwise, seed % 3 == 0 ? fixed_from_int(1) : Fixed()};
     const Recovery r = recommend_recovery(p, o);
     if (r.search.outcome == Culprits::Outcome::impossible) continue;
     SCOPED_TRACE(std::string("seed ").append(std::to_string(seed)));

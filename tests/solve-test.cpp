@@ -17,7 +17,8 @@
 namespace araplus {
 namespace {
 
-constexpr Fixed U = kScale;  // one unit
+constexpr Fixed U = Fixed(1);  // one unit
+constexpr Fixed M(std::int64_t m) { return Fixed::from_millionths(m); }
 
 Range closed(double lo, double hi) {
   return Range::closed(fixed_from_double(lo), fixed_from_double(hi));
@@ -46,12 +47,12 @@ void expect_centred(const Network& net, long double s, long double e, std::size_
   const std::vector<Vertex> poly = polygon(window(net, a, 0));
   EXPECT_EQ(poly.size(), vertices);
   const Centroid c = centroid(poly);
-  EXPECT_NEAR(static_cast<double>(c.start), static_cast<double>(s * U), 1e-6);
-  EXPECT_NEAR(static_cast<double>(c.end), static_cast<double>(e * U), 1e-6);
+  EXPECT_NEAR(static_cast<double>(c.start), static_cast<double>(s * kScale), 1e-6);
+  EXPECT_NEAR(static_cast<double>(c.end), static_cast<double>(e * kScale), 1e-6);
   const Solution sol = solve(net, Method::centered);
   EXPECT_TRUE(sol.exact);
-  EXPECT_EQ(sol.boxes[a.index()].start[0], std::llroundl(s * U));
-  EXPECT_EQ(sol.boxes[a.index()].end[0], std::llroundl(e * U));
+  EXPECT_EQ(sol.boxes[a.index()].start[0], Fixed::from_millionths(std::llroundl(s * kScale)));
+  EXPECT_EQ(sol.boxes[a.index()].end[0], Fixed::from_millionths(std::llroundl(e * kScale)));
 }
 
 // --- Centroids computed by hand ----------------------------------------------
@@ -95,8 +96,8 @@ TEST(Centred, PointWindow) { expect_centred(one_interval(closed(3, 3), closed(8,
 
 TEST(Centred, PolygonVerticesAreExactAndCounterClockwise) {
   const Window w{closed(0, 4), closed(3, 7), closed(1, 6)};
-  const std::vector<Vertex> expected{{2 * U, 3 * U}, {4 * U, 5 * U}, {4 * U, 7 * U},
-                                     {1 * U, 7 * U}, {0, 6 * U},     {0, 3 * U}};
+  const std::vector<Vertex> expected{{2 * U, 3 * U}, {4 * U, 5 * U},   {4 * U, 7 * U},
+                                     {1 * U, 7 * U}, {Fixed(), 6 * U}, {Fixed(), 3 * U}};
   std::vector<Vertex> got = polygon(w);
   // Same cycle, up to the starting vertex.
   ASSERT_EQ(got.size(), expected.size());
@@ -116,8 +117,8 @@ TEST(Frame, FreeIntervalIsCentredInTheUnitFrameAroundTheOrigin) {
   const ObjectId a = net.add_object("A");
   const Solution sol = solve(net, Method::centered);
   EXPECT_TRUE(sol.exact);
-  EXPECT_EQ(sol.boxes[a.index()].start[0], -333333);
-  EXPECT_EQ(sol.boxes[a.index()].end[0], 333333);
+  EXPECT_EQ(sol.boxes[a.index()].start[0], M(-333333));
+  EXPECT_EQ(sol.boxes[a.index()].end[0], M(333333));
   ASSERT_EQ(sol.notes.size(), 1u);
   EXPECT_EQ(sol.notes[0], "x axis: unbounded points framed to [-1,1]: A.x-, A.x+");
   const Solution lo = solve(net, Method::lower), hi = solve(net, Method::upper);
@@ -137,11 +138,11 @@ TEST(Frame, HalfBoundedWindowIsCutAtTheFrame) {
   const std::vector<Vertex> framed = polygon(Window{closed(10, 13), closed(12, 15), closed(2, 3)});
   EXPECT_EQ(framed.size(), 4u);
   const Centroid c = centroid(framed);
-  EXPECT_NEAR(static_cast<double>(c.start), 169.0 / 15 * U, 1e-6);
-  EXPECT_NEAR(static_cast<double>(c.end), 206.0 / 15 * U, 1e-6);
+  EXPECT_NEAR(static_cast<double>(c.start), 169.0 / 15 * kScale, 1e-6);
+  EXPECT_NEAR(static_cast<double>(c.end), 206.0 / 15 * kScale, 1e-6);
   const Solution centred = solve(net, Method::centered);
-  EXPECT_EQ(centred.boxes[0].start[0], 11'266'667);
-  EXPECT_EQ(centred.boxes[0].end[0], 13'733'333);
+  EXPECT_EQ(centred.boxes[0].start[0], M(11'266'667));
+  EXPECT_EQ(centred.boxes[0].end[0], M(13'733'333));
   EXPECT_EQ(centred.notes,
             std::vector<std::string>{"x axis: unbounded points framed to [-3,15]: A.x-, A.x+"});
   const Solution sol = solve(net, Method::upper);
@@ -176,8 +177,8 @@ TEST(Grid, RoundingFollowsTheGridNetworkNotJustTheWindow) {
   Network net(1);
   const ObjectId x = net.add_object("X"), y = net.add_object("Y");
   AtConstraint ax{x, {}, {}}, ay{y, {}, {}};
-  ax.start[0] = Range{Limit::opened(0), Limit::opened(3)};
-  ay.start[0] = Range{Limit::unbounded(), Limit::opened(3)};
+  ax.start[0] = Range{Limit::opened(M(0)), Limit::opened(M(3))};
+  ay.start[0] = Range{Limit::unbounded(), Limit::opened(M(3))};
   ASSERT_TRUE(net.add(Constraint{ax, {}}));
   ASSERT_TRUE(net.add(Constraint{ay, {}}));
   BoxRelation r{x, y, {}};
@@ -185,8 +186,8 @@ TEST(Grid, RoundingFollowsTheGridNetworkNotJustTheWindow) {
   ASSERT_TRUE(net.add(Constraint{r, {}}));
   const Solution sol = solve(net, Method::centered);
   EXPECT_TRUE(sol.exact);
-  EXPECT_EQ(sol.boxes[x.index()].start[0], 1);
-  EXPECT_EQ(sol.boxes[y.index()].start[0], 2);
+  EXPECT_EQ(sol.boxes[x.index()].start[0], M(1));
+  EXPECT_EQ(sol.boxes[y.index()].start[0], M(2));
 }
 
 TEST(Grid, ThinnerThanTheGridIsReportedNotHidden) {
@@ -195,7 +196,7 @@ TEST(Grid, ThinnerThanTheGridIsReportedNotHidden) {
   Network net(1);
   const ObjectId x = net.add_object("X");
   AtConstraint at{x, {}, {}};
-  at.start[0] = Range{Limit::opened(0), Limit::opened(1)};
+  at.start[0] = Range{Limit::opened(M(0)), Limit::opened(M(1))};
   at.end[0] = closed(1, 1);
   ASSERT_TRUE(net.add(Constraint{at, where}));
   const Solution sol = solve(net, Method::centered);
@@ -205,19 +206,19 @@ TEST(Grid, ThinnerThanTheGridIsReportedNotHidden) {
             "x axis: no placement on the 1e-6 grid satisfies every strict constraint (a gap must "
             "be positive but below 1e-6); centred on the closed network instead, meeting with "
             "equality: line 4: X At[(0,0.000001)][1,1]");
-  EXPECT_EQ(sol.boxes[0].start[0], 1);  // the centroid 0.5e-6 of [0,1e-6], rounded away from 0
+  EXPECT_EQ(sol.boxes[0].start[0], M(1));  // the centroid 0.5e-6 of [0,1e-6], rounded away from 0
 }
 
 TEST(Grid, GridNetworkNeedsNoSecondCopy) {
-  Network net(1, 1);  // strict x < y read as x + 1e-6 <= y
+  Network net(1, M(1));  // strict x < y read as x + 1e-6 <= y
   const ObjectId x = net.add_object("X");
   AtConstraint at{x, {}, {}};
-  at.start[0] = Range{Limit::opened(0), Limit::opened(4)};
+  at.start[0] = Range{Limit::opened(M(0)), Limit::opened(M(4))};
   at.end[0] = closed(3, 3);
   ASSERT_TRUE(net.add(Constraint{at, {}}));
   const Solution sol = solve(net, Method::centered);
   EXPECT_TRUE(sol.exact);
-  EXPECT_EQ(sol.boxes[0].start[0], 2);  // the centre of [1, 2]
+  EXPECT_EQ(sol.boxes[0].start[0], M(2));  // the centre of [1, 2]
 }
 
 // --- Order -------------------------------------------------------------------
@@ -257,8 +258,8 @@ Network cup_scene() {
 }
 
 Range range(Limit lo, Limit hi) { return Range{lo, hi}; }
-Limit c(Fixed v) { return Limit::closed(v * U); }
-Limit o(Fixed v) { return Limit::opened(v * U); }
+Limit c(std::int64_t v) { return Limit::closed(v * U); }
+Limit o(std::int64_t v) { return Limit::opened(v * U); }
 
 TEST(PaperScene, CupWindowsAndRegion) {
   const Network net = cup_scene();
@@ -286,9 +287,9 @@ TEST(PaperScene, CupCentredPlacement) {
   // y: the parallelogram (11,15), (20,24), (20,27), (11,18): centroid (15.5, 21).
   const Placement p = instantiate(net, cup);
   EXPECT_TRUE(p.exact);
-  EXPECT_EQ(p.centered.start[0], 49'500'000);
+  EXPECT_EQ(p.centered.start[0], M(49'500'000));
   EXPECT_EQ(p.centered.end[0], 55 * U);
-  EXPECT_EQ(p.centered.start[1], 15'500'000);
+  EXPECT_EQ(p.centered.start[1], M(15'500'000));
   EXPECT_EQ(p.centered.end[1], 21 * U);
   EXPECT_EQ(p.windows[0].start, range(c(47), c(52)));
   // In the full centred solution the knowledge Knife comes first (declared
@@ -297,10 +298,10 @@ TEST(PaperScene, CupCentredPlacement) {
   const Solution sol = solve(net, Method::centered);
   EXPECT_TRUE(sol.exact);
   const Box& b = sol.boxes[cup.index()];
-  EXPECT_EQ(b.start[0], 49'500'000);
+  EXPECT_EQ(b.start[0], M(49'500'000));
   EXPECT_EQ(b.end[0], 55 * U);
-  EXPECT_EQ(b.start[1], 16'250'000);
-  EXPECT_EQ(b.end[1], 21'750'000);
+  EXPECT_EQ(b.start[1], M(16'250'000));
+  EXPECT_EQ(b.end[1], M(21'750'000));
 }
 
 TEST(PaperScene, LowerSolutionExplainsOpenBounds) {
@@ -421,7 +422,7 @@ struct Random {
   int uniform(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
   bool chance(int percent) { return uniform(1, 100) <= percent; }
   // A value in units, sometimes with a half.
-  Fixed value(int lo, int hi) { return uniform(lo, hi) * U + (chance(20) ? U / 2 : 0); }
+  Fixed value(int lo, int hi) { return uniform(lo, hi) * U + (chance(20) ? Fixed(0.5) : Fixed()); }
   Range range(int lo, int hi, int width) {
     Range r;
     if (!chance(15))
@@ -445,7 +446,7 @@ struct Random {
 Network random_network(Random& g) {
   const int dims = g.uniform(1, 3);
   const int pick = g.uniform(1, 100);
-  Network net(dims, pick <= 85 ? 0 : pick <= 95 ? 1 : U);
+  Network net(dims, pick <= 85 ? Fixed() : pick <= 95 ? M(1) : U);
   const int n = g.uniform(1, 6);
   for (int i = 0; i < n; ++i) net.add_object(std::string("o").append(std::to_string(i)));
   for (int i = 0; i < n; ++i) net.set_fixed(net.object(i), g.chance(20));

@@ -16,9 +16,12 @@
 #include "araplus/closure.h"
 #include "araplus/network.h"
 #include "araplus/stn.h"
+#include "units.h"
 
 namespace araplus {
 namespace {
+
+using test::M;
 
 constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max();
 
@@ -51,7 +54,7 @@ std::vector<Edge> random_edges(bench::Rng& rng, const Stn& shape, std::size_t n,
     } else {
       const std::int64_t slack = rng.uniform(0, 2) == 0 ? 0 : rng.uniform(0, scale / 4 + 1);
       const bool strict = slack > 0 && rng.uniform(0, 1) == 0;
-      b = Bound::of(p[j] - p[i] + slack, strict);
+      b = Bound::of(M(p[j] - p[i] + slack), strict);
     }
     edges.push_back(Edge{shape.point(i), shape.point(j), b, static_cast<std::uint32_t>(k)});
   }
@@ -60,7 +63,7 @@ std::vector<Edge> random_edges(bench::Rng& rng, const Stn& shape, std::size_t n,
       const std::size_t i = pick(), j = pick();
       const std::int64_t below = rng.uniform(0, 1);
       edges.push_back(Edge{shape.point(i), shape.point(j),
-                           Bound::of(p[j] - p[i] - below, below == 0),
+                           Bound::of(M(p[j] - p[i] - below), below == 0),
                            static_cast<std::uint32_t>(m + t)});
     }
   }
@@ -117,13 +120,13 @@ TEST(Sparse, JohnsonEqualsThePlainLoop) {
 TEST(Sparse, SelfLoops) {
   const Stn shape = with_points(3);
   std::vector<std::int64_t> out(9);
-  const Edge fine[] = {{shape.point(1), shape.point(1), Bound::le(0), 0},
-                       {shape.point(1), shape.point(2), Bound::lt(3), 1}};
+  const Edge fine[] = {{shape.point(1), shape.point(1), Bound::le(M(0)), 0},
+                       {shape.point(1), shape.point(2), Bound::lt(M(3)), 1}};
   ASSERT_TRUE(close_sparse(fine, {}, 3, out.data(), 3));
   EXPECT_EQ(out[1 * 3 + 1], Bound::zero().raw());
-  EXPECT_EQ(out[1 * 3 + 2], Bound::lt(3).raw());
+  EXPECT_EQ(out[1 * 3 + 2], Bound::lt(M(3)).raw());
   EXPECT_EQ(out[2 * 3 + 1], kInf);
-  const Edge strict_loop[] = {{shape.point(2), shape.point(2), Bound::lt(0), 0}};
+  const Edge strict_loop[] = {{shape.point(2), shape.point(2), Bound::lt(M(0)), 0}};
   EXPECT_FALSE(close_sparse(strict_loop, {}, 3, out.data(), 3));
   EXPECT_FALSE(origin_bounds(strict_loop, 3).consistent);
 }
@@ -313,7 +316,7 @@ TEST(Sparse, SceneAgreesWithNetworkOnRandomScenes) {
     const std::size_t kept =
         round % 4 == 0 ? static_cast<std::size_t>(rng.uniform(0, 6)) : 1u << 20;
     const Problem p = random_problem(rng, n, dimensions, round % 3 != 0, kept);
-    const Fixed grid = round % 7 == 0 ? kScale / 2 : 0;
+    const Fixed grid = round % 7 == 0 ? Fixed(0.5) : Fixed();
     ASSERT_TRUE(same_answers(p, grid)) << "round " << round;
     (p.network(grid).add_all(p.constraints) ? consistent : inconsistent)++;
   }

@@ -12,8 +12,12 @@
 #include <set>
 #include <vector>
 
+#include "units.h"
+
 namespace araplus {
 namespace {
+
+using test::M;
 
 // --- The oracle: a bound as a plain pair, closed by the textbook algorithm ----
 
@@ -33,7 +37,7 @@ Gap plus(const Gap& x, const Gap& y) {
 }
 Gap gap_of(Bound b) {
   if (b.is_infinite()) return {};
-  return {false, b.value(), b.strict()};
+  return {false, b.value().millionths(), b.strict()};
 }
 bool same(const Gap& g, Bound b) {
   const Gap h = gap_of(b);
@@ -139,7 +143,7 @@ Graph random_graph(std::mt19937_64& rng, std::size_t points) {
   for (int k = 0; k < m; ++k) {
     const std::size_t from = pick(rng), to = pick(rng);
     const int c = kind(rng);
-    Bound b = c == 0 ? Bound::infinity() : Bound::of(value(rng), c % 2 == 0);
+    Bound b = c == 0 ? Bound::infinity() : Bound::of(M(value(rng)), c % 2 == 0);
     const std::uint32_t tag = c == 1 ? Stn::kInternal : static_cast<std::uint32_t>(k);
     g.edges.push_back(make(shape, from, to, b, tag));
     if (c == 3 && from != to) {  // the reverse edge with the negated value: equal bounds or a
@@ -161,14 +165,14 @@ TEST(Stn, Basics) {
   EXPECT_EQ(s.size(), 2u);
   EXPECT_EQ(s.distance(s.origin(), p), Bound::infinity());
   EXPECT_EQ(s.range(p), Range::all());
-  const Edge e[] = {{s.origin(), p, Bound::le(5), 1}, {p, s.origin(), Bound::lt(-2), 2}};
+  const Edge e[] = {{s.origin(), p, Bound::le(M(5)), 1}, {p, s.origin(), Bound::lt(M(-2)), 2}};
   ASSERT_TRUE(s.add(e));
-  EXPECT_EQ(s.range(p), (Range{Limit::opened(2), Limit::closed(5)}));
-  EXPECT_EQ(s.distance(p, s.origin()), Bound::lt(-2));
+  EXPECT_EQ(s.range(p), (Range{Limit::opened(M(2)), Limit::closed(M(5))}));
+  EXPECT_EQ(s.distance(p, s.origin()), Bound::lt(M(-2)));
   EXPECT_EQ(s.edges().size(), 2u);
   // Growing past the initial capacity keeps every distance.
   for (int k = 0; k < 40; ++k) s.add_point();
-  EXPECT_EQ(s.range(p), (Range{Limit::opened(2), Limit::closed(5)}));
+  EXPECT_EQ(s.range(p), (Range{Limit::opened(M(2)), Limit::closed(M(5))}));
   EXPECT_EQ(s.distance(s.point(41), s.point(41)), Bound::zero());
   EXPECT_EQ(s.distance(s.point(41), p), Bound::infinity());
 }
@@ -176,7 +180,7 @@ TEST(Stn, Basics) {
 TEST(Stn, StrictZeroCycleIsInconsistent) {
   for (bool batch : {false, true}) {
     Stn s = with_points(3);
-    const Edge e[] = {make(s, 1, 2, Bound::le(0), 7), make(s, 2, 1, Bound::lt(0), 9)};
+    const Edge e[] = {make(s, 1, 2, Bound::le(M(0)), 7), make(s, 2, 1, Bound::lt(M(0)), 9)};
     const Status st = batch ? s.add_batch(e) : s.add(e);
     EXPECT_FALSE(st);
     EXPECT_EQ(st.conflict(), (std::vector<std::uint32_t>{7, 9}));
@@ -184,10 +188,10 @@ TEST(Stn, StrictZeroCycleIsInconsistent) {
     EXPECT_EQ(s.distance(s.point(1), s.point(2)), Bound::infinity());
   }
   Stn s = with_points(3);
-  const Edge e[] = {make(s, 1, 2, Bound::le(3), 7), make(s, 2, 1, Bound::le(-3), 9)};
+  const Edge e[] = {make(s, 1, 2, Bound::le(M(3)), 7), make(s, 2, 1, Bound::le(M(-3)), 9)};
   ASSERT_TRUE(s.add(e));  // equal bounds: x2 = x1 + 3
-  EXPECT_EQ(s.distance(s.point(1), s.point(2)), Bound::le(3));
-  EXPECT_EQ(s.distance(s.point(2), s.point(1)), Bound::le(-3));
+  EXPECT_EQ(s.distance(s.point(1), s.point(2)), Bound::le(M(3)));
+  EXPECT_EQ(s.distance(s.point(2), s.point(1)), Bound::le(M(-3)));
 }
 
 // Incremental, one call per edge, against the oracle on the accepted prefix.
@@ -369,11 +373,11 @@ TEST(Stn, Undo) {
   }
   // Undo of a multi-edge add, and no undo after add_point.
   Stn s = with_points(4);
-  const Edge e[] = {make(s, 0, 1, Bound::le(4), 1), make(s, 1, 2, Bound::lt(1), 2),
-                    make(s, 2, 3, Bound::le(-1), 3)};
+  const Edge e[] = {make(s, 0, 1, Bound::le(M(4)), 1), make(s, 1, 2, Bound::lt(M(1)), 2),
+                    make(s, 2, 3, Bound::le(M(-1)), 3)};
   const std::vector<std::int64_t> before = snapshot(s);
   ASSERT_TRUE(s.add(e));
-  EXPECT_EQ(s.distance(s.point(0), s.point(3)), Bound::lt(4));
+  EXPECT_EQ(s.distance(s.point(0), s.point(3)), Bound::lt(M(4)));
   s.undo();
   EXPECT_EQ(snapshot(s), before);
   EXPECT_TRUE(s.edges().empty());
@@ -405,10 +409,10 @@ TEST(Stn, Remove) {
   }
   // Removing a tag that is not there changes nothing.
   Stn s = with_points(2);
-  const Edge e = make(s, 0, 1, Bound::le(3), 4);
+  const Edge e = make(s, 0, 1, Bound::le(M(3)), 4);
   ASSERT_TRUE(s.add(std::span(&e, 1)));
   s.remove(5);
-  EXPECT_EQ(s.distance(s.origin(), s.point(1)), Bound::le(3));
+  EXPECT_EQ(s.distance(s.origin(), s.point(1)), Bound::le(M(3)));
 }
 
 TEST(Stn, NegativeCycleOnEdges) {
@@ -433,26 +437,27 @@ TEST(Stn, NegativeCycleOnEdges) {
 
   // An exact cycle: 0 -> 1 -> 2 -> 0 of weight 2 + 3 - 5 = 0, one edge strict.
   const Stn s = with_points(3);
-  const std::vector<Edge> cycle{make(s, 0, 1, Bound::le(2), 30), make(s, 1, 2, Bound::lt(3), 10),
-                                make(s, 2, 0, Bound::le(-5), Stn::kInternal),
-                                make(s, 0, 2, Bound::le(100), 20)};
+  const std::vector<Edge> cycle{
+      make(s, 0, 1, Bound::le(M(2)), 30), make(s, 1, 2, Bound::lt(M(3)), 10),
+      make(s, 2, 0, Bound::le(M(-5)), Stn::kInternal), make(s, 0, 2, Bound::le(M(100)), 20)};
   EXPECT_EQ(Stn::negative_cycle(cycle, 3), (std::vector<std::uint32_t>{10, 30}));
-  const std::vector<Edge> weak{make(s, 0, 1, Bound::le(2), 30), make(s, 1, 2, Bound::le(3), 10),
-                               make(s, 2, 0, Bound::le(-5), 40)};
+  const std::vector<Edge> weak{make(s, 0, 1, Bound::le(M(2)), 30),
+                               make(s, 1, 2, Bound::le(M(3)), 10),
+                               make(s, 2, 0, Bound::le(M(-5)), 40)};
   EXPECT_TRUE(Stn::negative_cycle(weak, 3).empty());
   // A self-loop below zero is a cycle of its own.
-  const std::vector<Edge> loop{make(s, 1, 1, Bound::lt(0), 8)};
+  const std::vector<Edge> loop{make(s, 1, 1, Bound::lt(M(0)), 8)};
   EXPECT_EQ(Stn::negative_cycle(loop, 3), (std::vector<std::uint32_t>{8}));
 }
 
 TEST(Stn, MagnitudeGuard) {
   Stn s = with_points(3);
-  const std::int64_t big = std::int64_t{1} << 57;  // raw 2^58 + 1
+  const Fixed big = M(std::int64_t{1} << 57);  // raw 2^58 + 1
   const Edge first = make(s, 0, 1, Bound::le(big), 1);
   ASSERT_TRUE(s.add(std::span(&first, 1)));
   const Edge second = make(s, 1, 2, Bound::le(big), 2);
   ASSERT_TRUE(s.add_batch(std::span(&second, 1)));
-  const Edge third = make(s, 2, 0, Bound::le(-big / 4), 3);
+  const Edge third = make(s, 2, 0, Bound::le(M(-(std::int64_t{1} << 57) / 4)), 3);
   ASSERT_TRUE(s.add(std::span(&third, 1)));  // the total is now 2^59 + 2^56 + 1
   const std::vector<std::int64_t> before = snapshot(s);
   const Edge too_much[] = {make(s, 0, 2, Bound::le(big), 4),
@@ -482,7 +487,7 @@ TEST(Stn, MagnitudeGuard) {
   EXPECT_TRUE(s.add(again));
   // A single edge past the limit.
   Stn t = with_points(2);
-  const Edge huge = make(t, 0, 1, Bound::le(std::int64_t{1} << 60), 1);
+  const Edge huge = make(t, 0, 1, Bound::le(M(std::int64_t{1} << 60)), 1);
   EXPECT_THROW(t.add(std::span(&huge, 1)), RangeError);
   EXPECT_THROW(t.add_batch(std::span(&huge, 1)), RangeError);
   EXPECT_EQ(t.distance(t.origin(), t.point(1)), Bound::infinity());
@@ -491,12 +496,12 @@ TEST(Stn, MagnitudeGuard) {
 
 TEST(Stn, CopiesAreDeep) {
   Stn s = with_points(3);
-  const Edge e = make(s, 0, 1, Bound::le(3), 1);
+  const Edge e = make(s, 0, 1, Bound::le(M(3)), 1);
   ASSERT_TRUE(s.add(std::span(&e, 1)));
   Stn t = s;
-  const Edge f = make(t, 1, 2, Bound::lt(2), 2);
+  const Edge f = make(t, 1, 2, Bound::lt(M(2)), 2);
   ASSERT_TRUE(t.add(std::span(&f, 1)));
-  EXPECT_EQ(t.distance(t.origin(), t.point(2)), Bound::lt(5));
+  EXPECT_EQ(t.distance(t.origin(), t.point(2)), Bound::lt(M(5)));
   EXPECT_EQ(s.distance(s.origin(), s.point(2)), Bound::infinity());
   EXPECT_EQ(s.edges().size(), 1u);
 }

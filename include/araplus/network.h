@@ -57,7 +57,7 @@ class AddResult {
 /// as an implementation on integer coordinates does. The default 0 is exact.
 class Network {
  public:
-  explicit Network(int dimensions = 2, Fixed grid = 0);
+  explicit Network(int dimensions = 2, Fixed grid = Fixed());
 
   int dimensions() const { return dimensions_; }
   Fixed grid() const { return grid_; }

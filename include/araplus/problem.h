@@ -28,7 +28,7 @@ struct Problem {
   ObjectId id(std::size_t index) const { return ObjectId(static_cast<std::uint32_t>(index)); }
   /// A network with the problem's objects (same ids, same fixed flags) and no
   /// constraints yet.
-  Network network(Fixed grid = 0) const;
+  Network network(Fixed grid = Fixed()) const;
 };
 
 }  // namespace araplus

@@ -17,7 +17,7 @@ namespace araplus {
 /// (`Network`'s `grid`: strict `x < y` read as `x + grid <= y`; 0 is exact).
 struct RecoverOptions {
   Rigidity rigidity = Rigidity::pairwise;
-  Fixed grid = 0;
+  Fixed grid = Fixed();
 };
 
 /// One culprit set that restores consistency, and the rigidity of the network

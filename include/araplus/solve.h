@@ -119,8 +119,8 @@ Window window(const Network& net, ObjectId o, int axis);
 
 /// A vertex of a window's polygon, in the `(start, end)` plane.
 struct Vertex {
-  Fixed start = 0;
-  Fixed end = 0;
+  Fixed start;
+  Fixed end;
   friend bool operator==(const Vertex&, const Vertex&) = default;
 };
 

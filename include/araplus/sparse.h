@@ -87,7 +87,7 @@ class SparseScene {
   /// an axis's bounds sum past the exact range. Cost: one SPFA and two Dijkstras
   /// per axis when consistent; a conflict costs what the Network's does (Bellman-
   /// Ford over the edges, O(N E) per trial of the deletion filter).
-  explicit SparseScene(const Problem& p, Fixed grid = 0);
+  explicit SparseScene(const Problem& p, Fixed grid = Fixed());
 
   explicit operator bool() const { return static_cast<bool>(result_); }
   /// The ids (constraint `i` of the problem has id `i`) and, when inconsistent,

@@ -25,7 +25,8 @@ RecoverOptions recover_options(const Options& o) {
     std::string why;
     const auto g = parse_fixed(o.grid, &why);
     if (!g) throw Error("invalid --grid " + o.grid + ": " + why);
-    if (*g < 0) throw Error("invalid --grid " + o.grid + ": the grid must not be negative");
+    if (*g < araplus::Fixed())
+      throw Error("invalid --grid " + o.grid + ": the grid must not be negative");
     r.grid = *g;
   }
   return r;
@@ -181,7 +182,7 @@ int recover(const Options& o, std::ostream& out) {
   out << ".\n";
   std::ostringstream how;
   how << to_string(options.rigidity) << " rigidity";
-  if (options.grid > 0)
+  if (options.grid > araplus::Fixed())
     how << ", strict x < y read as x + " << format_fixed(options.grid) << " <= y";
   out << "Culprit sets of the least size, " << k << ", that restore consistency, each with the\n"
       << "rigidity of the network without it (the least rigid is chosen; " << how.str() << "):\n";
