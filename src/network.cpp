@@ -2,10 +2,13 @@
 #include "araplus/network.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 
 namespace araplus {
 namespace {
+
+const char* axis_label(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
 
 void check_range(const Range& r, const char* what) {
   for (const Limit* l : {&r.lo, &r.hi}) {
@@ -20,7 +23,25 @@ void check_range(const Range& r, const char* what) {
 
 }  // namespace
 
-Network::Network(int dimensions, Fixed grid) : dimensions_(dimensions), grid_(grid) {
+IdFamily IdFamily::fresh() {
+  // Ids only need to differ between families; a counter is the cheapest way.
+  static std::atomic<std::uint32_t> next{1};
+  return IdFamily(next.fetch_add(1, std::memory_order_relaxed));
+}
+
+std::string_view to_string(Side s) { return s == Side::start ? "start" : "end"; }
+
+const ConstraintEntry* AddResult::find(ConstraintId id) const {
+  for (const ConstraintEntry& e : conflicting_) {
+    if (e.id == id) return &e;
+  }
+  return nullptr;
+}
+
+Network::Network(int dimensions, Fixed grid) : Network(dimensions, grid, IdFamily::fresh()) {}
+
+Network::Network(int dimensions, Fixed grid, IdFamily family)
+    : dimensions_(dimensions), grid_(grid), family_(family) {
   if (dimensions < 1 || dimensions > kMaxDimensions) {
     throw InvalidConstraint("a network has 1, 2 or 3 dimensions, not " +
                             std::to_string(dimensions));
@@ -34,7 +55,7 @@ void Network::reserve(std::size_t objects) {
 
 ObjectId Network::add_object(std::string name) {
   if (find(name)) throw InvalidConstraint("object " + name + " exists already");
-  const ObjectId o(static_cast<std::uint32_t>(names_.size()));
+  const ObjectId o(static_cast<std::uint32_t>(names_.size()), family_);
   index_.emplace(name, o.index());
   names_.push_back(std::move(name));
   fixed_.push_back(false);
@@ -55,7 +76,32 @@ std::optional<ObjectId> Network::find(std::string_view name) const {
 }
 
 ObjectId Network::object(std::size_t index) const {
-  return ObjectId(static_cast<std::uint32_t>(index));
+  if (index >= names_.size()) {
+    throw InvalidConstraint("no object " + std::to_string(index) + " in the network");
+  }
+  return ObjectId(static_cast<std::uint32_t>(index), family_);
+}
+
+void Network::check(ObjectId o) const {
+  if (o.family() != family_) {
+    throw InvalidConstraint("object " + std::to_string(o.index()) + " belongs to another network");
+  }
+  if (o.index() >= names_.size()) {
+    throw InvalidConstraint("no object " + std::to_string(o.index()) + " in the network");
+  }
+}
+
+void Network::check_axis(int axis) const {
+  if (axis < 0 || axis >= dimensions_) {
+    throw InvalidConstraint("no axis " + std::to_string(axis) + " in a " +
+                            std::to_string(dimensions_) + "-D network");
+  }
+}
+
+Range Network::range(ObjectId o, int axis, Side s) const {
+  check(o);
+  check_axis(axis);
+  return axes_[axis].range(point(o, axis, s));
 }
 
 Edge Network::edge(PointId from, PointId to, Bound b, std::uint32_t tag) const {
@@ -64,12 +110,19 @@ Edge Network::edge(PointId from, PointId to, Bound b, std::uint32_t tag) const {
 }
 
 void Network::check(const Constraint& c) const {
-  auto known = [&](ObjectId o) {
-    if (o.index() >= names_.size()) throw InvalidConstraint("unknown object");
+  auto known = [&](ObjectId o) { check(o); };
+  // An axis the network lacks must be left as it is by default: a bound there
+  // would be silently ignored.
+  auto no_axis = [&](int a, const char* what) {
+    throw InvalidConstraint(std::string(what) + " on the " + axis_label(a) + " axis, which a " +
+                            std::to_string(dimensions_) + "-D network does not have");
   };
   if (const auto* r = std::get_if<BoxRelation>(&c.what)) {
     known(r->a);
     known(r->b);
+    for (int a = dimensions_; a < kMaxDimensions; ++a) {
+      if (r->axes[a].bounded || !r->axes[a].relation.is_universal()) no_axis(a, "a relation");
+    }
     for (int a = 0; a < dimensions_; ++a) {
       const AxisRelation& ar = r->axes[a];
       if (ar.relation.empty()) throw InvalidConstraint("the empty relation is not allowed");
@@ -88,10 +141,16 @@ void Network::check(const Constraint& c) const {
     }
   } else if (const auto* s = std::get_if<SizeConstraint>(&c.what)) {
     known(s->object);
+    for (int a = dimensions_; a < kMaxDimensions; ++a) {
+      if (s->length[a] != Range::all()) no_axis(a, "a Size bound");
+    }
     for (int a = 0; a < dimensions_; ++a) check_range(s->length[a], "Size");
   } else {
     const auto& at = std::get<AtConstraint>(c.what);
     known(at.object);
+    for (int a = dimensions_; a < kMaxDimensions; ++a) {
+      if (at.start[a] != Range::all() || at.end[a] != Range::all()) no_axis(a, "an At bound");
+    }
     for (int a = 0; a < dimensions_; ++a) {
       check_range(at.start[a], "At");
       check_range(at.end[a], "At");
@@ -224,6 +283,7 @@ AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
         result.conflict_.push_back(ConstraintId(tag));
       }
       result.conflict_axis_ = axis;
+      keep_conflicting(cs, result);
       return result;
     }
   }
@@ -231,6 +291,17 @@ AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
     entries_.push_back(Entry{result.ids_[i], std::move(cs[i])});
   }
   return result;
+}
+
+void Network::keep_conflicting(const std::vector<Constraint>& added, AddResult& result) const {
+  const std::uint32_t first = result.ids_.empty() ? 0 : result.ids_.front().value();
+  for (ConstraintId id : result.conflict_) {
+    if (const Constraint* kept = find(id)) {
+      result.conflicting_.push_back(ConstraintEntry{id, *kept});
+    } else {
+      result.conflicting_.push_back(ConstraintEntry{id, added[id.value() - first]});
+    }
+  }
 }
 
 std::vector<std::uint32_t> Network::irreducible(
@@ -261,12 +332,15 @@ const Constraint* Network::find(ConstraintId id) const {
 }
 
 Range Network::length(ObjectId o, int axis) const {
+  check(o);
+  check_axis(axis);
   const Stn& stn = axes_[axis];
   const PointId s = point(o, axis, Side::start), e = point(o, axis, Side::end);
   return Range::from_bounds(stn.distance(e, s), stn.distance(s, e));
 }
 
 bool Network::is_exact(ObjectId o) const {
+  check(o);
   for (int a = 0; a < dimensions_; ++a) {
     for (Side s : {Side::start, Side::end}) {
       const Range r = range(o, a, s);

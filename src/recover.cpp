@@ -364,6 +364,28 @@ std::vector<Constraint> without_at(const Problem& problem, std::span<const Objec
   return out;
 }
 
+std::string_view to_string(Culprits::Outcome o) {
+  switch (o) {
+    case Culprits::Outcome::consistent:
+      return "consistent";
+    case Culprits::Outcome::recovered:
+      return "recovered";
+    case Culprits::Outcome::impossible:
+      return "impossible";
+  }
+  return "unknown";
+}
+
+Culprits find_culprits(const Network& net, std::span<const Constraint> more,
+                       const RecoverOptions& options) {
+  return find_culprits(problem_of(net, more), options);
+}
+
+Recovery recommend_recovery(const Network& net, std::span<const Constraint> more,
+                            const RecoverOptions& options) {
+  return recommend_recovery(problem_of(net, more), options);
+}
+
 Culprits find_culprits(const Problem& problem, const RecoverOptions& options) {
   Prelude pre(problem, options);
   if (pre.done) return std::move(pre.result);

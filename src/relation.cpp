@@ -119,6 +119,13 @@ constexpr int atom_at(int p, int q) {
 
 const AtomInfo& info(Atom a) { return kAtoms[static_cast<int>(a)]; }
 
+std::string_view to_string(Atom a) { return info(a).short_name; }
+
+std::string_view to_string(Endpoint e) {
+  static constexpr std::array<std::string_view, 4> kNames{"A-", "A+", "B-", "B+"};
+  return kNames[static_cast<std::size_t>(e)];
+}
+
 std::optional<Atom> atom_named(std::string_view name) {
   if (name == "a") return Atom::bi;
   for (int i = 0; i < kAtomCount; ++i) {

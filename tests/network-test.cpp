@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "araplus/problem.h"
+#include "araplus/reader.h"
 #include "expect-throw.h"
 
 namespace araplus {
@@ -22,6 +24,10 @@ namespace araplus {
 void PrintTo(const Range& r, std::ostream* os) { *os << r.to_string(); }
 
 namespace {
+
+// The networks of these tests share one id family, so that a constraint made
+// with the ids of one network can be added to another of the same objects.
+const IdFamily kFamily = IdFamily::fresh();
 
 constexpr Fixed U(std::int64_t units) { return Fixed::from_millionths(units * kScale); }
 
@@ -163,7 +169,7 @@ using Make = std::function<Constraint(ObjectId, ObjectId)>;
                                   const std::vector<Interval>& ib, bool& answer) {
   bool answers[2];
   for (int order = 0; order < 2; ++order) {
-    Network n(dims);
+    Network n(dims, Fixed(), kFamily);
     const ObjectId a = n.add_object("A"), b = n.add_object("B");
     std::vector<Constraint> cs{fix(a, ia), fix(b, ib), make(a, b)};
     if (order == 1) std::rotate(cs.begin(), cs.begin() + 2, cs.end());  // the relation first
@@ -181,7 +187,7 @@ using Make = std::function<Constraint(ObjectId, ObjectId)>;
         return ::testing::AssertionFailure() << "conflict axis " << r.conflict_axis();
       }
       // The conflict alone, in a fresh network, is inconsistent.
-      Network fresh(dims);
+      Network fresh(dims, Fixed(), kFamily);
       fresh.add_object("A");
       fresh.add_object("B");
       std::vector<Constraint> subset;
@@ -331,7 +337,7 @@ TEST(Network, ConvexRelationsIn3D) {
 // --- Strictness, bounds, Size, At ---------------------------------------------
 
 TEST(Network, MeetsAndBeforeAreIncompatible) {
-  Network n;
+  Network n(2, Fixed(), kFamily);
   const ObjectId a = n.add_object("A"), b = n.add_object("B");
   const AddResult m = n.add(box(a, b, {ax(Atom::m), kAny}));
   ASSERT_TRUE(m);
@@ -376,7 +382,7 @@ TEST(Network, GapBounds) {
        {Limit::opened(U(-3)), Limit::unbounded()}},
   };
   for (const Case& c : cases) {
-    Network n(1);
+    Network n(1, Fixed(), kFamily);
     const ObjectId a = n.add_object("A"), b = n.add_object("B");
     ASSERT_TRUE(n.add(fix(a, {{0, 1}})));
     ASSERT_TRUE(n.add(box(a, b, {c.rel})));
@@ -386,7 +392,7 @@ TEST(Network, GapBounds) {
 }
 
 TEST(Network, SizeAndAt) {
-  Network n;  // 2-D by default
+  Network n(2, Fixed(), kFamily);  // 2-D by default
   EXPECT_EQ(n.dimensions(), 2);
   const ObjectId a = n.add_object("A");
   EXPECT_EQ(n.length(a, 0), Range::positive());
@@ -412,7 +418,7 @@ TEST(Network, SizeAndAt) {
   ASSERT_TRUE(n.add(at(a, {point(0), half}, {})));
   EXPECT_TRUE(n.is_exact(a));
   // A zero length contradicts the positive length of every interval.
-  Network z(1);
+  Network z(1, Fixed(), kFamily);
   const ObjectId c = z.add_object("C");
   const AddResult r = z.add(size(c, {point(0)}));
   EXPECT_FALSE(r);
@@ -424,7 +430,7 @@ TEST(Network, SizeAndAt) {
 }
 
 TEST(Network, Dimensions) {
-  Network one(1);
+  Network one(1, Fixed(), kFamily);
   const ObjectId a = one.add_object("A"), b = one.add_object("B");
   EXPECT_EQ(one.axis(0).size(), 5u);
   ASSERT_TRUE(one.add(box(a, b, {ax(Atom::o)})));
@@ -433,7 +439,7 @@ TEST(Network, Dimensions) {
   EXPECT_EQ(one.range(b, 0, Side::start), open(0, 4));
   EXPECT_EQ(one.range(b, 0, Side::end), open(10, 14));
 
-  Network three(3);
+  Network three(3, Fixed(), kFamily);
   EXPECT_EQ(three.dimensions(), 3);
   const ObjectId c = three.add_object("C"), d = three.add_object("D");
   ASSERT_TRUE(three.add(box(c, d, {ax(Atom::m), ax(Atom::eq), ax(Atom::bi, {closed(1, 2)})})));
@@ -459,7 +465,7 @@ TEST(Network, Dimensions) {
 
 TEST(Network, RejectionIsTransactionalAcrossAxes) {
   for (int axis = 0; axis < 2; ++axis) {
-    Network n;
+    Network n(2, Fixed(), kFamily);
     const ObjectId a = n.add_object("A"), b = n.add_object("B");
     // A is after B on one axis; then A <b, b> B holds on the other axis only.
     ASSERT_TRUE(
@@ -477,7 +483,7 @@ TEST(Network, RejectionIsTransactionalAcrossAxes) {
     EXPECT_EQ(n.constraints().size(), 2u);
     EXPECT_EQ(n.find(r.ids()[0]), nullptr);
     // Later additions behave as if the rejected one had never been tried.
-    Network clean;
+    Network clean(2, Fixed(), kFamily);
     clean.add_object("A");
     clean.add_object("B");
     for (const auto& e : n.constraints()) ASSERT_TRUE(clean.add(e.constraint));
@@ -508,7 +514,7 @@ TEST(Network, RandomRejectionsLeaveNoTrace) {
   int rejected = 0, accepted = 0;
   for (int round = 0; round < 200; ++round) {
     const int dims = 1 + round % 3;
-    Network tried(dims), clean(dims);
+    Network tried(dims, Fixed(), kFamily), clean(dims, Fixed(), kFamily);
     std::vector<ObjectId> objects;
     for (int k = 0; k < 4; ++k) {
       objects.push_back(tried.add_object(object_name(k)));
@@ -559,7 +565,7 @@ TEST(Network, RandomRejectionsLeaveNoTrace) {
 }
 
 TEST(Network, RangeErrorIsTransactionalAcrossAxes) {
-  Network n;
+  Network n(2, Fixed(), kFamily);
   const ObjectId a = n.add_object("A");
   const Range wide = closed(-1000000000, 1000000000);
   int added = 0;
@@ -589,7 +595,7 @@ TEST(Network, RangeErrorIsTransactionalAcrossAxes) {
 TEST(Network, Remove) {
   std::mt19937_64 rng(14);
   for (int round = 0; round < 100; ++round) {
-    Network n;
+    Network n(2, Fixed(), kFamily);
     std::vector<ObjectId> o;
     for (int k = 0; k < 3; ++k) o.push_back(n.add_object(object_name(k)));
     const std::vector<Constraint> pool{
@@ -613,7 +619,7 @@ TEST(Network, Remove) {
     const ConstraintId gone = ids[rng() % ids.size()];
     n.remove(gone);
     EXPECT_EQ(n.find(gone), nullptr);
-    Network fresh;
+    Network fresh(2, Fixed(), kFamily);
     for (int k = 0; k < 3; ++k) fresh.add_object(object_name(k));
     for (const auto& e : n.constraints()) ASSERT_TRUE(fresh.add(e.constraint));
     ASSERT_EQ(snapshot(n), snapshot(fresh)) << "round " << round;
@@ -623,7 +629,7 @@ TEST(Network, Remove) {
 }
 
 TEST(Network, RemovedConstraintFreesItsBounds) {
-  Network n(1);
+  Network n(1, Fixed(), kFamily);
   const ObjectId a = n.add_object("A"), b = n.add_object("B");
   const AddResult m = n.add(box(a, b, {ax(Atom::m)}));
   ASSERT_TRUE(m);
@@ -635,7 +641,7 @@ TEST(Network, RemovedConstraintFreesItsBounds) {
 }
 
 TEST(Network, CopiesAreIndependent) {
-  Network n;
+  Network n(2, Fixed(), kFamily);
   const ObjectId a = n.add_object("A"), b = n.add_object("B");
   ASSERT_TRUE(n.add(box(a, b, {ax(Atom::b), ax(Atom::o)})));
   const std::vector<std::int64_t> before = snapshot(n);
@@ -654,7 +660,7 @@ TEST(Network, CopiesAreIndependent) {
 }
 
 TEST(Network, IdsAndSources) {
-  Network n;
+  Network n(2, Fixed(), kFamily);
   const ObjectId a = n.add_object("A"), b = n.add_object("B");
   EXPECT_EQ(n.name(a), "A");
   EXPECT_EQ(n.find("B"), b);
@@ -690,7 +696,7 @@ TEST(Network, IdsAndSources) {
 // --- Grid semantics -------------------------------------------------------------
 
 TEST(Network, Grid) {
-  Network n(1, U(1));
+  Network n(1, U(1), kFamily);
   EXPECT_EQ(n.grid(), U(1));
   const ObjectId a = n.add_object("A"), b = n.add_object("B");
   EXPECT_EQ(n.length(a, 0), at_least(1));  // x- < x+ read as x- + 1 <= x+
@@ -708,7 +714,7 @@ TEST(Network, Grid) {
     EXPECT_TRUE(m->add(box(c, d, {ax(Atom::b, {closed(0, 1)})})));
   }
   // Meets then before stays inconsistent.
-  Network h(1, U(1));
+  Network h(1, U(1), kFamily);
   const ObjectId c = h.add_object("C"), d = h.add_object("D");
   ASSERT_TRUE(h.add(box(c, d, {ax(Atom::m)})));
   EXPECT_FALSE(h.add(box(c, d, {ax(Atom::b)})));
@@ -723,7 +729,7 @@ TEST(Network, Grid) {
 // --- Malformed constraints ----------------------------------------------------
 
 TEST(Network, InvalidConstraints) {
-  Network n;
+  Network n(2, Fixed(), kFamily);
   const ObjectId a = n.add_object("A"), b = n.add_object("B");
   ASSERT_TRUE(n.add(box(a, b, {ax(Atom::o), kAny})));
   const std::vector<std::int64_t> before = snapshot(n);
@@ -749,7 +755,8 @@ TEST(Network, InvalidConstraints) {
                    "At range [3,1] is empty");
   EXPECT_THROW_MSG(n.add(at(a, {closed(0, 2000000000)}, {})), InvalidConstraint,
                    "At bound 2000000000 is out of range: at most 1e9 in magnitude");
-  EXPECT_THROW_MSG(n.add(box(a, n.object(7), {kAny, kAny})), InvalidConstraint, "unknown object");
+  EXPECT_THROW_MSG(n.add(box(a, n.object(7), {kAny, kAny})), InvalidConstraint,
+                   "no object 7 in the network");
   EXPECT_THROW_MSG(n.add_object("A"), InvalidConstraint, "object A exists already");
   // add_all checks everything before it changes anything.
   EXPECT_THROW(n.add_all({size(a, {closed(1, 2), {}}), box(a, b, {ax(bo), kAny})}),
@@ -765,7 +772,7 @@ TEST(Network, InvalidConstraints) {
 }
 
 TEST(Network, MetricIsTaggedInternalAndChangesNothing) {
-  Network n;
+  Network n(2, Fixed(), kFamily);
   const ObjectId a = n.add_object("A"), b = n.add_object("B");
   const std::vector<std::int64_t> before = snapshot(n);
   const auto edges = n.metric(box(a, b, {ax(Atom::m), kAny}));
@@ -792,7 +799,7 @@ TEST(Network, ConflictsAreIrreducible) {
   for (unsigned seed = 0; seed < 400; ++seed) {
     std::mt19937 rng(seed);
     const int n = 3 + static_cast<int>(rng() % 4);
-    Network net(1);
+    Network net(1, Fixed(), kFamily);
     for (int k = 0; k < n; ++k) net.add_object(object_name(k));
     std::vector<Constraint> cs;
     const Atom atoms[] = {Atom::b, Atom::m, Atom::o, Atom::d, Atom::s, Atom::f, Atom::eq};
@@ -829,6 +836,112 @@ TEST(Network, ConflictsAreIrreducible) {
     }
   }
   EXPECT_GT(inconsistent, 100);
+}
+
+}  // namespace
+}  // namespace araplus
+
+// --- Misuse of the API ----------------------------------------------------------
+
+namespace araplus {
+namespace {
+
+TEST(NetworkApi, AnAxisTheNetworkLacksIsRefused) {
+  Network n(1);
+  const ObjectId a = n.add_object("A"), b = n.add_object("B");
+  EXPECT_THROW_MSG(n.add(box(a, b, {ax(Atom::b), ax(Atom::b)})), InvalidConstraint,
+                   "a relation on the y axis, which a 1-D network does not have");
+  EXPECT_THROW_MSG(n.add(size(a, {closed(1, 2), closed(1, 2)})), InvalidConstraint,
+                   "a Size bound on the y axis, which a 1-D network does not have");
+  EXPECT_THROW_MSG(n.add(at(a, {point(0), point(0)}, {point(1), point(1)})), InvalidConstraint,
+                   "an At bound on the y axis, which a 1-D network does not have");
+  Network n2(2);
+  const ObjectId c = n2.add_object("C"), d = n2.add_object("D");
+  EXPECT_THROW_MSG(n2.add(box(c, d, {kAny, kAny, ax(Atom::m)})), InvalidConstraint,
+                   "a relation on the z axis, which a 2-D network does not have");
+  EXPECT_THROW_MSG((void)n2.range(c, 2, Side::start), InvalidConstraint,
+                   "no axis 2 in a 2-D network");
+  EXPECT_THROW_MSG((void)n2.length(c, -1), InvalidConstraint, "no axis -1 in a 2-D network");
+  // The axes it has work as before, and nothing was changed by the refusals.
+  EXPECT_TRUE(n.add(box(a, b, {ax(Atom::b)})));
+  EXPECT_EQ(n.constraints().size(), 1u);
+  EXPECT_TRUE(n2.add(box(c, d, {ax(Atom::b), kAny})));
+}
+
+TEST(NetworkApi, AnObjectOfAnotherNetworkIsRefused) {
+  Network mine, theirs;
+  const ObjectId a = mine.add_object("A");
+  mine.add_object("B");
+  const ObjectId x = theirs.add_object("X"), y = theirs.add_object("Y");
+  // The indices fit, the network does not.
+  EXPECT_THROW_MSG(mine.add(box(x, y, {ax(Atom::b), kAny})), InvalidConstraint,
+                   "object 0 belongs to another network");
+  EXPECT_THROW_MSG(mine.add(box(a, y, {ax(Atom::b), kAny})), InvalidConstraint,
+                   "object 1 belongs to another network");
+  EXPECT_THROW_MSG((void)mine.name(x), InvalidConstraint, "object 0 belongs to another network");
+  EXPECT_THROW_MSG((void)mine.range(x, 0, Side::end), InvalidConstraint,
+                   "object 0 belongs to another network");
+  EXPECT_THROW_MSG(mine.set_fixed(y), InvalidConstraint, "object 1 belongs to another network");
+  EXPECT_THROW_MSG((void)mine.object(2), InvalidConstraint, "no object 2 in the network");
+  EXPECT_TRUE(mine.constraints().empty());
+  // A copy, and a problem's networks, share the ids.
+  const Network copy = mine;
+  EXPECT_EQ(copy.name(a), "A");
+  Problem p;
+  const ObjectId pa = p.object("A");
+  EXPECT_EQ(p.network().name(pa), "A");
+  EXPECT_EQ(p.network().family(), p.family);
+  EXPECT_THROW_MSG((void)mine.name(pa), InvalidConstraint, "object 0 belongs to another network");
+  EXPECT_THROW_MSG((void)p.id(1), InvalidConstraint, "no object 1 in the problem");
+}
+
+TEST(NetworkApi, AConflictCarriesItsConstraintsKeptAndRefused) {
+  const Problem p = read_problem("A <b[10,15], *> B  # kept\nB <b, *> C\nC <b, *> A\n", "f.ara");
+  Network n = p.network();
+  std::vector<Constraint> first(p.constraints.begin(), p.constraints.begin() + 2);
+  const AddResult kept = n.add_all(first);
+  ASSERT_TRUE(kept);
+  const AddResult r = n.add(p.constraints[2]);
+  ASSERT_FALSE(r);
+  ASSERT_EQ(r.conflict().size(), 3u);
+  ASSERT_EQ(r.conflicting().size(), 3u);
+  std::vector<std::int64_t> lines;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(r.conflicting()[i].id, r.conflict()[i]);
+    ASSERT_TRUE(r.conflicting()[i].constraint.source);
+    lines.push_back(r.conflicting()[i].constraint.source->line);
+  }
+  EXPECT_EQ(lines, (std::vector<std::int64_t>{1, 2, 3}));
+  // The refused one is not in the network, which is as it was; the result has it.
+  EXPECT_EQ(n.find(r.ids()[0]), nullptr);
+  ASSERT_NE(r.find(r.ids()[0]), nullptr);
+  EXPECT_EQ(r.find(r.ids()[0])->constraint.source->text, "C <b, *> A");
+  ASSERT_NE(n.find(kept.ids()[0]), nullptr);
+  EXPECT_EQ(n.find(kept.ids()[0])->source->text, "A <b[10,15], *> B");
+  EXPECT_EQ(r.find(kept.ids()[1])->constraint.source->line, 2);
+}
+
+TEST(NetworkApi, EnumsHaveNames) {
+  EXPECT_EQ(to_string(Side::start), "start");
+  EXPECT_EQ(to_string(Side::end), "end");
+  EXPECT_EQ(to_string(Atom::bi), "bi");
+  EXPECT_EQ(to_string(Atom::eq), "eq");
+  EXPECT_EQ(to_string(Endpoint::b_end), "B+");
+}
+
+TEST(NetworkApi, ProblemOfANetworkKeepsIdsAndOrder) {
+  Network n(1);
+  const ObjectId a = n.add_object("A"), b = n.add_object("B");
+  n.set_fixed(b);
+  ASSERT_TRUE(n.add(box(a, b, {ax(Atom::m)})));
+  const std::vector<Constraint> more{box(b, a, {ax(Atom::m)})};
+  const Problem p = problem_of(n, more);
+  EXPECT_EQ(p.dimensions, 1);
+  EXPECT_EQ(p.names, (std::vector<std::string>{"A", "B"}));
+  EXPECT_EQ(p.fixed, (std::vector<bool>{false, true}));
+  ASSERT_EQ(p.constraints.size(), 2u);
+  EXPECT_FALSE(p.network().add_all(p.constraints));  // a m b and b m a
+  EXPECT_EQ(p.network().name(a), "A");
 }
 
 }  // namespace

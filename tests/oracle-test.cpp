@@ -624,8 +624,12 @@ std::string compare_range(Oracle& z, const std::vector<int>& which, const z3::ex
 
 // --- The library side ---------------------------------------------------------
 
+// Every network of the tests shares one id family, so that the constraints of a
+// case (made with the ids of one network) can be added to any other.
+const IdFamily kFamily = IdFamily::fresh();
+
 Network fresh(const Case& k) {
-  Network n(k.dims);
+  Network n(k.dims, Fixed(), kFamily);
   for (int o = 0; o < k.objects; ++o) n.add_object(object_name(o));
   return n;
 }

@@ -360,7 +360,9 @@ TEST(Recover, MalformedConstraintsThrowBeforeAnything) {
   Problem p;
   p.dimensions = 1;
   p.object("A");
-  AtConstraint at{p.id(3), {Range::point(Fixed())}, {Range::point(Fixed(1))}};  // no object 3
+  Problem other;  // an id of another problem, whose index does not fit either
+  for (const char* name : {"P", "Q", "R", "S"}) other.object(name);
+  AtConstraint at{other.id(3), {Range::point(Fixed())}, {Range::point(Fixed(1))}};
   p.constraints.push_back(Constraint{at, std::nullopt});
   EXPECT_THROW(find_culprits(p), InvalidConstraint);
   EXPECT_THROW(find_culprits_reference(p), InvalidConstraint);
@@ -509,3 +511,36 @@ TEST(Recover, RepairedNetworkIsTheProblemWithoutTheCulpritsAts) {
   }
   EXPECT_GT(recovered, 40);
 }
+
+namespace araplus {
+namespace {
+
+// Recovery on a network built in code: the refused constraints are given
+// beside it, and the answer is that of the same problem read from text.
+TEST(Recover, OnANetworkAndTheConstraintsItRefused) {
+  const Problem whole = read_problem_file(kTableSetting);
+  Network net = whole.network();
+  std::vector<Constraint> refused;
+  for (const Constraint& c : whole.constraints) {
+    if (!net.add(c)) refused.push_back(c);
+  }
+  ASSERT_FALSE(refused.empty());
+  const Recovery from_net = recommend_recovery(net, refused);
+  const Recovery from_text = recommend_recovery(whole);
+  ASSERT_EQ(from_net.search.outcome, Culprits::Outcome::recovered);
+  EXPECT_EQ(to_string(from_net.search.outcome), "recovered");
+  ASSERT_EQ(from_net.search.culprits().size(), 1u);
+  EXPECT_EQ(net.name(from_net.search.culprits()[0]), "knife");
+  EXPECT_EQ(from_net.search.culprits()[0], from_text.search.culprits()[0]);
+  ASSERT_EQ(from_net.search.candidates.size(), from_text.search.candidates.size());
+  for (std::size_t i = 0; i < from_net.search.candidates.size(); ++i) {
+    EXPECT_EQ(from_net.search.candidates[i].rigidity, from_text.search.candidates[i].rigidity);
+  }
+  EXPECT_EQ(from_net.moves[0].to.start[0], from_text.moves[0].to.start[0]);
+  EXPECT_EQ(to_string(Culprits::Outcome::consistent), "consistent");
+  EXPECT_EQ(to_string(Culprits::Outcome::impossible), "impossible");
+  EXPECT_EQ(find_culprits(net, {}).outcome, Culprits::Outcome::consistent);
+}
+
+}  // namespace
+}  // namespace araplus

@@ -16,17 +16,39 @@ namespace araplus {
 
 inline constexpr int kMaxDimensions = 3;
 
-/// An object of a network: a box. Created only by a Network or a Problem.
+/// The family of a set of object ids: a Problem, the networks made from it and
+/// all their copies share one; every other network or problem has its own, so
+/// that an id of one is refused by another (with InvalidConstraint).
+class IdFamily {
+ public:
+  /// A family no other has: drawn from a process-wide counter (thread-safe).
+  static IdFamily fresh();
+  constexpr std::uint32_t value() const { return value_; }
+  friend constexpr bool operator==(IdFamily, IdFamily) = default;
+
+ private:
+  constexpr explicit IdFamily(std::uint32_t v) : value_(v) {}
+  std::uint32_t value_;
+};
+
+/// An object of a network: a box. Created only by a Network or a Problem; valid
+/// in the networks and problems of its family.
 class ObjectId {
  public:
   constexpr std::uint32_t index() const { return index_; }
-  friend constexpr auto operator<=>(ObjectId, ObjectId) = default;
+  constexpr IdFamily family() const { return family_; }
+  /// Ordered by index (ids of one family are compared).
+  friend constexpr auto operator<=>(ObjectId x, ObjectId y) { return x.index_ <=> y.index_; }
+  friend constexpr bool operator==(ObjectId x, ObjectId y) {
+    return x.index_ == y.index_ && x.family_ == y.family_;
+  }
 
  private:
   friend class Network;
   friend struct Problem;
-  constexpr explicit ObjectId(std::uint32_t index) : index_(index) {}
+  constexpr ObjectId(std::uint32_t index, IdFamily family) : index_(index), family_(family) {}
   std::uint32_t index_;
+  IdFamily family_;
 };
 
 /// A constraint of a network, as the network numbered it. Created only by a Network.

@@ -19,6 +19,15 @@ namespace araplus {
 /// The two points of an object's interval on an axis: `x-` and `x+`.
 enum class Side : std::uint8_t { start, end };
 
+/// `start` or `end`.
+std::string_view to_string(Side s);
+
+/// A constraint as a network numbered it.
+struct ConstraintEntry {
+  ConstraintId id;
+  Constraint constraint;
+};
+
 /// The outcome of adding constraints: the ids the network gave them, in order
 /// (also when rejected, so a conflict can be traced back to the input), and on
 /// rejection the ids of an irreducible inconsistent subset: the constraints
@@ -30,12 +39,20 @@ class AddResult {
   const std::vector<ConstraintId>& conflict() const { return conflict_; }
   /// The axis on which the conflict lies (a negative cycle never leaves its axis).
   int conflict_axis() const { return conflict_axis_; }
+  /// The constraints of the conflict themselves, in the order of `conflict()`:
+  /// the kept ones and the refused ones alike, each with its source when it was
+  /// read from text. (A refused constraint is not in the network, which is left
+  /// exactly as it was; its record travels with the result.)
+  std::span<const ConstraintEntry> conflicting() const { return conflicting_; }
+  /// The constraint of the conflict with this id, or nullptr.
+  const ConstraintEntry* find(ConstraintId id) const;
 
  private:
   friend class Network;
   friend class SparseScene;  // the same answers from the sparse path (sparse.h)
   std::vector<ConstraintId> ids_;
   std::vector<ConstraintId> conflict_;
+  std::vector<ConstraintEntry> conflicting_;
   int conflict_axis_ = -1;
 };
 
@@ -57,10 +74,16 @@ class AddResult {
 /// as an implementation on integer coordinates does. The default 0 is exact.
 class Network {
  public:
+  /// An empty network. Throws InvalidConstraint for dimensions other than 1, 2, 3
+  /// or a negative grid.
   explicit Network(int dimensions = 2, Fixed grid = Fixed());
+  /// The same, with object ids of `family` (how `Problem::network` makes a network
+  /// whose ids are the problem's).
+  Network(int dimensions, Fixed grid, IdFamily family);
 
   int dimensions() const { return dimensions_; }
   Fixed grid() const { return grid_; }
+  IdFamily family() const { return family_; }
 
   // --- Objects -------------------------------------------------------------
   /// Makes room for `objects` objects in all, so that adding them does not regrow
@@ -70,15 +93,31 @@ class Network {
   ObjectId add_object(std::string name);
   std::optional<ObjectId> find(std::string_view name) const;
   std::size_t object_count() const { return names_.size(); }
+  /// The object with this index. Throws InvalidConstraint when there is none.
   ObjectId object(std::size_t index) const;
-  const std::string& name(ObjectId o) const { return names_[o.index()]; }
+  /// Throws InvalidConstraint unless `o` is an object of this network: an id of
+  /// another network (another family), or beyond the objects, is refused.
+  void check(ObjectId o) const;
+  const std::string& name(ObjectId o) const {
+    check(o);
+    return names_[o.index()];
+  }
   /// A fixed object is immovable: its `At` constraints are never culprits.
-  void set_fixed(ObjectId o, bool fixed = true) { fixed_[o.index()] = fixed; }
-  bool is_fixed(ObjectId o) const { return fixed_[o.index()]; }
+  void set_fixed(ObjectId o, bool fixed = true) {
+    check(o);
+    fixed_[o.index()] = fixed;
+  }
+  bool is_fixed(ObjectId o) const {
+    check(o);
+    return fixed_[o.index()];
+  }
 
   // --- Constraints ---------------------------------------------------------
   /// Adds one constraint, propagated incrementally (O(D N^2)). Throws
-  /// InvalidConstraint for a malformed one, changing nothing.
+  /// InvalidConstraint for a malformed one, changing nothing: an empty or
+  /// non-convex relation, bounds on a disjunction, an empty range, a relation,
+  /// `Size` or `At` bound on an axis the network does not have (a `y` relation in
+  /// a 1-D network), or an object of another network.
   AddResult add(Constraint c);
   /// Adds all the constraints or none. Chooses per axis between incremental
   /// propagation (fewer edges than points) and one full closure (O(N^3)).
@@ -86,12 +125,11 @@ class Network {
   /// Removes a kept constraint and recloses (O(D N^3)). Throws InvalidConstraint
   /// when `id` is not kept.
   void remove(ConstraintId id);
-  /// The constraint kept under `id`, or nullptr.
+  /// The constraint kept under `id` (its `source` says where it was written), or
+  /// nullptr when the network does not keep it (refused constraints travel in
+  /// their AddResult: `AddResult::find`).
   const Constraint* find(ConstraintId id) const;
-  struct Entry {
-    ConstraintId id;
-    Constraint constraint;
-  };
+  using Entry = ConstraintEntry;
   /// The kept constraints, in the order they were added.
   std::span<const Entry> constraints() const { return entries_; }
 
@@ -104,8 +142,9 @@ class Network {
   PointId point(ObjectId o, int axis, Side s) const {
     return axes_[axis].point(2 * o.index() + (s == Side::start ? 1 : 2));
   }
-  /// The admissible values of one endpoint.
-  Range range(ObjectId o, int axis, Side s) const { return axes_[axis].range(point(o, axis, s)); }
+  /// The admissible values of one endpoint. Throws InvalidConstraint for an
+  /// object of another network or an axis the network does not have.
+  Range range(ObjectId o, int axis, Side s) const;
   /// The admissible lengths of an object's interval on an axis.
   Range length(ObjectId o, int axis) const;
   /// True when all endpoints of `o` are fixed to single values.
@@ -113,10 +152,14 @@ class Network {
 
  private:
   void check(const Constraint& c) const;
+  void check_axis(int axis) const;
   void translate(const Constraint& c, std::uint32_t tag,
                  std::array<std::vector<Edge>, kMaxDimensions>& out) const;
   Edge edge(PointId from, PointId to, Bound b, std::uint32_t tag) const;
   AddResult commit(std::vector<Constraint> cs, bool batch);
+  // Copies the constraints named by `result`'s conflict into it (from the kept
+  // ones and from `added`, which the result's ids number).
+  void keep_conflicting(const std::vector<Constraint>& added, AddResult& result) const;
   // Shrinks the tags of a negative cycle on `axis` (among the kept edges and
   // `added`) to an irreducible inconsistent set: without any one, the rest holds
   // on every axis. Sets `axis` to the axis of the final set's cycle.
@@ -126,6 +169,7 @@ class Network {
 
   int dimensions_;
   Fixed grid_;
+  IdFamily family_;
   std::array<Stn, kMaxDimensions> axes_;
   std::vector<std::string> names_;
   std::unordered_map<std::string, std::uint32_t> index_;

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "araplus/problem.h"
@@ -57,6 +58,9 @@ struct Culprits {
   }
 };
 
+/// `consistent`, `recovered`, `impossible`.
+std::string_view to_string(Culprits::Outcome o);
+
 /// The culprit search of the paper's `RecommendRecovery`.
 ///
 /// Candidates are the movable objects; a culprit set drops every `At` of its
@@ -88,6 +92,13 @@ struct Culprits {
 /// Throws InvalidConstraint for a malformed constraint, RangeError when the
 /// bounds leave the exact range; nothing else.
 Culprits find_culprits(const Problem& problem, const RecoverOptions& options = {});
+
+/// The same search for a network built in code and constraints it refused (or
+/// any more to add): on `problem_of(net, more)`, whose constraints are the
+/// network's kept ones in order followed by `more`, so `conflict` indices count
+/// those. The ids in the answer are the network's.
+Culprits find_culprits(const Network& net, std::span<const Constraint> more,
+                       const RecoverOptions& options = {});
 
 /// The plain reference enumeration: for k = 1, 2, ... every set of k candidates
 /// in name order, each tested by building and closing its network from scratch.
@@ -127,5 +138,8 @@ struct Recovery {
 /// `find_culprits`, then the centred solution of the network without the chosen
 /// culprits. Throws like `find_culprits`.
 Recovery recommend_recovery(const Problem& problem, const RecoverOptions& options = {});
+/// The same for a network and the constraints it refused: see `find_culprits`.
+Recovery recommend_recovery(const Network& net, std::span<const Constraint> more,
+                            const RecoverOptions& options = {});
 
 }  // namespace araplus

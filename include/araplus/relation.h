@@ -46,6 +46,11 @@ struct AtomInfo {
 /// The table entry of an atom.
 const AtomInfo& info(Atom a);
 
+/// The short name of an atom (`b`, `bi`, ...): `info(a).short_name`.
+std::string_view to_string(Atom a);
+/// `A-`, `A+`, `B-` or `B+`.
+std::string_view to_string(Endpoint e);
+
 /// The atom named `name` (short or long form; `a` is accepted for `bi`).
 std::optional<Atom> atom_named(std::string_view name);
 
