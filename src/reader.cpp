@@ -1,30 +1,34 @@
 // SPDX-License-Identifier: MIT
 #include "araplus/reader.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
+#include <iterator>
+#include <memory>
 #include <set>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace araplus {
 namespace {
 
 struct Token {
   enum Kind { word, punct, end } kind = end;
-  std::string text;  // a word, or the one punctuation character
-  int column = 0;    // 1-based, in characters
+  std::string text;         // a word, or the one punctuation character
+  std::int64_t column = 0;  // 1-based, in characters
 };
 
 // Thrown inside one line; the reader turns it into a Diagnostic and goes on with
 // the next line.
 struct LineError {
-  int column;
+  std::int64_t column;
   std::string message;
 };
 
@@ -172,7 +176,7 @@ class Lexer {
 
   std::string_view line_;
   std::size_t i_ = 0;
-  int column_ = 1;
+  std::int64_t column_ = 1;
 };
 
 bool is_name(std::string_view w) {
@@ -474,45 +478,149 @@ class LineParser {
   int dims_;
 };
 
+// A limit passed inside a line: reported there, and the read stops.
+struct LimitError {
+  std::int64_t column;
+  std::string message;
+};
+
+// Thrown once the read must stop (a limit passed, too many errors); the
+// diagnostics are already recorded.
+struct Stop {};
+
+constexpr std::string_view kByteOrderMark = "\xef\xbb\xbf";
+
+std::string lowercase(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return out;
+}
+
+bool is_axis_name(std::string_view w) {
+  if (w.empty() || !((w[0] >= 'a' && w[0] <= 'z') || (w[0] >= 'A' && w[0] <= 'Z'))) return false;
+  for (char c : w) {
+    if (!(is_ascii_alnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  }
+  return true;
+}
+
+// `W fixed`, `W Size[...]` and `W At[...]` are statements on an object named W,
+// as they always were; any other `W NAME...` after the keyword W is W's statement.
+bool is_keyword_statement(LineParser p) {
+  const Token second = p.next();
+  if (second.kind != Token::word) return false;
+  if (second.text == "fixed") return p.peek().kind != Token::end;
+  if (second.text == "Size" || second.text == "At") return !(p.at_punct('[') || p.at_punct('('));
+  return true;
+}
+
+// The statements of a problem, one line at a time: what each line says goes
+// into the Problem, what is wrong with it into the diagnostics.
 class Reader {
  public:
-  explicit Reader(std::string_view file) : file_(file) {}
+  Reader(std::string_view file, const ReadOptions& options) : file_(file), options_(options) {}
 
-  Problem read(std::string_view text) {
-    // A byte order mark, as some editors write one, is not part of the first line.
-    if (text.starts_with("\xef\xbb\xbf")) text.remove_prefix(3);
-    int number = 0;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-      std::size_t stop = text.find('\n', start);
-      if (stop == std::string_view::npos) stop = text.size();
-      ++number;
-      const std::string_view line = text.substr(start, stop - start);
-      try {
-        statement(line, number);
-      } catch (const LineError& e) {
-        errors_.push_back({file_, number, e.column, e.message});
+  // Line `number` (without its newline).
+  void line(std::int64_t number, std::string_view text) {
+    if (number == 1 && text.starts_with(kByteOrderMark)) text.remove_prefix(kByteOrderMark.size());
+    try {
+      statement(text, number);
+    } catch (const LineError& e) {
+      if (errors_.size() >= options_.limits.errors) {
+        refuse(number, e.column,
+               "more than " + std::to_string(options_.limits.errors) +
+                   " errors; the rest of the input is not read");
       }
-      start = stop + 1;
+      errors_.push_back({file_, number, e.column, e.message});
+    } catch (const LimitError& e) {
+      refuse(number, e.column, e.message);
+    }
+  }
+
+  // Records an error at that place and stops the read.
+  [[noreturn]] void refuse(std::int64_t number, std::int64_t column, std::string message) {
+    errors_.push_back({file_, number, column, std::move(message)});
+    stopped_ = true;
+    throw Stop{};
+  }
+
+  // The problem, with its warnings; or ParseError with every error (and with
+  // `strict`, every warning as an error), in order.
+  Problem finish() {
+    std::vector<Diagnostic> warnings = stopped_ ? std::vector<Diagnostic>{} : name_warnings();
+    if (options_.strict && !warnings.empty()) {
+      for (Diagnostic& w : warnings) w.severity = Severity::error;
+      std::vector<Diagnostic> all;
+      all.reserve(errors_.size() + warnings.size());
+      std::merge(std::make_move_iterator(errors_.begin()), std::make_move_iterator(errors_.end()),
+                 std::make_move_iterator(warnings.begin()), std::make_move_iterator(warnings.end()),
+                 std::back_inserter(all), [](const Diagnostic& a, const Diagnostic& b) {
+                   return std::pair(a.line, a.column) < std::pair(b.line, b.column);
+                 });
+      errors_ = std::move(all);
     }
     if (!errors_.empty()) throw ParseError(std::move(errors_));
+    problem_.warnings = std::move(warnings);
     return std::move(problem_);
   }
 
  private:
-  ObjectId object(const Token& t) {
+  // Where an object was first named (or declared), and how often it is named.
+  struct Use {
+    std::int64_t line = 0;
+    std::int64_t column = 0;
+    std::uint64_t count = 0;
+  };
+
+  // The object named by `t`: declared now if new, unless an `objects` statement
+  // declared them all.
+  ObjectId object(const Token& t, std::int64_t number) {
     if (t.kind != Token::word || !is_name(t.text)) {
       throw LineError{t.column, "expected an object name, found " + shown(t)};
     }
     auto it = index_.find(t.text);
-    if (it != index_.end()) return problem_.id(it->second);
+    if (it != index_.end()) {
+      ++uses_[it->second].count;
+      return problem_.id(it->second);
+    }
+    if (objects_first_line_ != 0) {
+      throw LineError{
+          t.column, "object '" + clip(t.text) + "' is not declared in the " + objects_statements()};
+    }
+    return declare(t, number);
+  }
+
+  ObjectId declare(const Token& t, std::int64_t number) {
+    if (problem_.names.size() >= options_.limits.objects) {
+      throw LimitError{t.column, "more than " + std::to_string(options_.limits.objects) +
+                                     " objects, the limit of a problem"};
+    }
     index_.emplace(t.text, problem_.names.size());
     problem_.names.push_back(t.text);
     problem_.fixed.push_back(false);
+    uses_.push_back({number, t.column, objects_first_line_ == 0 ? 1u : 0u});
     return problem_.id(problem_.names.size() - 1);
   }
 
-  void statement(std::string_view line, int number) {
+  // "objects statement at line 2", or "... statements at lines 2 to 4".
+  std::string objects_statements() const {
+    if (objects_first_line_ == objects_last_line_)
+      return "objects statement at line " + std::to_string(objects_first_line_);
+    return "objects statements at lines " + std::to_string(objects_first_line_) + " to " +
+           std::to_string(objects_last_line_);
+  }
+
+  void add(Constraint c, const Token& first) {
+    if (problem_.constraints.size() >= options_.limits.constraints) {
+      throw LimitError{first.column, "more than " + std::to_string(options_.limits.constraints) +
+                                         " constraints, the limit of a problem"};
+    }
+    problem_.constraints.push_back(std::move(c));
+  }
+
+  void statement(std::string_view line, std::int64_t number) {
     LineParser p(line, problem_.dimensions);
     if (p.peek().kind == Token::end) return;
     const Token first = p.next();
@@ -530,6 +638,20 @@ class Reader {
       return;
     }
     seen_statement_ = true;
+    if (first.kind == Token::word && (first.text == "objects" || first.text == "axis") &&
+        is_keyword_statement(p)) {
+      if (seen_body_) {
+        throw LineError{first.column,
+                        "'" + first.text + "' must come before the first constraint or 'fixed'"};
+      }
+      if (first.text == "objects") {
+        objects_statement(p, number);
+      } else {
+        axis_statement(p, first, number);
+      }
+      return;
+    }
+    seen_body_ = true;
     const int dims = problem_.dimensions;
     // Declare objects only once the statement is known to be well formed.
     const Token second = p.peek();
@@ -541,8 +663,8 @@ class Reader {
         p.fail(b, "expected an object name after the relation, found " + shown(b));
       }
       p.expect_end();
-      const ObjectId oa = object(first), ob = object(b);
-      problem_.constraints.push_back({BoxRelation{oa, ob, axes}, where()});
+      const ObjectId oa = object(first, number), ob = object(b, number);
+      add({BoxRelation{oa, ob, axes}, where()}, first);
       return;
     }
     if (!is_name(first.text) || first.kind != Token::word) {
@@ -552,24 +674,111 @@ class Reader {
     const Token keyword = p.next();
     if (keyword.kind == Token::word && keyword.text == "fixed") {
       p.expect_end();
-      problem_.fixed[object(first).index()] = true;
+      problem_.fixed[object(first, number).index()] = true;
       return;
     }
     if (keyword.kind == Token::word && keyword.text == "Size") {
       const auto rs = p.counted(keyword, dims);
       p.expect_end();
-      problem_.constraints.push_back({SizeConstraint{object(first), p.take(rs, 0)}, where()});
+      add({SizeConstraint{object(first, number), p.take(rs, 0)}, where()}, first);
       return;
     }
     if (keyword.kind == Token::word && keyword.text == "At") {
       const auto rs = p.counted(keyword, 2 * dims);
       p.expect_end();
-      problem_.constraints.push_back(
-          {AtConstraint{object(first), p.take(rs, 0), p.take(rs, dims)}, where()});
+      add({AtConstraint{object(first, number), p.take(rs, 0), p.take(rs, dims)}, where()}, first);
       return;
     }
     p.fail(second, "expected a relation <...>, Size, At or fixed after " + shown(first) +
                        ", found " + shown(keyword));
+  }
+
+  // `objects A, B, C`: the objects in that order; no other name may be used.
+  void objects_statement(LineParser& p, std::int64_t number) {
+    std::vector<Token> names;
+    std::set<std::string> here;
+    for (;;) {
+      Token t = p.next();
+      if (t.kind != Token::word || !is_name(t.text))
+        p.fail(t, "expected an object name, found " + shown(t));
+      if (auto it = index_.find(t.text); it != index_.end()) {
+        p.fail(t, "object '" + clip(t.text) + "' is already declared at line " +
+                      std::to_string(uses_[it->second].line));
+      }
+      if (!here.insert(t.text).second) {
+        p.fail(t, "object '" + clip(t.text) + "' is already declared at line " +
+                      std::to_string(number));
+      }
+      names.push_back(std::move(t));
+      if (p.peek().kind == Token::end) break;
+      if (!p.at_punct(','))
+        p.fail(p.peek(),
+               "expected ',' or end of line after an object name, found " + shown(p.peek()));
+      p.next();
+    }
+    if (objects_first_line_ == 0) objects_first_line_ = number;
+    objects_last_line_ = number;
+    for (const Token& t : names) declare(t, number);
+  }
+
+  // `axis t`: the name of a 1-D network's axis.
+  void axis_statement(LineParser& p, const Token& first, std::int64_t number) {
+    if (axis_line_ != 0) {
+      throw LineError{first.column,
+                      "'axis' is given twice (first at line " + std::to_string(axis_line_) + ")"};
+    }
+    if (problem_.dimensions != 1) {
+      throw LineError{first.column, "'axis' names the axis of a 1-D network; this one has " +
+                                        std::to_string(problem_.dimensions) +
+                                        " dimensions (write 'dimensions 1' first)"};
+    }
+    const Token name = p.next();
+    if (name.kind != Token::word || !is_axis_name(name.text)) {
+      p.fail(name,
+             "expected an axis name (a letter, then letters, digits or _), found " + shown(name));
+    }
+    p.expect_end();
+    problem_.axis_names[0] = name.text;
+    axis_line_ = number;
+  }
+
+  // Without an `objects` statement: a name used once, or two that differ only
+  // in case, are likely slips. In order, since objects are declared in order.
+  std::vector<Diagnostic> name_warnings() const {
+    std::vector<Diagnostic> out;
+    if (objects_first_line_ != 0) return out;
+    std::unordered_map<std::string, std::size_t> by_lowercase;
+    std::size_t left_out = 0;
+    const Use* first_left_out = nullptr;
+    for (std::size_t i = 0; i < problem_.names.size(); ++i) {
+      const std::string& name = problem_.names[i];
+      const auto [it, fresh] = by_lowercase.emplace(lowercase(name), i);
+      std::string message;
+      if (!fresh) {
+        const std::size_t other = it->second;
+        message = "object '" + clip(name) + "' differs only in case from '" +
+                  clip(problem_.names[other]) + "' (line " + std::to_string(uses_[other].line) +
+                  ")";
+      } else if (uses_[i].count == 1) {
+        message =
+            "object '" + clip(name) + "' is used only once (a misspelt name makes a new object)";
+      } else {
+        continue;
+      }
+      if (out.size() < options_.limits.warnings) {
+        out.push_back(
+            {file_, uses_[i].line, uses_[i].column, std::move(message), Severity::warning});
+      } else if (left_out++ == 0) {
+        first_left_out = &uses_[i];
+      }
+    }
+    if (left_out > 0) {
+      out.push_back({file_, first_left_out->line, first_left_out->column,
+                     std::to_string(left_out) + " more warnings not shown (at most " +
+                         std::to_string(options_.limits.warnings) + " are reported)",
+                     Severity::warning});
+    }
+    return out;
   }
 
   static std::string trimmed(std::string_view line) {
@@ -583,46 +792,167 @@ class Reader {
   }
 
   std::string file_;
+  const ReadOptions& options_;
   Problem problem_;
   std::unordered_map<std::string, std::size_t> index_;
+  std::vector<Use> uses_;  // by object index
   std::vector<Diagnostic> errors_;
-  bool seen_statement_ = false;
+  bool seen_statement_ = false;  // any statement: `dimensions` comes first
+  bool seen_body_ = false;       // a constraint or `fixed`: `objects` and `axis` come before
+  std::int64_t objects_first_line_ = 0, objects_last_line_ = 0;  // 0: no `objects` statement
+  std::int64_t axis_line_ = 0;
+  bool stopped_ = false;
 };
 
-}  // namespace
-
-Problem read_problem(std::string_view text, std::string_view file) {
-  return Reader(file).read(text);
+// The column of the byte after the first `bytes` of a line that starts with
+// `head` then `more`: one per character (a UTF-8 sequence is one), a byte order
+// mark on the first line not counted, as the lexer counts.
+std::int64_t column_after(std::string_view head, std::string_view more, std::size_t bytes,
+                          bool first_line) {
+  std::int64_t column = 1;
+  std::size_t seen = 0;
+  for (std::string_view part : {head, more}) {
+    for (std::size_t k = 0; k < part.size() && seen < bytes; ++k, ++seen) {
+      if ((static_cast<unsigned char>(part[k]) & 0xc0) != 0x80) ++column;
+    }
+  }
+  std::string start(head.substr(0, 3));
+  start += more.substr(0, 3 - start.size());
+  if (first_line && bytes >= 3 && start == kByteOrderMark) --column;
+  return column;
 }
 
-namespace {
+// Cuts an input, however it comes in chunks, into numbered lines for a Reader,
+// holding at most one unfinished line; refuses the input at the first byte
+// past a file's or a line's limit. A run of empty lines is counted, not read,
+// so that a file of newlines costs no more than a scan.
+class LineCutter {
+ public:
+  LineCutter(Reader& reader, const ReadLimits& limits) : reader_(reader), limits_(limits) {}
 
-// All of `in`; false when reading failed (not at the end of the input).
-bool read_all(std::istream& in, std::string& text) {
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    text.append(buf, static_cast<std::size_t>(in.gcount()));
+  // The next bytes of the input. Throws Stop when a limit is passed.
+  void feed(std::string_view chunk) {
+    if (chunk.size() > limits_.file_bytes - total_) {
+      const std::size_t allowed = static_cast<std::size_t>(limits_.file_bytes - total_);
+      cut(chunk.substr(0, allowed));
+      reader_.refuse(number_, column_after(pending_, "", pending_.size(), number_ == 1),
+                     "the input is longer than " + std::to_string(limits_.file_bytes) +
+                         " bytes, the limit of a file");
+    }
+    total_ += chunk.size();
+    cut(chunk);
   }
-  return !in.bad();
+
+  // The end of the input: its last line, if it has no newline.
+  void finish() {
+    if (!pending_.empty()) reader_.line(number_, pending_);
+  }
+
+ private:
+  void cut(std::string_view chunk) {
+    std::size_t i = 0;
+    while (i < chunk.size()) {
+      if (pending_.empty()) i = skip_newlines(chunk, i);
+      if (i == chunk.size()) break;
+      const void* nl = std::memchr(chunk.data() + i, '\n', chunk.size() - i);
+      const std::size_t stop =
+          nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - chunk.data()) : chunk.size();
+      const std::string_view part = chunk.substr(i, stop - i);
+      if (part.size() > limits_.line_bytes - pending_.size()) {
+        reader_.refuse(number_, column_after(pending_, part, limits_.line_bytes, number_ == 1),
+                       "the line is longer than " + std::to_string(limits_.line_bytes) +
+                           " bytes, the limit of a line");
+      }
+      if (!nl) {
+        pending_.append(part);
+        break;
+      }
+      if (pending_.empty()) {
+        reader_.line(number_, part);  // the whole line is in the chunk: no copy
+      } else {
+        pending_.append(part);
+        reader_.line(number_, pending_);
+        pending_.clear();
+      }
+      ++number_;
+      i = stop + 1;
+    }
+  }
+
+  // Past the newlines at `i` (empty lines), a word at a time.
+  std::size_t skip_newlines(std::string_view s, std::size_t i) {
+    const std::size_t start = i;
+    constexpr std::uint64_t kNewlines = 0x0a0a0a0a0a0a0a0aULL;
+    for (std::uint64_t word; i + 8 <= s.size(); i += 8) {
+      std::memcpy(&word, s.data() + i, 8);
+      if (word != kNewlines) break;
+    }
+    while (i < s.size() && s[i] == '\n') ++i;
+    number_ += static_cast<std::int64_t>(i - start);
+    return i;
+  }
+
+  Reader& reader_;
+  const ReadLimits& limits_;
+  std::string pending_;  // the start of line `number_`, whose newline is not read yet
+  std::int64_t number_ = 1;
+  std::uint64_t total_ = 0;
+};
+
+// Reads `in` to its end in chunks. Throws Error when reading fails.
+void feed_stream(std::FILE* in, const std::string& what, LineCutter& lines) {
+  std::vector<char> buffer(std::size_t{1} << 20);
+  for (;;) {
+    const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), in);
+    if (n > 0) lines.feed(std::string_view(buffer.data(), n));
+    if (n == buffer.size()) continue;
+    if (std::ferror(in)) {
+      const int why = errno;
+      if (why == EINTR) {
+        std::clearerr(in);
+        continue;
+      }
+      throw Error("cannot read " + what + ": " + std::strerror(why ? why : EIO));
+    }
+    if (std::feof(in)) return;
+  }
 }
 
 }  // namespace
 
-Problem read_problem_file(const std::string& path) {
-  std::string text;
-  if (path == "-") {
-    if (!read_all(std::cin, text)) throw Error("cannot read standard input");
-  } else {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-      throw Error("cannot read " + path + ": it is a directory");
-    errno = 0;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("cannot read " + path + ": " + std::strerror(errno ? errno : ENOENT));
-    if (!read_all(in, text))
-      throw Error("cannot read " + path + ": " + std::strerror(errno ? errno : EIO));
+Problem read_problem(std::string_view text, std::string_view file, const ReadOptions& options) {
+  Reader reader(file, options);
+  LineCutter lines(reader, options.limits);
+  try {
+    lines.feed(text);
+    lines.finish();
+  } catch (const Stop&) {
   }
-  return read_problem(text, path == "-" ? "<stdin>" : path);
+  return reader.finish();
+}
+
+Problem read_problem_file(const std::string& path, const ReadOptions& options) {
+  const bool standard_input = path == "-";
+  Reader reader(standard_input ? "<stdin>" : path, options);
+  LineCutter lines(reader, options.limits);
+  try {
+    if (standard_input) {
+      errno = 0;
+      feed_stream(stdin, "standard input", lines);
+    } else {
+      std::error_code ec;
+      if (std::filesystem::is_directory(path, ec))
+        throw Error("cannot read " + path + ": it is a directory");
+      errno = 0;
+      std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(path.c_str(), "rb"),
+                                                         &std::fclose);
+      if (!in) throw Error("cannot read " + path + ": " + std::strerror(errno ? errno : ENOENT));
+      feed_stream(in.get(), path, lines);
+    }
+    lines.finish();
+  } catch (const Stop&) {
+  }
+  return reader.finish();
 }
 
 }  // namespace araplus

@@ -42,11 +42,12 @@ class ConstraintId {
   std::uint32_t value_;
 };
 
-/// Where a constraint was written: a line of a file, and the line's text.
+/// Where a constraint was written: a line of a file (64-bit, as in Diagnostic),
+/// and the line's text.
 struct SourceLocation {
   std::string file;
-  int line = 0;
-  int column = 0;
+  std::int64_t line = 0;
+  std::int64_t column = 0;
   std::string text;
 };
 

@@ -2,6 +2,7 @@
 // The library's errors: one root, so a caller can catch everything araplus throws.
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,16 +28,23 @@ class InvalidConstraint : public Error {
   using Error::Error;
 };
 
-/// One problem found in a text, at a place.
+/// How bad a Diagnostic is: an error stops the read; a warning (a likely slip,
+/// such as a misspelt name) does not, unless the read is strict.
+enum class Severity { error, warning };
+
+/// One problem found in a text, at a place. Lines and columns count from 1;
+/// they are 64-bit so that no input can wrap them.
 struct Diagnostic {
   std::string file;
-  int line = 0;
-  int column = 0;
+  std::int64_t line = 0;
+  std::int64_t column = 0;
   std::string message;
+  Severity severity = Severity::error;
 
-  /// `FILE:LINE:COLUMN: error: MESSAGE`.
+  /// `FILE:LINE:COLUMN: error: MESSAGE` (or `warning:`).
   std::string to_string() const {
-    return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message;
+    return file + ":" + std::to_string(line) + ":" + std::to_string(column) +
+           (severity == Severity::warning ? ": warning: " : ": error: ") + message;
   }
 };
 

@@ -4,23 +4,30 @@
 // from one.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "araplus/constraint.h"
+#include "araplus/error.h"
 #include "araplus/network.h"
 
 namespace araplus {
 
 /// Objects by name (index = ObjectId, the same ids as in `network()`), the fixed
-/// ones, and the constraints in the order written.
+/// ones, and the constraints in the order written; the names of the axes, for
+/// text and pictures; and the reader's warnings, in order.
 struct Problem {
   int dimensions = 2;
+  /// The first `dimensions` are used; a 1-D file may rename its axis (`axis t`).
+  std::array<std::string, kMaxDimensions> axis_names{"x", "y", "z"};
   std::vector<std::string> names;
   std::vector<bool> fixed;
   std::vector<Constraint> constraints;
+  /// Likely slips that do not stop the read (severity `warning`), in order.
+  std::vector<Diagnostic> warnings;
 
   /// The object of that name, declared now if new.
   ObjectId object(std::string_view name);
