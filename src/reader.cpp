@@ -488,6 +488,11 @@ struct LimitError {
 // diagnostics are already recorded.
 struct Stop {};
 
+// `1 object`, `2 objects`.
+std::string counted(std::uint64_t n, std::string_view what) {
+  return std::to_string(n) + " " + std::string(what) + (n == 1 ? "" : "s");
+}
+
 constexpr std::string_view kByteOrderMark = "\xef\xbb\xbf";
 
 std::string lowercase(std::string_view s) {
@@ -530,8 +535,8 @@ class Reader {
     } catch (const LineError& e) {
       if (errors_.size() >= options_.limits.errors) {
         refuse(number, e.column,
-               "more than " + std::to_string(options_.limits.errors) +
-                   " errors; the rest of the input is not read");
+               "more than " + counted(options_.limits.errors, "error") +
+                   "; the rest of the input is not read");
       }
       errors_.push_back({file_, number, e.column, e.message});
     } catch (const LimitError& e) {
@@ -549,7 +554,8 @@ class Reader {
   // The problem, with its warnings; or ParseError with every error (and with
   // `strict`, every warning as an error), in order.
   Problem finish() {
-    std::vector<Diagnostic> warnings = stopped_ ? std::vector<Diagnostic>{} : name_warnings();
+    const bool warn = !stopped_ && (errors_.empty() || options_.strict);
+    std::vector<Diagnostic> warnings = warn ? name_warnings() : std::vector<Diagnostic>{};
     if (options_.strict && !warnings.empty()) {
       for (Diagnostic& w : warnings) w.severity = Severity::error;
       std::vector<Diagnostic> all;
@@ -594,8 +600,8 @@ class Reader {
 
   ObjectId declare(const Token& t, std::int64_t number) {
     if (problem_.names.size() >= options_.limits.objects) {
-      throw LimitError{t.column, "more than " + std::to_string(options_.limits.objects) +
-                                     " objects, the limit of a problem"};
+      throw LimitError{t.column, "more than " + counted(options_.limits.objects, "object") +
+                                     ", the limit of a problem"};
     }
     index_.emplace(t.text, problem_.names.size());
     problem_.names.push_back(t.text);
@@ -614,8 +620,9 @@ class Reader {
 
   void add(Constraint c, const Token& first) {
     if (problem_.constraints.size() >= options_.limits.constraints) {
-      throw LimitError{first.column, "more than " + std::to_string(options_.limits.constraints) +
-                                         " constraints, the limit of a problem"};
+      throw LimitError{first.column, "more than " +
+                                         counted(options_.limits.constraints, "constraint") +
+                                         ", the limit of a problem"};
     }
     problem_.constraints.push_back(std::move(c));
   }
@@ -774,7 +781,7 @@ class Reader {
     }
     if (left_out > 0) {
       out.push_back({file_, first_left_out->line, first_left_out->column,
-                     std::to_string(left_out) + " more warnings not shown (at most " +
+                     counted(left_out, "more warning") + " not shown (at most " +
                          std::to_string(options_.limits.warnings) + " are reported)",
                      Severity::warning});
     }
@@ -804,22 +811,22 @@ class Reader {
   bool stopped_ = false;
 };
 
-// The column of the byte after the first `bytes` of a line that starts with
-// `head` then `more`: one per character (a UTF-8 sequence is one), a byte order
-// mark on the first line not counted, as the lexer counts.
-std::int64_t column_after(std::string_view head, std::string_view more, std::size_t bytes,
-                          bool first_line) {
-  std::int64_t column = 1;
+// The column of byte `index` (0-based) of a line that starts with `head` then
+// `more`: one per character (a UTF-8 sequence is one), a byte order mark on the
+// first line not counted, as the lexer counts.
+std::int64_t column_of(std::string_view head, std::string_view more, std::size_t index,
+                       bool first_line) {
+  std::int64_t column = 0;
   std::size_t seen = 0;
   for (std::string_view part : {head, more}) {
-    for (std::size_t k = 0; k < part.size() && seen < bytes; ++k, ++seen) {
+    for (std::size_t k = 0; k < part.size() && seen <= index; ++k, ++seen) {
       if ((static_cast<unsigned char>(part[k]) & 0xc0) != 0x80) ++column;
     }
   }
   std::string start(head.substr(0, 3));
   start += more.substr(0, 3 - start.size());
-  if (first_line && bytes >= 3 && start == kByteOrderMark) --column;
-  return column;
+  if (first_line && index >= 3 && start == kByteOrderMark) --column;
+  return std::max<std::int64_t>(column, 1);
 }
 
 // Cuts an input, however it comes in chunks, into numbered lines for a Reader,
@@ -835,9 +842,10 @@ class LineCutter {
     if (chunk.size() > limits_.file_bytes - total_) {
       const std::size_t allowed = static_cast<std::size_t>(limits_.file_bytes - total_);
       cut(chunk.substr(0, allowed));
-      reader_.refuse(number_, column_after(pending_, "", pending_.size(), number_ == 1),
-                     "the input is longer than " + std::to_string(limits_.file_bytes) +
-                         " bytes, the limit of a file");
+      reader_.refuse(number_,
+                     column_of(pending_, chunk.substr(allowed, 1), pending_.size(), number_ == 1),
+                     "the input is longer than " + counted(limits_.file_bytes, "byte") +
+                         ", the limit of a file");
     }
     total_ += chunk.size();
     cut(chunk);
@@ -859,9 +867,9 @@ class LineCutter {
           nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - chunk.data()) : chunk.size();
       const std::string_view part = chunk.substr(i, stop - i);
       if (part.size() > limits_.line_bytes - pending_.size()) {
-        reader_.refuse(number_, column_after(pending_, part, limits_.line_bytes, number_ == 1),
-                       "the line is longer than " + std::to_string(limits_.line_bytes) +
-                           " bytes, the limit of a line");
+        reader_.refuse(number_, column_of(pending_, part, limits_.line_bytes, number_ == 1),
+                       "the line is longer than " + counted(limits_.line_bytes, "byte") +
+                           ", the limit of a line");
       }
       if (!nl) {
         pending_.append(part);
@@ -937,6 +945,7 @@ Problem read_problem_file(const std::string& path, const ReadOptions& options) {
   LineCutter lines(reader, options.limits);
   try {
     if (standard_input) {
+      std::clearerr(stdin);  // an earlier failure or end is not this read's
       errno = 0;
       feed_stream(stdin, "standard input", lines);
     } else {

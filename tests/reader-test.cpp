@@ -4,9 +4,19 @@
 // and every error as `FILE:LINE:COLUMN: error: MESSAGE`, compared verbatim.
 #include "araplus/reader.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <iterator>
+#include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 using namespace araplus;
@@ -681,4 +691,520 @@ TEST(ReaderFiles, UnreadableFilesAreErrorsButNotParseErrors) {
             "cannot read " + dir + "/no-such-file.ara: No such file or directory");
   EXPECT_EQ(message(dir), "cannot read " + dir + ": it is a directory");
   EXPECT_EQ(message(dir + "/malformed.ara"), "ParseError");
+}
+
+// --- Names: `objects`, warnings, strict --------------------------------------
+
+namespace {
+
+// The warnings of a text that reads, one string each.
+std::vector<std::string> warnings(const std::string& text, const ReadOptions& options = {}) {
+  std::vector<std::string> out;
+  for (const Diagnostic& d : read_problem(text, "t.ara", options).warnings) {
+    EXPECT_EQ(d.severity, Severity::warning);
+    out.push_back(d.to_string());
+  }
+  return out;
+}
+
+// The diagnostics of a text read with `options`, which must not read.
+std::vector<std::string> errors_with(const std::string& text, const ReadOptions& options) {
+  try {
+    read_problem(text, "t.ara", options);
+  } catch (const ParseError& e) {
+    std::vector<std::string> out;
+    for (const Diagnostic& d : e.diagnostics()) {
+      EXPECT_EQ(d.severity, Severity::error);
+      out.push_back(d.to_string());
+    }
+    return out;
+  }
+  ADD_FAILURE() << "read without error: " << text;
+  return {};
+}
+
+ReadOptions strict() {
+  ReadOptions o;
+  o.strict = true;
+  return o;
+}
+
+const std::string kOnce = " is used only once (a misspelt name makes a new object)";
+
+}  // namespace
+
+TEST(ReaderNames, DiagnosticsSaySeverity) {
+  Diagnostic d{"f.ara", 3, 7, "message"};
+  EXPECT_EQ(d.severity, Severity::error);
+  EXPECT_EQ(d.to_string(), "f.ara:3:7: error: message");
+  d.severity = Severity::warning;
+  EXPECT_EQ(d.to_string(), "f.ara:3:7: warning: message");
+  // Lines and columns are 64-bit: no wrap-around past 2^31 or 2^32.
+  d.line = (std::int64_t{1} << 40) + 1;
+  d.column = (std::int64_t{1} << 33) + 2;
+  EXPECT_EQ(d.to_string(), "f.ara:1099511627777:8589934594: warning: message");
+}
+
+TEST(ReaderNames, ObjectsStatementDeclaresTheObjectsInOrder) {
+  Problem p = read("objects Cup, Fork, Table\nFork <b, b> Cup\nFork Size[1,2][1,2]\n");
+  EXPECT_EQ(p.names, (std::vector<std::string>{"Cup", "Fork", "Table"}));
+  EXPECT_EQ(p.fixed, (std::vector<bool>{false, false, false}));
+  ASSERT_EQ(p.constraints.size(), 2u);
+  EXPECT_EQ(box(p, 0).a.index(), 1u);
+  EXPECT_EQ(box(p, 0).b.index(), 0u);
+  EXPECT_TRUE(p.warnings.empty());  // Table is never used, Cup once: declared, so no slip
+  p = read("# scene\ndimensions 1\n\nobjects  A ,B# first\n  objects C\nC <b> A\nB fixed\n");
+  EXPECT_EQ(p.dimensions, 1);
+  EXPECT_EQ(p.names, (std::vector<std::string>{"A", "B", "C"}));
+  EXPECT_EQ(p.fixed, (std::vector<bool>{false, true, false}));
+  EXPECT_EQ(p.constraints[0].source->line, 6);
+  EXPECT_TRUE(p.warnings.empty());
+  EXPECT_EQ(read("objects x\n").names, (std::vector<std::string>{"x"}));
+}
+
+TEST(ReaderNames, AnUndeclaredNameIsAnError) {
+  EXPECT_EQ(errors("objects Cup, Fork\nFork <b, b> cup\n"),
+            (std::vector<std::string>{
+                "t.ara:2:13: error: object 'cup' is not declared in the objects statement at "
+                "line 1"}));
+  EXPECT_EQ(errors("# header\nobjects A\nobjects B\n\nA <b, b> B\nC fixed\nA <b, b> D\n"
+                   "E Size[1,2][1,2]\nF At[1,1][1,1][2,2][2,2]\n"),
+            (std::vector<std::string>{
+                "t.ara:6:1: error: object 'C' is not declared in the objects statements at "
+                "lines 2 to 3",
+                "t.ara:7:10: error: object 'D' is not declared in the objects statements at "
+                "lines 2 to 3",
+                "t.ara:8:1: error: object 'E' is not declared in the objects statements at "
+                "lines 2 to 3",
+                "t.ara:9:1: error: object 'F' is not declared in the objects statements at "
+                "lines 2 to 3",
+            }));
+  // Names are case-sensitive; a long one is cut.
+  EXPECT_EQ(error("objects fork\nFork fixed"),
+            "t.ara:2:1: error: object 'Fork' is not declared in the objects statement at line 1");
+  EXPECT_EQ(error("objects A\n" + std::string(50, 'n') + " <b, b> A"),
+            "t.ara:2:1: error: object 'nnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnn...(50 characters)' is not "
+            "declared in the objects statement at line 1");
+}
+
+TEST(ReaderNames, MalformedObjectsStatements) {
+  EXPECT_EQ(error("objects A, A"), "t.ara:1:12: error: object 'A' is already declared at line 1");
+  EXPECT_EQ(error("objects A\n\nobjects B, A"),
+            "t.ara:3:12: error: object 'A' is already declared at line 1");
+  EXPECT_EQ(error("objects A,"), "t.ara:1:11: error: expected an object name, found end of line");
+  EXPECT_EQ(error("objects A, 2B"), "t.ara:1:12: error: expected an object name, found '2B'");
+  EXPECT_EQ(error("objects A,,B"), "t.ara:1:11: error: expected an object name, found ','");
+  EXPECT_EQ(error("objects A B"),
+            "t.ara:1:11: error: expected ',' or end of line after an object name, found 'B'");
+  EXPECT_EQ(error("objects A <b, b> B"),
+            "t.ara:1:11: error: expected ',' or end of line after an object name, found '<'");
+  EXPECT_EQ(error("A <b, b> B\nobjects C, D"),
+            "t.ara:2:1: error: 'objects' must come before the first constraint or 'fixed'");
+  EXPECT_EQ(error("A fixed\n  objects A"),
+            "t.ara:2:3: error: 'objects' must come before the first constraint or 'fixed'");
+  EXPECT_EQ(error("objects A, B\ndimensions 2"),
+            "t.ara:2:1: error: 'dimensions' must be the first statement");
+  // A statement with an error declares nothing, so it does not hide later names.
+  EXPECT_EQ(errors("objects A, A\nA fixed\n"),
+            (std::vector<std::string>{"t.ara:1:12: error: object 'A' is already declared at "
+                                      "line 1"}));
+}
+
+TEST(ReaderNames, LinesOnAnObjectCalledObjectsOrAxisKeepTheirMeaning) {
+  // `W fixed`, `W Size[...]`, `W At[...]` and relations name an object W.
+  Problem p = read(
+      "objects fixed\nobjects Size[1,2][1,2]\nobjects At[0,1][0,1][2,3][2,3]\n"
+      "objects <b, b> axis\naxis fixed\naxis Size(0,1)(0,1)\n");
+  EXPECT_EQ(p.names, (std::vector<std::string>{"objects", "axis"}));
+  EXPECT_EQ(p.fixed, (std::vector<bool>{true, true}));
+  EXPECT_EQ(p.constraints.size(), 4u);
+  EXPECT_EQ(p.axis_names[0], "x");
+  // Anything else after the keyword is the statement.
+  EXPECT_EQ(read("objects fixed, Size, At\nSize <b, b> At\nfixed fixed\n").names,
+            (std::vector<std::string>{"fixed", "Size", "At"}));
+  EXPECT_EQ(read("objects Size\n").names, (std::vector<std::string>{"Size"}));
+  EXPECT_EQ(read("objects objects, axis\naxis <b, b> objects\n").names,
+            (std::vector<std::string>{"objects", "axis"}));
+}
+
+TEST(ReaderNames, WithoutObjectsANameUsedOnceIsAWarning) {
+  EXPECT_EQ(warnings("A <b, b> B\nB <b, b> C\nC fixed\n"),
+            (std::vector<std::string>{"t.ara:1:1: warning: object 'A'" + kOnce}));
+  EXPECT_EQ(warnings("Fork Size[1,2][1,2]\n  shelf fixed\nFork <b, b> cup # typo\n"),
+            (std::vector<std::string>{"t.ara:2:3: warning: object 'shelf'" + kOnce,
+                                      "t.ara:3:13: warning: object 'cup'" + kOnce}));
+  // Twice on one line is twice.
+  EXPECT_TRUE(warnings("A <b, b> A\n").empty());
+  EXPECT_TRUE(warnings("").empty());
+}
+
+TEST(ReaderNames, WithoutObjectsNamesThatDifferOnlyInCaseAreAWarning) {
+  // The typo of a user with ten cups.
+  EXPECT_EQ(warnings("Cup1 <b, b> Cup3\nCup3 <b, b> Cup2\nCup2 <b, b> cup3\nCup1 fixed\n"),
+            (std::vector<std::string>{
+                "t.ara:3:13: warning: object 'cup3' differs only in case from 'Cup3' (line 1)"}));
+  // Each against the first of its spelling; a name used once is told once.
+  EXPECT_EQ(warnings("cup fixed\ncup fixed\nCup fixed\nCup fixed\nCUP fixed\nA <b, b> a\n"),
+            (std::vector<std::string>{
+                "t.ara:3:1: warning: object 'Cup' differs only in case from 'cup' (line 1)",
+                "t.ara:5:1: warning: object 'CUP' differs only in case from 'cup' (line 1)",
+                "t.ara:6:1: warning: object 'A'" + kOnce,
+                "t.ara:6:10: warning: object 'a' differs only in case from 'A' (line 6)",
+            }));
+  // Declared objects are what the user meant: no warnings.
+  EXPECT_TRUE(warnings("objects Cup, cup, B\nCup <b, b> cup\n").empty());
+  // The paper's scene names every object at least twice, but observes `fork`
+  // and `knife` as instances of `Fork` and `Knife`: an `objects` statement
+  // would say that this is meant.
+  const std::string scene = std::string(ARAPLUS_SOURCE_DIR) + "/examples/table-setting.ara";
+  std::vector<std::string> got;
+  for (const Diagnostic& d : read_problem_file(scene).warnings) got.push_back(d.to_string());
+  EXPECT_EQ(
+      got, (std::vector<std::string>{
+               scene + ":23:1: warning: object 'fork' differs only in case from 'Fork' (line 13)",
+               scene + ":24:1: warning: object 'knife' differs only in case from 'Knife' (line 14)",
+           }));
+}
+
+TEST(ReaderNames, StrictMakesWarningsErrorsInOrder) {
+  const std::string text = "A <b, b> B\nB <x, b> C\nB fixed\nB Size[1,2][1,2] # D\nB <b, b> d\n";
+  const std::string unknown =
+      "t.ara:2:4: error: unknown relation 'x'; expected one of b, bi, m, mi, o, oi, s, si, d, di, "
+      "f, fi, eq, a set {...} or *";
+  EXPECT_EQ(errors(text), (std::vector<std::string>{unknown}));
+  EXPECT_EQ(errors_with(text, strict()), (std::vector<std::string>{
+                                             "t.ara:1:1: error: object 'A'" + kOnce,
+                                             unknown,
+                                             "t.ara:5:10: error: object 'd'" + kOnce,
+                                         }));
+  EXPECT_THROW(read_problem("Cup <b, b> cup\ncup <b, b> Cup\n", "t.ara", strict()), ParseError);
+  EXPECT_EQ(errors_with("Cup <b, b> cup\ncup <b, b> Cup\n", strict()),
+            (std::vector<std::string>{
+                "t.ara:1:12: error: object 'cup' differs only in case from 'Cup' (line 1)"}));
+  // Without warnings, strict reads the same.
+  const Problem p = read_problem("A <b, b> B\nB <b, b> A\n", "t.ara", strict());
+  EXPECT_EQ(p.names, (std::vector<std::string>{"A", "B"}));
+  EXPECT_TRUE(p.warnings.empty());
+  EXPECT_EQ(read_problem("objects A, B\nA fixed\n", "t.ara", strict()).names.size(), 2u);
+}
+
+TEST(ReaderNames, ManyWarningsAreCut) {
+  ReadOptions few;
+  few.limits.warnings = 2;
+  EXPECT_EQ(warnings("A fixed\nB fixed\nC fixed\nD fixed\nE fixed\n", few),
+            (std::vector<std::string>{
+                "t.ara:1:1: warning: object 'A'" + kOnce,
+                "t.ara:2:1: warning: object 'B'" + kOnce,
+                "t.ara:3:1: warning: 3 more warnings not shown (at most 2 are reported)",
+            }));
+  EXPECT_EQ(warnings("A fixed\nB fixed\nC fixed\n", few).back(),
+            "t.ara:3:1: warning: 1 more warning not shown (at most 2 are reported)");
+  EXPECT_EQ(warnings("A fixed\nB fixed\n", few).size(), 2u);
+  std::string many;
+  for (int i = 0; i < 1000; ++i) ((many += 'O') += std::to_string(i)) += " fixed\n";
+  const auto w = warnings(many);
+  ASSERT_EQ(w.size(), 101u);
+  EXPECT_EQ(w[99], "t.ara:100:1: warning: object 'O99'" + kOnce);
+  EXPECT_EQ(w[100], "t.ara:101:1: warning: 900 more warnings not shown (at most 100 are reported)");
+}
+
+// --- The axis of a 1-D network -------------------------------------------------
+
+TEST(ReaderAxis, A1DFileMayNameItsAxis) {
+  Problem p = read("dimensions 1\naxis t  # time\nTalk <m> Lunch\nLunch Size[1,2]\nTalk fixed\n");
+  EXPECT_EQ(p.axis_names, (std::array<std::string, 3>{"t", "y", "z"}));
+  EXPECT_EQ(p.constraints.size(), 2u);
+  EXPECT_EQ(read("dimensions 1\nobjects A\naxis Time_2\nA fixed\n").axis_names[0], "Time_2");
+  EXPECT_EQ(read("dimensions 1\nA <b> B").axis_names, (std::array<std::string, 3>{"x", "y", "z"}));
+  EXPECT_EQ(read("A <b, b> B").axis_names, (std::array<std::string, 3>{"x", "y", "z"}));
+}
+
+TEST(ReaderAxis, MalformedAxisStatements) {
+  EXPECT_EQ(error("axis t"),
+            "t.ara:1:1: error: 'axis' names the axis of a 1-D network; this one has 2 dimensions "
+            "(write 'dimensions 1' first)");
+  EXPECT_EQ(error("dimensions 3\naxis t"),
+            "t.ara:2:1: error: 'axis' names the axis of a 1-D network; this one has 3 dimensions "
+            "(write 'dimensions 1' first)");
+  EXPECT_EQ(error("dimensions 1\naxis t\n\naxis u"),
+            "t.ara:4:1: error: 'axis' is given twice (first at line 2)");
+  EXPECT_EQ(error("dimensions 1\naxis t-1"),
+            "t.ara:2:6: error: expected an axis name (a letter, then letters, digits or _), found "
+            "'t-1'");
+  EXPECT_EQ(error("dimensions 1\naxis _t"),
+            "t.ara:2:6: error: expected an axis name (a letter, then letters, digits or _), found "
+            "'_t'");
+  EXPECT_EQ(error("dimensions 1\naxis t u"), "t.ara:2:8: error: expected end of line, found 'u'");
+  EXPECT_EQ(error("dimensions 1\nA <b> B\naxis t"),
+            "t.ara:3:1: error: 'axis' must come before the first constraint or 'fixed'");
+  EXPECT_EQ(error("dimensions 1\naxis t\ndimensions 1"),
+            "t.ara:3:1: error: 'dimensions' must be the first statement");
+}
+
+// --- Limits --------------------------------------------------------------------
+
+namespace {
+
+ReadOptions limited(void (*set)(ReadLimits&)) {
+  ReadOptions o;
+  set(o.limits);
+  return o;
+}
+
+}  // namespace
+
+TEST(ReaderLimits, TheDefaultsAreTheDocumentedOnes) {
+  const ReadLimits l;
+  EXPECT_EQ(l.file_bytes, 4'294'967'296u);
+  EXPECT_EQ(l.line_bytes, 1'048'576u);
+  EXPECT_EQ(l.objects, 1'000'000u);
+  EXPECT_EQ(l.constraints, 4'000'000u);
+  EXPECT_EQ(l.errors, 100u);
+  EXPECT_EQ(l.warnings, 100u);
+  EXPECT_FALSE(ReadOptions{}.strict);
+}
+
+TEST(ReaderLimits, ALineLongerThanTheLimitIsRefusedAtTheFirstByteBeyond) {
+  const ReadOptions o = limited([](ReadLimits& l) { l.line_bytes = 10; });
+  EXPECT_EQ(read_problem("A <b, b> B\n", "t.ara", o).constraints.size(), 1u);  // 10 bytes
+  EXPECT_EQ(read_problem("A <b,b> B\r\n", "t.ara", o).constraints.size(), 1u);
+  EXPECT_EQ(errors_with("A <b,  b> B\n", o),
+            (std::vector<std::string>{
+                "t.ara:1:11: error: the line is longer than 10 bytes, the limit of a line"}));
+  // Nothing after it is read; the errors before it stay.
+  EXPECT_EQ(errors_with("A <q, b> B\n\n# a comment too long\nA <q, b> B\n", o),
+            (std::vector<std::string>{
+                "t.ara:1:4: error: unknown relation 'q'; expected one of b, bi, m, mi, o, oi, s, "
+                "si, d, di, f, fi, eq, a set {...} or *",
+                "t.ara:3:11: error: the line is longer than 10 bytes, the limit of a line"}));
+  // The column counts characters: byte 11 is inside the 8th character.
+  EXPECT_EQ(errors_with("A \u27e8b, b\u27e9 B", o),
+            (std::vector<std::string>{
+                "t.ara:1:8: error: the line is longer than 10 bytes, the limit of a line"}));
+  // ... and not a byte order mark, as the lexer does not.
+  EXPECT_EQ(errors_with("\xef\xbb\xbf"
+                        "A <b,b> B",
+                        o),
+            (std::vector<std::string>{
+                "t.ara:1:8: error: the line is longer than 10 bytes, the limit of a line"}));
+  EXPECT_EQ(errors_with("\n" + std::string(11, '#'), o),
+            (std::vector<std::string>{
+                "t.ara:2:11: error: the line is longer than 10 bytes, the limit of a line"}));
+  // The default: a megabyte.
+  EXPECT_EQ(read("A <b, b> B" + std::string((1 << 20) - 10, ' ')).constraints.size(), 1u);
+  EXPECT_EQ(error("A <b, b> B" + std::string((1 << 20) - 9, ' ')),
+            "t.ara:1:1048577: error: the line is longer than 1048576 bytes, the limit of a line");
+}
+
+TEST(ReaderLimits, AnInputLongerThanTheLimitIsRefusedAtTheFirstByteBeyond) {
+  const ReadOptions o = limited([](ReadLimits& l) { l.file_bytes = 20; });
+  EXPECT_EQ(read_problem("A <b, b> B\nB <b,b> C", "t.ara", o).constraints.size(), 2u);  // 20
+  EXPECT_EQ(errors_with("A <b, b> B\nB <b, b> C\n", o),
+            (std::vector<std::string>{
+                "t.ara:2:10: error: the input is longer than 20 bytes, the limit of a file"}));
+  EXPECT_EQ(errors_with("A <b, b> B\nB <b,b> C\n", o),  // the newline is the 21st byte
+            (std::vector<std::string>{
+                "t.ara:2:10: error: the input is longer than 20 bytes, the limit of a file"}));
+  EXPECT_EQ(errors_with(std::string(20, '\n') + "x", o),
+            (std::vector<std::string>{
+                "t.ara:21:1: error: the input is longer than 20 bytes, the limit of a file"}));
+  EXPECT_EQ(errors_with("A <q, b> B\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n", o).back(),
+            "t.ara:11:1: error: the input is longer than 20 bytes, the limit of a file");
+}
+
+TEST(ReaderLimits, ObjectsAndConstraintsPastTheLimitAreRefused) {
+  const ReadOptions two = limited([](ReadLimits& l) { l.objects = 2; });
+  EXPECT_EQ(read_problem("A <b, b> B\nB <b, b> A\n", "t.ara", two).names.size(), 2u);
+  EXPECT_EQ(
+      errors_with("A <b, b> B\nB <b, b> C\nC <q, b> D\n", two),
+      (std::vector<std::string>{"t.ara:2:10: error: more than 2 objects, the limit of a problem"}));
+  EXPECT_EQ(
+      errors_with("objects A, B, C\n", two),
+      (std::vector<std::string>{"t.ara:1:15: error: more than 2 objects, the limit of a problem"}));
+  EXPECT_EQ(
+      errors_with("A fixed\nB fixed\nC fixed\n", two),
+      (std::vector<std::string>{"t.ara:3:1: error: more than 2 objects, the limit of a problem"}));
+  const ReadOptions one = limited([](ReadLimits& l) { l.constraints = 1; });
+  EXPECT_EQ(read_problem("A <b, b> B\nA fixed\nB fixed\n", "t.ara", one).constraints.size(), 1u);
+  EXPECT_EQ(errors_with("A <b, b> B\n  A Size[1,2][1,2]\nA <q, b> B\n", one),
+            (std::vector<std::string>{
+                "t.ara:2:3: error: more than 1 constraint, the limit of a problem"}));
+  EXPECT_EQ(errors_with("A <b, b> B\nA At[1,1][1,1][2,2][2,2]\n", one).front(),
+            "t.ara:2:1: error: more than 1 constraint, the limit of a problem");
+}
+
+TEST(ReaderLimits, ReadingStopsAfterTooManyErrors) {
+  const ReadOptions o = limited([](ReadLimits& l) { l.errors = 2; });
+  EXPECT_EQ(errors_with("A <q, b> B\nA\nA <b, b> B\nC <b, b>\nD\n", o),
+            (std::vector<std::string>{
+                "t.ara:1:4: error: unknown relation 'q'; expected one of b, bi, m, mi, o, oi, s, "
+                "si, d, di, f, fi, eq, a set {...} or *",
+                "t.ara:2:2: error: expected a relation <...>, Size, At or fixed after 'A', found "
+                "end of line",
+                "t.ara:4:9: error: more than 2 errors; the rest of the input is not read",
+            }));
+  std::string junk;
+  for (int i = 0; i < 1000; ++i) junk += "\x01\n";
+  const auto e = errors(junk);
+  ASSERT_EQ(e.size(), 101u);
+  EXPECT_EQ(e[99], "t.ara:100:1: error: unexpected control byte 0x01");
+  EXPECT_EQ(e[100], "t.ara:101:1: error: more than 100 errors; the rest of the input is not read");
+}
+
+// --- Streams -------------------------------------------------------------------
+
+namespace {
+
+// What a read says, as text: the problem's names, constraints' sources and
+// warnings, or the errors.
+std::string outcome(const std::function<Problem()>& read) {
+  std::string out;
+  try {
+    const Problem p = read();
+    for (const std::string& n : p.names) out += n + ",";
+    out += "\n";
+    for (const Constraint& c : p.constraints) {
+      out += std::to_string(c.source->line) + ":" + std::to_string(c.source->column) + " " +
+             c.source->text + "\n";
+    }
+    for (const Diagnostic& d : p.warnings) out += d.to_string() + "\n";
+  } catch (const ParseError& e) {
+    for (const Diagnostic& d : e.diagnostics()) out += d.to_string() + "\n";
+  }
+  return out;
+}
+
+// A temporary file, removed at the end of the test.
+struct TempFile {
+  std::string path;
+  explicit TempFile(const std::string& content) {
+    char name[] = "/tmp/reader-test-XXXXXX";
+    const int fd = mkstemp(name);
+    EXPECT_GE(fd, 0);
+    path = name;
+    std::size_t done = 0;
+    while (done < content.size()) {
+      const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+      if (n <= 0) break;
+      done += static_cast<std::size_t>(n);
+    }
+    EXPECT_EQ(done, content.size());
+    ::close(fd);
+  }
+  ~TempFile() { std::remove(path.c_str()); }
+};
+
+// A random text of about `bytes`: statements good and bad, blank runs, comments,
+// CRLF, and long lines, so that lines cross the reader's chunks.
+std::string random_text(std::mt19937& rng, std::size_t bytes) {
+  const char* lines[] = {"O1 <b, b> O2",
+                         "O2 <m, {o,s}> O3",
+                         "O3 Size[1,2][3,4]",
+                         "O1 fixed",
+                         "O4 At[1,1][1,1][2,2][2,2]",
+                         "O3 <q, b> O1",
+                         "O5 <b, b>",
+                         "\xef\xbb\xbf",
+                         "   # comment",
+                         "\t",
+                         "O6 <b, b> O1\r",
+                         "\x01"};
+  std::string text = rng() % 2 ? "\xef\xbb\xbf" : "";
+  while (text.size() < bytes) {
+    const std::uint32_t kind = rng() % 16;
+    if (kind < 11) {
+      text += lines[rng() % std::size(lines)];
+    } else if (kind < 13) {
+      text += std::string(rng() % 5000, '\n');
+    } else if (kind < 15) {
+      text.append("O7 <b, b>").append(rng() % 300000, ' ').append("O1");
+    } else {
+      text.append("#").append(rng() % 1200000, 'c');
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+}  // namespace
+
+TEST(ReaderStreams, AFileReadsAsTheSameTextInMemoryWhateverItsLines) {
+  std::mt19937 rng(2013);
+  for (int round = 0; round < 12; ++round) {
+    SCOPED_TRACE(round);
+    const std::string text = random_text(rng, (1 + rng() % 5) << 20);
+    ReadOptions o;
+    o.limits.errors = 1000;
+    if (round % 3 == 1) o.limits.line_bytes = 1 + rng() % 400000;
+    if (round % 3 == 2) o.limits.file_bytes = rng() % text.size();
+    if (round % 4 == 3) o.strict = true;
+    const TempFile file(text);
+    const std::string want = outcome([&] { return read_problem(text, file.path, o); });
+    EXPECT_EQ(outcome([&] { return read_problem_file(file.path, o); }), want);
+    EXPECT_GT(want.size(), 10u);
+  }
+}
+
+TEST(ReaderStreams, StandardInputClosedOrADirectoryIsAReadError) {
+  auto message = [] {
+    try {
+      read_problem_file("-");
+    } catch (const ParseError&) {
+      return std::string("ParseError");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("read");
+  };
+  const int saved = ::dup(0);
+  ASSERT_GE(saved, 0);
+  ::close(0);
+  EXPECT_EQ(message(), "cannot read standard input: Bad file descriptor");
+  const int dir = ::open(ARAPLUS_SOURCE_DIR, O_RDONLY);
+  ASSERT_GE(dir, 0);
+  ASSERT_EQ(::dup2(dir, 0), 0);
+  EXPECT_EQ(message(), "cannot read standard input: Is a directory");
+  const TempFile file("A <b, b> B\nB <b, b> A\n");
+  const int good = ::open(file.path.c_str(), O_RDONLY);
+  ASSERT_EQ(::dup2(good, 0), 0);
+  EXPECT_EQ(outcome([] { return read_problem_file("-"); }),
+            "A,B,\n1:1 A <b, b> B\n2:1 B <b, b> A\n");
+  const TempFile bad("A <q, b> B\n");
+  const int junk = ::open(bad.path.c_str(), O_RDONLY);
+  ASSERT_EQ(::dup2(junk, 0), 0);
+  EXPECT_EQ(message(), "ParseError");
+  ::dup2(saved, 0);
+  for (int fd : {saved, dir, good, junk}) ::close(fd);
+}
+
+TEST(ReaderStreams, LinePastTwoToThe32ThroughAPipe) {
+  // 2^32 + 2 empty lines, then an error: its line number needs 33 bits. The
+  // input is generated, never stored; the reader counts empty lines by the word.
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+#ifdef F_SETPIPE_SZ
+  ::fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);
+#endif
+  std::thread writer([fd = fds[1]] {
+    const std::string newlines(1 << 20, '\n');
+    for (std::uint64_t left = (std::uint64_t{1} << 32) + 2; left > 0;) {
+      const std::size_t n =
+          static_cast<std::size_t>(std::min<std::uint64_t>(left, newlines.size()));
+      const ssize_t w = ::write(fd, newlines.data(), n);
+      if (w <= 0) break;
+      left -= static_cast<std::uint64_t>(w);
+    }
+    const std::string last = "A <x, b> B\n";
+    if (::write(fd, last.data(), last.size()) < 0) return;
+    ::close(fd);
+  });
+  ReadOptions o;
+  o.limits.file_bytes = std::uint64_t{1} << 33;
+  const std::string got =
+      outcome([&] { return read_problem_file("/dev/fd/" + std::to_string(fds[0]), o); });
+  writer.join();
+  ::close(fds[0]);
+  EXPECT_EQ(got, "/dev/fd/" + std::to_string(fds[0]) +
+                     ":4294967299:4: error: unknown relation 'x'; expected one of b, bi, m, mi, "
+                     "o, oi, s, si, d, di, f, fi, eq, a set {...} or *\n");
 }
