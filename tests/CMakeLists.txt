@@ -25,6 +25,11 @@ target_compile_definitions(reader-test PRIVATE ARAPLUS_SOURCE_DIR="${PROJECT_SOU
 add_test(NAME cli
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py --ara $<TARGET_FILE:ara>)
 
+# The reader end to end: read errors, limits on streamed inputs (time and
+# memory), `objects` and `axis`, through `ara check`.
+add_test(NAME cli-reader
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_reader_test.py --ara $<TARGET_FILE:ara>)
+
 # The property test against z3 (Debian's libz3-dev, installed by scripts/setup.sh).
 find_path(Z3_INCLUDE_DIR z3++.h REQUIRED)
 find_library(Z3_LIBRARY z3 REQUIRED)
