@@ -511,8 +511,9 @@ bool is_axis_name(std::string_view w) {
   return true;
 }
 
-// `W fixed`, `W Size[...]` and `W At[...]` are statements on an object named W,
-// as they always were; any other `W NAME...` after the keyword W is W's statement.
+// Whether a line that starts with the keyword W (`objects`, `axis`) is W's
+// statement: `W fixed`, `W Size[...]` and `W At[...]` name an object called W,
+// as they did before these statements existed.
 bool is_keyword_statement(LineParser p) {
   const Token second = p.next();
   if (second.kind != Token::word) return false;
@@ -530,6 +531,9 @@ class Reader {
   // Line `number` (without its newline).
   void line(std::int64_t number, std::string_view text) {
     if (number == 1 && text.starts_with(kByteOrderMark)) text.remove_prefix(kByteOrderMark.size());
+    // Blank and comment lines, quickly: a file of them costs little more than a scan.
+    const std::size_t start = text.find_first_not_of(" \t\r");
+    if (start == std::string_view::npos || text[start] == '#') return;
     try {
       statement(text, number);
     } catch (const LineError& e) {
