@@ -45,10 +45,16 @@ target_include_directories(araplus PUBLIC
 target_compile_features(araplus PUBLIC cxx_std_20)
 target_compile_options(araplus PRIVATE -Wall -Wextra -Wpedantic)
 
-add_executable(ara tools/ara/main.cpp tools/ara/json.cpp tools/ara/commands.cpp tools/ara/report.cpp tools/ara/solve.cpp
-  tools/ara/recover.cpp tools/ara/render.cpp)
+# The command line: options by CLI11, JSON by nlohmann-json, text by fmt (Debian's
+# libcli11-dev, nlohmann-json3-dev, libfmt-dev).
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+add_executable(ara tools/ara/main.cpp tools/ara/values.cpp tools/ara/output.cpp
+  tools/ara/report.cpp tools/ara/check.cpp tools/ara/solve.cpp tools/ara/recover.cpp
+  tools/ara/render.cpp)
 target_compile_options(ara PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(ara PRIVATE araplus::araplus)
+target_link_libraries(ara PRIVATE araplus::araplus CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 include(CMakePackageConfigHelpers)
 install(TARGETS araplus EXPORT araplusTargets

@@ -41,14 +41,17 @@ class TableSetting(unittest.TestCase):
         code, out, err = run(TABLE, "--json", "--rigidity", "reference", "--grid", "1")
         self.assertEqual(code, 0, err)
         r = json.loads(out)
-        self.assertEqual(list(r), ["consistent", "culprits", "candidates", "placement"])
+        # The first contract's keys, then those added by issue 13.
+        self.assertEqual(list(r), ["consistent", "dimensions", "culprits", "candidates", "placement",
+                                   "conflict", "conflict_axis", "movable", "fixed", "chosen", "moves",
+                                   "loose", "notes", "note_codes", "placed_consistent"])
         self.assertIs(r["consistent"], False)
         self.assertEqual(r["culprits"], ["knife"])
         self.assertEqual([c["remove"] for c in r["candidates"]], [["fork"], ["knife"]])
         self.assertEqual(round(r["candidates"][0]["rigidity"], 6), 0.272078)
         self.assertEqual(round(r["candidates"][1]["rigidity"], 6), 0.271767)
         self.assertEqual(list(r["placement"]), ["knife"])
-        self.assertEqual(list(r["placement"]["knife"]), ["x-", "y-", "x+", "y+"])
+        self.assertEqual(list(r["placement"]["knife"]), ["x-", "x+", "y-", "y+"])
 
     def test_knife_in_every_mode(self):
         for extra in ([], ["--grid", "1"], ["--rigidity", "reference"],
@@ -95,7 +98,7 @@ class Outcomes(unittest.TestCase):
         with Scene("dimensions 1\nA At[0,0][2,2]\nB At[5,5][6,6]\nA <b> B\n") as path:
             code, out, _ = run(path, "--json")
             self.assertEqual(code, 0)
-            self.assertEqual(json.loads(out), {"consistent": True, "culprits": []})
+            self.assertEqual(json.loads(out), {"consistent": True, "dimensions": 1, "culprits": []})
             code, out, _ = run(path)
             self.assertEqual(code, 0)
             self.assertEqual(out, path + ": consistent as observed; nothing needs to move.\n")
@@ -106,9 +109,11 @@ class Outcomes(unittest.TestCase):
             code, out, _ = run(path, "--json")
             self.assertEqual(code, 1)
             self.assertEqual(json.loads(out), {
-                "consistent": False, "culprits": [], "candidates": [],
-                "conflict": [{"line": 3, "text": "B At[5,5][6,6]"},
-                             {"line": 5, "text": "B Size[3,4]"}]})
+                "consistent": False, "dimensions": 1, "culprits": [], "candidates": [],
+                "conflict": [{"line": 3, "column": 1, "text": "B At[5,5][6,6]",
+                              "words": "B is observed with its lower corner at (5) and its upper corner at (6)"},
+                             {"line": 5, "column": 1, "text": "B Size[3,4]", "words": "B measures [3,4] along x"}],
+                "conflict_axis": "x", "movable": ["A"], "fixed": ["B"]})
             code, out, _ = run(path)
             self.assertEqual(code, 1)
             self.assertIn("No recovery exists: even without the observations of the movable "

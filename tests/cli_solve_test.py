@@ -58,7 +58,8 @@ class Solve(Files):
         self.assertEqual((rc, err), (0, ""))
         j = json.loads(out)
         self.assertEqual((j["consistent"], j["method"], j["exact"]), (True, "centered", True))
-        self.assertEqual(list(j["placement"]["Cup"]), ["x-", "y-", "x+", "y+"])
+        # Issue 13: the same key order as `check` (x-, x+, y-, y+), in every command.
+        self.assertEqual(list(j["placement"]["Cup"]), ["x-", "x+", "y-", "y+"])
         self.assertEqual(j["placement"]["Cup"], {"x-": 49.5, "y-": 16.25, "x+": 55, "y+": 21.75})
         self.assertEqual(j["placement"]["fork"], {"x-": 31, "y-": 11, "x+": 37, "y+": 30})
         self.assertEqual(j["notes"], [])
@@ -93,8 +94,8 @@ class Solve(Files):
         self.assertEqual(rc, 1)
         rc_check, check_out, _ = ara("check", path, "--json")
         self.assertEqual(rc_check, 1)
-        self.assertEqual(json.loads(out), {"consistent": False,
-                                           "conflict": json.loads(check_out)["conflict"]})
+        self.assertEqual(json.loads(out), json.loads(check_out))
+        self.assertEqual(list(json.loads(out)), ["consistent", "dimensions", "conflict", "conflict_axis"])
         rc, text, _ = ara("solve", path)
         rc_check, check_text, _ = ara("check", path)
         self.assertEqual((rc, text), (1, check_text))
@@ -114,7 +115,7 @@ class Solve(Files):
                          stdin="dimensions 3\nA At[0,0][0,0][0,0][1,1][2,2][3,3]\n")
         self.assertEqual(rc, 0)
         self.assertEqual(list(json.loads(out)["placement"]["A"].items()),
-                         [("x-", 0), ("y-", 0), ("z-", 0), ("x+", 1), ("y+", 2), ("z+", 3)])
+                         [("x-", 0), ("x+", 1), ("y-", 0), ("y+", 2), ("z-", 0), ("z+", 3)])
 
 
 class Describe(Files):

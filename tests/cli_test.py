@@ -40,6 +40,12 @@ def source_text(line):
     return line.split("#", 1)[0].strip()
 
 
+def error_json(path, error):
+    """`LINE:COLUMN: error: MESSAGE` of `path` as the contract's JSON error."""
+    line, column, message = re.fullmatch(r"(\d+):(\d+): error: (.*)", error, re.S).groups()
+    return {"file": path, "line": int(line), "column": int(column), "message": message}
+
+
 def exact(lo, hi):
     return {"x-": [lo[0], lo[0]], "x+": [hi[0], hi[0]], "y-": [lo[1], lo[1]], "y+": [hi[1], hi[1]]}
 
@@ -85,7 +91,8 @@ class Case(unittest.TestCase):
 
     def assert_consistent(self, path, objects):
         result = self.check_json(path, 0)
-        self.assertEqual(list(result), ["consistent", "objects"])
+        # `dimensions` and `objects_open` were added beside the first contract's keys.
+        self.assertEqual(list(result), ["consistent", "dimensions", "objects", "objects_open"])
         self.assertIs(result["consistent"], True)
         # Objects in order of first use, points in the contract's order.
         self.assertEqual(list(result["objects"]), list(objects))
@@ -98,14 +105,14 @@ class Case(unittest.TestCase):
         """`path` is inconsistent; its conflict quotes source lines that are
         inconsistent on their own. Returns the conflict."""
         result = self.check_json(path, 1)
-        self.assertEqual(list(result), ["consistent", "conflict"])
+        self.assertEqual(list(result), ["consistent", "dimensions", "conflict", "conflict_axis"])
         self.assertIs(result["consistent"], False)
         conflict = result["conflict"]
         self.assertGreater(len(conflict), 0)
         with open(path, encoding="utf-8") as f:
             lines = f.read().splitlines()
         for entry in conflict:
-            self.assertEqual(list(entry), ["line", "text"])
+            self.assertEqual(list(entry), ["line", "column", "text", "words"])
             self.assertIsInstance(entry["line"], int)
             self.assertEqual(entry["text"], source_text(lines[entry["line"] - 1]))
         numbers = [e["line"] for e in conflict]
@@ -119,14 +126,17 @@ class Case(unittest.TestCase):
         return conflict
 
     def assert_bad_input(self, content, *errors, name="bad.ara", modes=([], ["--json"])):
-        """`content` does not read: exit 2, nothing on stdout, exactly `errors` on
-        stderr, with and without --json (or in the given `modes`)."""
+        """`content` does not read: exit 2, exactly `errors` on stderr, with and
+        without --json (or in the given `modes`); nothing on stdout without
+        --json, the same errors as one JSON object with it."""
         path = self.write(name, content)
         want = "".join(f"{path}:{e}\n" for e in errors)
         for extra in modes:
             code, out, err = run("check", *extra, path)
-            self.assertEqual((code, out), (2, ""), extra)
+            self.assertEqual((code, out if not extra else ""), (2, ""), extra)
             self.assertEqual(err, want, extra)
+            if extra:
+                self.assertEqual(json.loads(out), {"errors": [error_json(path, e) for e in errors]})
 
 
 class TableSetting(Case):
@@ -241,7 +251,8 @@ class OtherScenes(Case):
 
     def test_strict_and_non_strict_are_kept_apart(self):
         conflict = self.assert_conflict(self.write("s.ara", "dimensions 1\nA <m> B\n# b is strict\n A\t<b> B\n"))
-        self.assertEqual(conflict, [{"line": 2, "text": "A <m> B"}, {"line": 4, "text": "A\t<b> B"}])
+        self.assertEqual([(e["line"], e["text"]) for e in conflict], [(2, "A <m> B"), (4, "A\t<b> B")])
+        self.assertEqual([e["column"] for e in conflict], [1, 2])
         self.assert_consistent(self.write("w.ara", "dimensions 1\nA <b[0,5]> B\nA <m> B\n"), {
             "A": {"x-": [None, None], "x+": [None, None]},
             "B": {"x-": [None, None], "x+": [None, None]},
@@ -256,7 +267,8 @@ class OtherScenes(Case):
         self.assertIn('"x+": [1, null]', json.dumps(result))
 
     def test_empty_file_is_consistent(self):
-        self.assertEqual(self.check_json(self.write("e.ara", "# nothing\n\n"), 0), {"consistent": True, "objects": {}})
+        self.assertEqual(self.check_json(self.write("e.ara", "# nothing\n\n"), 0),
+                         {"consistent": True, "dimensions": 2, "objects": {}, "objects_open": {}})
 
 
 class Input(Case):
@@ -268,7 +280,7 @@ class Input(Case):
         self.assertEqual(json.loads(out), self.check_json(EXAMPLE, 1))
         code, out, err = run("check", "-", stdin=b"A <b, b> B\n")
         self.assertEqual((code, err), (0, ""))
-        self.assertIn("consistent (2 objects, 1 constraints, 2-D)", out)
+        self.assertIn("consistent (2 objects, 1 constraint, 2-D)", out)  # issue 14: plurals
         code, out, err = run("check", "-", stdin=b"A <q, b> B\n")
         self.assertEqual((code, out), (2, ""))
         self.assertEqual(err, f"<stdin>:1:4: error: unknown relation 'q'; {UNKNOWN}\n")
@@ -276,9 +288,14 @@ class Input(Case):
     def test_missing_file_and_directory(self):
         missing = os.path.join(self.tmp, "missing.ara")
         for extra in ([], ["--json"]):
-            self.assertEqual(run("check", *extra, missing),
-                             (2, "", f"ara: cannot read {missing}: No such file or directory\n"))
-            self.assertEqual(run("check", *extra, self.tmp), (2, "", f"ara: cannot read {self.tmp}: it is a directory\n"))
+            for path, why in [(missing, "No such file or directory"), (self.tmp, "it is a directory")]:
+                code, out, err = run("check", *extra, path)
+                self.assertEqual((code, err), (2, f"ara: cannot read {path}: {why}\n"))
+                if extra:
+                    self.assertEqual(json.loads(out), {"errors": [
+                        {"file": path, "line": None, "column": None, "message": f"cannot read {path}: {why}"}]})
+                else:
+                    self.assertEqual(out, "")
 
     def test_usage_errors(self):
         for args, why in [
@@ -288,11 +305,16 @@ class Input(Case):
             (["frobnicate", EXAMPLE], "unknown command frobnicate"),
             (["check", "--bogus", EXAMPLE], "unknown option --bogus"),
             (["check", EXAMPLE, EXAMPLE], "unexpected argument " + EXAMPLE),
-            (["check", EXAMPLE, "--method"], "option --method needs a value"),
+            (["check", EXAMPLE, "--method"], "unknown option --method"),  # solve's option, not check's
+            (["solve", EXAMPLE, "--method"], "option --method needs a value"),
         ]:
             code, out, err = run(*args)
             self.assertEqual((code, out), (2, ""), args)
-            self.assertTrue(err.startswith(f"ara: {why}\nusage: ara COMMAND"), (args, err))
+            self.assertTrue(err.startswith(f"ara: {why}\n"), (args, err))
+            # The usage of the command that failed, or of ara.
+            usage = (f"Usage: ara {args[0]} [OPTIONS] FILE" if args[:1] in (["check"], ["solve"])
+                     else "Usage: ara [OPTIONS] SUBCOMMAND")
+            self.assertIn(usage, err, args)
         code, out, err = run("--help")
         self.assertEqual((code, err), (0, ""))
         self.assertIn("check FILE", out)
@@ -367,11 +389,14 @@ class Malformed(Case):
             path = self.write(f"junk{case}.ara", junk)
             for extra in ([["--json"]] if case % 2 else [[]]):
                 code, out, err = run("check", *extra, path)
-                self.assertEqual((code, out), (2, ""), case)
+                self.assertEqual((code, out if not extra else ""), (2, ""), case)
                 errors = err.splitlines()
                 self.assertTrue(errors)
                 for e in errors:
                     self.assertRegex(e, "^" + re.escape(path) + r":\d+:\d+: error: \S")
+                if extra:
+                    self.assertEqual(json.loads(out), {"errors": [
+                        error_json(path, e[len(path) + 1:]) for e in errors]})
                 self.assertNotIn("\0", err)
         code, out, err = run("check", "-", stdin=b"\x7fELF\x02\x01\x01\0\0\0")
         self.assertEqual((code, out, err), (2, "", "<stdin>:1:1: error: unexpected control byte 0x7f\n"))

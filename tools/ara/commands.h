@@ -1,44 +1,66 @@
 // SPDX-License-Identifier: MIT
-// The `ara` commands: each reads a problem, answers on `out`, and returns the exit
-// status of the format contract (0 yes, 1 no, 2 bad input or usage). Errors are
-// thrown as araplus exceptions and turned into messages by main.
+// The `ara` commands (docs/cli.md, docs/ara-format.md): each reads a problem,
+// puts its answer in `out` (text, or one line of JSON), and returns the exit
+// status of the contract (0 yes, 1 no). Errors are thrown as araplus exceptions
+// and turned into messages and exit status 2 by main.
 #pragma once
 
-#include <iosfwd>
 #include <string>
 
 #include "araplus/recover.h"
 
 namespace ara {
 
-/// Every option of every command; each command reads the ones it takes.
-struct Options {
-  std::string command;
+/// What every reading command takes: the file (`-` for standard input) and
+/// whether to answer in JSON.
+struct Input {
   std::string file;
   bool json = false;
-  std::string method = "centered";    // solve: centered | lower | upper
-  std::string rigidity = "pairwise";  // recover: pairwise | reference
-  std::string grid;                   // recover: strict x < y read as x + G <= y
-  std::string output;                 // render: -o OUT.svg
-  bool png = false;                   // render
-  bool solve = false;                 // render --solve
-  bool recover = false;               // render --recover
 };
 
-int check(const Options& o, std::ostream& out);
+/// `ara check FILE [--json]`: consistency, the admissible range of every point,
+/// or the conflict (tools/ara/check.cpp).
+int check(const Input& in, std::string& out);
+
 /// `ara solve FILE [--method centered|lower|upper] [--json]` (tools/ara/solve.cpp).
-int solve(const Options& o, std::ostream& out);
+struct SolveOptions {
+  Input in;
+  std::string method = "centered";
+};
+int solve(const SolveOptions& o, std::string& out);
+
 /// `ara describe FILE [--json]` (tools/ara/solve.cpp).
-int describe(const Options& o, std::ostream& out);
-/// `ara recover FILE [--json] [--rigidity pairwise|reference] [--grid G]`: the culprit
-/// `At`s to drop, every candidate set's rigidity, and where to put each culprit
-/// (tools/ara/recover.cpp). 0 when recovered or already consistent, 1 when no
-/// recovery exists.
-int recover(const Options& o, std::ostream& out);
-/// The search options of `recover` and `render --recover` (--rigidity, --grid).
-araplus::RecoverOptions recover_options(const Options& o);
-/// `ara render FILE -o OUT.svg [--solve|--recover] [--png]` (tools/ara/render.cpp):
-/// 0 when consistent or recovered, 1 otherwise.
-int render(const Options& o, std::ostream& out);
+int describe(const Input& in, std::string& out);
+
+/// The search options of `recover` and `render --recover`, as given.
+struct SearchOptions {
+  std::string rigidity = "pairwise";
+  std::string grid;  // strict x < y read as x + G <= y; empty: exact
+};
+/// The library's options; throws Error for an unknown rigidity or a bad grid.
+araplus::RecoverOptions recover_options(const SearchOptions& o);
+
+/// `ara recover FILE [--rigidity pairwise|reference] [--grid G] [--json]`: the
+/// culprit `At`s to drop, every candidate set's rigidity, and where to put each
+/// culprit (tools/ara/recover.cpp). 0 when recovered or already consistent, 1
+/// when no recovery exists.
+struct RecoverCommand {
+  Input in;
+  SearchOptions search;
+};
+int recover(const RecoverCommand& o, std::string& out);
+
+/// `ara render FILE -o OUT.svg|- [--solve|--recover [--rigidity R] [--grid G]]
+/// [--png]` (tools/ara/render.cpp): 0 when consistent or recovered, 1 otherwise.
+/// With `-o -` the SVG itself is the answer.
+struct RenderOptions {
+  std::string file;
+  std::string output;
+  bool solve = false;
+  bool recover = false;
+  bool png = false;
+  SearchOptions search;
+};
+int render(const RenderOptions& o, std::string& out);
 
 }  // namespace ara

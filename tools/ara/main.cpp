@@ -1,93 +1,219 @@
 // SPDX-License-Identifier: MIT
-// `ara COMMAND [OPTIONS] FILE`: the command line of the format contract. Turns
-// the library's exceptions into messages on standard error and exit status 2.
-#include <cstring>
-#include <iostream>
-#include <map>
+// `ara COMMAND [OPTIONS] FILE`: the command line of the format contract. Each
+// command takes only its own options (CLI11); a usage error prints the usage of
+// the command and exits 2. The library's exceptions become messages on standard
+// error (and, with --json, one JSON object on standard output) and exit status 2.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
 
 #include "araplus/error.h"
 #include "commands.h"
+#include "output.h"
+#include "values.h"
 
 namespace {
 
-using Command = int (*)(const ara::Options&, std::ostream&);
+constexpr const char* kExitStatus =
+    "FILE may be - for standard input.\n"
+    "Exit status: 0 yes (consistent, solved, recovered), 1 no, 2 bad input or usage.";
 
-const std::map<std::string, Command> kCommands = {
-    {"check", ara::check},     {"solve", ara::solve},   {"describe", ara::describe},
-    {"recover", ara::recover}, {"render", ara::render},
+constexpr const char* kSynopsis =
+    "Each command takes only its own options (ara COMMAND --help):\n"
+    "  ara check FILE [--json]\n"
+    "  ara solve FILE [--method centered|lower|upper] [--json]\n"
+    "  ara describe FILE [--json]\n"
+    "  ara recover FILE [--rigidity pairwise|reference] [--grid G] [--json]\n"
+    "  ara render FILE -o OUT.svg|- [--solve | --recover [--rigidity R] [--grid G]] [--png]\n";
+
+// Everything the command line can be asked, one member per command.
+struct Request {
+  ara::Input check;
+  ara::SolveOptions solve;
+  ara::Input describe;
+  ara::RecoverCommand recover;
+  ara::RenderOptions render;
 };
 
-constexpr const char* kUsage =
-    "usage: ara COMMAND [OPTIONS] FILE   (FILE may be - for standard input)\n"
-    "commands:\n"
-    "  check FILE [--json]   is the network consistent; the admissible bounds of every point\n"
-    "  solve FILE [--method centered|lower|upper] [--json]\n"
-    "                          one placement of every object that satisfies every constraint\n"
-    "  describe FILE [--json]\n"
-    "                          the atomic relation between each pair of exactly placed objects\n"
-    "  recover FILE [--rigidity pairwise|reference] [--grid G] [--json]\n"
-    "                          which observed objects to move (culprit At constraints), each\n"
-    "                          candidate's rigidity, and where to put them; --grid G reads\n"
-    "                          strict x < y as x + G <= y\n"
-    "  render FILE -o OUT.svg [--solve|--recover] [--png]\n"
-    "                          a picture: objects, admissible regions, the centred placement\n"
-    "                          (--solve) or the recovery (--recover); --png also writes OUT.png\n"
-    "exit status: 0 yes (consistent, solved, recovered), 1 no, 2 bad input or usage\n";
+void add_input(CLI::App* command, ara::Input& in) {
+  command->add_option("FILE", in.file, "the .ara problem (- for standard input)")->required();
+  command->add_flag("--json", in.json, "answer as one line of JSON (docs/ara-format.md)");
+}
 
-int usage(const std::string& why) {
-  std::cerr << "ara: " << why << "\n" << kUsage;
+void add_search(CLI::App* command, ara::SearchOptions& s) {
+  command
+      ->add_option("--rigidity", s.rigidity,
+                   "pairwise (the paper's formula, default) or reference (its implementation)")
+      ->option_text("R");
+  command->add_option("--grid", s.grid, "read strict x < y as x + G <= y (G >= 0; default exact)")
+      ->option_text("G");
+}
+
+// Help without CLI11's type names and option relations: `--grid G`, `FILE`.
+class Formatter : public CLI::Formatter {
+ public:
+  std::string make_option_opts(const CLI::Option* opt) const override {
+    return opt->get_option_text().empty() ? "" : " " + opt->get_option_text();
+  }
+};
+
+void say(std::FILE* to, const std::string& text) { std::fputs(text.c_str(), to); }
+
+// The help of `app`, a command or the whole program, with its full usage line.
+std::string help(const CLI::App& app) { return app.get_parent() ? app.help("ara") : app.help(); }
+
+// The usage error of `app` (the command that failed, or the whole program).
+int usage_error(const CLI::App& app, const std::string& why) {
+  say(stderr, fmt::format("ara: {}\n{}", why, help(app)));
   return 2;
+}
+
+// CLI11's complaint in the words of the format contract's usage errors.
+std::string why(const CLI::App& app, const CLI::ParseError& e) {
+  if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+    std::vector<std::string> extra = app.remaining();
+    if (!extra.empty()) {
+      const std::string& a = extra.front();
+      return a.size() > 1 && a[0] == '-' ? "unknown option " + a : "unexpected argument " + a;
+    }
+  }
+  if (dynamic_cast<const CLI::RequiredError*>(&e) && std::string(e.what()).starts_with("FILE")) {
+    return "no file given";
+  }
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e)) {
+    const std::string what = e.what();
+    return "option " + what.substr(0, what.find(':')) + " needs a value";
+  }
+  return e.what();
+}
+
+// An error as the contract's JSON: `{"errors": [{"file", "line", "column", "message"}]}`.
+void errors_json(const std::vector<araplus::Diagnostic>& ds) {
+  ara::Json list = ara::Json::array();
+  for (const auto& d : ds) {
+    list.push_back({{"file", d.file},
+                    {"line", d.line > 0 ? ara::Json(d.line) : ara::Json(nullptr)},
+                    {"column", d.column > 0 ? ara::Json(d.column) : ara::Json(nullptr)},
+                    {"message", d.message}});
+  }
+  try {
+    ara::write_stdout(ara::dump({{"errors", std::move(list)}}) + "\n");
+  } catch (const ara::WriteError&) {
+    // The message is on standard error already.
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  ara::Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](std::string& into) {
-      if (i + 1 >= argc) return false;
-      into = argv[++i];
-      return true;
-    };
-    if (arg == "-h" || arg == "--help") {
-      std::cout << kUsage;
-      return 0;
-    } else if (arg == "--json") {
-      o.json = true;
-    } else if (arg == "--png") {
-      o.png = true;
-    } else if (arg == "--solve") {
-      o.solve = true;
-    } else if (arg == "--recover") {
-      o.recover = true;
-    } else if (arg == "--method" || arg == "--rigidity" || arg == "--grid" || arg == "-o") {
-      std::string& into = arg == "--method"     ? o.method
-                          : arg == "--rigidity" ? o.rigidity
-                          : arg == "--grid"     ? o.grid
-                                                : o.output;
-      if (!value(into)) return usage("option " + arg + " needs a value");
-    } else if (arg.size() > 1 && arg[0] == '-') {
-      return usage("unknown option " + arg);
-    } else if (o.command.empty()) {
-      o.command = arg;
-    } else if (o.file.empty()) {
-      o.file = arg;
-    } else {
-      return usage("unexpected argument " + arg);
-    }
+  // A closed pipe is a failed write (EPIPE), reported like any other.
+  std::signal(SIGPIPE, SIG_IGN);
+
+  Request q;
+  CLI::App app("ara: spatial reasoning with ARA+ (docs/ara-format.md)", "ara");
+  app.formatter(std::make_shared<Formatter>());
+  app.footer(std::string(kSynopsis) + kExitStatus);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  CLI::App* check = app.add_subcommand(
+      "check", "is the network consistent; the admissible range of every point, or the conflict");
+  add_input(check, q.check);
+
+  CLI::App* solve =
+      app.add_subcommand("solve", "one placement of every object that satisfies every constraint");
+  add_input(solve, q.solve.in);
+  solve
+      ->add_option("--method", q.solve.method,
+                   "centered (the paper's Section V, default), lower or upper")
+      ->option_text("M");
+
+  CLI::App* describe = app.add_subcommand(
+      "describe", "the atomic relation between each pair of exactly placed objects");
+  add_input(describe, q.describe);
+
+  CLI::App* recover = app.add_subcommand(
+      "recover",
+      "which observed objects to move (culprit At constraints), each candidate's rigidity, and "
+      "where to put them");
+  add_input(recover, q.recover.in);
+  add_search(recover, q.recover.search);
+
+  CLI::App* render = app.add_subcommand(
+      "render", "a picture: objects, admissible regions, the centred placement or the recovery");
+  render->add_option("FILE", q.render.file, "the .ara problem (- for standard input)")->required();
+  // -o and the choice of --solve or --recover are checked by the command, with
+  // the contract's messages.
+  render->add_option("-o", q.render.output, "the SVG to write (- for standard output; required)")
+      ->option_text("OUT.svg");
+  render->add_flag("--solve", q.render.solve, "draw the centred placement");
+  CLI::Option* with_recover = render->add_flag(
+      "--recover", q.render.recover, "draw the recovery of an inconsistent scene (or --solve)");
+  add_search(render, q.render.search);
+  for (const char* name : {"--rigidity", "--grid"}) render->get_option(name)->needs(with_recover);
+  render->add_flag("--png", q.render.png, "also write OUT.png (rsvg-convert)");
+
+  for (CLI::App* command : app.get_subcommands({})) command->footer(kExitStatus);
+
+  if (argc < 2) return usage_error(app, "no command given");
+  const std::string first = argv[1];
+  const auto commands = app.get_subcommands({});
+  const bool known = std::any_of(commands.begin(), commands.end(),
+                                 [&](const CLI::App* c) { return c->get_name() == first; });
+  if (!first.starts_with("-") && !known) {
+    return usage_error(app, "unknown command " + first);
   }
-  if (o.command.empty()) return usage("no command given");
-  auto command = kCommands.find(o.command);
-  if (command == kCommands.end()) return usage("unknown command " + o.command);
-  if (o.file.empty()) return usage("no file given");
   try {
-    return command->second(o, std::cout);
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    const auto chosen = app.get_subcommands();
+    say(stdout, help(chosen.empty() ? app : *chosen.front()));
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    say(stdout, app.help("", CLI::AppFormatMode::All));
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    const auto chosen = app.get_subcommands();
+    const CLI::App& failed = chosen.empty() ? app : *chosen.front();
+    return usage_error(failed, why(failed, e));
+  }
+
+  std::string out;
+  std::string file;
+  bool json = false;
+  try {
+    int status = 0;
+    if (check->parsed()) {
+      std::tie(file, json) = std::pair(q.check.file, q.check.json);
+      status = ara::check(q.check, out);
+    } else if (solve->parsed()) {
+      std::tie(file, json) = std::pair(q.solve.in.file, q.solve.in.json);
+      status = ara::solve(q.solve, out);
+    } else if (describe->parsed()) {
+      std::tie(file, json) = std::pair(q.describe.file, q.describe.json);
+      status = ara::describe(q.describe, out);
+    } else if (recover->parsed()) {
+      std::tie(file, json) = std::pair(q.recover.in.file, q.recover.in.json);
+      status = ara::recover(q.recover, out);
+    } else {
+      file = q.render.file;
+      status = ara::render(q.render, out);
+    }
+    ara::write_stdout(out);
+    return status;
+  } catch (const ara::WriteError& e) {
+    say(stderr, fmt::format("ara: {}\n", e.what()));
+    return 2;
   } catch (const araplus::ParseError& e) {
-    for (const auto& d : e.diagnostics()) std::cerr << d.to_string() << "\n";
+    for (const auto& d : e.diagnostics()) say(stderr, d.to_string() + "\n");
+    if (json) errors_json(e.diagnostics());
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "ara: " << e.what() << "\n";
+    say(stderr, fmt::format("ara: {}\n", e.what()));
+    if (json) errors_json({araplus::Diagnostic{file, 0, 0, e.what()}});
     return 2;
   }
 }

@@ -3,31 +3,24 @@
 // culprit search of the paper's Section VI and where to put the objects to move.
 #include "araplus/recover.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
-#include <iomanip>
-#include <ostream>
-#include <sstream>
 #include <variant>
 
 #include "araplus/explain.h"
 #include "araplus/reader.h"
 #include "commands.h"
-#include "json.h"
+#include "report.h"
 
 namespace ara {
 
 using namespace araplus;
 
-RecoverOptions recover_options(const Options& o) {
+RecoverOptions recover_options(const SearchOptions& o) {
   RecoverOptions r;
   r.rigidity = parse_rigidity(o.rigidity);
-  if (!o.grid.empty()) {
-    std::string why;
-    const auto g = parse_fixed(o.grid, &why);
-    if (!g) throw Error("invalid --grid " + o.grid + ": " + why);
-    if (*g < 0) throw Error("invalid --grid " + o.grid + ": the grid must not be negative");
-    r.grid = *g;
-  }
+  if (!o.grid.empty()) r.grid = nonnegative_option("--grid", o.grid);
   return r;
 }
 
@@ -41,22 +34,60 @@ std::string list(const Problem& p, std::span<const ObjectId> objects) {
   return s;
 }
 
-std::string box_text(const Box& b, int dims) {
+Json names(const Problem& p, std::span<const ObjectId> objects) {
+  Json j = Json::array();
+  for (ObjectId o : objects) j.push_back(p.names[o.index()]);
+  return j;
+}
+
+// `lower corner x- [61,74], y- [5,19]; upper corner x+ [65,82], y+ [23,43]`; in
+// 1-D `start x- [61,74]; end x+ [65,82]`.
+std::string region_text(const Region& r, int dims) {
+  std::string lower, upper;
+  for (int a = 0; a < dims; ++a) {
+    lower += fmt::format("{}{} {}", a ? ", " : "", point_key(a, Side::start), text(r.lower[a]));
+    upper += fmt::format("{}{} {}", a ? ", " : "", point_key(a, Side::end), text(r.upper[a]));
+  }
+  if (dims == 1) return "start " + lower + "; end " + upper;
+  return "lower corner " + lower + "; upper corner " + upper;
+}
+
+// The first `At` of `o`: what was observed, as written (a window, not its middle).
+const AtConstraint* observation(const Problem& p, ObjectId o) {
+  for (const Constraint& c : p.constraints) {
+    const auto* a = std::get_if<AtConstraint>(&c.what);
+    if (a && a->object == o) return a;
+  }
+  return nullptr;
+}
+
+// `x [40,46], y [10,29]` for an exact observation; the window of every point
+// otherwise: `x- [38,42], x+ [44,48], y- ...`.
+std::string observed_text(const AtConstraint& at, int dims) {
+  bool exact = true;
+  for (int a = 0; a < dims; ++a) {
+    for (const Range& r : {at.start[a], at.end[a]}) {
+      exact = exact && !r.lo.infinite && !r.hi.infinite && r.lo == r.hi;
+    }
+  }
   std::string s;
   for (int a = 0; a < dims; ++a) {
-    s += std::string(a ? ", " : "") + axis_name(a) + " [" + format_fixed(b.start[a]) + "," +
-         format_fixed(b.end[a]) + "]";
+    s += a ? ", " : "";
+    s += exact ? fmt::format("{} [{},{}]", axis_name(a), text(at.start[a].lo.value),
+                             text(at.end[a].lo.value))
+               : fmt::format("{} {}, {} {}", point_key(a, Side::start), text(at.start[a]),
+                             point_key(a, Side::end), text(at.end[a]));
   }
   return s;
 }
 
-std::string region_text(const Region& r, int dims) {
-  std::string lower, upper;
+Json observed_json(const AtConstraint& at, int dims, bool opens) {
+  Json j = Json::object();
   for (int a = 0; a < dims; ++a) {
-    lower += std::string(a ? ", " : "") + axis_name(a) + "- " + r.lower[a].to_string();
-    upper += std::string(a ? ", " : "") + axis_name(a) + "+ " + r.upper[a].to_string();
+    j[point_key(a, Side::start)] = opens ? open(at.start[a]) : range(at.start[a]);
+    j[point_key(a, Side::end)] = opens ? open(at.end[a]) : range(at.end[a]);
   }
-  return "lower corner " + lower + "; upper corner " + upper;
+  return j;
 }
 
 // An `At` that puts `o` exactly at `b`.
@@ -69,165 +100,190 @@ Constraint at(ObjectId o, const Box& b, int dims) {
   return Constraint{c, std::nullopt};
 }
 
-void write_conflict(std::ostream& out, const Problem& p, const Culprits& c) {
-  out << "These " << c.conflict.size()
-      << " constraints cannot all hold at once (the contradiction is on the "
-      << axis_name(c.conflict_axis) << " axis):\n";
-  for (std::size_t i : c.conflict) {
-    const Constraint& k = p.constraints[i];
-    out << "  line " << (k.source ? k.source->line : 0) << ": " << (k.source ? k.source->text : "")
-        << "\n      " << explain(k, p.names, p.dimensions) << "\n";
-  }
+Conflict conflict_of(const Culprits& c) { return {c.conflict, c.conflict_axis}; }
+
+std::string conflict_story(const Problem& p, const Culprits& c) {
+  std::string out = conflict_text(p, conflict_of(c));
   // In short: which observations clash with which rules.
   std::vector<ObjectId> observed;
-  std::string rules;
+  std::vector<int> rules;
   for (std::size_t i : c.conflict) {
     const Constraint& k = p.constraints[i];
-    const std::string line = std::to_string(k.source ? k.source->line : 0);
     if (const auto* a = std::get_if<AtConstraint>(&k.what)) {
       if (std::find(observed.begin(), observed.end(), a->object) == observed.end()) {
         observed.push_back(a->object);
       }
     } else {
-      rules += (rules.empty() ? "" : ", ") + line;
+      rules.push_back(k.source ? k.source->line : 0);
     }
   }
   if (!observed.empty() && !rules.empty()) {
     const std::size_t n = observed.size();
-    out << "In short: the observation" << (n == 1 ? " of " : "s of ") << list(p, observed)
-        << (n == 1   ? " cannot"
-            : n == 2 ? " cannot both"
-                     : " cannot all")
-        << " hold with the rule"
-        << (rules.find(',') == std::string::npos ? " of line " : "s of lines ") << rules << ".\n";
+    out += fmt::format("In short: the observation{} of {} {} hold with the rule{} {}.\n",
+                       n == 1 ? "" : "s", list(p, observed),
+                       n == 1   ? "cannot"
+                       : n == 2 ? "cannot both"
+                                : "cannot all",
+                       rules.size() == 1 ? " of line" : "s of lines", fmt::join(rules, ", "));
   }
+  return out;
 }
 
-int write_json(std::ostream& out, const Problem& p, const Recovery& r) {
-  const Culprits& c = r.search;
-  JsonWriter j;
-  j.begin_object().key("consistent").boolean(c.outcome == Culprits::Outcome::consistent);
-  j.key("culprits").begin_array();
-  for (ObjectId o : c.culprits()) j.string(p.names[o.index()]);
-  j.end_array();
-  if (c.outcome != Culprits::Outcome::consistent) {
-    j.key("candidates").begin_array();
-    for (const Candidate& k : c.candidates) {
-      j.begin_object().key("remove").begin_array();
-      for (ObjectId o : k.remove) j.string(p.names[o.index()]);
-      j.end_array().key("rigidity").number(k.rigidity).end_object();
-    }
-    j.end_array();
+// What the recovery puts where: the culprits (Recovery::moves), then the objects
+// the repaired network still leaves loose, placed by the same centred solution;
+// and whether the scene with all of them placed exactly is consistent.
+struct Placed {
+  std::vector<ObjectId> loose;
+  bool consistent = true;
+};
+
+Placed place(const Problem& p, const Recovery& r) {
+  Placed out;
+  Network placed = r.repaired;
+  for (const Move& m : r.moves) {
+    out.consistent = out.consistent && placed.add(at(m.object, m.to, p.dimensions));
   }
-  if (c.outcome == Culprits::Outcome::recovered) {
-    j.key("placement").begin_object();
-    for (const Move& m : r.moves) {
-      j.key(p.names[m.object.index()]).begin_object();
-      for (int s = 0; s < 2; ++s) {
-        for (int a = 0; a < p.dimensions; ++a) {
-          j.key(std::string(1, axis_name(a)) + (s ? "+" : "-"));
-          j.number(s ? m.to.end[a] : m.to.start[a]);
-        }
-      }
-      j.end_object();
-    }
-    j.end_object();
+  for (std::size_t i = 0; i < p.names.size() && out.consistent; ++i) {
+    if (!placed.is_exact(p.id(i))) out.loose.push_back(p.id(i));
   }
-  if (c.outcome == Culprits::Outcome::impossible) {
-    j.key("conflict").begin_array();
-    for (std::size_t i : c.conflict) {
-      const Constraint& k = p.constraints[i];
-      j.begin_object().key("line").integer(k.source ? k.source->line : 0);
-      j.key("text").string(k.source ? k.source->text : "").end_object();
-    }
-    j.end_array();
+  for (ObjectId l : out.loose) {
+    out.consistent = out.consistent && placed.add(at(l, r.solution.boxes[l.index()], p.dimensions));
   }
-  out << j.end_object().str() << "\n";
-  return c.outcome == Culprits::Outcome::impossible ? 1 : 0;
+  return out;
 }
 
-}  // namespace
-
-int recover(const Options& o, std::ostream& out) {
-  const RecoverOptions options = recover_options(o);
-  const Problem p = read_problem_file(o.file);
-  const Recovery r = recommend_recovery(p, options);
-  if (o.json) return write_json(out, p, r);
-
-  const Culprits& c = r.search;
-  if (c.outcome == Culprits::Outcome::consistent) {
-    out << o.file << ": consistent as observed; nothing needs to move.\n";
-    return 0;
-  }
-  out << o.file << ": inconsistent.\n";
-  if (c.outcome == Culprits::Outcome::impossible) {
-    out << "No recovery exists: even without the observations of the movable objects"
-        << (c.movable.empty() ? " (there are none)" : " (" + list(p, c.movable) + ")")
-        << ", the rest conflicts.\n";
-    write_conflict(out, p, c);
-    return 1;
-  }
-  write_conflict(out, p, c);
-
-  const std::span<const ObjectId> culprits = c.culprits();
-  const std::size_t k = culprits.size();
+std::vector<ObjectId> fixed_objects(const Problem& p) {
   std::vector<ObjectId> fixed;
   for (std::size_t i = 0; i < p.names.size(); ++i) {
     if (p.fixed[i]) fixed.push_back(p.id(i));
   }
-  out << "\nObserved objects that may be moved: " << list(p, c.movable);
-  if (!fixed.empty())
-    out << " (" << list(p, fixed) << (fixed.size() == 1 ? " is" : " are") << " fixed)";
-  out << ".\n";
-  std::ostringstream how;
-  how << to_string(options.rigidity) << " rigidity";
+  return fixed;
+}
+
+std::string json_answer(const Problem& p, const Recovery& r) {
+  const Culprits& c = r.search;
+  const int dims = p.dimensions;
+  Json j = {{"consistent", c.outcome == Culprits::Outcome::consistent},
+            {"dimensions", dims},
+            {"culprits", names(p, c.culprits())}};
+  if (c.outcome != Culprits::Outcome::consistent) {
+    Json candidates = Json::array();
+    for (const Candidate& k : c.candidates) {
+      candidates.push_back({{"remove", names(p, k.remove)}, {"rigidity", k.rigidity}});
+    }
+    j["candidates"] = std::move(candidates);
+  }
+  if (c.outcome == Culprits::Outcome::recovered) {
+    Json placement = Json::object();
+    for (const Move& m : r.moves) placement[p.names[m.object.index()]] = box(m.to, dims);
+    j["placement"] = std::move(placement);
+  }
+  if (c.outcome == Culprits::Outcome::consistent) return dump(j) + "\n";
+  add_conflict(j, p, conflict_of(c));
+  j["movable"] = names(p, c.movable);
+  j["fixed"] = names(p, fixed_objects(p));
+  if (c.outcome == Culprits::Outcome::recovered) {
+    j["chosen"] = c.chosen;
+    Json moves = Json::array();
+    for (const Move& m : r.moves) {
+      Json move = {{"object", p.names[m.object.index()]}};
+      if (const AtConstraint* seen = observation(p, m.object)) {
+        move["observed"] = observed_json(*seen, dims, false);
+        move["observed_open"] = observed_json(*seen, dims, true);
+      }
+      move["to"] = box(m.to, dims);
+      move["region"] = region(m.region, dims);
+      move["region_open"] = region_open(m.region, dims);
+      moves.push_back(std::move(move));
+    }
+    j["moves"] = std::move(moves);
+    const Placed placed = place(p, r);
+    Json loose = Json::object();
+    for (ObjectId l : placed.loose)
+      loose[p.names[l.index()]] = box(r.solution.boxes[l.index()], dims);
+    j["loose"] = std::move(loose);
+    j["notes"] = r.solution.notes;
+    j["note_codes"] = note_codes(r.solution.notes);
+    j["placed_consistent"] = placed.consistent;
+  }
+  return dump(j) + "\n";
+}
+
+std::string text_answer(const std::string& file, const Problem& p, const Recovery& r,
+                        const RecoverOptions& options) {
+  const Culprits& c = r.search;
+  if (c.outcome == Culprits::Outcome::consistent) {
+    return file + ": consistent as observed; nothing needs to move.\n";
+  }
+  std::string out = file + ": inconsistent.\n";
+  if (c.outcome == Culprits::Outcome::impossible) {
+    out += fmt::format(
+        "No recovery exists: even without the observations of the movable objects{}, the rest "
+        "conflicts.\n",
+        c.movable.empty() ? " (there are none)" : " (" + list(p, c.movable) + ")");
+    return out + conflict_story(p, c);
+  }
+  out += conflict_story(p, c);
+
+  const std::span<const ObjectId> culprits = c.culprits();
+  const std::size_t k = culprits.size();
+  const std::vector<ObjectId> fixed = fixed_objects(p);
+  out += "\nObserved objects that may be moved: " + list(p, c.movable);
+  if (!fixed.empty()) {
+    out += fmt::format(" ({} {} fixed)", list(p, fixed), fixed.size() == 1 ? "is" : "are");
+  }
+  out += ".\n";
+  std::string how = fmt::format("{} rigidity", to_string(options.rigidity));
   if (options.grid > 0)
-    how << ", strict x < y read as x + " << format_fixed(options.grid) << " <= y";
-  out << "Culprit sets of the least size, " << k << ", that restore consistency, each with the\n"
-      << "rigidity of the network without it (the least rigid is chosen; " << how.str() << "):\n";
+    how += fmt::format(", strict x < y read as x + {} <= y", text(options.grid));
+  out += fmt::format(
+      "Culprit sets of the least size, {}, that restore consistency, each with the\n"
+      "rigidity of the network without it (the least rigid is chosen; {}):\n",
+      k, how);
   std::size_t width = 0;
   for (const Candidate& cand : c.candidates) width = std::max(width, list(p, cand.remove).size());
   for (std::size_t i = 0; i < c.candidates.size(); ++i) {
     const Candidate& cand = c.candidates[i];
-    out << "  remove " << std::left << std::setw(static_cast<int>(width)) << list(p, cand.remove)
-        << "  rigidity " << std::fixed << std::setprecision(6) << cand.rigidity
-        << (i == c.chosen ? "   <- chosen" : "") << "\n";
+    out += fmt::format("  remove {:<{}}  rigidity {:.6f}{}\n", list(p, cand.remove), width,
+                       cand.rigidity, i == c.chosen ? "   <- chosen" : "");
   }
-  out << "\nRecovery: move " << list(p, culprits) << ".\n";
+  out += fmt::format("\nRecovery: move {}.\n", list(p, culprits));
   std::size_t nw = 0;
   for (const auto& n : p.names) nw = std::max(nw, n.size());
   const std::string pad(nw + 2, ' ');
   for (const Move& m : r.moves) {
-    out << "  " << std::left << std::setw(static_cast<int>(nw)) << p.names[m.object.index()]
-        << "  observed at " << box_text(m.from, p.dimensions) << "\n"
-        << "  " << pad << "put it at   " << box_text(m.to, p.dimensions) << "\n"
-        << "  " << pad << "admissible: " << region_text(m.region, p.dimensions) << "\n";
+    const AtConstraint* seen = observation(p, m.object);
+    out += fmt::format("  {:<{}}  observed at {}\n", p.names[m.object.index()], nw,
+                       seen ? observed_text(*seen, p.dimensions) : box_text(m.from, p.dimensions));
+    out += fmt::format("  {}put it at   {}\n", pad, box_text(m.to, p.dimensions));
+    out += fmt::format("  {}admissible: {}\n", pad, region_text(m.region, p.dimensions));
   }
-
-  // The objects still not placed once the culprits are: those the repaired
-  // network leaves loose. The same centred solution places them.
-  Network placed = r.repaired;
-  bool ok = true;
-  for (const Move& m : r.moves) ok = ok && placed.add(at(m.object, m.to, p.dimensions));
-  std::vector<ObjectId> loose;
-  for (std::size_t i = 0; i < p.names.size() && ok; ++i) {
-    if (!placed.is_exact(p.id(i))) loose.push_back(p.id(i));
-  }
-  if (!loose.empty()) {
-    out << "Then place the objects that are still loose (the same centred solution):\n";
-    for (ObjectId l : loose) {
-      out << "  " << std::left << std::setw(static_cast<int>(nw)) << p.names[l.index()] << "  at "
-          << box_text(r.solution.boxes[l.index()], p.dimensions) << "\n";
-      ok = ok && placed.add(at(l, r.solution.boxes[l.index()], p.dimensions));
+  const Placed placed = place(p, r);
+  if (!placed.loose.empty()) {
+    out += "Then place the objects that are still loose (the same centred solution):\n";
+    for (ObjectId l : placed.loose) {
+      out += fmt::format("  {:<{}}  at {}\n", p.names[l.index()], nw,
+                         box_text(r.solution.boxes[l.index()], p.dimensions));
     }
   }
-  for (const std::string& note : r.solution.notes) out << "Note: " << note << "\n";
+  for (const std::string& note : r.solution.notes) out += "Note: " + note + "\n";
   std::vector<ObjectId> all(culprits.begin(), culprits.end());
-  all.insert(all.end(), loose.begin(), loose.end());
-  out << "Check: without the observation" << (k == 1 ? "" : "s") << " of " << list(p, culprits)
-      << ", and with " << list(p, all) << " placed there, the scene is "
-      << (ok ? "consistent.\n" : "NOT consistent (the placement sits on an open bound).\n");
-  return 0;
+  all.insert(all.end(), placed.loose.begin(), placed.loose.end());
+  out += fmt::format(
+      "Check: without the observation{} of {}, and with {} placed there, the scene is {}\n",
+      k == 1 ? "" : "s", list(p, culprits), list(p, all),
+      placed.consistent ? "consistent." : "NOT consistent (the placement sits on an open bound).");
+  return out;
+}
+
+}  // namespace
+
+int recover(const RecoverCommand& o, std::string& out) {
+  const RecoverOptions options = recover_options(o.search);
+  const Problem p = read_problem_file(o.in.file);
+  const Recovery r = recommend_recovery(p, options);
+  out = o.in.json ? json_answer(p, r) : text_answer(o.in.file, p, r, options);
+  return r.search.outcome == Culprits::Outcome::impossible ? 1 : 0;
 }
 
 }  // namespace ara

@@ -1,19 +1,18 @@
 // SPDX-License-Identifier: MIT
-// `ara render FILE -o OUT.svg [--solve|--recover] [--png]`.
+// `ara render FILE -o OUT.svg|- [--solve|--recover] [--png]`.
 #include "araplus/render.h"
 
+#include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
-#include <cstdio>
-#include <fstream>
 #include <optional>
-#include <ostream>
 
 #include "araplus/reader.h"
 #include "araplus/recover.h"
 #include "araplus/solve.h"
 #include "commands.h"
+#include "output.h"
 #include "report.h"
 
 extern char** environ;
@@ -22,18 +21,6 @@ namespace ara {
 namespace {
 
 using namespace araplus;
-
-std::string format_rigidity(double r) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6f", r);
-  return buf;
-}
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out.flush()) throw Error("cannot write " + path);
-}
 
 // rsvg-convert (Debian's librsvg2-bin) turns the SVG into a PNG beside it.
 std::string write_png(const std::string& svg_path) {
@@ -48,16 +35,19 @@ std::string write_png(const std::string& svg_path) {
   }
   int status = 0;
   waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw Error("rsvg-convert failed on " + svg_path);
+  }
   return png;
 }
 
 }  // namespace
 
-int render(const Options& o, std::ostream& out) {
+int render(const RenderOptions& o, std::string& out) {
   if (o.output.empty()) throw Error("render needs -o OUT.svg");
   if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
+  const bool to_stdout = o.output == "-";
+  if (to_stdout && o.png) throw Error("render --png needs -o OUT.svg, a file, not -");
   const Problem p = read_problem_file(o.file);
   Drawing d;
   d.problem = &p;
@@ -75,7 +65,7 @@ int render(const Options& o, std::ostream& out) {
       d.title += o.recover ? ", nothing to recover; centred placement" : ", centred placement";
     }
   } else if (o.recover) {
-    recovery = recommend_recovery(p, recover_options(o));
+    recovery = recommend_recovery(p, recover_options(o.search));
     const Culprits& c = recovery->search;
     if (c.outcome == Culprits::Outcome::recovered) {
       d.network = &recovery->repaired;
@@ -85,11 +75,11 @@ int render(const Options& o, std::ostream& out) {
       for (const Candidate& k : c.candidates) {
         std::string set;
         for (ObjectId id : k.remove) set += (set.empty() ? "" : "+") + p.names[id.index()];
-        rigidities += (rigidities.empty() ? "" : ", ") + set + " " + format_rigidity(k.rigidity);
+        rigidities += fmt::format("{}{} {:.6f}", rigidities.empty() ? "" : ", ", set, k.rigidity);
       }
       d.title = o.file + ": inconsistent; recovered by moving " + names;
-      d.legend.push_back("Culprits: " + names + " (least rigidity " +
-                         format_rigidity(c.candidates[c.chosen].rigidity) + ")");
+      d.legend.push_back(fmt::format("Culprits: {} (least rigidity {:.6f})", names,
+                                     c.candidates[c.chosen].rigidity));
       d.legend.push_back("Candidate sets and the rigidity of the network without them: " +
                          rigidities);
       for (const Move& m : recovery->moves) d.moves.push_back({m.object, m.from, m.to});
@@ -101,11 +91,15 @@ int render(const Options& o, std::ostream& out) {
   } else {
     status = 1;
     d.title = o.file + ": inconsistent";
-    d.conflict = conflict_indices(p, r);
+    d.conflict = conflict_of(p, r).constraints;
+  }
+  if (to_stdout) {
+    out = render_svg(d);
+    return status;
   }
   write_file(o.output, render_svg(d));
-  out << "wrote " << o.output << "\n";
-  if (o.png) out << "wrote " << write_png(o.output) << "\n";
+  out = "wrote " + o.output + "\n";
+  if (o.png) out += "wrote " + write_png(o.output) + "\n";
   return status;
 }
 

@@ -1,34 +1,52 @@
 // SPDX-License-Identifier: MIT
-// Helpers shared by the `ara` commands: reading a problem into a network, and
-// reporting an inconsistency as source lines (text or JSON) the same way everywhere.
+// What every `ara` command says the same way: an inconsistency as source lines
+// with their words (text or JSON), the notes of a placement as codes, plurals.
 #pragma once
 
-#include <iosfwd>
+#include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "araplus/network.h"
 #include "araplus/problem.h"
-#include "json.h"
+#include "values.h"
 
 namespace ara {
 
-/// `-` and `+`, the sides of an interval as the format names them.
-inline constexpr const char* kSide[2] = {"-", "+"};
+/// A set of input constraints that cannot hold together, and the axis of the
+/// contradiction.
+struct Conflict {
+  std::vector<std::size_t> constraints;  // indices into Problem::constraints, in input order
+  int axis = -1;
+};
 
-/// The indices in `p.constraints` of the constraints named by a rejected
-/// AddResult (from `Network::add_all(p.constraints)`), in input order.
-std::vector<std::size_t> conflict_indices(const araplus::Problem& p, const araplus::AddResult& r);
+/// The conflict named by a rejected AddResult (from `Network::add_all(p.constraints)`).
+Conflict conflict_of(const araplus::Problem& p, const araplus::AddResult& r);
 
-/// The constraints of the problem named by a rejected AddResult (from
-/// `Network::add_all(p.constraints)`), in input order.
-std::vector<const araplus::Constraint*> conflicting(const araplus::Problem& p,
-                                                    const araplus::AddResult& r);
+/// `"N thing"` or `"1 thing"` (`things` is the plural: "objects").
+std::string count(std::size_t n, std::string_view thing, std::string_view things);
 
-/// `"conflict": [{"line": 7, "text": "..."}, ...]` into an open object.
-void write_conflict_json(JsonWriter& j, const std::vector<const araplus::Constraint*>& cs);
+/// The name of the axis (`"x"`), for text and JSON.
+std::string axis_text(int axis);
 
-/// "These N constraints cannot all hold at once ...", one line and explanation each.
-void write_conflict_text(std::ostream& out, const araplus::Problem& p, const araplus::AddResult& r);
+/// Adds `"conflict": [{"line", "column", "text", "words"}, ...]` and
+/// `"conflict_axis": "x"` to an object.
+void add_conflict(Json& j, const araplus::Problem& p, const Conflict& c);
+
+/// "These N constraints cannot all hold at once (...x axis):", then each line and
+/// its words; "This constraint cannot hold (...)" for one.
+std::string conflict_text(const araplus::Problem& p, const Conflict& c);
+
+/// What `check`, `solve` and `describe` answer for an inconsistent problem:
+/// `{"consistent": false, "dimensions", "conflict", "conflict_axis"}` as JSON,
+/// or "FILE: inconsistent." and the conflict as text.
+std::string inconsistent(const std::string& file, bool json, const araplus::Problem& p,
+                         const Conflict& c);
+
+/// The notes of a placement as codes with parameters, each with its prose:
+/// `{"code": "unattainable", "point": "Cup.y-", ..., "text": "..."}` (the codes and
+/// their parameters are in docs/ara-format.md; `other` carries the text only).
+Json note_codes(const std::vector<std::string>& notes);
 
 }  // namespace ara
