@@ -57,3 +57,12 @@ add_test(NAME cli-recover
 
 add_test(NAME cli-render
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.py --ara $<TARGET_FILE:ara>)
+
+# The command line's contract as a whole: JSON Schema (docs/ara-result.schema.json)
+# on every example and on random scenes of bench/write-scene, text against JSON,
+# options per command, checked writes, plurals and 1-D words.
+if(ARAPLUS_BENCH)
+  add_test(NAME cli-contract
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.py --ara $<TARGET_FILE:ara>
+      --write-scene $<TARGET_FILE:write-scene>)
+endif()

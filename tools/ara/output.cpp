@@ -42,6 +42,18 @@ void write_file(const std::string& path, std::string_view text) {
   const auto fail = [&](int error) {
     return araplus::Error(fmt::format("cannot write {}: {}", path, std::strerror(error)));
   };
+  // A device or a pipe (/dev/stdout, a FIFO) is written in place: renaming a
+  // file over it would replace it.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC);
+    if (fd < 0) throw fail(errno);
+    const bool ok = write_all(fd, text);
+    const int error = errno;
+    if (::close(fd) != 0 && ok) throw fail(errno);
+    if (!ok) throw fail(error);
+    return;
+  }
   std::string pattern = path + ".XXXXXX";
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');

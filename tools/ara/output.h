@@ -23,7 +23,8 @@ void write_stdout(std::string_view text);
 
 /// Writes `text` to the file `path` through a temporary file in the same
 /// directory, renamed over `path` once complete: `path` is either untouched or
-/// holds all of `text`. Throws Error("cannot write PATH: REASON").
+/// holds all of `text`. An existing `path` that is not a regular file (a device,
+/// a pipe) is written in place. Throws Error("cannot write PATH: REASON").
 void write_file(const std::string& path, std::string_view text);
 
 }  // namespace ara
