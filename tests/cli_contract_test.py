@@ -224,6 +224,21 @@ class Uniform(Case):
                          f"[{decimal(framed[0]['frame'][0])},{decimal(framed[0]['frame'][1])}]: B.x-, B.x+")
 
 
+    def test_note_codes_off_grid_and_large_scenes(self):
+        path = self.write("g.ara", "dimensions 1\nA At[0,0][1,1]\nA <b(0,0.000001)> B\nB Size[1,1]\n")
+        _, j = self.answer("solve", ["solve", "--json", path])
+        self.assertIs(j["exact"], False)
+        [note] = j["note_codes"]
+        self.assertEqual((note["code"], note["axis"], note["tied"]), ("off_grid", "x", "line 3: A <b(0,0.000001)> B"))
+        self.assertEqual(note["text"], j["notes"][0])
+        # A note that names 6000 points is read back whole.
+        many = self.write("m.ara", "dimensions 1\n" + "".join(f"O{i} Size[1,2]\n" for i in range(3000)))
+        _, j = self.answer("solve", ["solve", "--json", "--method", "lower", many])
+        [framed] = [n for n in j["note_codes"] if n["code"] == "framed"]
+        self.assertEqual(len(framed["points"]), 6000)
+        self.assertEqual(framed["points"][:3], ["O0.x-", "O0.x+", "O1.x-"])
+
+
 class TextAndJson(Case):
     """The text and the JSON say the same, on examples and random scenes."""
 

@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <regex>
 
 #include "araplus/explain.h"
 
@@ -91,32 +90,50 @@ Json names_of(const std::string& list) {
 }  // namespace
 
 // The library states its notes as sentences (araplus::solve); their forms are
-// read back here, in one place, so a program gets the parameters.
+// read back here, in one place, so a program gets the parameters. Plain string
+// search, not std::regex: a note may name every point of a large scene.
 Json note_codes(const std::vector<std::string>& notes) {
-  static const std::regex framed(
-      R"(^([xyz]) axis: unbounded points framed to \[([^,]+),([^\]]+)\]: (.*)$)");
-  static const std::regex unattainable(
-      R"(^(\S+\.[xyz][-+]) = (\S+) is the (infimum|supremum) of (\S+), not attainable$)");
-  static const std::regex off_grid(R"(^([xyz]) axis: no placement on the 1e-6 grid.*: (.*)$)");
   Json out = Json::array();
   for (const std::string& n : notes) {
-    std::smatch m;
-    Json j;
-    if (std::regex_match(n, m, framed)) {
-      j = {{"code", "framed"},
-           {"axis", m[1].str()},
-           {"frame", Json::array({decimal(m[2]), decimal(m[3])})},
-           {"points", names_of(m[4])}};
-    } else if (std::regex_match(n, m, unattainable)) {
-      j = {{"code", "unattainable"},
-           {"point", m[1].str()},
-           {"value", decimal(m[2])},
-           {"bound", m[3].str()},
-           {"range", m[4].str()}};
-    } else if (std::regex_match(n, m, off_grid)) {
-      j = {{"code", "off_grid"}, {"axis", m[1].str()}, {"tied", m[2].str()}};
-    } else {
-      j = {{"code", "other"}};
+    const std::string_view v = n;
+    const bool on_axis = v.size() > 2 && (v[0] == 'x' || v[0] == 'y' || v[0] == 'z');
+    const std::string axis = on_axis ? std::string(1, v[0]) : "";
+    Json j = {{"code", "other"}};
+    constexpr std::string_view kFramed = " axis: unbounded points framed to [";
+    constexpr std::string_view kOffGrid = " axis: no placement on the 1e-6 grid";
+    constexpr std::string_view kTies = "meeting with equality: ";
+    constexpr std::string_view kUnattainable = ", not attainable";
+    if (on_axis && v.substr(1).starts_with(kFramed)) {
+      const std::size_t open = 1 + kFramed.size();
+      const std::size_t close = v.find("]: ", open);
+      const std::size_t comma = v.find(',', open);
+      if (close != std::string_view::npos && comma < close) {
+        j = {{"code", "framed"},
+             {"axis", axis},
+             {"frame", Json::array({decimal(n.substr(open, comma - open)),
+                                    decimal(n.substr(comma + 1, close - comma - 1))})},
+             {"points", names_of(n.substr(close + 3))}};
+      }
+    } else if (on_axis && v.substr(1).starts_with(kOffGrid)) {
+      const std::size_t ties = v.find(kTies);
+      j = {{"code", "off_grid"},
+           {"axis", axis},
+           {"tied", ties == std::string_view::npos ? "" : n.substr(ties + kTies.size())}};
+    } else if (v.ends_with(kUnattainable)) {
+      const std::size_t eq = v.find(" = ");
+      const std::size_t is = v.find(" is the ", eq == std::string_view::npos ? 0 : eq);
+      for (std::string_view bound : {"infimum", "supremum"}) {
+        const std::string of = fmt::format(" is the {} of ", bound);
+        if (eq == std::string_view::npos || is == std::string_view::npos || v.find(of, is) != is) {
+          continue;
+        }
+        const std::size_t range = is + of.size();
+        j = {{"code", "unattainable"},
+             {"point", n.substr(0, eq)},
+             {"value", decimal(n.substr(eq + 3, is - eq - 3))},
+             {"bound", bound},
+             {"range", n.substr(range, v.size() - kUnattainable.size() - range)}};
+      }
     }
     j["text"] = n;
     out.push_back(std::move(j));
