@@ -65,16 +65,12 @@ const AtConstraint* observation(const Problem& p, ObjectId o) {
 // otherwise: `x- [38,42], x+ [44,48], y- ...`.
 std::string observed_text(const AtConstraint& at, int dims) {
   bool exact = true;
-  for (int a = 0; a < dims; ++a) {
-    for (const Range& r : {at.start[a], at.end[a]}) {
-      exact = exact && !r.lo.infinite && !r.hi.infinite && r.lo == r.hi;
-    }
-  }
+  for (int a = 0; a < dims; ++a) exact = exact && only_value(at.start[a]) && only_value(at.end[a]);
   std::string s;
   for (int a = 0; a < dims; ++a) {
     s += a ? ", " : "";
-    s += exact ? fmt::format("{} [{},{}]", axis_name(a), text(at.start[a].lo.value),
-                             text(at.end[a].lo.value))
+    s += exact ? fmt::format("{} [{},{}]", axis_name(a), *only_value(at.start[a]),
+                             *only_value(at.end[a]))
                : fmt::format("{} {}, {} {}", point_key(a, Side::start), text(at.start[a]),
                              point_key(a, Side::end), text(at.end[a]));
   }
@@ -94,8 +90,8 @@ Json observed_json(const AtConstraint& at, int dims, bool opens) {
 Constraint at(ObjectId o, const Box& b, int dims) {
   AtConstraint c{o, {}, {}};
   for (int a = 0; a < dims; ++a) {
-    c.start[a] = Range::point(b.start[a]);
-    c.end[a] = Range::point(b.end[a]);
+    c.start[a] = exactly(b.start[a]);
+    c.end[a] = exactly(b.end[a]);
   }
   return Constraint{c, std::nullopt};
 }
@@ -234,8 +230,8 @@ std::string text_answer(const std::string& file, const Problem& p, const Recover
   }
   out += ".\n";
   std::string how = fmt::format("{} rigidity", to_string(options.rigidity));
-  if (options.grid > 0)
-    how += fmt::format(", strict x < y read as x + {} <= y", text(options.grid));
+  if (const auto g = grid_text(options.grid))
+    how += fmt::format(", strict x < y read as x + {} <= y", *g);
   out += fmt::format(
       "Culprit sets of the least size, {}, that restore consistency, each with the\n"
       "rigidity of the network without it (the least rigid is chosen; {}):\n",

@@ -72,6 +72,18 @@ Json range(const Range& r) {
 
 Json open(const Range& r) { return Json::array({r.lo.open, r.hi.open}); }
 
+std::optional<std::string> only_value(const Range& r) {
+  if (r.lo.infinite || r.hi.infinite || !(r.lo == r.hi)) return std::nullopt;
+  return text(r.lo.value);
+}
+
+Range exactly(Fixed f) { return Range::point(f); }
+
+std::optional<std::string> grid_text(Fixed grid) {
+  if (grid > 0) return text(grid);
+  return std::nullopt;
+}
+
 Fixed nonnegative_option(std::string_view option, const std::string& value) {
   std::string why;
   const auto f = parse_fixed(value, &why);

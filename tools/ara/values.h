@@ -4,6 +4,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -29,6 +30,13 @@ Json number(araplus::Fixed f);
 Json range(const araplus::Range& r);
 /// `[lo_open, hi_open]`: whether each end of `r` is excluded (an infinite end is open).
 Json open(const araplus::Range& r);
+
+/// The value of a range that holds one number only (`[3,3]`), as text; nothing otherwise.
+std::optional<std::string> only_value(const araplus::Range& r);
+/// The range that holds `f` only.
+araplus::Range exactly(araplus::Fixed f);
+/// `G` for a positive grid, nothing for the exact reading (0).
+std::optional<std::string> grid_text(araplus::Fixed grid);
 
 /// A decimal option value (`--grid 0.5`): throws Error "invalid OPTION VALUE: why"
 /// when it is not a number of the format or is negative.
