@@ -154,6 +154,14 @@ class Schema(Case):
         self.assertEqual(j, {"errors": [{"file": PLACE_CUP, "line": None, "column": None,
                                          "message": "unknown method middle: expected centered, lower or upper"}]})
 
+    def test_usage_errors_with_json(self):
+        for args, why in [(["check", "--json"], "no file given"),
+                          (["check", "--json", EXAMPLE, "--grid", "5"], "unknown option --grid"),
+                          (["solve", EXAMPLE, "--json", "--method"], "option --method needs a value")]:
+            code, j = self.answer("check", args)
+            self.assertEqual((code, j), (2, {"errors": [{"file": None, "line": None, "column": None,
+                                                         "message": why}]}), args)
+
     def test_the_schema_rejects_what_the_contract_does_not_say(self):
         _, j = self.answer("check", ["check", "--json", PLACE_CUP])
         broken = json.loads(json.dumps(j))
@@ -347,7 +355,10 @@ class Options(Case):
         ]:
             with self.subTest(args=args):
                 code, out, err = run(*args)
-                self.assertEqual((code, out), (2, ""))
+                self.assertEqual(code, 2)
+                # Asked for JSON (even of a command without it): the error as JSON.
+                self.assertEqual(out, "" if "--json" not in args else json.dumps(
+                    {"errors": [{"file": None, "line": None, "column": None, "message": why}]}) + "\n")
                 self.assertTrue(err.startswith(f"ara: {why}\n"), err)
                 self.assertIn(f"\nUsage: ara {command} [OPTIONS] FILE\n", err)
                 self.assertFalse(os.path.exists(svg))

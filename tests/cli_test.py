@@ -309,7 +309,9 @@ class Input(Case):
             (["solve", EXAMPLE, "--method"], "option --method needs a value"),
         ]:
             code, out, err = run(*args)
-            self.assertEqual((code, out), (2, ""), args)
+            # With --json, the usage error is also the contract's JSON (issue 13).
+            self.assertEqual((code, out), (2, "" if "--json" not in args else json.dumps(
+                {"errors": [{"file": None, "line": None, "column": None, "message": why}]}) + "\n"), args)
             self.assertTrue(err.startswith(f"ara: {why}\n"), (args, err))
             # The usage of the command that failed, or of ara.
             usage = (f"Usage: ara {args[0]} [OPTIONS] FILE" if args[:1] in (["check"], ["solve"])

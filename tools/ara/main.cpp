@@ -65,9 +65,28 @@ void say(std::FILE* to, const std::string& text) { std::fputs(text.c_str(), to);
 // The help of `app`, a command or the whole program, with its full usage line.
 std::string help(const CLI::App& app) { return app.get_parent() ? app.help("ara") : app.help(); }
 
-// The usage error of `app` (the command that failed, or the whole program).
-int usage_error(const CLI::App& app, const std::string& why) {
+// An error as the contract's JSON: `{"errors": [{"file", "line", "column", "message"}]}`
+// (a usage error has no file: null).
+void errors_json(const std::vector<araplus::Diagnostic>& ds, bool has_file = true) {
+  ara::Json list = ara::Json::array();
+  for (const auto& d : ds) {
+    list.push_back({{"file", has_file ? ara::Json(d.file) : ara::Json(nullptr)},
+                    {"line", d.line > 0 ? ara::Json(d.line) : ara::Json(nullptr)},
+                    {"column", d.column > 0 ? ara::Json(d.column) : ara::Json(nullptr)},
+                    {"message", d.message}});
+  }
+  try {
+    ara::write_stdout(ara::dump({{"errors", std::move(list)}}) + "\n");
+  } catch (const ara::WriteError&) {
+    // The message is on standard error already.
+  }
+}
+
+// The usage error of `app` (the command that failed, or the whole program);
+// with --json on the command line, also as the contract's JSON.
+int usage_error(const CLI::App& app, const std::string& why, bool json) {
   say(stderr, fmt::format("ara: {}\n{}", why, help(app)));
+  if (json) errors_json({araplus::Diagnostic{"", 0, 0, why}}, false);
   return 2;
 }
 
@@ -88,22 +107,6 @@ std::string why(const CLI::App& app, const CLI::ParseError& e) {
     return "option " + what.substr(0, what.find(':')) + " needs a value";
   }
   return e.what();
-}
-
-// An error as the contract's JSON: `{"errors": [{"file", "line", "column", "message"}]}`.
-void errors_json(const std::vector<araplus::Diagnostic>& ds) {
-  ara::Json list = ara::Json::array();
-  for (const auto& d : ds) {
-    list.push_back({{"file", d.file},
-                    {"line", d.line > 0 ? ara::Json(d.line) : ara::Json(nullptr)},
-                    {"column", d.column > 0 ? ara::Json(d.column) : ara::Json(nullptr)},
-                    {"message", d.message}});
-  }
-  try {
-    ara::write_stdout(ara::dump({{"errors", std::move(list)}}) + "\n");
-  } catch (const ara::WriteError&) {
-    // The message is on standard error already.
-  }
 }
 
 }  // namespace
@@ -158,13 +161,15 @@ int main(int argc, char** argv) {
 
   for (CLI::App* command : app.get_subcommands({})) command->footer(kExitStatus);
 
-  if (argc < 2) return usage_error(app, "no command given");
+  const bool json_asked = std::any_of(
+      argv + 1, argv + argc, [](const char* a) { return std::string_view(a) == "--json"; });
+  if (argc < 2) return usage_error(app, "no command given", false);
   const std::string first = argv[1];
   const auto commands = app.get_subcommands({});
   const bool known = std::any_of(commands.begin(), commands.end(),
                                  [&](const CLI::App* c) { return c->get_name() == first; });
   if (!first.starts_with("-") && !known) {
-    return usage_error(app, "unknown command " + first);
+    return usage_error(app, "unknown command " + first, json_asked);
   }
   try {
     app.parse(argc, argv);
@@ -178,7 +183,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const auto chosen = app.get_subcommands();
     const CLI::App& failed = chosen.empty() ? app : *chosen.front();
-    return usage_error(failed, why(failed, e));
+    return usage_error(failed, why(failed, e), json_asked);
   }
 
   std::string out;
