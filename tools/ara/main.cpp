@@ -109,14 +109,16 @@ std::string why(const CLI::App& app, const CLI::ParseError& e) {
   return e.what();
 }
 
-}  // namespace
+// The commands as CLI11 subcommands, each with only its own options, parsed into `q`.
+struct Commands {
+  CLI::App* check;
+  CLI::App* solve;
+  CLI::App* describe;
+  CLI::App* recover;
+  CLI::App* render;
+};
 
-int main(int argc, char** argv) {
-  // A closed pipe is a failed write (EPIPE), reported like any other.
-  std::signal(SIGPIPE, SIG_IGN);
-
-  Request q;
-  CLI::App app("ara: spatial reasoning with ARA+ (docs/ara-format.md)", "ara");
+Commands define(CLI::App& app, Request& q) {
   app.formatter(std::make_shared<Formatter>());
   app.footer(std::string(kSynopsis) + kExitStatus);
   app.require_subcommand(1);
@@ -160,13 +162,48 @@ int main(int argc, char** argv) {
   render->add_flag("--png", q.render.png, "also write OUT.png (rsvg-convert)");
 
   for (CLI::App* command : app.get_subcommands({})) command->footer(kExitStatus);
+  return {check, solve, describe, recover, render};
+}
+
+// Runs the parsed command; its answer in `out`, its status returned. `in` gets
+// the command's input (render: the file, never JSON) for error reports.
+int answer(const Commands& c, const Request& q, std::string& out, ara::Input& in) {
+  if (c.check->parsed()) {
+    in = q.check;
+    return ara::check(q.check, out);
+  }
+  if (c.solve->parsed()) {
+    in = q.solve.in;
+    return ara::solve(q.solve, out);
+  }
+  if (c.describe->parsed()) {
+    in = q.describe;
+    return ara::describe(q.describe, out);
+  }
+  if (c.recover->parsed()) {
+    in = q.recover.in;
+    return ara::recover(q.recover, out);
+  }
+  in = ara::Input{q.render.file, false};
+  return ara::render(q.render, out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A closed pipe is a failed write (EPIPE), reported like any other.
+  std::signal(SIGPIPE, SIG_IGN);
+
+  Request q;
+  CLI::App app("ara: spatial reasoning with ARA+ (docs/ara-format.md)", "ara");
+  const Commands commands = define(app, q);
 
   const bool json_asked = std::any_of(
       argv + 1, argv + argc, [](const char* a) { return std::string_view(a) == "--json"; });
   if (argc < 2) return usage_error(app, "no command given", false);
   const std::string first = argv[1];
-  const auto commands = app.get_subcommands({});
-  const bool known = std::any_of(commands.begin(), commands.end(),
+  const auto all = app.get_subcommands({});
+  const bool known = std::any_of(all.begin(), all.end(),
                                  [&](const CLI::App* c) { return c->get_name() == first; });
   if (!first.starts_with("-") && !known) {
     return usage_error(app, "unknown command " + first, json_asked);
@@ -187,26 +224,9 @@ int main(int argc, char** argv) {
   }
 
   std::string out;
-  std::string file;
-  bool json = false;
+  ara::Input in;
   try {
-    int status = 0;
-    if (check->parsed()) {
-      std::tie(file, json) = std::pair(q.check.file, q.check.json);
-      status = ara::check(q.check, out);
-    } else if (solve->parsed()) {
-      std::tie(file, json) = std::pair(q.solve.in.file, q.solve.in.json);
-      status = ara::solve(q.solve, out);
-    } else if (describe->parsed()) {
-      std::tie(file, json) = std::pair(q.describe.file, q.describe.json);
-      status = ara::describe(q.describe, out);
-    } else if (recover->parsed()) {
-      std::tie(file, json) = std::pair(q.recover.in.file, q.recover.in.json);
-      status = ara::recover(q.recover, out);
-    } else {
-      file = q.render.file;
-      status = ara::render(q.render, out);
-    }
+    const int status = answer(commands, q, out, in);
     ara::write_stdout(out);
     return status;
   } catch (const ara::WriteError& e) {
@@ -214,11 +234,11 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const araplus::ParseError& e) {
     for (const auto& d : e.diagnostics()) say(stderr, d.to_string() + "\n");
-    if (json) errors_json(e.diagnostics());
+    if (in.json) errors_json(e.diagnostics());
     return 2;
   } catch (const std::exception& e) {
     say(stderr, fmt::format("ara: {}\n", e.what()));
-    if (json) errors_json({araplus::Diagnostic{file, 0, 0, e.what()}});
+    if (in.json) errors_json({araplus::Diagnostic{in.file, 0, 0, e.what()}});
     return 2;
   }
 }
