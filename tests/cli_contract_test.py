@@ -141,6 +141,16 @@ class Schema(Case):
             self.assertLessEqual({(schema, 0), (schema, 1)}, outcomes)
         self.assertIn(("recover", 0), outcomes)
 
+    def test_large_scenes_on_the_sparse_path(self):
+        text = subprocess.run([WRITE_SCENE, "2100", "5"], capture_output=True, text=True, check=True).stdout
+        path = self.write("large.ara", text)
+        code, j = self.answer("check", ["check", "--json", path])
+        self.assertEqual((code, len(j["objects"])), (0, 2100))
+        # The same scene with a contradiction planted: o0 both before and after o1.
+        bad = self.write("large-bad.ara", text + "o0 <b, *> o1\no1 <b, *> o0\n")
+        code, j = self.answer("check", ["check", "--json", bad])
+        self.assertEqual((code, j["conflict_axis"]), (1, "x"))
+
     def test_errors_of_every_command(self):
         bad = os.path.join(HERE, "data", "malformed.ara")
         missing = os.path.join(self.tmp, "missing.ara")
