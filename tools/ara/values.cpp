@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "araplus/error.h"
 #include "araplus/explain.h"
 
@@ -48,7 +50,8 @@ void write(std::string& out, const Json& j) {
       out.append(j.get_binary().begin(), j.get_binary().end());
       break;
     case Json::value_t::number_float:
-      out += fmt::format("{}", j.get<double>());  // shortest round-trip form
+      // The shortest form that reads back as the same double; JSON has no NaN.
+      out += std::isfinite(j.get<double>()) ? fmt::format("{}", j.get<double>()) : "null";
       break;
     default:
       out += j.dump(-1, ' ', false, Json::error_handler_t::replace);
