@@ -45,9 +45,18 @@ def validator(definition):
 VALIDATORS = {name: validator(name) for name in ("check", "solve", "describe", "recover", "errors")}
 
 
+# The reader's warnings (a name used once, names that differ only in case) are
+# tested in cli_reader_test.py; the scenes here are small on purpose.
+WARNING = re.compile(r"^.*:\d+:\d+: warning: .*\n", re.M)
+
+
+def without_warnings(err):
+    return WARNING.sub("", err)
+
+
 def run(*args, stdin=None):
     p = subprocess.run([ARA, *args], input=stdin, capture_output=True, timeout=120)
-    return p.returncode, p.stdout.decode("utf-8"), p.stderr.decode("utf-8")
+    return p.returncode, p.stdout.decode("utf-8"), without_warnings(p.stderr.decode("utf-8"))
 
 
 def range_text(r, o):
@@ -380,9 +389,12 @@ class Options(Case):
         code, out, err = run("--help")
         self.assertEqual((code, err), (0, ""))
         self.assertIn("Usage: ara [OPTIONS] SUBCOMMAND", out)
-        for command, options in [("check", ["--json"]), ("solve", ["--json", "--method"]),
-                                 ("describe", ["--json"]), ("recover", ["--json", "--rigidity", "--grid"]),
-                                 ("render", ["-o", "--solve", "--recover", "--png", "--rigidity", "--grid"])]:
+        for command, options in [("check", ["--json", "--strict"]),
+                                 ("solve", ["--json", "--method", "--strict"]),
+                                 ("describe", ["--json", "--strict"]),
+                                 ("recover", ["--json", "--rigidity", "--grid", "--strict"]),
+                                 ("render", ["-o", "--solve", "--recover", "--png", "--rigidity", "--grid",
+                                             "--strict"])]:
             code, out, err = run(command, "--help")
             self.assertEqual((code, err), (0, ""), command)
             self.assertIn(f"Usage: ara {command} [OPTIONS] FILE", out)

@@ -167,7 +167,10 @@ class Limits(Case):
         self.assertLess(r.max_kb, 100 * MB, r)
         # At the limit exactly, the input reads.
         r = run(["check", "--json", "-"], repeated(b"\n", FILE_LIMIT - 10, b"A <b, b> B"), timeout=120)
-        self.assertEqual((r.status, r.err), (0, ""), r)
+        line = FILE_LIMIT - 9
+        once = "is used only once (a misspelt name makes a new object)"
+        self.assertEqual((r.status, r.err), (0, f"<stdin>:{line}:1: warning: object 'A' {once}\n"
+                                                f"<stdin>:{line}:10: warning: object 'B' {once}\n"), r)
         self.assertEqual(list(json.loads(r.out)["objects"]), ["A", "B"])
 
     def test_a_line_at_the_limit_reads(self):
@@ -243,6 +246,27 @@ class Names(Case):
         fine = self.check(inconsistent.format("Cup2"))
         self.assertEqual((slip[0], fine[0]), (1, 1))
         self.assertNotIn("error", slip[2])
+
+    def test_the_command_prints_warnings_and_strict_makes_them_errors(self):
+        scene = "Cup1 <b, b> Cup2\nCup2 <b, b> Cup3\nCup1 fixed\ncup3 fixed\nCup2 fixed\n"
+        once = "is used only once (a misspelt name makes a new object)"
+        code, out, err, path = self.check(scene)
+        self.assertEqual(code, 0)
+        self.assertTrue(out.startswith(path + ": consistent"), out)
+        expected = [f"{path}:2:13: warning: object 'Cup3' {once}",
+                    f"{path}:4:1: warning: object 'cup3' differs only in case from 'Cup3' (line 2)"]
+        self.assertEqual(sorted(err.splitlines()), sorted(expected))
+        # --strict: the same words as errors, exit 2, and no answer.
+        code, out, err, _ = self.check(scene, "--strict")
+        self.assertEqual((code, out), (2, ""))
+        self.assertEqual(sorted(err.splitlines()), sorted(e.replace("warning:", "error:") for e in expected))
+        # With --json the errors are also the answer.
+        code, out, err, _ = self.check(scene, "--strict", "--json")
+        self.assertEqual(code, 2)
+        self.assertEqual([e["line"] for e in json.loads(out)["errors"]], [2, 4])
+        # A scene that declares its objects has no such warnings.
+        code, out, err, _ = self.check("objects Cup1, Cup2, Cup3\n" + scene.replace("cup3", "Cup3"), "--strict")
+        self.assertEqual((code, err), (0, ""))
 
 
 def main():

@@ -3,6 +3,7 @@
 """End-to-end tests of `ara recover` against the format contract: JSON, text,
 exit codes. Run by ctest as `cli_recover_test.py --ara PATH/TO/ara`."""
 
+import re
 import json
 import os
 import subprocess
@@ -15,9 +16,18 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TABLE = os.path.join(HERE, "..", "examples", "table-setting.ara")
 
 
+# The reader's warnings (a name used once, names that differ only in case) are
+# tested in cli_reader_test.py; the scenes here are small on purpose.
+WARNING = re.compile(r"^.*:\d+:\d+: warning: .*\n", re.M)
+
+
+def without_warnings(err):
+    return WARNING.sub("", err)
+
+
 def run(*args, stdin=None):
     p = subprocess.run([ARA, "recover", *args], input=stdin, capture_output=True, text=True)
-    return p.returncode, p.stdout, p.stderr
+    return p.returncode, p.stdout, without_warnings(p.stderr)
 
 
 class Scene:

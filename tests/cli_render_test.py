@@ -4,6 +4,7 @@
 checked for what it shows (one labelled shape per object, placements at the
 solver's coordinates after the view transform, the culprit and its move, the
 legend); the PNG is decoded and checked for size and colours at known places."""
+import re
 import argparse
 import json
 import os
@@ -22,9 +23,18 @@ PLACE_CUP = os.path.join(HERE, "..", "examples", "place-cup.ara")
 NS = {"svg": "http://www.w3.org/2000/svg"}
 
 
+# The reader's warnings (a name used once, names that differ only in case) are
+# tested in cli_reader_test.py; the scenes here are small on purpose.
+WARNING = re.compile(r"^.*:\d+:\d+: warning: .*\n", re.M)
+
+
+def without_warnings(err):
+    return WARNING.sub("", err)
+
+
 def ara(*args):
     p = subprocess.run([ARA, *args], capture_output=True, text=True)
-    return p.returncode, p.stdout, p.stderr
+    return p.returncode, p.stdout, without_warnings(p.stderr)
 
 
 def names_of(path):

@@ -3,6 +3,7 @@
 """End-to-end tests of `ara solve` and `ara describe` (docs/cli.md): exit codes,
 JSON shapes, the inconsistent case reported as `ara check` reports it, and the
 describe round trip through `ara check`."""
+import re
 import argparse
 import json
 import os
@@ -32,9 +33,18 @@ knife  <eq, eq> Knife
 KNIFE_AT = "knife  At[40,40][10,10][46,46][29,29]\n"
 
 
+# The reader's warnings (a name used once, names that differ only in case) are
+# tested in cli_reader_test.py; the scenes here are small on purpose.
+WARNING = re.compile(r"^.*:\d+:\d+: warning: .*\n", re.M)
+
+
+def without_warnings(err):
+    return WARNING.sub("", err)
+
+
 def ara(*args, stdin=None):
     p = subprocess.run([ARA, *args], input=stdin, capture_output=True, text=True)
-    return p.returncode, p.stdout, p.stderr
+    return p.returncode, p.stdout, without_warnings(p.stderr)
 
 
 class Files(unittest.TestCase):

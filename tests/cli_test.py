@@ -28,11 +28,20 @@ ARA = "ara"  # set from --ara
 UNKNOWN = "expected one of b, bi, m, mi, o, oi, s, si, d, di, f, fi, eq, a set {...} or *"
 
 
+# The reader's warnings (a name used once, names that differ only in case) are
+# tested in cli_reader_test.py; the scenes here are small on purpose.
+WARNING = re.compile(r"^.*:\d+:\d+: warning: .*\n", re.M)
+
+
+def without_warnings(err):
+    return WARNING.sub("", err)
+
+
 def run(*args, stdin=b""):
     """Runs ara; returns (exit status, stdout, stderr) with the outputs as text."""
     p = subprocess.run([ARA, *args], input=stdin, capture_output=True, timeout=60)
     # Whatever the input, ara writes valid UTF-8.
-    return p.returncode, p.stdout.decode("utf-8"), p.stderr.decode("utf-8")
+    return p.returncode, p.stdout.decode("utf-8"), without_warnings(p.stderr.decode("utf-8"))
 
 
 def source_text(line):
@@ -70,11 +79,14 @@ class Case(unittest.TestCase):
         return path
 
     def example_without(self, *prefixes, source=EXAMPLE):
-        """The example with every line that starts with one of `prefixes` dropped."""
+        """The example with every line that starts with one of `prefixes` dropped;
+        its `objects` statement becomes a blank line, so that objects are declared
+        by first use and the lines keep their numbers."""
         with open(source, encoding="utf-8") as f:
             lines = f.read().splitlines(keepends=True)
         kept = [l for l in lines if not any(l.startswith(p) for p in prefixes)]
         self.assertEqual(len(lines) - len(kept), len(prefixes))
+        kept = ["\n" if l.startswith("objects ") else l for l in kept]
         return self.write("variant.ara", "".join(kept))
 
     def check_json(self, path, status):

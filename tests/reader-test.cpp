@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <iterator>
 #include <random>
@@ -858,11 +859,17 @@ TEST(ReaderNames, WithoutObjectsNamesThatDifferOnlyInCaseAreAWarning) {
   // Declared objects are what the user meant: no warnings.
   EXPECT_TRUE(warnings("objects Cup, cup, B\nCup <b, b> cup\n").empty());
   // The paper's scene names every object at least twice, but observes `fork`
-  // and `knife` as instances of `Fork` and `Knife`: an `objects` statement
-  // would say that this is meant.
+  // and `knife` as instances of `Fork` and `Knife`: its `objects` statement
+  // says that this is meant, and without it the reader warns.
   const std::string scene = std::string(ARAPLUS_SOURCE_DIR) + "/examples/table-setting.ara";
+  EXPECT_TRUE(read_problem_file(scene).warnings.empty());
+  std::ifstream in(scene);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t objects = text.find("\nobjects ");
+  ASSERT_NE(objects, std::string::npos);
+  text.erase(objects + 1, text.find('\n', objects + 1) - objects - 1);  // a blank line now
   std::vector<std::string> got;
-  for (const Diagnostic& d : read_problem_file(scene).warnings) got.push_back(d.to_string());
+  for (const Diagnostic& d : read_problem(text, scene).warnings) got.push_back(d.to_string());
   EXPECT_EQ(
       got, (std::vector<std::string>{
                scene + ":23:1: warning: object 'fork' differs only in case from 'Fork' (line 13)",

@@ -16,7 +16,7 @@ namespace ara {
 using namespace araplus;
 
 int check(const Input& in, std::string& out) {
-  const Problem p = read_problem_file(in.file);
+  const Problem p = read_input(in.file, in.strict);
   // Large scenes take the sparse path (sparse.h): only consistency, conflicts
   // and bounds against the origin are asked, and those need no N^2 matrix.
   std::optional<Network> net;

@@ -16,7 +16,13 @@ namespace ara {
 struct Input {
   std::string file;
   bool json = false;
+  bool strict = false;  // --strict: warnings are errors
 };
+
+/// Reads the problem of `file` (`-`: standard input), printing the reader's
+/// warnings on standard error (`FILE:LINE:COLUMN: warning: ...`); with `strict`
+/// they are errors instead (thrown as ParseError).
+araplus::Problem read_input(const std::string& file, bool strict);
 
 /// `ara check FILE [--json]`: consistency, the admissible range of every point,
 /// or the conflict (tools/ara/check.cpp).
@@ -55,6 +61,7 @@ int recover(const RecoverCommand& o, std::string& out);
 /// With `-o -` the SVG itself is the answer.
 struct RenderOptions {
   std::string file;
+  bool strict = false;
   std::string output;
   bool solve = false;
   bool recover = false;

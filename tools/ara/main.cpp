@@ -41,6 +41,7 @@ struct Request {
 void add_input(CLI::App* command, ara::Input& in) {
   command->add_option("FILE", in.file, "the .ara problem (- for standard input)")->required();
   command->add_flag("--json", in.json, "answer as one line of JSON (docs/ara-format.md)");
+  command->add_flag("--strict", in.strict, "treat the reader's warnings as errors");
 }
 
 void add_search(CLI::App* command, ara::SearchOptions& s) {
@@ -150,6 +151,7 @@ Commands define(CLI::App& app, Request& q) {
   CLI::App* render = app.add_subcommand(
       "render", "a picture: objects, admissible regions, the centred placement or the recovery");
   render->add_option("FILE", q.render.file, "the .ara problem (- for standard input)")->required();
+  render->add_flag("--strict", q.render.strict, "treat the reader's warnings as errors");
   // -o and the choice of --solve or --recover are checked by the command, with
   // the contract's messages.
   render->add_option("-o", q.render.output, "the SVG to write (- for standard output; required)")

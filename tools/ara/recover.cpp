@@ -276,7 +276,7 @@ std::string text_answer(const std::string& file, const Problem& p, const Recover
 
 int recover(const RecoverCommand& o, std::string& out) {
   const RecoverOptions options = recover_options(o.search);
-  const Problem p = read_problem_file(o.in.file);
+  const Problem p = read_input(o.in.file, o.in.strict);
   const Recovery r = recommend_recovery(p, options);
   out = o.in.json ? json_answer(p, r) : text_answer(o.in.file, p, r, options);
   return r.search.outcome == Culprits::Outcome::impossible ? 1 : 0;

@@ -48,7 +48,7 @@ int render(const RenderOptions& o, std::string& out) {
   if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
   const bool to_stdout = o.output == "-";
   if (to_stdout && o.png) throw Error("render --png needs -o OUT.svg, a file, not -");
-  const Problem p = read_problem_file(o.file);
+  const Problem p = read_input(o.file, o.strict);
   Drawing d;
   d.problem = &p;
   int status = 0;

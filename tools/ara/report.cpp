@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "araplus/explain.h"
+#include "araplus/reader.h"
 
 namespace ara {
 
@@ -139,6 +141,15 @@ Json note_codes(const std::vector<std::string>& notes) {
     out.push_back(std::move(j));
   }
   return out;
+}
+
+Problem read_input(const std::string& file, bool strict) {
+  Problem p = read_problem_file(file, ReadOptions{.strict = strict});
+  for (const Diagnostic& w : p.warnings) {
+    const std::string line = w.to_string() + "\n";
+    std::fputs(line.c_str(), stderr);
+  }
+  return p;
 }
 
 }  // namespace ara

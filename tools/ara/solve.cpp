@@ -47,7 +47,7 @@ std::string region_line(const Region& reg, int dims) {
 
 int solve(const SolveOptions& o, std::string& out) {
   const Method method = method_named(o.method);
-  const Problem p = read_problem_file(o.in.file);
+  const Problem p = read_input(o.in.file, o.in.strict);
   Network net = p.network();
   const AddResult r = net.add_all(p.constraints);
   if (!r) {
@@ -121,7 +121,7 @@ int solve(const SolveOptions& o, std::string& out) {
 }
 
 int describe(const Input& in, std::string& out) {
-  const Problem p = read_problem_file(in.file);
+  const Problem p = read_input(in.file, in.strict);
   Network net = p.network();
   const AddResult r = net.add_all(p.constraints);
   if (!r) {
