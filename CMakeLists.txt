@@ -23,10 +23,12 @@ endif()
 add_library(araplus
   src/relation.cpp
   src/bound.cpp
+  src/edges.cpp
   src/stn.cpp
   src/anchored.cpp
   src/closure.cpp
-  src/sparse.cpp
+  src/johnson.cpp
+  src/scene.cpp
   src/network.cpp
   src/problem.cpp
   src/reader.cpp

@@ -14,8 +14,8 @@
 #include "araplus/reader.h"
 #include "araplus/recover.h"
 #include "araplus/rigidity.h"
+#include "araplus/scene.h"
 #include "araplus/solve.h"
-#include "araplus/sparse.h"
 #include "generator.h"
 #include "scene.h"
 
@@ -149,7 +149,7 @@ BENCHMARK(BM_Closure<false>)->Name("BM_ClosurePlain")->Apply([](auto* b) {
 });
 BENCHMARK(BM_Closure<true>)->Name("BM_ClosureFast")->Apply([](auto* b) { closure_args(b, true); });
 
-// Johnson's closure (sparse.h) of the same axis, from its edge list.
+// Johnson's closure (johnson.h) of the same axis, from its edge list.
 void BM_ClosureSparse(benchmark::State& state) {
   const Network& net = closed(static_cast<std::size_t>(state.range(0)));
   const unsigned threads = static_cast<unsigned>(state.range(1));

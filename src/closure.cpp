@@ -13,16 +13,15 @@
 #include <thread>
 #include <vector>
 
+#include "araplus/edges.h"
+
 namespace araplus {
 namespace {
 
-constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max();
-constexpr std::int64_t kZero = 1;  // Bound::zero().raw()
-
 // Inside the tiled kernel infinity is the finite stand-in kBig, so that the inner
 // loops add without testing. Finite entries are simple-path sums within
-// [-(2^60 + N), 2^60 + N] (the magnitude invariant of Stn); an entry reached only
-// through a stand-in is at least kBig - (2^60 + N). So every sum of two entries
+// [-2^60, 2^60] (the magnitude guard, edges.h); an entry reached only
+// through a stand-in is at least kBig - 2^60. So every sum of two entries
 // stays below 2 kBig < 2^63, and anything at or above kThreshold is infinite.
 constexpr std::int64_t kBig = std::int64_t{3} << 60;
 constexpr std::int64_t kThreshold = std::int64_t{3} << 59;
@@ -31,9 +30,6 @@ constexpr int kB = 32;                  // tile side
 constexpr std::size_t kVectorMin = 32;  // smaller matrices use the plain loop
 constexpr std::size_t kTiledMin = 64;   // smaller ones the direct vectorised loop
 constexpr std::size_t kThreadMin = 256;
-
-// The raw sum of two finite raw bounds (strict when either is).
-inline std::int64_t add_raw(std::int64_t x, std::int64_t y) { return x + y - ((x | y) & 1); }
 
 // Vector types of the three levels (GCC vector extensions; the compiler lowers
 // them to the instructions of the function's target).
@@ -67,9 +63,14 @@ template <class L>
 ARAPLUS_INLINE void splat(typename L::U& out, std::int64_t x) {
   // Lane 0, then a shuffle: GCC 12 lowers this to one broadcast, while `U{} + x`
   // becomes one masked broadcast per lane.
+#if defined(__clang__)
+  // Clang has no __builtin_shuffle, and lowers the scalar form to one broadcast.
+  out = typename L::U{} + static_cast<std::uint64_t>(x);
+#else
   typename L::U v{};
   v[0] = static_cast<std::uint64_t>(x);
   out = __builtin_shuffle(v, typename L::U{});
+#endif
 }
 
 // x ⊕ y for every lane of y: with `even = x & ~1` and `mask = x | ~1`,
@@ -86,7 +87,7 @@ ARAPLUS_INLINE void relax_row_impl(std::int64_t* row, const std::int64_t* throug
   U mask;
   splat<L>(mask, via | ~std::int64_t{1});
   U inf;
-  splat<L>(inf, kInf);
+  splat<L>(inf, kRawInf);
   std::size_t j = 0;
   for (; j + W <= n; j += W) {
     U t;
@@ -98,7 +99,7 @@ ARAPLUS_INLINE void relax_row_impl(std::int64_t* row, const std::int64_t* throug
     std::memcpy(row + j, &c, sizeof c);
   }
   for (; j < n; ++j) {
-    if (through[j] == kInf) continue;
+    if (through[j] == kRawInf) continue;
     const std::int64_t s = add_raw(via, through[j]);
     if (s < row[j]) row[j] = s;
   }
@@ -110,7 +111,7 @@ ARAPLUS_INLINE std::size_t relax_log_scalar(std::int64_t* row, const std::int64_
                                             std::uint32_t* columns, std::int64_t* old,
                                             std::size_t k) {
   for (; j < n; ++j) {
-    if (through[j] == kInf) continue;
+    if (through[j] == kRawInf) continue;
     const std::int64_t s = add_raw(via, through[j]);
     if (s < row[j]) {
       columns[k] = static_cast<std::uint32_t>(j);
@@ -190,7 +191,7 @@ ARAPLUS_INLINE bool close_tile_impl(std::int64_t* d) {
       }
     }
     for (int i = 0; i < kB; ++i) {
-      if (d[i * kB + i] < kZero) return false;
+      if (d[i * kB + i] < kRawZero) return false;
     }
   }
   return true;
@@ -218,7 +219,7 @@ struct Kernels {
                                                                std::int64_t* old) {
   const __m512i even = _mm512_set1_epi64(via & ~std::int64_t{1});
   const __m512i mask = _mm512_set1_epi64(via | ~std::int64_t{1});
-  const __m512i inf = _mm512_set1_epi64(kInf);
+  const __m512i inf = _mm512_set1_epi64(kRawInf);
   std::size_t j = 0, k = 0;
   for (; j + 8 <= n; j += 8) {
     const __m512i t = _mm512_loadu_si512(through + j);
@@ -244,7 +245,7 @@ struct Kernels {
                                                                std::int64_t* old) {
   const __m256i even = _mm256_set1_epi64x(via & ~std::int64_t{1});
   const __m256i mask = _mm256_set1_epi64x(via | ~std::int64_t{1});
-  const __m256i inf = _mm256_set1_epi64x(kInf);
+  const __m256i inf = _mm256_set1_epi64x(kRawInf);
   std::size_t j = 0, k = 0;
   for (; j + 4 <= n; j += 4) {
     const __m256i t = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(through + j));
@@ -370,11 +371,11 @@ bool close_direct(std::int64_t* m, std::size_t n, std::size_t stride) {
     const std::int64_t* row_k = m + k * stride;
     for (std::size_t i = 0; i < n; ++i) {
       const std::int64_t d_ik = m[i * stride + k];
-      if (d_ik == kInf) continue;
+      if (d_ik == kRawInf) continue;
       ker.relax_row(m + i * stride, row_k, d_ik, n);
     }
     for (std::size_t i = 0; i < n; ++i) {
-      if (m[i * stride + i] < kZero) return false;
+      if (m[i * stride + i] < kRawZero) return false;
     }
   }
   return true;
@@ -425,7 +426,7 @@ bool close_tiled(Tiles& t, unsigned threads) {
         }
         const std::int64_t* diag = t.tile(ib, ib);
         for (int i = 0; i < kB; ++i) {
-          if (diag[i * kB + i] < kZero) stage_failed.store(true);
+          if (diag[i * kB + i] < kRawZero) stage_failed.store(true);
         }
       }
       wait();
@@ -440,6 +441,15 @@ bool close_tiled(Tiles& t, unsigned threads) {
 }
 
 }  // namespace
+
+unsigned kernel_threads(ClosureOptions opt, std::size_t n, std::size_t units) {
+  unsigned threads = opt.threads;
+  if (threads == 0) {
+    threads = n >= kThreadMin ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
+  }
+  return static_cast<unsigned>(
+      std::clamp<std::size_t>(threads, 1, std::min<std::size_t>(units, 64)));
+}
 
 bool close_matrix(std::int64_t* m, std::size_t n, std::size_t stride, ClosureOptions opt) {
   return close_matrix(m, m, n, stride, opt);
@@ -468,25 +478,21 @@ bool close_matrix(const std::int64_t* in, std::int64_t* out, std::size_t n, std:
         std::int64_t v;
         if (i < n && j < n) {
           v = m[i * stride + j];
-          if (v == kInf) v = kBig;
+          if (v == kRawInf) v = kBig;
         } else {
-          v = i == j ? kZero : kBig;
+          v = i == j ? kRawZero : kBig;
         }
         dst[c] = v;
       }
     }
   }
-  unsigned threads = opt.threads;
-  if (threads == 0) {
-    threads = n >= kThreadMin ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
-  }
-  threads = static_cast<unsigned>(std::min<std::size_t>({threads, nb, 64}));
+  const unsigned threads = kernel_threads(opt, n, nb);
   if (!close_tiled(t, threads)) return false;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t ib = i / kB, r = i % kB;
     for (std::size_t j = 0; j < n; ++j) {
       const std::int64_t v = t.tile(ib, j / kB)[r * kB + j % kB];
-      out[i * stride + j] = v >= kThreshold ? kInf : v;
+      out[i * stride + j] = v >= kThreshold ? kRawInf : v;
     }
   }
   return true;
@@ -497,16 +503,16 @@ bool close_matrix_plain(std::int64_t* m, std::size_t n, std::size_t stride) {
     const std::int64_t* row_k = m + k * stride;
     for (std::size_t i = 0; i < n; ++i) {
       const std::int64_t d_ik = m[i * stride + k];
-      if (d_ik == kInf) continue;
+      if (d_ik == kRawInf) continue;
       std::int64_t* row_i = m + i * stride;
       for (std::size_t j = 0; j < n; ++j) {
-        if (row_k[j] == kInf) continue;
+        if (row_k[j] == kRawInf) continue;
         const std::int64_t s = add_raw(d_ik, row_k[j]);
         if (s < row_i[j]) row_i[j] = s;
       }
     }
     for (std::size_t i = 0; i < n; ++i) {
-      if (m[i * stride + i] < kZero) return false;
+      if (m[i * stride + i] < kRawZero) return false;
     }
   }
   return true;

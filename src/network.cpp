@@ -2,30 +2,10 @@
 #include "araplus/network.h"
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace araplus {
-namespace {
-
-void check_range(const Range& r, const char* what) {
-  for (const Limit* l : {&r.lo, &r.hi}) {
-    if (!l->infinite && std::llabs(l->value) > kMaxMagnitude) {
-      throw InvalidConstraint(std::string(what) + " bound " + format_fixed(l->value) +
-                              " is out of range: at most 1e9 in magnitude");
-    }
-  }
-  if (r.empty())
-    throw InvalidConstraint(std::string(what) + " range " + r.to_string() + " is empty");
-}
-
-}  // namespace
-
 Network::Network(int dimensions, Fixed grid) : dimensions_(dimensions), grid_(grid) {
-  if (dimensions < 1 || dimensions > kMaxDimensions) {
-    throw InvalidConstraint("a network has 1, 2 or 3 dimensions, not " +
-                            std::to_string(dimensions));
-  }
-  if (grid < 0) throw InvalidConstraint("the grid must not be negative");
+  check_network_shape(dimensions, grid);
 }
 
 void Network::reserve(std::size_t objects) {
@@ -39,10 +19,11 @@ ObjectId Network::add_object(std::string name) {
   names_.push_back(std::move(name));
   fixed_.push_back(false);
   for (int a = 0; a < dimensions_; ++a) {
-    const PointId s = axes_[a].add_point();
-    const PointId e = axes_[a].add_point();
+    // The two points land where `endpoint` says: 2 o + 1 and 2 o + 2.
+    axes_[a].add_point();
+    axes_[a].add_point();
     // Every interval has positive length: x- - x+ < 0.
-    const Edge positive = edge(e, s, Bound::lt(0), Stn::kInternal);
+    const Edge positive = positive_length(o, grid_);
     axes_[a].add(std::span(&positive, 1));
   }
   return o;
@@ -58,137 +39,10 @@ ObjectId Network::object(std::size_t index) const {
   return ObjectId(static_cast<std::uint32_t>(index));
 }
 
-Edge Network::edge(PointId from, PointId to, Bound b, std::uint32_t tag) const {
-  if (grid_ > 0 && b.is_finite() && b.strict()) b = Bound::le(b.value() - grid_);
-  return Edge{from, to, b, tag};
-}
-
-void Network::check(const Constraint& c) const {
-  auto known = [&](ObjectId o) {
-    if (o.index() >= names_.size()) throw InvalidConstraint("unknown object");
-  };
-  if (const auto* r = std::get_if<BoxRelation>(&c.what)) {
-    known(r->a);
-    known(r->b);
-    for (int a = 0; a < dimensions_; ++a) {
-      const AxisRelation& ar = r->axes[a];
-      if (ar.relation.empty()) throw InvalidConstraint("the empty relation is not allowed");
-      if (!ar.relation.is_convex()) {
-        throw InvalidConstraint("relation " + ar.relation.to_string() +
-                                " is not convex; its convex closure is " +
-                                ar.relation.convex_closure().to_string());
-      }
-      if (!ar.bounded) continue;
-      if (!ar.relation.is_atomic()) {
-        throw InvalidConstraint("bounds on the disjunction " + ar.relation.to_string() +
-                                " are not allowed; bounds go on a single atomic relation");
-      }
-      const AtomInfo& atom = info(ar.relation.atom());
-      for (int k = 0; k < atom.slot_count; ++k) check_range(ar.slots[k], "gap");
-    }
-  } else if (const auto* s = std::get_if<SizeConstraint>(&c.what)) {
-    known(s->object);
-    for (int a = 0; a < dimensions_; ++a) check_range(s->length[a], "Size");
-  } else {
-    const auto& at = std::get<AtConstraint>(c.what);
-    known(at.object);
-    for (int a = 0; a < dimensions_; ++a) {
-      check_range(at.start[a], "At");
-      check_range(at.end[a], "At");
-    }
-  }
-}
-
-void Network::translate(const Constraint& c, std::uint32_t tag,
-                        std::array<std::vector<Edge>, kMaxDimensions>& out) const {
-  // `to - from` within r.
-  auto gap = [&](std::vector<Edge>& edges, PointId from, PointId to, const Range& r) {
-    if (!r.hi.infinite) edges.push_back(edge(from, to, r.upper_bound(), tag));
-    if (!r.lo.infinite) edges.push_back(edge(to, from, r.lower_bound(), tag));
-  };
-  if (const auto* r = std::get_if<BoxRelation>(&c.what)) {
-    for (int a = 0; a < dimensions_; ++a) {
-      std::vector<Edge>& edges = out[a];
-      const std::array<PointId, 4> p{point(r->a, a, Side::start), point(r->a, a, Side::end),
-                                     point(r->b, a, Side::start), point(r->b, a, Side::end)};
-      auto at = [&](Endpoint e) { return p[static_cast<int>(e)]; };
-      const AxisRelation& ar = r->axes[a];
-      if (ar.bounded) {
-        const AtomInfo& atom = info(ar.relation.atom());
-        for (int k = 0; k < atom.equal_count; ++k) {
-          gap(edges, at(atom.equal[k].from), at(atom.equal[k].to), Range::point(0));
-        }
-        for (int k = 0; k < atom.slot_count; ++k) {
-          gap(edges, at(atom.slots[k].from), at(atom.slots[k].to), ar.slots[k]);
-        }
-        continue;
-      }
-      // A convex relation is a box of Ligozat's lattice: a range of places for
-      // A- and one for A+ among B's endpoints; each bounds the point on its own.
-      int lo[2] = {4, 4}, hi[2] = {0, 0};
-      for (int i = 0; i < kAtomCount; ++i) {
-        if (!ar.relation.contains(static_cast<Atom>(i))) continue;
-        const AtomInfo& atom = info(static_cast<Atom>(i));
-        lo[0] = std::min<int>(lo[0], atom.start_place);
-        hi[0] = std::max<int>(hi[0], atom.start_place);
-        lo[1] = std::min<int>(lo[1], atom.end_place);
-        hi[1] = std::max<int>(hi[1], atom.end_place);
-      }
-      const PointId bs = p[2], be = p[3];
-      for (int k = 0; k < 2; ++k) {
-        const PointId x = p[k];
-        switch (lo[k]) {  // x above its lowest place
-          case 1:
-            edges.push_back(edge(x, bs, Bound::le(0), tag));
-            break;
-          case 2:
-            edges.push_back(edge(x, bs, Bound::lt(0), tag));
-            break;
-          case 3:
-            edges.push_back(edge(x, be, Bound::le(0), tag));
-            break;
-          case 4:
-            edges.push_back(edge(x, be, Bound::lt(0), tag));
-            break;
-          default:
-            break;
-        }
-        switch (hi[k]) {  // x below its highest place
-          case 0:
-            edges.push_back(edge(bs, x, Bound::lt(0), tag));
-            break;
-          case 1:
-            edges.push_back(edge(bs, x, Bound::le(0), tag));
-            break;
-          case 2:
-            edges.push_back(edge(be, x, Bound::lt(0), tag));
-            break;
-          case 3:
-            edges.push_back(edge(be, x, Bound::le(0), tag));
-            break;
-          default:
-            break;
-        }
-      }
-    }
-  } else if (const auto* s = std::get_if<SizeConstraint>(&c.what)) {
-    for (int a = 0; a < dimensions_; ++a) {
-      gap(out[a], point(s->object, a, Side::start), point(s->object, a, Side::end), s->length[a]);
-    }
-  } else {
-    const auto& at = std::get<AtConstraint>(c.what);
-    for (int a = 0; a < dimensions_; ++a) {
-      const PointId origin = axes_[a].origin();
-      gap(out[a], origin, point(at.object, a, Side::start), at.start[a]);
-      gap(out[a], origin, point(at.object, a, Side::end), at.end[a]);
-    }
-  }
-}
-
 std::array<std::vector<Edge>, kMaxDimensions> Network::metric(const Constraint& c) const {
-  check(c);
+  check_constraint(c, dimensions_, names_.size());
   std::array<std::vector<Edge>, kMaxDimensions> out;
-  translate(c, Stn::kInternal, out);
+  translate(c, dimensions_, grid_, kInternal, out);
   return out;
 }
 
@@ -201,36 +55,46 @@ AddResult Network::add(Constraint c) {
 AddResult Network::add_all(std::vector<Constraint> cs) { return commit(std::move(cs), true); }
 
 AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
-  for (const Constraint& c : cs) check(c);
-  AddResult result;
+  for (const Constraint& c : cs) check_constraint(c, dimensions_, names_.size());
+  const std::uint32_t first = next_id_;
+  std::vector<ConstraintId> ids;
   std::array<std::vector<Edge>, kMaxDimensions> edges;
   for (const Constraint& c : cs) {
-    result.ids_.push_back(ConstraintId(next_id_++));
-    translate(c, result.ids_.back().value(), edges);
+    ids.push_back(ConstraintId::from_tag(next_id_++));
+    translate(c, dimensions_, grid_, ids.back().value(), edges);
   }
+  // One level per axis makes the addition atomic across the axes.
+  for (int a = 0; a < dimensions_; ++a) axes_[a].push_level();
+  auto abandon = [&] {
+    for (int a = 0; a < dimensions_; ++a) axes_[a].pop_level();
+  };
   for (int a = 0; a < dimensions_; ++a) {
     Status s;
     try {
-      s = batch && edges[a].size() >= axes_[a].size() ? axes_[a].add_batch(edges[a])
-                                                      : axes_[a].add(edges[a]);
+      s = batch && Stn::batch_pays(edges[a].size(), axes_[a].size()) ? axes_[a].add_batch(edges[a])
+                                                                     : axes_[a].add(edges[a]);
+    } catch (const ExactRangeError& e) {
+      abandon();
+      throw located(e, cs, first);
     } catch (...) {
-      for (int b = 0; b < a; ++b) axes_[b].undo();
+      abandon();
       throw;
     }
     if (!s) {
-      for (int b = 0; b < a; ++b) axes_[b].undo();
+      abandon();
       int axis = a;  // the shrunk conflict's cycle may lie on another axis
+      std::vector<ConstraintId> conflict;
       for (std::uint32_t tag : irreducible(axis, s.conflict(), edges)) {
-        result.conflict_.push_back(ConstraintId(tag));
+        conflict.push_back(ConstraintId::from_tag(tag));
       }
-      result.conflict_axis_ = axis;
-      return result;
+      return AddResult(std::move(ids), std::move(conflict), axis);
     }
   }
+  for (int a = 0; a < dimensions_; ++a) axes_[a].commit_level();
   for (std::size_t i = 0; i < cs.size(); ++i) {
-    entries_.push_back(Entry{result.ids_[i], std::move(cs[i])});
+    entries_.push_back(Entry{ids[i], std::move(cs[i])});
   }
-  return result;
+  return AddResult(std::move(ids));
 }
 
 std::vector<std::uint32_t> Network::irreducible(
@@ -241,7 +105,7 @@ std::vector<std::uint32_t> Network::irreducible(
     pools[b].assign(axes_[b].edges().begin(), axes_[b].edges().end());
     pools[b].insert(pools[b].end(), added[b].begin(), added[b].end());
   }
-  return Stn::irreducible(std::move(conflict), pools, axes_[0].size(), axis);
+  return araplus::irreducible(std::move(conflict), pools, axes_[0].size(), axis);
 }
 
 void Network::remove(ConstraintId id) {

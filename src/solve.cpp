@@ -34,8 +34,8 @@ std::optional<Stn> rebuild(const Stn& src, F f) {
   return out;
 }
 
-// Grid semantics on the 1e-6 grid: `x < c` becomes `x <= c - 1e-6`.
-Bound on_grid(Bound b) { return b.is_finite() && b.strict() ? Bound::le(b.value() - 1) : b; }
+// Grid semantics (edges.h) on the 1e-6 grid: `x < c` becomes `x <= c - 1e-6`.
+Bound on_finest_grid(Bound b) { return on_grid(b, 1); }
 // The closure: `x < c` read as `x <= c`.
 Bound closed(Bound b) { return b.is_finite() && b.strict() ? Bound::le(b.value()) : b; }
 
@@ -194,7 +194,7 @@ bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
   const Stn* shape_base = &original;
   bool on_grid_ok = true;
   if (net.grid() == 0) {
-    admit_base = rebuild(original, on_grid);
+    admit_base = rebuild(original, on_finest_grid);
     if (!admit_base) {
       on_grid_ok = false;
       closed_base = rebuild(original, closed);

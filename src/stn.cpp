@@ -10,26 +10,9 @@
 #include <new>
 
 #include "araplus/closure.h"
-#include "araplus/sparse.h"
+#include "araplus/johnson.h"
 
 namespace araplus {
-namespace {
-
-constexpr std::int64_t kInf = Bound::infinity().raw();
-constexpr std::int64_t kZero = Bound::zero().raw();
-constexpr std::uint64_t kMaxTotal = std::uint64_t{1} << 60;
-
-// The raw sum of two finite raw bounds; the magnitude invariant rules out overflow.
-inline std::int64_t add_raw(std::int64_t x, std::int64_t y) { return x + y - ((x | y) & 1); }
-
-std::uint64_t magnitude(Bound b) {
-  if (b.is_infinite()) return 0;
-  const std::int64_t r = b.raw();
-  return r < 0 ? 0ull - static_cast<std::uint64_t>(r) : static_cast<std::uint64_t>(r);
-}
-
-}  // namespace
-
 namespace detail {
 
 void* matrix_allocate(std::size_t bytes) {
@@ -52,7 +35,7 @@ void matrix_free(void* p) noexcept { std::free(p); }
 Stn::Stn() {
   grow(8);
   size_ = 1;
-  at(0, 0) = kZero;
+  at(0, 0) = kRawZero;
 }
 
 Stn::Stn(const Stn& other)
@@ -60,13 +43,11 @@ Stn::Stn(const Stn& other)
       stride_(other.stride_),
       matrix_(other.matrix_),
       edges_(other.edges_),
-      magnitude_(other.magnitude_),
-      undo_(other.undo_),
-      undo_edges_(other.undo_edges_),
-      undo_magnitude_(other.undo_magnitude_),
-      log_(other.log_) {
-  if (undo_ == Undo::matrix) spare_ = other.spare_;
-}
+      guard_(other.guard_),
+      trail_(other.trail_),
+      guard_trail_(other.guard_trail_),
+      saved_(other.saved_),
+      levels_(other.levels_) {}
 
 Stn& Stn::operator=(const Stn& other) {
   if (this != &other) {
@@ -74,26 +55,24 @@ Stn& Stn::operator=(const Stn& other) {
     stride_ = other.stride_;
     matrix_ = other.matrix_;
     edges_ = other.edges_;
-    magnitude_ = other.magnitude_;
-    undo_ = other.undo_;
-    undo_edges_ = other.undo_edges_;
-    undo_magnitude_ = other.undo_magnitude_;
-    log_ = other.log_;
-    if (undo_ == Undo::matrix) spare_ = other.spare_;
+    guard_ = other.guard_;
+    trail_ = other.trail_;
+    guard_trail_ = other.guard_trail_;
+    saved_ = other.saved_;
+    levels_ = other.levels_;
   }
   return *this;
 }
 
 void Stn::reserve(std::size_t points) {
   if (points <= stride_) return;
-  clear_undo();
   spare_ = {};
   grow(points);
 }
 
 void Stn::grow(std::size_t capacity) {
   if (capacity <= stride_) return;
-  Matrix grown(capacity * capacity, kInf);
+  Matrix grown(capacity * capacity, kRawInf);
   for (std::size_t i = 0; i < size_; ++i) {
     std::memcpy(&grown[i * capacity], &matrix_[i * stride_], size_ * sizeof(std::int64_t));
   }
@@ -102,39 +81,84 @@ void Stn::grow(std::size_t capacity) {
 }
 
 PointId Stn::add_point() {
-  clear_undo();
   if (size_ == stride_) {
     spare_ = {};  // sized for the old stride
     grow(2 * stride_);
   }
   const std::size_t p = size_++;
-  for (std::size_t i = 0; i < size_; ++i) at(p, i) = at(i, p) = kInf;
-  at(p, p) = kZero;
-  return PointId(static_cast<std::uint32_t>(p));
+  for (std::size_t i = 0; i < size_; ++i) at(p, i) = at(i, p) = kRawInf;
+  at(p, p) = kRawZero;
+  if (!levels_.empty()) trail_.push_back(Change{kPointMark, 0, 0});
+  return PointId::at(static_cast<std::uint32_t>(p));
 }
 
-void Stn::clear_undo() {
-  undo_ = Undo::none;
-  log_.clear();  // keeps its capacity; `spare_` stays allocated as scratch
+void Stn::push_level() { levels_.push_back(mark()); }
+
+void Stn::pop_level() {
+  assert(!levels_.empty());
+  rewind(levels_.back());
+  levels_.pop_back();
+  settle();
 }
 
-void Stn::count_magnitudes(std::span<const Edge> edges) {
-  std::uint64_t total = magnitude_;
-  for (const Edge& e : edges) {
-    assert(e.from.index() < size_ && e.to.index() < size_);
-    total += magnitude(e.bound);
-    if (total > kMaxTotal) {
-      throw RangeError("the bounds of the network sum past the exact range (2^60 millionths)");
+void Stn::commit_level() {
+  assert(!levels_.empty());
+  levels_.pop_back();
+  settle();
+}
+
+void Stn::rewind(const Mark& m) {
+  while (trail_.size() > m.trail) {
+    const Change& c = trail_.back();
+    if (c.i == kMatrixMark) {
+      Saved& old = saved_.back();
+      spare_ = std::move(matrix_);
+      matrix_ = std::move(old.matrix);
+      stride_ = old.stride;
+      saved_.pop_back();
+      if (spare_.size() != matrix_.size()) spare_ = {};
+    } else if (c.i == kPointMark) {
+      --size_;
+    } else {
+      matrix_[c.i * stride_ + c.j] = c.old;
     }
+    trail_.pop_back();
   }
-  magnitude_ = total;
+  while (guard_trail_.size() > m.guard) {
+    guard_.revert(guard_trail_.back());
+    guard_trail_.pop_back();
+  }
+  edges_.erase(edges_.begin() + static_cast<std::ptrdiff_t>(m.edges), edges_.end());
+}
+
+void Stn::settle() {
+  if (!levels_.empty()) return;
+  trail_.clear();  // keeps its capacity
+  guard_trail_.clear();
+  if (!saved_.empty()) {
+    // The oldest replaced matrix becomes scratch for the next batch.
+    if (saved_.front().stride == stride_) spare_ = std::move(saved_.front().matrix);
+    saved_.clear();
+  }
+}
+
+void Stn::count_magnitudes(std::span<const Edge> edges, const Mark& m) {
+  try {
+    for (const Edge& e : edges) {
+      assert(e.from.index() < size_ && e.to.index() < size_);
+      guard_.count(e, guard_trail_);
+    }
+  } catch (...) {
+    rewind(m);
+    throw;
+  }
 }
 
 bool Stn::propagate(const Edge& e) {
   const std::size_t u = e.from.index(), v = e.to.index();
   const std::int64_t w = e.bound.raw();
-  if (w == kInf) return true;
-  if (at(v, u) != kInf && add_raw(w, at(v, u)) < kZero) return false;
+  if (w == kRawInf) return true;
+  if (at(v, u) != kRawInf && add_raw(w, at(v, u)) < kRawZero) return false;
   if (w >= at(u, v)) return true;
   // Row v and column u cannot change (d_vu + w >= 0 was just checked), so they
   // are read unchanged throughout. An entry (i, j) improves only if
@@ -146,7 +170,7 @@ bool Stn::propagate(const Edge& e) {
   thread_local std::vector<std::uint32_t> columns;
   columns.clear();
   for (std::size_t j = 0; j < size_; ++j) {
-    if (row_v[j] != kInf && add_raw(w, row_v[j]) < row_u[j]) {
+    if (row_v[j] != kRawInf && add_raw(w, row_v[j]) < row_u[j]) {
       columns.push_back(static_cast<std::uint32_t>(j));
     }
   }
@@ -159,19 +183,19 @@ bool Stn::propagate(const Edge& e) {
   }
   for (std::size_t i = 0; i < size_; ++i) {
     const std::int64_t d_iu = at(i, u);
-    if (d_iu == kInf) continue;
+    if (d_iu == kRawInf) continue;
     const std::int64_t via = add_raw(d_iu, w);  // the new bound on x_v - x_i
     if (via >= at(i, v)) continue;              // then no entry of row i improves
-    const std::size_t base = i * stride_;
-    std::int64_t* row_i = &matrix_[base];
+    const auto row = static_cast<std::uint32_t>(i);
+    std::int64_t* row_i = &matrix_[i * stride_];
     if (dense) {
       const std::size_t k = relax_row_log(row_i, row_v, via, size_, changed.data(), old.data());
-      for (std::size_t t = 0; t < k; ++t) log_.push_back(Change{base + changed[t], old[t]});
+      for (std::size_t t = 0; t < k; ++t) trail_.push_back(Change{row, changed[t], old[t]});
     } else {
       for (const std::uint32_t j : columns) {
         const std::int64_t s = add_raw(via, row_v[j]);
         if (s < row_i[j]) {
-          log_.push_back(Change{base + j, row_i[j]});
+          trail_.push_back(Change{row, j, row_i[j]});
           row_i[j] = s;
         }
       }
@@ -181,18 +205,17 @@ bool Stn::propagate(const Edge& e) {
 }
 
 Status Stn::add(std::span<const Edge> edges) {
-  clear_undo();
-  undo_edges_ = edges_.size();
-  undo_magnitude_ = magnitude_;
-  count_magnitudes(edges);
-  undo_ = Undo::log;
+  const Mark m = mark();
+  count_magnitudes(edges, m);
   for (std::size_t k = 0; k < edges.size(); ++k) {
     if (!propagate(edges[k])) {
-      undo();
+      rewind(m);
+      settle();
       return reject(edges.first(k + 1));
     }
   }
   edges_.insert(edges_.end(), edges.begin(), edges.end());
+  settle();
   return {};
 }
 
@@ -204,11 +227,10 @@ bool Stn::close() {
 }
 
 Status Stn::add_batch(std::span<const Edge> edges) {
-  clear_undo();
-  undo_edges_ = edges_.size();
-  undo_magnitude_ = magnitude_;
-  count_magnitudes(edges);
-  // The closure goes to `spare_`; `matrix_` stays as it was, for the undo.
+  const Mark m = mark();
+  count_magnitudes(edges, m);
+  // The closure goes to `spare_`; `matrix_` stays as it was, to be kept whole on
+  // the trail (or reused as scratch when no level needs it).
   spare_.resize(matrix_.size());
   std::size_t finite = 0;
   for (const std::span<const Edge> part : {std::span<const Edge>(edges_), edges}) {
@@ -218,144 +240,54 @@ Status Stn::add_batch(std::span<const Edge> edges) {
   if (prefer_sparse_closure(size_, finite)) {
     ok = close_sparse(edges_, edges, size_, spare_.data(), stride_);
   } else {
-    // The new edges go into `matrix_` for the copy-in only, logged and taken out again.
+    // The new edges go into `matrix_` for the copy-in only, and out again.
+    scratch_.clear();
     for (const Edge& e : edges) {
-      const std::size_t pos = e.from.index() * stride_ + e.to.index();
-      if (e.bound.raw() < matrix_[pos]) {
-        log_.push_back(Change{pos, matrix_[pos]});
-        matrix_[pos] = e.bound.raw();
+      std::int64_t& d = at(e.from.index(), e.to.index());
+      if (e.bound.raw() < d) {
+        scratch_.push_back(Change{e.from.index(), e.to.index(), d});
+        d = e.bound.raw();
       }
     }
     ok = close_matrix(matrix_.data(), spare_.data(), size_, stride_);
-    for (auto it = log_.rbegin(); it != log_.rend(); ++it) matrix_[it->position] = it->old;
-    log_.clear();
+    for (auto it = scratch_.rbegin(); it != scratch_.rend(); ++it) at(it->i, it->j) = it->old;
   }
   if (!ok) {
-    magnitude_ = undo_magnitude_;
+    rewind(m);
+    settle();
     return reject(edges);
   }
   matrix_.swap(spare_);
-  undo_ = Undo::matrix;
+  if (!levels_.empty()) {
+    saved_.push_back(Saved{std::move(spare_), stride_});
+    spare_ = {};
+    trail_.push_back(Change{kMatrixMark, 0, 0});
+  }
   edges_.insert(edges_.end(), edges.begin(), edges.end());
+  settle();
   return {};
 }
 
-void Stn::undo() {
-  if (undo_ == Undo::matrix) {
-    matrix_.swap(spare_);
-  } else if (undo_ == Undo::log) {
-    for (auto it = log_.rbegin(); it != log_.rend(); ++it) matrix_[it->position] = it->old;
-  } else {
-    return;
-  }
-  edges_.erase(edges_.begin() + static_cast<std::ptrdiff_t>(undo_edges_), edges_.end());
-  magnitude_ = undo_magnitude_;
-  clear_undo();
-}
-
-Status Stn::reject(std::span<const Edge> added) {
+Status Stn::reject(std::span<const Edge> added) const {
   std::vector<Edge> all(edges_);
   all.insert(all.end(), added.begin(), added.end());
   return Status::inconsistent(negative_cycle(all, size_));
 }
 
 void Stn::remove(std::uint32_t tag) {
-  clear_undo();
+  assert(levels_.empty());
   std::erase_if(edges_, [tag](const Edge& e) { return e.tag == tag; });
-  magnitude_ = 0;
-  for (const Edge& e : edges_) magnitude_ += magnitude(e.bound);
-  std::fill(matrix_.begin(), matrix_.end(), kInf);
-  for (std::size_t i = 0; i < size_; ++i) at(i, i) = kZero;
+  guard_.clear();
+  for (const Edge& e : edges_) guard_.count(e, guard_trail_);  // a subset passes too
+  guard_trail_.clear();
+  std::fill(matrix_.begin(), matrix_.end(), kRawInf);
+  for (std::size_t i = 0; i < size_; ++i) at(i, i) = kRawZero;
   for (const Edge& e : edges_) {
     std::int64_t& d = at(e.from.index(), e.to.index());
     d = std::min(d, e.bound.raw());
   }
   [[maybe_unused]] const bool ok = close();  // a subset of consistent edges stays consistent
   assert(ok);
-}
-
-std::vector<std::uint32_t> Stn::negative_cycle(std::span<const Edge> edges, std::size_t points) {
-  // Path weight: (sum of values, number of strict edges), ordered so that more
-  // strict edges is lighter at equal sum. Values are summed in 128 bits because
-  // a path around a negative cycle keeps growing.
-  __extension__ using Wide = __int128;
-  struct Weight {
-    Wide sum = 0;
-    std::int64_t strict = 0;
-    bool operator<(const Weight& o) const {
-      return sum < o.sum || (sum == o.sum && strict > o.strict);
-    }
-  };
-  std::vector<Weight> dist(points);  // a virtual source at distance 0 from every point
-  std::vector<std::int64_t> parent(points, -1);
-  std::size_t last = points;
-  for (std::size_t round = 0; round <= points; ++round) {
-    last = points;
-    for (std::size_t k = 0; k < edges.size(); ++k) {
-      const Edge& e = edges[k];
-      if (e.bound.is_infinite()) continue;
-      const Weight& from = dist[e.from.index()];
-      Weight cand{from.sum + e.bound.value(), from.strict + (e.bound.strict() ? 1 : 0)};
-      if (cand < dist[e.to.index()]) {
-        dist[e.to.index()] = cand;
-        parent[e.to.index()] = static_cast<std::int64_t>(k);
-        last = e.to.index();
-      }
-    }
-    if (last == points) return {};  // converged: no negative cycle
-  }
-  // `last` was relaxed in round points + 1; walking back `points` parents lands on the cycle.
-  std::size_t x = last;
-  for (std::size_t k = 0; k < points; ++k) x = edges[parent[x]].from.index();
-  std::vector<std::uint32_t> tags;
-  std::size_t y = x;
-  do {
-    const Edge& e = edges[parent[y]];
-    if (e.tag != kInternal) tags.push_back(e.tag);
-    y = e.from.index();
-  } while (y != x);
-  std::sort(tags.begin(), tags.end());
-  tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
-  return tags;
-}
-
-std::vector<std::uint32_t> Stn::irreducible(std::vector<std::uint32_t> conflict,
-                                            std::span<const std::vector<Edge>> axes,
-                                            std::size_t points, int& axis) {
-  std::vector<Edge> edges;  // reused by every trial
-  auto cycle_among = [&](const std::vector<std::uint32_t>& tags) {
-    for (std::size_t b = 0; b < axes.size(); ++b) {
-      edges.clear();
-      for (const Edge& e : axes[b]) {
-        if (e.tag == kInternal || std::binary_search(tags.begin(), tags.end(), e.tag)) {
-          edges.push_back(e);
-        }
-      }
-      std::vector<std::uint32_t> cycle = negative_cycle(edges, points);
-      if (!cycle.empty()) {
-        axis = static_cast<int>(b);
-        return cycle;
-      }
-    }
-    return std::vector<std::uint32_t>{};
-  };
-  // A tag whose removal leaves the rest consistent is needed, and stays needed
-  // in every inconsistent subset; any other one goes.
-  std::vector<std::uint32_t> needed;
-  for (;;) {
-    auto next = std::find_if(conflict.begin(), conflict.end(), [&](std::uint32_t t) {
-      return std::find(needed.begin(), needed.end(), t) == needed.end();
-    });
-    if (next == conflict.end()) return conflict;
-    std::vector<std::uint32_t> trial = conflict;
-    trial.erase(trial.begin() + (next - conflict.begin()));
-    std::vector<std::uint32_t> smaller = cycle_among(trial);
-    if (smaller.empty()) {
-      needed.push_back(*next);
-    } else {
-      conflict = std::move(smaller);
-    }
-  }
 }
 
 }  // namespace araplus

@@ -236,7 +236,7 @@ TEST(Closure, BatchAndIncrementalAgreeOnRandomScenes) {
         const Stn& x = batch.axis(a);
         const Stn& y = single.axis(a);
         ASSERT_EQ(x.size(), y.size());
-        EXPECT_TRUE(Stn::negative_cycle(x.edges(), x.size()).empty());
+        EXPECT_TRUE(negative_cycle(x.edges(), x.size()).empty());
         for (std::size_t i = 0; i < x.size(); ++i) {
           for (std::size_t j = 0; j < x.size(); ++j) {
             ASSERT_EQ(x.distance(x.point(i), x.point(j)), y.distance(y.point(i), y.point(j)))

@@ -560,11 +560,14 @@ TEST(Network, RandomRejectionsLeaveNoTrace) {
 
 TEST(Network, RangeErrorIsTransactionalAcrossAxes) {
   Network n;
-  const ObjectId a = n.add_object("A");
   const Range wide = closed(-1000000000, 1000000000);
   int added = 0;
   bool thrown = false;
+  ObjectId a = n.add_object("A");
   for (int k = 0; k < 1000 && !thrown; ++k) {
+    // A new object each time: the guard counts each pair of points once, so only
+    // new pairs add to the total.
+    if (k > 0) a = n.add_object("A" + std::to_string(k));
     const std::vector<std::int64_t> before = snapshot(n);
     const std::size_t edges0 = n.axis(0).edges().size(), kept = n.constraints().size();
     try {
@@ -582,6 +585,55 @@ TEST(Network, RangeErrorIsTransactionalAcrossAxes) {
   EXPECT_GT(added, 100);
   // What does not touch y still goes in.
   EXPECT_TRUE(n.add(at(a, {closed(0, 1)}, {})));
+}
+
+// Issue 14: copies of one `At` line at the format's number limits are counted
+// once (each pair of points with its tightest edge), so they never pass the
+// exact range, and where a limit is hit the error names the constraint.
+TEST(Network, RepeatedBoundsStayInTheExactRange) {
+  Network n;
+  const ObjectId a = n.add_object("A");
+  const Range wide = closed(-1000000000, 1000000000);
+  for (int k = 0; k < 1000; ++k) {
+    ASSERT_TRUE(n.add(at(a, {wide, wide}, {wide, wide})));
+  }
+  EXPECT_EQ(n.constraints().size(), 1000u);
+  // The guard's total is that of one copy: four pairs per axis.
+  EXPECT_EQ(n.axis(0).magnitude(), 4 * magnitude(Bound::le(1000000000 * kScale)));
+  // Below the end, which is at most 1e9.
+  EXPECT_EQ(n.range(a, 1, Side::start),
+            (Range{Limit::closed(-1000000000 * kScale), Limit::opened(1000000000 * kScale)}));
+}
+
+TEST(Network, RangeErrorNamesTheConstraint) {
+  Network n;
+  const Range wide = closed(-1000000000, 1000000000);
+  std::string message;
+  for (int k = 0; k < 1000 && message.empty(); ++k) {
+    const ObjectId a = n.add_object("A" + std::to_string(k));
+    Constraint c = at(a, {wide, wide}, {wide, wide});
+    c.source = SourceLocation{"big.ara", k + 1, 3, "A At[...]"};
+    try {
+      ASSERT_TRUE(n.add(std::move(c)));
+    } catch (const RangeError& e) {
+      message = e.what();
+      EXPECT_EQ(message, "big.ara:" + std::to_string(k + 1) +
+                             ":3: error: the bounds of the network sum past the exact range "
+                             "(2^60 millionths)");
+    }
+  }
+  ASSERT_FALSE(message.empty());
+  // Built in code, without a source: the constraint by its id.
+  const ObjectId b = n.add_object("B");
+  try {
+    (void)n.add(at(b, {wide, wide}, {wide, wide}));
+    FAIL() << "no RangeError";
+  } catch (const RangeError& e) {
+    const std::string id = std::to_string(n.constraints().back().id.value() + 2);
+    EXPECT_EQ(std::string(e.what()), "constraint " + id +
+                                         ": the bounds of the network sum past the exact range "
+                                         "(2^60 millionths)");
+  }
 }
 
 // --- Remove, copies, ids ------------------------------------------------------

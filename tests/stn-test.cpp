@@ -315,7 +315,7 @@ TEST(Stn, RandomSequencesOfGroups) {
     std::size_t k = 0;
     while (k < g.edges.size()) {
       if (can_undo && rng() % 5 == 0) {
-        s.undo();
+        s.pop_level();
         kept = previous;
         can_undo = false;
         ASSERT_TRUE(matches(s, kept)) << "round " << round;
@@ -327,6 +327,8 @@ TEST(Stn, RandomSequencesOfGroups) {
       std::vector<Edge> trial = kept;
       trial.insert(trial.end(), group.begin(), group.end());
       const bool expected = naive_closure(n, trial).consistent;
+      if (can_undo) s.commit_level();
+      s.push_level();
       const Status st = rng() % 2 ? s.add(group) : s.add_batch(group);
       ASSERT_EQ(static_cast<bool>(st), expected) << "round " << round;
       if (st) {
@@ -335,6 +337,7 @@ TEST(Stn, RandomSequencesOfGroups) {
         can_undo = true;
       } else {
         ++rejected;
+        s.pop_level();
         can_undo = false;
       }
       ASSERT_TRUE(matches(s, kept)) << "round " << round;
@@ -354,16 +357,22 @@ TEST(Stn, Undo) {
       const std::vector<std::int64_t> before = snapshot(s);
       const std::size_t edges = s.edges().size();
       const bool batch = (rng() & 1) != 0;
+      s.push_level();
       const Status st = batch ? s.add_batch(std::span(&e, 1)) : s.add(std::span(&e, 1));
-      if (!st) continue;
+      if (!st) {
+        s.pop_level();
+        ASSERT_EQ(snapshot(s), before) << "round " << round;
+        continue;
+      }
       if (rng() % 3 == 0) {
-        s.undo();
+        s.pop_level();
         ASSERT_EQ(snapshot(s), before) << "round " << round;
         ASSERT_EQ(s.edges().size(), edges);
-        s.undo();  // nothing left to undo
-        ASSERT_EQ(snapshot(s), before);
+        ASSERT_EQ(s.levels(), 0u);
         // And the undone edge can be added again.
         ASSERT_TRUE(s.add(std::span(&e, 1)));
+      } else {
+        s.commit_level();
       }
     }
   }
@@ -372,15 +381,25 @@ TEST(Stn, Undo) {
   const Edge e[] = {make(s, 0, 1, Bound::le(4), 1), make(s, 1, 2, Bound::lt(1), 2),
                     make(s, 2, 3, Bound::le(-1), 3)};
   const std::vector<std::int64_t> before = snapshot(s);
+  s.push_level();
   ASSERT_TRUE(s.add(e));
   EXPECT_EQ(s.distance(s.point(0), s.point(3)), Bound::lt(4));
-  s.undo();
+  s.pop_level();
   EXPECT_EQ(snapshot(s), before);
   EXPECT_TRUE(s.edges().empty());
+  // A level also takes back the points added since its push.
+  s.push_level();
+  ASSERT_TRUE(s.add(e));
+  s.add_point();
+  EXPECT_EQ(s.size(), 5u);
+  s.pop_level();
+  EXPECT_EQ(s.size(), 4u);
+  EXPECT_EQ(snapshot(s), before);
+  // Without a level, a committed addition stays.
   ASSERT_TRUE(s.add(e));
   s.add_point();
   const std::vector<std::int64_t> grown = snapshot(s);
-  s.undo();
+  EXPECT_EQ(s.levels(), 0u);
   EXPECT_EQ(snapshot(s), grown);
 }
 
@@ -418,7 +437,7 @@ TEST(Stn, NegativeCycleOnEdges) {
     const std::size_t n = 1 + round % 8;
     const Graph g = random_graph(rng, n);
     const Closure c = naive_closure(n, g.edges);
-    const std::vector<std::uint32_t> tags = Stn::negative_cycle(g.edges, n);
+    const std::vector<std::uint32_t> tags = negative_cycle(g.edges, n);
     if (c.consistent) {
       ASSERT_TRUE(tags.empty()) << "round " << round;
       continue;
@@ -436,13 +455,13 @@ TEST(Stn, NegativeCycleOnEdges) {
   const std::vector<Edge> cycle{make(s, 0, 1, Bound::le(2), 30), make(s, 1, 2, Bound::lt(3), 10),
                                 make(s, 2, 0, Bound::le(-5), Stn::kInternal),
                                 make(s, 0, 2, Bound::le(100), 20)};
-  EXPECT_EQ(Stn::negative_cycle(cycle, 3), (std::vector<std::uint32_t>{10, 30}));
+  EXPECT_EQ(negative_cycle(cycle, 3), (std::vector<std::uint32_t>{10, 30}));
   const std::vector<Edge> weak{make(s, 0, 1, Bound::le(2), 30), make(s, 1, 2, Bound::le(3), 10),
                                make(s, 2, 0, Bound::le(-5), 40)};
-  EXPECT_TRUE(Stn::negative_cycle(weak, 3).empty());
+  EXPECT_TRUE(negative_cycle(weak, 3).empty());
   // A self-loop below zero is a cycle of its own.
   const std::vector<Edge> loop{make(s, 1, 1, Bound::lt(0), 8)};
-  EXPECT_EQ(Stn::negative_cycle(loop, 3), (std::vector<std::uint32_t>{8}));
+  EXPECT_EQ(negative_cycle(loop, 3), (std::vector<std::uint32_t>{8}));
 }
 
 TEST(Stn, MagnitudeGuard) {

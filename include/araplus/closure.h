@@ -15,6 +15,11 @@ struct ClosureOptions {
   unsigned threads = 0;
 };
 
+/// The one thread rule of the kernels (dense and Johnson): `opt.threads` when
+/// given, else every core for `n >= 256` points and one below; then at least 1
+/// and at most `units` (the kernel's parallel work items) and 64.
+unsigned kernel_threads(ClosureOptions opt, std::size_t n, std::size_t units);
+
 /// Closes the `n x n` matrix at `m` (row `i` at `m + i * stride`) in place: every
 /// entry becomes the tightest bound implied by the matrix, exactly (integers).
 ///

@@ -29,15 +29,16 @@ class ObjectId {
   std::uint32_t index_;
 };
 
-/// A constraint of a network, as the network numbered it. Created only by a Network.
+/// A constraint of a network, as the network numbered it. Made by the layers that
+/// number constraints (a Network, the sparse path), each with `from_tag`.
 class ConstraintId {
  public:
+  /// The id of the constraint whose difference edges carry `tag` (edges.h).
+  static constexpr ConstraintId from_tag(std::uint32_t tag) { return ConstraintId(tag); }
   constexpr std::uint32_t value() const { return value_; }
   friend constexpr auto operator<=>(ConstraintId, ConstraintId) = default;
 
  private:
-  friend class Network;
-  friend class SparseScene;
   constexpr explicit ConstraintId(std::uint32_t value) : value_(value) {}
   std::uint32_t value_;
 };

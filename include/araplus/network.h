@@ -16,9 +16,6 @@
 
 namespace araplus {
 
-/// The two points of an object's interval on an axis: `x-` and `x+`.
-enum class Side : std::uint8_t { start, end };
-
 /// The outcome of adding constraints: the ids the network gave them, in order
 /// (also when rejected, so a conflict can be traced back to the input), and on
 /// rejection the ids of an irreducible inconsistent subset: the constraints
@@ -31,9 +28,14 @@ class AddResult {
   /// The axis on which the conflict lies (a negative cycle never leaves its axis).
   int conflict_axis() const { return conflict_axis_; }
 
+  AddResult() = default;
+  /// The result of a layer that numbers constraints (a Network, the sparse path
+  /// of scene.h): accepted when `conflict` is empty.
+  AddResult(std::vector<ConstraintId> ids, std::vector<ConstraintId> conflict = {},
+            int conflict_axis = -1)
+      : ids_(std::move(ids)), conflict_(std::move(conflict)), conflict_axis_(conflict_axis) {}
+
  private:
-  friend class Network;
-  friend class SparseScene;  // the same answers from the sparse path (sparse.h)
   std::vector<ConstraintId> ids_;
   std::vector<ConstraintId> conflict_;
   int conflict_axis_ = -1;
@@ -102,7 +104,7 @@ class Network {
   // --- Bounds --------------------------------------------------------------
   const Stn& axis(int a) const { return axes_[a]; }
   PointId point(ObjectId o, int axis, Side s) const {
-    return axes_[axis].point(2 * o.index() + (s == Side::start ? 1 : 2));
+    return axes_[axis].point(endpoint(o, s).index());
   }
   /// The admissible values of one endpoint.
   Range range(ObjectId o, int axis, Side s) const { return axes_[axis].range(point(o, axis, s)); }
@@ -112,10 +114,6 @@ class Network {
   bool is_exact(ObjectId o) const;
 
  private:
-  void check(const Constraint& c) const;
-  void translate(const Constraint& c, std::uint32_t tag,
-                 std::array<std::vector<Edge>, kMaxDimensions>& out) const;
-  Edge edge(PointId from, PointId to, Bound b, std::uint32_t tag) const;
   AddResult commit(std::vector<Constraint> cs, bool batch);
   // Shrinks the tags of a negative cycle on `axis` (among the kept edges and
   // `added`) to an irreducible inconsistent set: without any one, the rest holds

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "araplus/bound.h"
+#include "araplus/edges.h"
 
 namespace araplus {
 
@@ -34,28 +35,6 @@ struct MatrixAllocator {
 };
 }  // namespace detail
 
-/// A point of one Stn. Created only by the Stn (`add_point`, `point`).
-class PointId {
- public:
-  constexpr std::uint32_t index() const { return index_; }
-  friend constexpr bool operator==(PointId, PointId) = default;
-
- private:
-  friend class Stn;
-  friend class SparseScene;  // builds the edges of scenes too large for an Stn
-  constexpr explicit PointId(std::uint32_t index) : index_(index) {}
-  std::uint32_t index_;
-};
-
-/// A difference constraint `x_to - x_from` within `bound`, tagged with the id of
-/// the user constraint it comes from (`Stn::kInternal` for the network's own).
-struct Edge {
-  PointId from;
-  PointId to;
-  Bound bound;
-  std::uint32_t tag;
-};
-
 /// The outcome of adding constraints: accepted, or rejected with the tags of the
 /// edges on a negative cycle (internal edges left out, sorted, each once).
 class Status {
@@ -75,30 +54,38 @@ class Status {
   std::vector<std::uint32_t> conflict_;
 };
 
-/// A consistent STN with its minimal (closed) distance matrix.
+/// A consistent STN with its minimal (closed) distance matrix, backtrackable.
 ///
 /// Point 0 is the origin. `distance(p, q)` is the tightest bound on `x_q - x_p`
 /// implied by the edges. Every operation that fails leaves the network exactly as
-/// it was; the network is always consistent. Copies are deep and cost O(N^2).
+/// it was; the network is always consistent. Copies are deep (the matrix, the
+/// trail and its levels) and cost O(N^2) per matrix held.
 ///
-/// Undo: `add` logs each matrix entry it lowers (position and old value), so a
-/// rejection or `undo()` costs what the addition changed. `add_batch` closes into
-/// a second matrix and keeps the old one for the undo (a swap, no copy).
+/// Backtracking: every change is recorded on a trail, in order: each matrix entry
+/// `add` lowers (position and old value), each matrix a batch closure replaced
+/// (kept whole, so the batch costs no copy), each point added; and, apart, each
+/// change of the magnitude guard and the length of the edge list. `push_level()`
+/// marks the trail; `pop_level()` replays it back to the mark in reverse, which
+/// restores every distance, the edge list, the points and the magnitude exactly
+/// as at the matching push, in O(changes since the push); `commit_level()` keeps
+/// the changes and drops the mark. Levels nest to any depth. With no level open
+/// the trail is emptied after each addition, so a network that never pushes
+/// keeps no history. A rejected addition rewinds to where it started itself.
 ///
-/// Exactness and range: bounds are exact integers. Every edge added is counted in
-/// a running total of magnitudes; an edge that would take the total past 2^60 is
-/// refused with RangeError. Every matrix entry is a simple-path sum, so no entry
-/// exceeds the total and no sum of three entries can overflow: the closure loops
-/// add without checks.
+/// Exactness and range: bounds are exact integers. The edges pass a
+/// MagnitudeGuard (edges.h: each (from, to) pair counted once with its tightest
+/// finite edge, at most 2^60 in all); an edge that would pass it is refused with
+/// ExactRangeError naming its tag. Every matrix entry is a simple-path sum, so
+/// no entry exceeds the total and no sum of three entries can overflow: the
+/// closure loops add without checks.
 class Stn {
  public:
-  /// Edges tagged so belong to the caller's model itself (an interval's positive
-  /// length) and are never reported in a conflict.
-  static constexpr std::uint32_t kInternal = 0xffffffffu;
+  /// The tag of the network's own edges (edges.h).
+  static constexpr std::uint32_t kInternal = araplus::kInternal;
 
   /// The network of the origin alone.
   Stn();
-  /// Deep copy of the network and of a pending undo (scratch space is not copied).
+  /// Deep copy, levels and trail included (scratch space is not copied).
   Stn(const Stn& other);
   Stn& operator=(const Stn& other);
   Stn(Stn&&) noexcept = default;
@@ -106,17 +93,17 @@ class Stn {
 
   /// Makes room for `points` points in all, so that adding up to that many does
   /// not regrow the matrix (each growth allocates and fills a new one). Changes
-  /// no distance; discards a pending undo when it grows. O(points^2) memory.
+  /// no distance. O(points^2) memory.
   void reserve(std::size_t points);
 
-  PointId origin() const { return PointId(0); }
-  /// A new point, unconstrained. Amortised O(N).
+  PointId origin() const { return PointId::at(0); }
+  /// A new point, unconstrained (recorded on the trail). Amortised O(N).
   PointId add_point();
   std::size_t size() const { return size_; }
   /// The point with this index. Precondition: `index < size()`.
   PointId point(std::size_t index) const {
     assert(index < size_);
-    return PointId(static_cast<std::uint32_t>(index));
+    return PointId::at(static_cast<std::uint32_t>(index));
   }
 
   /// Adds the edges one after the other, each propagated incrementally in O(N^2):
@@ -128,14 +115,26 @@ class Stn {
   /// nothing, like `add`, with identical results. The closure is either the dense
   /// kernel (`close_matrix`, O(N^3)) or, for sparse graphs, Johnson's method on the
   /// edge list (`close_sparse`, O(N E log N)), chosen by `prefer_sparse_closure`
-  /// (sparse.h) from the number of points and of finite edges.
+  /// (johnson.h) from the number of points and of finite edges.
   Status add_batch(std::span<const Edge> edges);
-  /// Reverts the last `add` or `add_batch`, when it succeeded and nothing else was
-  /// tried since (a failed addition has nothing to revert, and discards the earlier
-  /// undo). Lets a caller make one change across several Stns atomic.
-  void undo();
+  /// The rule of a caller that adds `edges` new edges at once to a network of
+  /// `points` points: one batch closure pays from as many edges as points on
+  /// (Network::add_all, and the sparse path, which must give the same conflicts).
+  static bool batch_pays(std::size_t edges, std::size_t points) { return edges >= points; }
   /// Removes every edge with this tag and recloses from scratch (O(N^3)).
+  /// Precondition: no level open (`levels() == 0`).
   void remove(std::uint32_t tag);
+
+  // --- Backtracking --------------------------------------------------------
+  /// Opens a level: `pop_level()` returns the network to this state. O(1).
+  void push_level();
+  /// Reverts every change since the matching `push_level()` and closes that level.
+  /// Precondition: `levels() > 0`. O(changes since the push).
+  void pop_level();
+  /// Closes the innermost level keeping its changes (they join the enclosing
+  /// level, or are forgotten when none is left). Precondition: `levels() > 0`.
+  void commit_level();
+  std::size_t levels() const { return levels_.size(); }
 
   /// The tightest bound on `x_to - x_from`.
   Bound distance(PointId from, PointId to) const {
@@ -146,53 +145,57 @@ class Stn {
     return Range::from_bounds(distance(p, origin()), distance(origin(), p));
   }
   std::span<const Edge> edges() const { return edges_; }
-
-  /// The tags of a negative cycle among `edges` (any points below `points`), or
-  /// nothing when they are consistent. Bellman-Ford on the edges themselves, with
-  /// path weights (sum, strict edges) ordered lexicographically, so that a
-  /// zero-sum cycle through a strict edge counts as negative. O(points * edges).
-  static std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size_t points);
-
-  /// Shrinks `conflict`, the tags of an inconsistent set of edges, to an
-  /// irreducible one: without any one of its tags the rest is consistent.
-  /// `axes[b]` holds the edges of axis b (all over the same `points`); an edge
-  /// tagged kInternal always stays, and a trial set is inconsistent when a
-  /// negative cycle closes on any axis (a constraint's other axes can make a
-  /// subset inconsistent too). Sets `axis` to the axis of the final cycle.
-  /// Deletion filter: O(|conflict|) runs of `negative_cycle` per axis.
-  static std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
-                                                std::span<const std::vector<Edge>> axes,
-                                                std::size_t points, int& axis);
+  /// The magnitude guard's total (edges.h): at most 2^60.
+  std::uint64_t magnitude() const { return guard_.total(); }
 
  private:
+  using Matrix = std::vector<std::int64_t, detail::MatrixAllocator<std::int64_t>>;
+  // One trail entry: entry (i, j) had `old`; or, with i == kMatrixMark, the
+  // matrix was replaced and the old one is `saved_.back()`; or, with i ==
+  // kPointMark, a point was added.
+  struct Change {
+    std::uint32_t i;
+    std::uint32_t j;
+    std::int64_t old;
+  };
+  static constexpr std::uint32_t kMatrixMark = 0xffffffffu;
+  static constexpr std::uint32_t kPointMark = 0xfffffffeu;
+  struct Saved {
+    Matrix matrix;
+    std::size_t stride;
+  };
+  // A position on the trails: what a level remembers.
+  struct Mark {
+    std::size_t trail;
+    std::size_t guard;
+    std::size_t edges;
+  };
+
   std::int64_t& at(std::size_t i, std::size_t j) { return matrix_[i * stride_ + j]; }
   void grow(std::size_t capacity);
-  void count_magnitudes(std::span<const Edge> edges);
-  // Relaxes the matrix through one edge, logging what it lowers; false (nothing
-  // changed) on a negative cycle.
+  Mark mark() const { return Mark{trail_.size(), guard_trail_.size(), edges_.size()}; }
+  void rewind(const Mark& m);
+  // Forgets the trails when no level needs them.
+  void settle();
+  void count_magnitudes(std::span<const Edge> edges, const Mark& m);
+  // Relaxes the matrix through one edge, recording what it lowers; false
+  // (nothing changed) on a negative cycle.
   bool propagate(const Edge& e);
   bool close();  // Floyd-Warshall; false on a negative cycle
-  Status reject(std::span<const Edge> added);
-  void clear_undo();
+  Status reject(std::span<const Edge> added) const;
 
   std::size_t size_ = 0;
   std::size_t stride_ = 0;
-  using Matrix = std::vector<std::int64_t, detail::MatrixAllocator<std::int64_t>>;
   Matrix matrix_;  // raw bounds, row-major, `stride_` wide
   std::vector<Edge> edges_;
-  std::uint64_t magnitude_ = 0;  // sum of |raw| over finite edges
+  MagnitudeGuard guard_;
 
-  // Undo of the last change: a log of the entries lowered (in order; undone in
-  // reverse), or the whole old matrix in `spare_`.
-  struct Change {
-    std::size_t position;  // i * stride_ + j
-    std::int64_t old;
-  };
-  enum class Undo { none, log, matrix } undo_ = Undo::none;
-  std::size_t undo_edges_ = 0;  // edges_.size() before the change
-  std::uint64_t undo_magnitude_ = 0;
-  std::vector<Change> log_;
-  Matrix spare_;  // the other matrix of add_batch (stride_^2 when in use)
+  std::vector<Change> trail_;
+  std::vector<MagnitudeGuard::Change> guard_trail_;
+  std::vector<Saved> saved_;  // the matrices replaced by batch closures, in order
+  std::vector<Mark> levels_;
+  Matrix spare_;                 // scratch: the other matrix of add_batch
+  std::vector<Change> scratch_;  // scratch: the new edges written for a dense batch
 };
 
 }  // namespace araplus

@@ -8,7 +8,7 @@
 
 #include "araplus/explain.h"
 #include "araplus/reader.h"
-#include "araplus/sparse.h"
+#include "araplus/scene.h"
 #include "json.h"
 #include "report.h"
 
@@ -18,7 +18,7 @@ using namespace araplus;
 
 int check(const Options& o, std::ostream& out) {
   const Problem p = read_problem_file(o.file);
-  // Large scenes take the sparse path (sparse.h): only consistency, conflicts
+  // Large scenes take the sparse path (scene.h): only consistency, conflicts
   // and bounds against the origin are asked, and those need no N^2 matrix.
   std::optional<Network> net;
   std::optional<SparseScene> sparse;

@@ -4,7 +4,7 @@
 // parallel edges, negative cycles), Stn::add_batch on both paths, the bounds
 // against the origin against a closed Stn, and SparseScene against Network on
 // random scenes, consistent and not: the same verdict, conflict and every range.
-#include "araplus/sparse.h"
+#include "araplus/scene.h"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +15,7 @@
 #include "../bench/generator.h"
 #include "araplus/closure.h"
 #include "araplus/network.h"
+#include "araplus/reader.h"
 #include "araplus/stn.h"
 
 namespace araplus {
@@ -167,6 +168,8 @@ TEST(Sparse, BatchPathsAgreeWithIncremental) {
       }
     };
     snapshot(inc, before);
+    inc.push_level();
+    bat.push_level();
     const Status si = inc.add(more);
     const Status sb = bat.add_batch(more);
     ASSERT_EQ(static_cast<bool>(si), static_cast<bool>(sb)) << round;
@@ -179,8 +182,8 @@ TEST(Sparse, BatchPathsAgreeWithIncremental) {
       ASSERT_EQ(bat.edges().size(), base.size());
       continue;
     }
-    inc.undo();
-    bat.undo();
+    inc.pop_level();
+    bat.pop_level();
     snapshot(inc, after_inc);
     snapshot(bat, after_bat);
     ASSERT_EQ(after_inc, before) << round;
@@ -340,6 +343,56 @@ TEST(Sparse, SceneThrowsLikeNetwork) {
     sparse = e.what();
   }
   EXPECT_EQ(sparse, "Size range [5,3] is empty");
+  EXPECT_EQ(sparse, dense);
+}
+
+// Issue 14: 145 copies of one `At` line with every number at the format's limit
+// are answered, on the dense and on the sparse path alike.
+TEST(Scene, RepeatedAtLinesAtTheNumberLimitAreAnswered) {
+  std::string text = "A <b, *> B\n";
+  for (int k = 0; k < 145; ++k) {
+    text += "A At[-1e9,1e9][-1e9,1e9][-1e9,1e9][-1e9,1e9]\n";
+  }
+  const Problem p = read_problem(text, "repeat.ara");
+  ASSERT_EQ(p.constraints.size(), 146u);
+  Network net = p.network();
+  const AddResult r = net.add_all(p.constraints);
+  ASSERT_TRUE(r);
+  const SparseScene scene(p);
+  ASSERT_TRUE(scene);
+  const ObjectId a = p.id(0);
+  for (int axis = 0; axis < 2; ++axis) {
+    for (Side s : {Side::start, Side::end}) {
+      EXPECT_EQ(scene.range(a, axis, s), net.range(a, axis, s));
+    }
+  }
+  EXPECT_EQ(net.range(a, 0, Side::start),
+            Range(Limit::closed(-1000000000 * kScale), Limit::opened(1000000000 * kScale)));
+}
+
+// Where the limit is hit (distinct pairs of points, each at the number limit),
+// both paths refuse with the place of the constraint that passed it.
+TEST(Scene, ExactRangeErrorNamesTheLine) {
+  std::string text;
+  for (int k = 0; k < 400; ++k) {
+    text += "O" + std::to_string(k) + " At[-1e9,1e9][-1e9,1e9][-1e9,1e9][-1e9,1e9]\n";
+  }
+  const Problem p = read_problem(text, "many.ara");
+  std::string dense, sparse;
+  try {
+    (void)p.network().add_all(p.constraints);
+  } catch (const RangeError& e) {
+    dense = e.what();
+  }
+  try {
+    const SparseScene scene(p);
+  } catch (const RangeError& e) {
+    sparse = e.what();
+  }
+  // Four pairs per axis of 2e15 + 1 each: 144 objects fit in 2^60, the 145th passes it.
+  EXPECT_EQ(dense,
+            "many.ara:145:1: error: the bounds of the network sum past the exact range (2^60 "
+            "millionths)");
   EXPECT_EQ(sparse, dense);
 }
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "araplus/sparse.h"
+#include "araplus/johnson.h"
 
 #include <algorithm>
 #include <atomic>
@@ -11,29 +11,15 @@
 namespace araplus {
 namespace {
 
-constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max();
-constexpr std::int64_t kZero = 1;  // Bound::zero().raw()
-constexpr std::uint64_t kMaxTotal = std::uint64_t{1} << 60;
-constexpr std::size_t kThreadMin = 256;
-
-// A path weight (sum, strict count) as one integer `sum * 2^32 - count`: the
-// order of the integers is the lexicographic order (smaller sum, then more
-// strict edges), and addition is addition, as long as counts stay below 2^31
-// (a path has fewer than 2^31 edges; reduced weights differ from path weights by
+// Path weights (edges.h) in their packed form; counts stay below 2^31 here (a
+// path has fewer than 2^31 edges; reduced weights differ from path weights by
 // two potentials).
-__extension__ using Key = __int128;
+using Key = Wide;
 
 constexpr Key kFar = Key{1} << 120;  // beyond every reduced distance
 
-Key key_of(std::int64_t raw) {
-  return (static_cast<Key>(raw >> 1) << 32) - ((raw & 1) == 0 ? 1 : 0);
-}
-
-std::int64_t raw_of(Key k) {
-  const Key sum = -((-k) >> 32);
-  const Key count = (sum << 32) - k;
-  return 2 * static_cast<std::int64_t>(sum) + (count > 0 ? 0 : 1);
-}
+Key key_of(std::int64_t raw) { return PathWeight::of(Bound::from_raw(raw)).packed(); }
+std::int64_t raw_of(Key k) { return PathWeight::from_packed(k).raw(); }
 
 // The finite edges as adjacency lists (compressed rows), forward or reversed.
 struct Graph {
@@ -50,7 +36,7 @@ struct Graph {
       for (const Edge& e : part) {
         if (e.bound.is_infinite()) continue;
         if (e.from == e.to) {
-          if (e.bound.raw() < kZero) negative_loop = true;
+          if (e.bound.raw() < kRawZero) negative_loop = true;
           continue;
         }
         ++first[(reversed ? e.to : e.from).index() + 1];
@@ -287,12 +273,7 @@ bool close_sparse(std::span<const Edge> edges, std::span<const Edge> more, std::
   const Graph g(parts, n, false);
   std::vector<Key> h;
   if (!potentials(g, h)) return false;
-  unsigned threads = opt.threads;
-  if (threads == 0) {
-    threads = n >= kThreadMin ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
-  }
-  threads =
-      static_cast<unsigned>(std::clamp<std::size_t>(threads, 1, std::min<std::size_t>(n, 64)));
+  const unsigned threads = kernel_threads(opt, n, n);
   std::atomic<std::size_t> next{0};
   constexpr std::size_t kChunk = 8;
   const Reduced reduced(g, h);
@@ -303,7 +284,7 @@ bool close_sparse(std::span<const Edge> edges, std::span<const Edge> more, std::
         if (begin >= n) return;
         for (std::size_t s = begin; s < std::min(n, begin + kChunk); ++s) {
           std::int64_t* row = out + s * stride;
-          std::fill(row, row + n, kInf);
+          std::fill(row, row + n, kRawInf);
           d.run(static_cast<std::uint32_t>(s));
           for (const std::uint32_t t : d.reached()) {
             row[t] = d.bound(static_cast<std::uint32_t>(s), t);
@@ -351,115 +332,11 @@ OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n) {
   return b;
 }
 
-// --- SparseScene ----------------------------------------------------------------
-
-namespace {
-
-bool consistent(std::span<const Edge> edges, std::size_t n) {
+bool edges_consistent(std::span<const Edge> edges, std::size_t n) {
   const std::span<const Edge> parts[1] = {edges};
   const Graph g(parts, n, false);
   std::vector<Key> h;
   return potentials(g, h);
-}
-
-std::uint64_t magnitude(Bound b) {
-  if (b.is_infinite()) return 0;
-  const std::int64_t r = b.raw();
-  return r < 0 ? 0ull - static_cast<std::uint64_t>(r) : static_cast<std::uint64_t>(r);
-}
-
-}  // namespace
-
-SparseScene::SparseScene(const Problem& p, Fixed grid)
-    : dimensions_(p.dimensions), objects_(p.names.size()) {
-  // Two objects stand for the two a constraint names: the pair's edges, mapped
-  // back to the real points, are exactly the Network's translation.
-  Network pair(p.dimensions, grid);  // also checks the dimensions and the grid
-  const ObjectId a = pair.add_object("a"), b = pair.add_object("b");
-  const std::size_t points = 2 * objects_ + 1;
-  const Bound positive = grid > 0 ? Bound::le(-grid) : Bound::lt(0);
-  for (int ax = 0; ax < dimensions_; ++ax) {
-    std::vector<Edge>& out = edges_[ax];
-    out.reserve(objects_ + 4 * p.constraints.size());
-    for (std::size_t k = 0; k < objects_; ++k) {
-      out.push_back(Edge{PointId(static_cast<std::uint32_t>(2 * k + 2)),
-                         PointId(static_cast<std::uint32_t>(2 * k + 1)), positive, Stn::kInternal});
-    }
-  }
-  for (std::size_t i = 0; i < p.constraints.size(); ++i) {
-    const Constraint& c = p.constraints[i];
-    std::uint32_t real[2] = {0, 0};
-    Constraint local{c.what, std::nullopt};
-    auto known = [&](ObjectId o) {
-      if (o.index() >= objects_) throw InvalidConstraint("unknown object");
-    };
-    if (auto* r = std::get_if<BoxRelation>(&local.what)) {
-      known(r->a);
-      known(r->b);
-      real[0] = r->a.index();
-      real[1] = r->b.index();
-      const bool same = r->a == r->b;
-      r->a = a;
-      r->b = same ? a : b;
-    } else if (auto* s = std::get_if<SizeConstraint>(&local.what)) {
-      known(s->object);
-      real[0] = s->object.index();
-      s->object = a;
-    } else {
-      auto& at = std::get<AtConstraint>(local.what);
-      known(at.object);
-      real[0] = at.object.index();
-      at.object = a;
-    }
-    const auto metric = pair.metric(local);
-    auto map = [&](PointId q) {
-      if (q.index() == 0) return q;
-      const std::uint32_t k = q.index() - 1;
-      return PointId(2 * real[k / 2] + 1 + k % 2);
-    };
-    const auto tag = static_cast<std::uint32_t>(i);
-    for (int ax = 0; ax < dimensions_; ++ax) {
-      for (const Edge& e : metric[ax])
-        edges_[ax].push_back(Edge{map(e.from), map(e.to), e.bound, tag});
-    }
-    result_.ids_.push_back(ConstraintId(tag));
-  }
-  // Axis by axis as Network::commit does: the magnitude guard, then consistency;
-  // the first inconsistent axis gives the conflict.
-  for (int ax = 0; ax < dimensions_; ++ax) {
-    const std::span<const Edge> all = edges_[ax];
-    std::uint64_t total = 0;
-    for (const Edge& e : all) {
-      total += magnitude(e.bound);
-      if (total > kMaxTotal) {
-        throw RangeError("the bounds of the network sum past the exact range (2^60 millionths)");
-      }
-    }
-    bounds_[ax] = origin_bounds(all, points);
-    if (bounds_[ax].consistent) continue;
-    // The edges Stn::reject would search: all of them after a batch, or, when the
-    // Network propagates one at a time (fewer constraint edges than points), those
-    // up to the first one that closes a cycle.
-    std::size_t used = all.size();
-    if (all.size() - objects_ < points) {
-      std::size_t lo = objects_, hi = all.size();  // prefix of `lo` consistent, of `hi` not
-      while (hi - lo > 1) {
-        const std::size_t mid = lo + (hi - lo) / 2;
-        (consistent(all.first(mid), points) ? lo : hi) = mid;
-      }
-      used = hi;
-    }
-    std::vector<std::uint32_t> conflict = Stn::negative_cycle(all.first(used), points);
-    // The same irreducible conflict as Network::add_all, from the same edges.
-    int axis = ax;
-    conflict = Stn::irreducible(std::move(conflict),
-                                std::span(edges_.data(), static_cast<std::size_t>(dimensions_)),
-                                points, axis);
-    for (std::uint32_t t : conflict) result_.conflict_.push_back(ConstraintId(t));
-    result_.conflict_axis_ = axis;
-    for (int bx = 0; bx < dimensions_; ++bx) bounds_[bx] = {};
-    return;
-  }
 }
 
 }  // namespace araplus
