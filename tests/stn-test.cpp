@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Tests of the STN: incremental and batch addition against a naive closure
-// written here over (value, strict) pairs, on 1000 seeded random graphs; undo,
-// remove, conflicts and the magnitude guard.
+// written here over (value, strict) pairs, on 1000 seeded random graphs; levels
+// of the trail, remove, conflicts and the magnitude guard.
 #include "araplus/stn.h"
 
 #include <gtest/gtest.h>
@@ -401,6 +401,114 @@ TEST(Stn, Undo) {
   const std::vector<std::int64_t> grown = snapshot(s);
   EXPECT_EQ(s.levels(), 0u);
   EXPECT_EQ(snapshot(s), grown);
+}
+
+// The trail: 1000 random sequences of pushes, additions (one by one and in
+// batches, accepted and rejected, now and then a new point) and pops; each pop
+// must give back exactly the network of its push (every distance, the edge list,
+// the size and the magnitude), checked against a copy taken at the push.
+TEST(Stn, LevelsRestoreEveryDistance) {
+  std::mt19937_64 rng(11);
+  int pops = 0, rejected = 0, batches = 0, deepest = 0;
+  for (int round = 0; round < 1000; ++round) {
+    const std::size_t n = 2 + round % 9;
+    Graph g = random_graph(rng, n);
+    for (int more = 0; more < 3; ++more) {
+      const Graph h = random_graph(rng, n);
+      g.edges.insert(g.edges.end(), h.edges.begin(), h.edges.end());
+    }
+    Stn s = with_points(n);
+    std::vector<Stn> copies;  // copies[k]: the network when level k was pushed
+    std::vector<std::vector<Edge>> kept{{}};
+    std::size_t k = 0;
+    for (int step = 0; step < 60; ++step) {
+      const int what = static_cast<int>(rng() % 8);
+      if (what <= 1) {
+        copies.push_back(s);
+        kept.push_back(kept.back());
+        s.push_level();
+        deepest = std::max(deepest, static_cast<int>(s.levels()));
+      } else if (what == 2 && !copies.empty()) {
+        // Back to any level: pop until that one is gone.
+        const std::size_t to = rng() % copies.size();
+        while (copies.size() > to) {
+          s.pop_level();
+          const Stn& c = copies.back();
+          ASSERT_EQ(s.size(), c.size()) << "round " << round;
+          ASSERT_EQ(snapshot(s), snapshot(c)) << "round " << round;
+          ASSERT_EQ(s.magnitude(), c.magnitude());
+          ASSERT_EQ(s.edges().size(), c.edges().size());
+          for (std::size_t e = 0; e < s.edges().size(); ++e) {
+            ASSERT_EQ(s.edges()[e].tag, c.edges()[e].tag);
+            ASSERT_EQ(s.edges()[e].bound, c.edges()[e].bound);
+          }
+          copies.pop_back();
+          kept.pop_back();
+          ++pops;
+        }
+        ASSERT_EQ(s.levels(), copies.size());
+      } else if (what == 3 && !copies.empty() && rng() % 2 == 0) {
+        s.commit_level();  // the changes join the enclosing level
+        copies.pop_back();
+        const std::vector<Edge> inner = kept.back();
+        kept.pop_back();
+        kept.back() = inner;
+      } else if (what == 4 && s.size() < 12) {
+        s.add_point();
+      } else if (k < g.edges.size()) {
+        const std::size_t m = std::min<std::size_t>(1 + rng() % 5, g.edges.size() - k);
+        const std::vector<Edge> group(g.edges.begin() + k, g.edges.begin() + k + m);
+        k += m;
+        std::vector<Edge> trial = kept.back();
+        trial.insert(trial.end(), group.begin(), group.end());
+        const bool batch = rng() % 2 == 0;
+        batches += batch;
+        const std::vector<std::int64_t> before = snapshot(s);
+        const Status st = batch ? s.add_batch(group) : s.add(group);
+        ASSERT_EQ(static_cast<bool>(st), naive_closure(s.size(), trial).consistent)
+            << "round " << round;
+        if (st) {
+          kept.back() = trial;
+        } else {
+          ++rejected;
+          ASSERT_EQ(snapshot(s), before);
+        }
+        ASSERT_TRUE(matches(s, kept.back())) << "round " << round;
+      }
+    }
+  }
+  EXPECT_GT(pops, 5000);
+  EXPECT_GT(rejected, 1000);
+  EXPECT_GT(batches, 5000);
+  EXPECT_GE(deepest, 8);
+}
+
+// A level around a batch closure keeps the old matrix whole, around a large one
+// too (both kernels), and levels nest through batches and single additions.
+TEST(Stn, LevelsAroundBatches) {
+  std::mt19937_64 rng(12);
+  const std::size_t n = 120;
+  Stn s = with_points(n);
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  std::vector<Stn> copies;
+  std::uint32_t tag = 0;
+  for (int depth = 0; depth < 6; ++depth) {
+    copies.push_back(s);
+    s.push_level();
+    std::vector<Edge> group;
+    for (int e = 0; e < (depth % 2 == 0 ? 300 : 3); ++e) {
+      const std::int64_t v = static_cast<std::int64_t>(rng() % 50);
+      group.push_back(make(s, pick(rng), pick(rng), Bound::le(v), tag++));
+    }
+    ASSERT_TRUE(depth % 2 == 0 ? s.add_batch(group) : s.add(group));
+  }
+  while (!copies.empty()) {
+    s.pop_level();
+    ASSERT_EQ(snapshot(s), snapshot(copies.back()));
+    ASSERT_EQ(s.edges().size(), copies.back().edges().size());
+    copies.pop_back();
+  }
+  EXPECT_TRUE(s.edges().empty());
 }
 
 TEST(Stn, Remove) {

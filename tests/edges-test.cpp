@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: MIT
+// Tests of the edges layer: path weights, the magnitude guard per pair, negative
+// cycles (a zero-sum strict cycle counts) and the deletion filter's irreducible
+// conflicts, against a Floyd-Warshall oracle over (value, strict) pairs.
+#include "araplus/edges.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+namespace araplus {
+namespace {
+
+Edge edge(std::uint32_t from, std::uint32_t to, Bound b, std::uint32_t tag) {
+  return Edge{PointId::at(from), PointId::at(to), b, tag};
+}
+
+// The oracle: consistency of `edges` over `n` points by the textbook closure on
+// (value, strict) pairs, strictness by a flag.
+bool consistent(const std::vector<Edge>& edges, std::size_t n) {
+  struct Gap {
+    bool inf = true;
+    std::int64_t v = 0;
+    bool strict = false;
+    bool operator<(const Gap& o) const {
+      if (inf || o.inf) return !inf && o.inf;
+      return v < o.v || (v == o.v && strict && !o.strict);
+    }
+  };
+  std::vector<std::vector<Gap>> d(n, std::vector<Gap>(n));
+  for (std::size_t i = 0; i < n; ++i) d[i][i] = {false, 0, false};
+  for (const Edge& e : edges) {
+    if (e.bound.is_infinite()) continue;
+    const Gap g{false, e.bound.value(), e.bound.strict()};
+    if (g < d[e.from.index()][e.to.index()]) d[e.from.index()][e.to.index()] = g;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        if (d[i][k].inf || d[k][j].inf) continue;
+        const Gap via{false, d[i][k].v + d[k][j].v, d[i][k].strict || d[k][j].strict};
+        if (via < d[i][j]) d[i][j] = via;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (d[i][i] < Gap{false, 0, false}) return false;
+  }
+  return true;
+}
+
+std::vector<Edge> among(const std::vector<Edge>& edges, const std::vector<std::uint32_t>& tags) {
+  std::vector<Edge> out;
+  for (const Edge& e : edges) {
+    if (e.tag == kInternal || std::count(tags.begin(), tags.end(), e.tag)) out.push_back(e);
+  }
+  return out;
+}
+
+TEST(Edges, PathWeightOrderAndPacking) {
+  const Bound bounds[] = {Bound::lt(-3),
+                          Bound::le(-3),
+                          Bound::lt(0),
+                          Bound::le(0),
+                          Bound::lt(7),
+                          Bound::le(7),
+                          Bound::le(-1000000000000000)};
+  for (Bound x : bounds) {
+    EXPECT_EQ(PathWeight::of(x).raw(), x.raw()) << x.to_string();
+    for (Bound y : bounds) {
+      // The order of weights is the order of bounds, and addition is bound addition.
+      EXPECT_EQ(PathWeight::of(x) < PathWeight::of(y), x < y);
+      EXPECT_EQ((PathWeight::of(x) + PathWeight::of(y)).raw(), (x + y).raw());
+    }
+  }
+  // Two strict edges are lighter than one at the same sum.
+  const PathWeight two = PathWeight::of(Bound::lt(1)) + PathWeight::of(Bound::lt(1));
+  const PathWeight one = PathWeight::of(Bound::lt(2)) + PathWeight::of(Bound::le(0));
+  EXPECT_TRUE(two < one);
+  EXPECT_EQ(two.strict(), 2);
+  EXPECT_EQ(two.sum(), 2);
+}
+
+TEST(Edges, ZeroSumStrictCycleIsNegative) {
+  // 0 -> 1 -> 2 -> 0 of weight 2 + 3 - 5 = 0, one edge strict; a weak loop is not.
+  const std::vector<Edge> cycle{edge(0, 1, Bound::le(2), 30), edge(1, 2, Bound::lt(3), 10),
+                                edge(2, 0, Bound::le(-5), kInternal),
+                                edge(0, 2, Bound::le(100), 20)};
+  EXPECT_EQ(negative_cycle(cycle, 3), (std::vector<std::uint32_t>{10, 30}));
+  const std::vector<Edge> weak{edge(0, 1, Bound::le(2), 30), edge(1, 2, Bound::le(3), 10),
+                               edge(2, 0, Bound::le(-5), 40)};
+  EXPECT_TRUE(negative_cycle(weak, 3).empty());
+  const std::vector<Edge> loop{edge(1, 1, Bound::lt(0), 8)};
+  EXPECT_EQ(negative_cycle(loop, 3), (std::vector<std::uint32_t>{8}));
+}
+
+// The deletion filter on random inconsistent sets over 1 to 3 axes: the result
+// is inconsistent on the axis it names, and without any one of its tags every
+// axis is consistent.
+TEST(Edges, IrreducibleConflicts) {
+  std::mt19937_64 rng(21);
+  int checked = 0;
+  for (int round = 0; round < 1000; ++round) {
+    const std::size_t n = 2 + round % 6;
+    const int dims = 1 + round % 3;
+    const std::uint32_t tags = 3 + static_cast<std::uint32_t>(rng() % 10);
+    std::vector<std::vector<Edge>> axes(static_cast<std::size_t>(dims));
+    for (auto& axis : axes) {
+      for (std::uint32_t p = 1; p < n; p += 2) {  // some internal edges
+        axis.push_back(edge(p, p - 1, Bound::lt(0), kInternal));
+      }
+      for (std::uint32_t t = 0; t < tags; ++t) {  // each tag on some axes
+        if (rng() % 2 == 0) continue;
+        const auto from = static_cast<std::uint32_t>(rng() % n);
+        const auto to = static_cast<std::uint32_t>(rng() % n);
+        const std::int64_t v = static_cast<std::int64_t>(rng() % 9) - 4;
+        axis.push_back(edge(from, to, Bound::of(v, rng() % 2 == 0), t));
+      }
+    }
+    int first = -1;
+    std::vector<std::uint32_t> cycle;
+    for (int b = 0; b < dims && first < 0; ++b) {
+      cycle = negative_cycle(axes[b], n);
+      if (!cycle.empty()) first = b;
+    }
+    if (first < 0) continue;
+    int axis = first;
+    const std::vector<std::uint32_t> conflict = irreducible(cycle, axes, n, axis);
+    ASSERT_FALSE(conflict.empty());
+    ASSERT_TRUE(std::is_sorted(conflict.begin(), conflict.end()));
+    ASSERT_FALSE(consistent(among(axes[axis], conflict), n)) << "round " << round;
+    for (std::size_t k = 0; k < conflict.size(); ++k) {
+      std::vector<std::uint32_t> fewer = conflict;
+      fewer.erase(fewer.begin() + static_cast<std::ptrdiff_t>(k));
+      for (int b = 0; b < dims; ++b) {
+        ASSERT_TRUE(consistent(among(axes[b], fewer), n)) << "round " << round;
+      }
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 300);
+}
+
+TEST(Edges, MagnitudeGuardCountsEachPairOnce) {
+  MagnitudeGuard g;
+  std::vector<MagnitudeGuard::Change> trail;
+  const std::int64_t big = std::int64_t{1} << 57;  // raw 2^58 + 1
+  for (int k = 0; k < 100; ++k) g.count(edge(0, 1, Bound::le(big), 1), trail);
+  EXPECT_EQ(g.total(), magnitude(Bound::le(big)));
+  EXPECT_EQ(trail.size(), 1u);
+  // A tighter parallel edge replaces the pair's magnitude, a looser one counts nothing.
+  g.count(edge(0, 1, Bound::le(-big), 2), trail);
+  EXPECT_EQ(g.total(), magnitude(Bound::le(-big)));
+  g.count(edge(0, 1, Bound::le(0), 3), trail);
+  EXPECT_EQ(trail.size(), 2u);
+  // The reverse pair is another pair.
+  g.count(edge(1, 0, Bound::le(big), 4), trail);
+  g.count(edge(1, 2, Bound::le(big), 5), trail);  // 3 (2^58 + 1) - 2 in all
+  const std::uint64_t before = g.total();
+  EXPECT_EQ(before, 3 * ((std::uint64_t{1} << 58) + 1) - 2);
+  try {
+    g.count(edge(2, 0, Bound::le(big), 6), trail);  // 2^60 + 2
+    FAIL() << "no ExactRangeError";
+  } catch (const ExactRangeError& e) {
+    EXPECT_EQ(e.tag(), 6u);
+    EXPECT_STREQ(e.what(), "the bounds of the network sum past the exact range (2^60 millionths)");
+  }
+  EXPECT_EQ(g.total(), before);
+  // Reverting the trail in reverse gives every count back.
+  while (!trail.empty()) {
+    g.revert(trail.back());
+    trail.pop_back();
+  }
+  EXPECT_EQ(g.total(), 0u);
+}
+
+TEST(Edges, OnGrid) {
+  EXPECT_EQ(on_grid(Bound::lt(5), 0), Bound::lt(5));
+  EXPECT_EQ(on_grid(Bound::lt(5), 2), Bound::le(3));
+  EXPECT_EQ(on_grid(Bound::le(5), 2), Bound::le(5));
+  EXPECT_EQ(on_grid(Bound::infinity(), 2), Bound::infinity());
+}
+
+}  // namespace
+}  // namespace araplus
