@@ -5,6 +5,8 @@
 #include <array>
 #include <variant>
 
+#include "araplus/anchored.h"
+
 namespace araplus {
 namespace {
 
@@ -94,94 +96,45 @@ void choose(Culprits& c) {
 }
 
 // The network of one search node: the closed base plus the `At` edges of the
-// candidates kept so far. Those edges all touch the origin, so (as AnchoredStn
-// explains) the node is the base's matrix plus, per axis and point, the tightest
-// bounds `up[i]` on x_i - x_0 and `down[i]` on x_0 - x_i: an edge costs O(N) and
-// the node's distance d'(i,j) = min(d(i,j), down[i] + up[j]) is exactly the
-// closure's. Each bound remembers which candidate's edge set it (`kBase` for the
-// base's own), so that a rejected edge names the (at most two) candidates on its
-// negative cycle. Copies are flat vectors of D N entries, reused between nodes.
+// candidates kept so far, one AnchoredStn per axis (those edges all touch the
+// origin, so each costs O(N) and the node's distances are exactly the
+// closure's). An edge is tagged with its candidate, so that a rejected edge
+// names the (at most two) candidates on its negative cycle.
 class Node {
  public:
   static constexpr std::int32_t kBase = -1;
 
-  explicit Node(const Network& base)
-      : base_(&base), dims_(base.dimensions()), n_(base.axis(0).size()) {
-    up_.resize(dims_ * n_);
-    down_.resize(dims_ * n_);
-    up_by_.assign(dims_ * n_, kBase);
-    down_by_.assign(dims_ * n_, kBase);
-    for (int a = 0; a < dims_; ++a) {
-      const Stn& stn = base.axis(a);
-      for (std::size_t i = 0; i < n_; ++i) {
-        up_[a * n_ + i] = stn.distance(stn.origin(), stn.point(i));
-        down_[a * n_ + i] = stn.distance(stn.point(i), stn.origin());
-      }
-    }
+  explicit Node(const Network& base) : dims_(base.dimensions()) {
+    for (int a = 0; a < dims_; ++a) axes_.emplace_back(base.axis(a));
   }
 
   // Adds edge `e` of candidate `by` on `axis` (e starts or ends at the origin).
   // On a negative cycle returns false and sets `other` to the candidate (or
-  // kBase) whose bound closed it; the node is then spent (partly updated).
+  // kBase) whose bound closed it.
   bool add(int axis, const Edge& e, std::int32_t by, std::int32_t& other) {
-    if (e.bound.is_infinite()) return true;
-    const Stn& stn = base_->axis(axis);
-    const std::size_t off = static_cast<std::size_t>(axis) * n_;
-    Bound* up = &up_[off];
-    Bound* down = &down_[off];
-    if (e.from == stn.origin()) {  // x_q - x_0 <= w: a path 0 -> q -> j
-      const std::size_t q = e.to.index();
-      if (e.bound + down[q] < Bound::zero()) {
-        other = down_by_[off + q];
-        return false;
-      }
-      if (e.bound >= up[q]) return true;
-      for (std::size_t j = 0; j < n_; ++j) {
-        const Bound b = e.bound + stn.distance(e.to, stn.point(j));
-        if (b < up[j]) {
-          up[j] = b;
-          up_by_[off + j] = by;
-        }
-      }
-    } else {  // x_0 - x_p <= w: a path i -> p -> 0
-      const std::size_t p = e.from.index();
-      if (up[p] + e.bound < Bound::zero()) {
-        other = up_by_[off + p];
-        return false;
-      }
-      if (e.bound >= down[p]) return true;
-      for (std::size_t i = 0; i < n_; ++i) {
-        const Bound b = stn.distance(stn.point(i), e.from) + e.bound;
-        if (b < down[i]) {
-          down[i] = b;
-          down_by_[off + i] = by;
-        }
-      }
-    }
-    return true;
+    std::uint32_t blocker = kInternal;
+    const Edge tagged{e.from, e.to, e.bound, static_cast<std::uint32_t>(by)};
+    if (axes_[axis].add(tagged, &blocker)) return true;
+    other = blocker == kInternal ? kBase : static_cast<std::int32_t>(blocker);
+    return false;
   }
 
   // The rigidity of the node's network, the same double as `rigidity` of that
   // network closed as a Network.
   double rigidity(Rigidity kind) const {
     double sum = 0.0;
-    for (int a = 0; a < dims_; ++a) {
-      const Stn& stn = base_->axis(a);
-      const Bound* up = &up_[static_cast<std::size_t>(a) * n_];
-      const Bound* down = &down_[static_cast<std::size_t>(a) * n_];
-      sum += axis_rigidity_of(n_, kind, [&](std::size_t i, std::size_t j) {
-        return std::min(stn.distance(stn.point(i), stn.point(j)), down[i] + up[j]);
+    for (const AnchoredStn& axis : axes_) {
+      const Stn& stn = axis.base();
+      sum += axis_rigidity_of(stn.size(), kind, [&](std::size_t i, std::size_t j) {
+        return axis.distance(stn.point(i), stn.point(j));
       });
     }
     return sum / dims_;
   }
 
  private:
-  const Network* base_;
   int dims_;
-  std::size_t n_;                              // points per axis
-  std::vector<Bound> up_, down_;               // [axis * n_ + point]
-  std::vector<std::int32_t> up_by_, down_by_;  // the candidate that set each bound
+  std::vector<AnchoredStn> axes_;
 };
 
 // The depth-first search of `find_culprits`, for one size k at a time.

@@ -40,6 +40,10 @@ if(NOT ARAPLUS_SANITIZE)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/find-package-test.sh ${PROJECT_BINARY_DIR})
 endif()
 
+# Layers: no header includes one from a higher layer of docs/design.md.
+add_test(NAME include-graph
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/include-graph-test.py ${PROJECT_SOURCE_DIR})
+
 # Layout: every C++ file follows .clang-format.
 find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME format

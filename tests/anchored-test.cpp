@@ -72,3 +72,54 @@ TEST(AnchoredStn, BatchIsAllOrNothing) {
   EXPECT_EQ(s.range(a), Range::point(fixed_from_int(5)));
   EXPECT_EQ(s.range(b).hi, Limit::closed(fixed_from_int(3)));
 }
+
+// Levels: random pushes, origin edges (accepted and rejected) and pops; each pop
+// gives back every distance and range as at its push, against a copy; a
+// rejection names the tag of the bound it ran into, or kInternal for the base.
+TEST(AnchoredStn, LevelsRestoreEveryBound) {
+  int pops = 0, named = 0;
+  for (unsigned seed = 0; seed < 300; ++seed) {
+    std::mt19937 rng(seed);
+    const int n = 2 + static_cast<int>(rng() % 8);
+    Stn base;
+    for (int i = 0; i < n; ++i) base.add_point();
+    for (int k = 0; k < 2 * n; ++k) {
+      const PointId a = base.point(1 + rng() % n), b = base.point(1 + rng() % n);
+      const Edge e{a, b, random_bound(rng, -3, 8), static_cast<std::uint32_t>(k)};
+      base.add(std::span(&e, 1));
+    }
+    AnchoredStn s(base);
+    std::vector<AnchoredStn> copies;
+    for (int step = 0; step < 40; ++step) {
+      const unsigned what = rng() % 4;
+      if (what == 0) {
+        copies.push_back(s);
+        s.push_level();
+      } else if (what == 1 && !copies.empty()) {
+        s.pop_level();
+        for (std::size_t i = 0; i < base.size(); ++i) {
+          ASSERT_EQ(s.range(base.point(i)), copies.back().range(base.point(i)));
+          for (std::size_t j = 0; j < base.size(); ++j) {
+            ASSERT_EQ(s.distance(base.point(i), base.point(j)),
+                      copies.back().distance(base.point(i), base.point(j)));
+          }
+        }
+        copies.pop_back();
+        ++pops;
+      } else {
+        const PointId p = base.point(1 + rng() % n);
+        const auto tag = static_cast<std::uint32_t>(step);
+        const Edge e = rng() % 2 == 0 ? Edge{p, base.origin(), random_bound(rng, -10, 4), tag}
+                                      : Edge{base.origin(), p, random_bound(rng, -4, 10), tag};
+        std::uint32_t blocker = 12345;
+        if (!s.add(e, &blocker)) {
+          ASSERT_TRUE(blocker == kInternal || blocker < tag) << "seed " << seed;
+          named += blocker != kInternal;
+        }
+      }
+    }
+    EXPECT_EQ(s.levels(), copies.size());
+  }
+  EXPECT_GT(pops, 1000);
+  EXPECT_GT(named, 100);
+}
