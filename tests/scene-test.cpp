@@ -367,7 +367,7 @@ TEST(Scene, RepeatedAtLinesAtTheNumberLimitAreAnswered) {
     }
   }
   EXPECT_EQ(net.range(a, 0, Side::start),
-            Range(Limit::closed(-1000000000 * kScale), Limit::opened(1000000000 * kScale)));
+            (Range{Limit::closed(-1000000000 * kScale), Limit::opened(1000000000 * kScale)}));
 }
 
 // Where the limit is hit (distinct pairs of points, each at the number limit),
