@@ -50,6 +50,7 @@ add_test(NAME format
   COMMAND bash -c "cd '${PROJECT_SOURCE_DIR}' && find include src tools tests bench python -name '*.cpp' -o -name '*.h' 2>/dev/null | xargs '${CLANG_FORMAT}' --dry-run --Werror"
 )
 araplus_test(closure ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
+araplus_test(johnson ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
 araplus_test(scene ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
 
 # Recovery: rigidity (checked against z3 optimisation), culprit search, `ara recover`.

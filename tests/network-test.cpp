@@ -567,7 +567,7 @@ TEST(Network, RangeErrorIsTransactionalAcrossAxes) {
   for (int k = 0; k < 1000 && !thrown; ++k) {
     // A new object each time: the guard counts each pair of points once, so only
     // new pairs add to the total.
-    if (k > 0) a = n.add_object("A" + std::to_string(k));
+    if (k > 0) a = n.add_object(object_name(k));
     const std::vector<std::int64_t> before = snapshot(n);
     const std::size_t edges0 = n.axis(0).edges().size(), kept = n.constraints().size();
     try {
@@ -610,16 +610,19 @@ TEST(Network, RangeErrorNamesTheConstraint) {
   const Range wide = closed(-1000000000, 1000000000);
   std::string message;
   for (int k = 0; k < 1000 && message.empty(); ++k) {
-    const ObjectId a = n.add_object("A" + std::to_string(k));
+    const ObjectId a = n.add_object(object_name(k));
     Constraint c = at(a, {wide, wide}, {wide, wide});
     c.source = SourceLocation{"big.ara", k + 1, 3, "A At[...]"};
     try {
       ASSERT_TRUE(n.add(std::move(c)));
     } catch (const RangeError& e) {
       message = e.what();
-      EXPECT_EQ(message, "big.ara:" + std::to_string(k + 1) +
-                             ":3: error: the bounds of the network sum past the exact range "
-                             "(2^60 millionths)");
+      std::string expected("big.ara:");
+      expected.append(std::to_string(k + 1));
+      expected.append(
+          ":3: error: the bounds of the network sum past the exact range (2^60 "
+          "millionths)");
+      EXPECT_EQ(message, expected);
     }
   }
   ASSERT_FALSE(message.empty());
@@ -629,10 +632,10 @@ TEST(Network, RangeErrorNamesTheConstraint) {
     (void)n.add(at(b, {wide, wide}, {wide, wide}));
     FAIL() << "no RangeError";
   } catch (const RangeError& e) {
-    const std::string id = std::to_string(n.constraints().back().id.value() + 2);
-    EXPECT_EQ(std::string(e.what()), "constraint " + id +
-                                         ": the bounds of the network sum past the exact range "
-                                         "(2^60 millionths)");
+    std::string expected("constraint ");
+    expected.append(std::to_string(n.constraints().back().id.value() + 2));
+    expected.append(": the bounds of the network sum past the exact range (2^60 millionths)");
+    EXPECT_EQ(std::string(e.what()), expected);
   }
 }
 
