@@ -119,6 +119,13 @@ class Node {
     return false;
   }
 
+  void push_level() {
+    for (AnchoredStn& axis : axes_) axis.push_level();
+  }
+  void pop_level() {
+    for (AnchoredStn& axis : axes_) axis.pop_level();
+  }
+
   // The rigidity of the node's network, the same double as `rigidity` of that
   // network closed as a Network.
   double rigidity(Rigidity kind) const {
@@ -139,14 +146,14 @@ class Node {
 
 // The depth-first search of `find_culprits`, for one size k at a time.
 //
-// A node decides candidate i with `drops` candidates dropped so far; its network
-// (the base plus every candidate kept so far) is `nets_[drops]`: a drop copies it
-// to `nets_[drops + 1]`, a keep adds to it in place once the drop's subtree is
-// done, so k + 1 networks suffice. Once no drop is left, the rest is added in one go.
+// A node decides candidate i; its network (the base plus every candidate kept so
+// far) is the one Node `net_`, backtracked through levels: a drop adds nothing,
+// a keep adds the candidate's edges inside a level popped once its subtree is
+// done. Once no drop is left, the rest is added in one go.
 class Search {
  public:
   Search(const Problem& p, const RecoverOptions& o, Prelude& pre)
-      : options_(o), pre_(pre), m_(pre.result.movable.size()) {
+      : options_(o), pre_(pre), m_(pre.result.movable.size()), net_(pre.net) {
     edges_.resize(m_);
     for (std::size_t j = 0; j < m_; ++j) {
       for (std::size_t i : pre.ats[j]) {
@@ -162,11 +169,8 @@ class Search {
 
   // Every culprit set of the least size, in name order.
   void run() {
-    const Node root(pre_.net);
     for (std::size_t k = 1; k <= m_ && pre_.result.candidates.empty(); ++k) {
-      nets_.resize(k + 1, root);
-      nets_[0] = root;
-      if (feasible(0, k)) visit(0, 0, k);
+      if (feasible(0, k)) visit(0, k);
     }
   }
 
@@ -177,22 +181,23 @@ class Search {
     Edge edge;
   };
 
-  // Precondition: `feasible(i, budget)`.
-  void visit(std::size_t i, std::size_t drops, std::size_t budget) {
-    Node& net = nets_[drops];
+  // Precondition: `feasible(i, budget)`. Leaves `net_` as it found it.
+  void visit(std::size_t i, std::size_t budget) {
     if (budget == 0) {  // keep all the rest
-      if (keep(net, i, m_)) record(net);
+      net_.push_level();
+      if (keep(net_, i, m_)) record(net_);
+      net_.pop_level();
       return;
     }
     state_[i] = kDropped;
-    if (feasible(i + 1, budget - 1)) {
-      nets_[drops + 1] = net;
-      visit(i + 1, drops + 1, budget - 1);
-    }
+    if (feasible(i + 1, budget - 1)) visit(i + 1, budget - 1);
     state_[i] = kKept;
-    if (feasible(i + 1, budget) && keep(net, i, i + 1)) visit(i + 1, drops, budget);
+    if (feasible(i + 1, budget)) {
+      net_.push_level();
+      if (keep(net_, i, i + 1)) visit(i + 1, budget);
+      net_.pop_level();
+    }
     state_[i] = kUndecided;
-    // `net` is spent now: an ancestor's keep branch, if any, adds to it next.
   }
 
   void record(const Node& net) {
@@ -205,7 +210,8 @@ class Search {
   }
 
   // Adds the edges of candidates [from, to); on a conflict learns it (the
-  // rejecting candidate and the one whose bound it hit) and `net` is left spent.
+  // rejecting candidate and the one whose bound it hit) and returns false, `net`
+  // then holding part of them (the caller pops its level).
   bool keep(Node& net, std::size_t from, std::size_t to) {
     for (std::size_t j = from; j < to; ++j) {
       const auto by = static_cast<std::int32_t>(j);
@@ -292,7 +298,7 @@ class Search {
   std::vector<std::vector<std::uint32_t>> conflicts_;  // candidate indices, sorted
   std::vector<char> state_;                            // per candidate; i.. are undecided at node i
   std::vector<char> used_;
-  std::vector<Node> nets_;  // nets_[d]: the network of a node with d drops
+  Node net_;  // the base plus the candidates kept at the current node
 };
 
 // Fills the middle of a range into `out`: see Move::from.
