@@ -5,6 +5,8 @@
 #include <array>
 #include <variant>
 
+#include "araplus/anchored.h"
+
 namespace araplus {
 namespace {
 
@@ -94,106 +96,64 @@ void choose(Culprits& c) {
 }
 
 // The network of one search node: the closed base plus the `At` edges of the
-// candidates kept so far. Those edges all touch the origin, so (as AnchoredStn
-// explains) the node is the base's matrix plus, per axis and point, the tightest
-// bounds `up[i]` on x_i - x_0 and `down[i]` on x_0 - x_i: an edge costs O(N) and
-// the node's distance d'(i,j) = min(d(i,j), down[i] + up[j]) is exactly the
-// closure's. Each bound remembers which candidate's edge set it (`kBase` for the
-// base's own), so that a rejected edge names the (at most two) candidates on its
-// negative cycle. Copies are flat vectors of D N entries, reused between nodes.
+// candidates kept so far, one AnchoredStn per axis (those edges all touch the
+// origin, so each costs O(N) and the node's distances are exactly the
+// closure's). An edge is tagged with its candidate, so that a rejected edge
+// names the (at most two) candidates on its negative cycle.
 class Node {
  public:
   static constexpr std::int32_t kBase = -1;
 
-  explicit Node(const Network& base)
-      : base_(&base), dims_(base.dimensions()), n_(base.axis(0).size()) {
-    up_.resize(dims_ * n_);
-    down_.resize(dims_ * n_);
-    up_by_.assign(dims_ * n_, kBase);
-    down_by_.assign(dims_ * n_, kBase);
-    for (int a = 0; a < dims_; ++a) {
-      const Stn& stn = base.axis(a);
-      for (std::size_t i = 0; i < n_; ++i) {
-        up_[a * n_ + i] = stn.distance(stn.origin(), stn.point(i));
-        down_[a * n_ + i] = stn.distance(stn.point(i), stn.origin());
-      }
-    }
+  explicit Node(const Network& base) : dims_(base.dimensions()) {
+    for (int a = 0; a < dims_; ++a) axes_.emplace_back(base.axis(a));
   }
 
   // Adds edge `e` of candidate `by` on `axis` (e starts or ends at the origin).
   // On a negative cycle returns false and sets `other` to the candidate (or
-  // kBase) whose bound closed it; the node is then spent (partly updated).
+  // kBase) whose bound closed it.
   bool add(int axis, const Edge& e, std::int32_t by, std::int32_t& other) {
-    if (e.bound.is_infinite()) return true;
-    const Stn& stn = base_->axis(axis);
-    const std::size_t off = static_cast<std::size_t>(axis) * n_;
-    Bound* up = &up_[off];
-    Bound* down = &down_[off];
-    if (e.from == stn.origin()) {  // x_q - x_0 <= w: a path 0 -> q -> j
-      const std::size_t q = e.to.index();
-      if (e.bound + down[q] < Bound::zero()) {
-        other = down_by_[off + q];
-        return false;
-      }
-      if (e.bound >= up[q]) return true;
-      for (std::size_t j = 0; j < n_; ++j) {
-        const Bound b = e.bound + stn.distance(e.to, stn.point(j));
-        if (b < up[j]) {
-          up[j] = b;
-          up_by_[off + j] = by;
-        }
-      }
-    } else {  // x_0 - x_p <= w: a path i -> p -> 0
-      const std::size_t p = e.from.index();
-      if (up[p] + e.bound < Bound::zero()) {
-        other = up_by_[off + p];
-        return false;
-      }
-      if (e.bound >= down[p]) return true;
-      for (std::size_t i = 0; i < n_; ++i) {
-        const Bound b = stn.distance(stn.point(i), e.from) + e.bound;
-        if (b < down[i]) {
-          down[i] = b;
-          down_by_[off + i] = by;
-        }
-      }
-    }
-    return true;
+    std::uint32_t blocker = kInternal;
+    const Edge tagged{e.from, e.to, e.bound, static_cast<std::uint32_t>(by)};
+    if (axes_[axis].add(tagged, &blocker)) return true;
+    other = blocker == kInternal ? kBase : static_cast<std::int32_t>(blocker);
+    return false;
+  }
+
+  void push_level() {
+    for (AnchoredStn& axis : axes_) axis.push_level();
+  }
+  void pop_level() {
+    for (AnchoredStn& axis : axes_) axis.pop_level();
   }
 
   // The rigidity of the node's network, the same double as `rigidity` of that
   // network closed as a Network.
   double rigidity(Rigidity kind) const {
     double sum = 0.0;
-    for (int a = 0; a < dims_; ++a) {
-      const Stn& stn = base_->axis(a);
-      const Bound* up = &up_[static_cast<std::size_t>(a) * n_];
-      const Bound* down = &down_[static_cast<std::size_t>(a) * n_];
-      sum += axis_rigidity_of(n_, kind, [&](std::size_t i, std::size_t j) {
-        return std::min(stn.distance(stn.point(i), stn.point(j)), down[i] + up[j]);
+    for (const AnchoredStn& axis : axes_) {
+      const Stn& stn = axis.base();
+      sum += axis_rigidity_of(stn.size(), kind, [&](std::size_t i, std::size_t j) {
+        return axis.distance(stn.point(i), stn.point(j));
       });
     }
     return sum / dims_;
   }
 
  private:
-  const Network* base_;
   int dims_;
-  std::size_t n_;                              // points per axis
-  std::vector<Bound> up_, down_;               // [axis * n_ + point]
-  std::vector<std::int32_t> up_by_, down_by_;  // the candidate that set each bound
+  std::vector<AnchoredStn> axes_;
 };
 
 // The depth-first search of `find_culprits`, for one size k at a time.
 //
-// A node decides candidate i with `drops` candidates dropped so far; its network
-// (the base plus every candidate kept so far) is `nets_[drops]`: a drop copies it
-// to `nets_[drops + 1]`, a keep adds to it in place once the drop's subtree is
-// done, so k + 1 networks suffice. Once no drop is left, the rest is added in one go.
+// A node decides candidate i; its network (the base plus every candidate kept so
+// far) is the one Node `net_`, backtracked through levels: a drop adds nothing,
+// a keep adds the candidate's edges inside a level popped once its subtree is
+// done. Once no drop is left, the rest is added in one go.
 class Search {
  public:
   Search(const Problem& p, const RecoverOptions& o, Prelude& pre)
-      : options_(o), pre_(pre), m_(pre.result.movable.size()) {
+      : options_(o), pre_(pre), m_(pre.result.movable.size()), net_(pre.net) {
     edges_.resize(m_);
     for (std::size_t j = 0; j < m_; ++j) {
       for (std::size_t i : pre.ats[j]) {
@@ -209,11 +169,8 @@ class Search {
 
   // Every culprit set of the least size, in name order.
   void run() {
-    const Node root(pre_.net);
     for (std::size_t k = 1; k <= m_ && pre_.result.candidates.empty(); ++k) {
-      nets_.resize(k + 1, root);
-      nets_[0] = root;
-      if (feasible(0, k)) visit(0, 0, k);
+      if (feasible(0, k)) visit(0, k);
     }
   }
 
@@ -224,22 +181,23 @@ class Search {
     Edge edge;
   };
 
-  // Precondition: `feasible(i, budget)`.
-  void visit(std::size_t i, std::size_t drops, std::size_t budget) {
-    Node& net = nets_[drops];
+  // Precondition: `feasible(i, budget)`. Leaves `net_` as it found it.
+  void visit(std::size_t i, std::size_t budget) {
     if (budget == 0) {  // keep all the rest
-      if (keep(net, i, m_)) record(net);
+      net_.push_level();
+      if (keep(net_, i, m_)) record(net_);
+      net_.pop_level();
       return;
     }
     state_[i] = kDropped;
-    if (feasible(i + 1, budget - 1)) {
-      nets_[drops + 1] = net;
-      visit(i + 1, drops + 1, budget - 1);
-    }
+    if (feasible(i + 1, budget - 1)) visit(i + 1, budget - 1);
     state_[i] = kKept;
-    if (feasible(i + 1, budget) && keep(net, i, i + 1)) visit(i + 1, drops, budget);
+    if (feasible(i + 1, budget)) {
+      net_.push_level();
+      if (keep(net_, i, i + 1)) visit(i + 1, budget);
+      net_.pop_level();
+    }
     state_[i] = kUndecided;
-    // `net` is spent now: an ancestor's keep branch, if any, adds to it next.
   }
 
   void record(const Node& net) {
@@ -252,7 +210,8 @@ class Search {
   }
 
   // Adds the edges of candidates [from, to); on a conflict learns it (the
-  // rejecting candidate and the one whose bound it hit) and `net` is left spent.
+  // rejecting candidate and the one whose bound it hit) and returns false, `net`
+  // then holding part of them (the caller pops its level).
   bool keep(Node& net, std::size_t from, std::size_t to) {
     for (std::size_t j = from; j < to; ++j) {
       const auto by = static_cast<std::int32_t>(j);
@@ -339,7 +298,7 @@ class Search {
   std::vector<std::vector<std::uint32_t>> conflicts_;  // candidate indices, sorted
   std::vector<char> state_;                            // per candidate; i.. are undecided at node i
   std::vector<char> used_;
-  std::vector<Node> nets_;  // nets_[d]: the network of a node with d drops
+  Node net_;  // the base plus the candidates kept at the current node
 };
 
 // Fills the middle of a range into `out`: see Move::from.

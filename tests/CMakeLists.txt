@@ -12,6 +12,7 @@ endfunction()
 araplus_test(relation)
 araplus_test(anchored)
 araplus_test(bound)
+araplus_test(edges)
 araplus_test(stn)
 araplus_test(network)
 araplus_test(solve)
@@ -44,13 +45,18 @@ if(NOT ARAPLUS_SANITIZE)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/find-package-test.sh ${PROJECT_BINARY_DIR})
 endif()
 
+# Layers: no header includes one from a higher layer of docs/design.md.
+add_test(NAME include-graph
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/include-graph-test.py ${PROJECT_SOURCE_DIR})
+
 # Layout: every C++ file follows .clang-format.
 find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME format
   COMMAND bash -c "cd '${PROJECT_SOURCE_DIR}' && find include src tools tests bench python -name '*.cpp' -o -name '*.h' 2>/dev/null | xargs '${CLANG_FORMAT}' --dry-run --Werror"
 )
 araplus_test(closure ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
-araplus_test(sparse ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
+araplus_test(johnson ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
+araplus_test(scene ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
 
 # Recovery: rigidity (checked against z3 optimisation), culprit search, `ara recover`.
 araplus_test(recover)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Tests of the STN: incremental and batch addition against a naive closure
-// written here over (value, strict) pairs, on 1000 seeded random graphs; undo,
-// remove, conflicts and the magnitude guard.
+// written here over (value, strict) pairs, on 1000 seeded random graphs; levels
+// of the trail, remove, conflicts and the magnitude guard.
 #include "araplus/stn.h"
 
 #include <gtest/gtest.h>
@@ -319,7 +319,7 @@ TEST(Stn, RandomSequencesOfGroups) {
     std::size_t k = 0;
     while (k < g.edges.size()) {
       if (can_undo && rng() % 5 == 0) {
-        s.undo();
+        s.pop_level();
         kept = previous;
         can_undo = false;
         ASSERT_TRUE(matches(s, kept)) << "round " << round;
@@ -331,6 +331,8 @@ TEST(Stn, RandomSequencesOfGroups) {
       std::vector<Edge> trial = kept;
       trial.insert(trial.end(), group.begin(), group.end());
       const bool expected = naive_closure(n, trial).consistent;
+      if (can_undo) s.commit_level();
+      s.push_level();
       const Status st = rng() % 2 ? s.add(group) : s.add_batch(group);
       ASSERT_EQ(static_cast<bool>(st), expected) << "round " << round;
       if (st) {
@@ -339,6 +341,7 @@ TEST(Stn, RandomSequencesOfGroups) {
         can_undo = true;
       } else {
         ++rejected;
+        s.pop_level();
         can_undo = false;
       }
       ASSERT_TRUE(matches(s, kept)) << "round " << round;
@@ -358,16 +361,22 @@ TEST(Stn, Undo) {
       const std::vector<std::int64_t> before = snapshot(s);
       const std::size_t edges = s.edges().size();
       const bool batch = (rng() & 1) != 0;
+      s.push_level();
       const Status st = batch ? s.add_batch(std::span(&e, 1)) : s.add(std::span(&e, 1));
-      if (!st) continue;
+      if (!st) {
+        s.pop_level();
+        ASSERT_EQ(snapshot(s), before) << "round " << round;
+        continue;
+      }
       if (rng() % 3 == 0) {
-        s.undo();
+        s.pop_level();
         ASSERT_EQ(snapshot(s), before) << "round " << round;
         ASSERT_EQ(s.edges().size(), edges);
-        s.undo();  // nothing left to undo
-        ASSERT_EQ(snapshot(s), before);
+        ASSERT_EQ(s.levels(), 0u);
         // And the undone edge can be added again.
         ASSERT_TRUE(s.add(std::span(&e, 1)));
+      } else {
+        s.commit_level();
       }
     }
   }
@@ -376,16 +385,134 @@ TEST(Stn, Undo) {
   const Edge e[] = {make(s, 0, 1, Bound::le(M(4)), 1), make(s, 1, 2, Bound::lt(M(1)), 2),
                     make(s, 2, 3, Bound::le(M(-1)), 3)};
   const std::vector<std::int64_t> before = snapshot(s);
+  s.push_level();
   ASSERT_TRUE(s.add(e));
   EXPECT_EQ(s.distance(s.point(0), s.point(3)), Bound::lt(M(4)));
-  s.undo();
+  s.pop_level();
   EXPECT_EQ(snapshot(s), before);
   EXPECT_TRUE(s.edges().empty());
+  // A level also takes back the points added since its push.
+  s.push_level();
+  ASSERT_TRUE(s.add(e));
+  s.add_point();
+  EXPECT_EQ(s.size(), 5u);
+  s.pop_level();
+  EXPECT_EQ(s.size(), 4u);
+  EXPECT_EQ(snapshot(s), before);
+  // Without a level, a committed addition stays.
   ASSERT_TRUE(s.add(e));
   s.add_point();
   const std::vector<std::int64_t> grown = snapshot(s);
-  s.undo();
+  EXPECT_EQ(s.levels(), 0u);
   EXPECT_EQ(snapshot(s), grown);
+}
+
+// The trail: 1000 random sequences of pushes, additions (one by one and in
+// batches, accepted and rejected, now and then a new point) and pops; each pop
+// must give back exactly the network of its push (every distance, the edge list,
+// the size and the magnitude), checked against a copy taken at the push.
+TEST(Stn, LevelsRestoreEveryDistance) {
+  std::mt19937_64 rng(11);
+  int pops = 0, rejected = 0, batches = 0, deepest = 0;
+  for (int round = 0; round < 1000; ++round) {
+    const std::size_t n = 2 + round % 9;
+    Graph g = random_graph(rng, n);
+    for (int more = 0; more < 3; ++more) {
+      const Graph h = random_graph(rng, n);
+      g.edges.insert(g.edges.end(), h.edges.begin(), h.edges.end());
+    }
+    Stn s = with_points(n);
+    std::vector<Stn> copies;  // copies[k]: the network when level k was pushed
+    std::vector<std::vector<Edge>> kept{{}};
+    std::size_t k = 0;
+    for (int step = 0; step < 60; ++step) {
+      const int what = static_cast<int>(rng() % 8);
+      if (what <= 1) {
+        copies.push_back(s);
+        kept.push_back(kept.back());
+        s.push_level();
+        deepest = std::max(deepest, static_cast<int>(s.levels()));
+      } else if (what == 2 && !copies.empty()) {
+        // Back to any level: pop until that one is gone.
+        const std::size_t to = rng() % copies.size();
+        while (copies.size() > to) {
+          s.pop_level();
+          const Stn& c = copies.back();
+          ASSERT_EQ(s.size(), c.size()) << "round " << round;
+          ASSERT_EQ(snapshot(s), snapshot(c)) << "round " << round;
+          ASSERT_EQ(s.magnitude(), c.magnitude());
+          ASSERT_EQ(s.edges().size(), c.edges().size());
+          for (std::size_t e = 0; e < s.edges().size(); ++e) {
+            ASSERT_EQ(s.edges()[e].tag, c.edges()[e].tag);
+            ASSERT_EQ(s.edges()[e].bound, c.edges()[e].bound);
+          }
+          copies.pop_back();
+          kept.pop_back();
+          ++pops;
+        }
+        ASSERT_EQ(s.levels(), copies.size());
+      } else if (what == 3 && !copies.empty() && rng() % 2 == 0) {
+        s.commit_level();  // the changes join the enclosing level
+        copies.pop_back();
+        const std::vector<Edge> inner = kept.back();
+        kept.pop_back();
+        kept.back() = inner;
+      } else if (what == 4 && s.size() < 12) {
+        s.add_point();
+      } else if (k < g.edges.size()) {
+        const std::size_t m = std::min<std::size_t>(1 + rng() % 5, g.edges.size() - k);
+        const std::vector<Edge> group(g.edges.begin() + k, g.edges.begin() + k + m);
+        k += m;
+        std::vector<Edge> trial = kept.back();
+        trial.insert(trial.end(), group.begin(), group.end());
+        const bool batch = rng() % 2 == 0;
+        batches += batch;
+        const std::vector<std::int64_t> before = snapshot(s);
+        const Status st = batch ? s.add_batch(group) : s.add(group);
+        ASSERT_EQ(static_cast<bool>(st), naive_closure(s.size(), trial).consistent)
+            << "round " << round;
+        if (st) {
+          kept.back() = trial;
+        } else {
+          ++rejected;
+          ASSERT_EQ(snapshot(s), before);
+        }
+        ASSERT_TRUE(matches(s, kept.back())) << "round " << round;
+      }
+    }
+  }
+  EXPECT_GT(pops, 5000);
+  EXPECT_GT(rejected, 1000);
+  EXPECT_GT(batches, 5000);
+  EXPECT_GE(deepest, 8);
+}
+
+// A level around a batch closure keeps the old matrix whole, around a large one
+// too (both kernels), and levels nest through batches and single additions.
+TEST(Stn, LevelsAroundBatches) {
+  std::mt19937_64 rng(12);
+  const std::size_t n = 120;
+  Stn s = with_points(n);
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  std::vector<Stn> copies;
+  std::uint32_t tag = 0;
+  for (int depth = 0; depth < 6; ++depth) {
+    copies.push_back(s);
+    s.push_level();
+    std::vector<Edge> group;
+    for (int e = 0; e < (depth % 2 == 0 ? 300 : 3); ++e) {
+      const std::int64_t v = static_cast<std::int64_t>(rng() % 50);
+      group.push_back(make(s, pick(rng), pick(rng), Bound::le(M(v)), tag++));
+    }
+    ASSERT_TRUE(depth % 2 == 0 ? s.add_batch(group) : s.add(group));
+  }
+  while (!copies.empty()) {
+    s.pop_level();
+    ASSERT_EQ(snapshot(s), snapshot(copies.back()));
+    ASSERT_EQ(s.edges().size(), copies.back().edges().size());
+    copies.pop_back();
+  }
+  EXPECT_TRUE(s.edges().empty());
 }
 
 TEST(Stn, Remove) {
@@ -422,7 +549,7 @@ TEST(Stn, NegativeCycleOnEdges) {
     const std::size_t n = 1 + round % 8;
     const Graph g = random_graph(rng, n);
     const Closure c = naive_closure(n, g.edges);
-    const std::vector<std::uint32_t> tags = Stn::negative_cycle(g.edges, n);
+    const std::vector<std::uint32_t> tags = negative_cycle(g.edges, n);
     if (c.consistent) {
       ASSERT_TRUE(tags.empty()) << "round " << round;
       continue;
@@ -440,14 +567,14 @@ TEST(Stn, NegativeCycleOnEdges) {
   const std::vector<Edge> cycle{
       make(s, 0, 1, Bound::le(M(2)), 30), make(s, 1, 2, Bound::lt(M(3)), 10),
       make(s, 2, 0, Bound::le(M(-5)), Stn::kInternal), make(s, 0, 2, Bound::le(M(100)), 20)};
-  EXPECT_EQ(Stn::negative_cycle(cycle, 3), (std::vector<std::uint32_t>{10, 30}));
+  EXPECT_EQ(negative_cycle(cycle, 3), (std::vector<std::uint32_t>{10, 30}));
   const std::vector<Edge> weak{make(s, 0, 1, Bound::le(M(2)), 30),
                                make(s, 1, 2, Bound::le(M(3)), 10),
                                make(s, 2, 0, Bound::le(M(-5)), 40)};
-  EXPECT_TRUE(Stn::negative_cycle(weak, 3).empty());
+  EXPECT_TRUE(negative_cycle(weak, 3).empty());
   // A self-loop below zero is a cycle of its own.
   const std::vector<Edge> loop{make(s, 1, 1, Bound::lt(M(0)), 8)};
-  EXPECT_EQ(Stn::negative_cycle(loop, 3), (std::vector<std::uint32_t>{8}));
+  EXPECT_EQ(negative_cycle(loop, 3), (std::vector<std::uint32_t>{8}));
 }
 
 TEST(Stn, MagnitudeGuard) {

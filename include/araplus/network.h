@@ -16,10 +16,7 @@
 
 namespace araplus {
 
-/// The two points of an object's interval on an axis: `x-` and `x+`.
-enum class Side : std::uint8_t { start, end };
-
-/// `start` or `end`.
+/// `start` or `end` (Side is in edges.h).
 std::string_view to_string(Side s);
 
 /// A constraint as a network numbered it.
@@ -47,9 +44,18 @@ class AddResult {
   /// The constraint of the conflict with this id, or nullptr.
   const ConstraintEntry* find(ConstraintId id) const;
 
+  AddResult() = default;
+  /// The result of a layer that numbers constraints (a Network, the sparse path
+  /// of scene.h): accepted when `conflict` is empty.
+  /// `conflicting` holds the constraints of `conflict`, in its order.
+  AddResult(std::vector<ConstraintId> ids, std::vector<ConstraintId> conflict = {},
+            int conflict_axis = -1, std::vector<ConstraintEntry> conflicting = {})
+      : ids_(std::move(ids)),
+        conflict_(std::move(conflict)),
+        conflicting_(std::move(conflicting)),
+        conflict_axis_(conflict_axis) {}
+
  private:
-  friend class Network;
-  friend class SparseScene;  // the same answers from the sparse path (sparse.h)
   std::vector<ConstraintId> ids_;
   std::vector<ConstraintId> conflict_;
   std::vector<ConstraintEntry> conflicting_;
@@ -140,7 +146,7 @@ class Network {
   // --- Bounds --------------------------------------------------------------
   const Stn& axis(int a) const { return axes_[a]; }
   PointId point(ObjectId o, int axis, Side s) const {
-    return axes_[axis].point(2 * o.index() + (s == Side::start ? 1 : 2));
+    return axes_[axis].point(endpoint(o, s).index());
   }
   /// The admissible values of one endpoint. Throws InvalidConstraint for an
   /// object of another network or an axis the network does not have.
@@ -151,15 +157,13 @@ class Network {
   bool is_exact(ObjectId o) const;
 
  private:
-  void check(const Constraint& c) const;
   void check_axis(int axis) const;
-  void translate(const Constraint& c, std::uint32_t tag,
-                 std::array<std::vector<Edge>, kMaxDimensions>& out) const;
-  Edge edge(PointId from, PointId to, Bound b, std::uint32_t tag) const;
   AddResult commit(std::vector<Constraint> cs, bool batch);
-  // Copies the constraints named by `result`'s conflict into it (from the kept
-  // ones and from `added`, which the result's ids number).
-  void keep_conflicting(const std::vector<Constraint>& added, AddResult& result) const;
+  // The constraints named by `conflict`: kept ones, and those of `added`, whose
+  // ids start at `first`.
+  std::vector<ConstraintEntry> conflicting(const std::vector<Constraint>& added,
+                                           std::uint32_t first,
+                                           const std::vector<ConstraintId>& conflict) const;
   // Shrinks the tags of a negative cycle on `axis` (among the kept edges and
   // `added`) to an irreducible inconsistent set: without any one, the rest holds
   // on every axis. Sets `axis` to the axis of the final set's cycle.

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "araplus/reader.h"
-#include "araplus/sparse.h"
+#include "araplus/scene.h"
 #include "commands.h"
 #include "report.h"
 

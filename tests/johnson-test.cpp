@@ -1,20 +1,17 @@
 // SPDX-License-Identifier: MIT
-// Tests of the sparse path: Johnson's closure against the plain Floyd-Warshall
-// loop on seeded random graphs (strict zero cycles, infinities, self-loops,
-// parallel edges, negative cycles), Stn::add_batch on both paths, the bounds
-// against the origin against a closed Stn, and SparseScene against Network on
-// random scenes, consistent and not: the same verdict, conflict and every range.
-#include "araplus/sparse.h"
+// Tests of Johnson's kernel: the closure against the plain Floyd-Warshall loop
+// on seeded random graphs (strict zero cycles, infinities, self-loops, parallel
+// edges, negative cycles), Stn::add_batch on both paths with levels, and the
+// bounds against the origin against a closed Stn.
+#include "araplus/johnson.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
-#include <string>
 #include <vector>
 
 #include "../bench/generator.h"
 #include "araplus/closure.h"
-#include "araplus/network.h"
 #include "araplus/stn.h"
 #include "units.h"
 
@@ -80,7 +77,7 @@ std::vector<std::int64_t> open_matrix(const std::vector<Edge>& edges, std::size_
   return m;
 }
 
-TEST(Sparse, JohnsonEqualsThePlainLoop) {
+TEST(Johnson, JohnsonEqualsThePlainLoop) {
   bench::Rng rng(11);
   int consistent = 0, inconsistent = 0;
   for (int round = 0; round < 400; ++round) {
@@ -117,7 +114,7 @@ TEST(Sparse, JohnsonEqualsThePlainLoop) {
   EXPECT_GT(inconsistent, 100);
 }
 
-TEST(Sparse, SelfLoops) {
+TEST(Johnson, SelfLoops) {
   const Stn shape = with_points(3);
   std::vector<std::int64_t> out(9);
   const Edge fine[] = {{shape.point(1), shape.point(1), Bound::le(M(0)), 0},
@@ -131,19 +128,17 @@ TEST(Sparse, SelfLoops) {
   EXPECT_FALSE(origin_bounds(strict_loop, 3).consistent);
 }
 
-TEST(Sparse, TheRule) {
+TEST(Johnson, TheRule) {
   EXPECT_FALSE(prefer_sparse_closure(50, 10));       // small: the dense kernel
   EXPECT_FALSE(prefer_sparse_closure(801, 4284));    // the family at n = 400
   EXPECT_TRUE(prefer_sparse_closure(2001, 10416));   // and at n = 1000
   EXPECT_FALSE(prefer_sparse_closure(2001, 40000));  // denser graphs
   EXPECT_TRUE(prefer_sparse_closure(500, 300));
-  EXPECT_FALSE(use_sparse_check(kSparseObjects));
-  EXPECT_TRUE(use_sparse_check(kSparseObjects + 1));
 }
 
 // add_batch on large sparse graphs (the Johnson path) and on dense ones (the
-// kernel), against incremental addition, with undo and rejection.
-TEST(Sparse, BatchPathsAgreeWithIncremental) {
+// kernel), against incremental addition, with levels and rejection.
+TEST(Johnson, BatchPathsAgreeWithIncremental) {
   bench::Rng rng(12);
   int sparse = 0, dense = 0, rejected = 0;
   for (int round = 0; round < 16; ++round) {
@@ -170,6 +165,8 @@ TEST(Sparse, BatchPathsAgreeWithIncremental) {
       }
     };
     snapshot(inc, before);
+    inc.push_level();
+    bat.push_level();
     const Status si = inc.add(more);
     const Status sb = bat.add_batch(more);
     ASSERT_EQ(static_cast<bool>(si), static_cast<bool>(sb)) << round;
@@ -182,8 +179,8 @@ TEST(Sparse, BatchPathsAgreeWithIncremental) {
       ASSERT_EQ(bat.edges().size(), base.size());
       continue;
     }
-    inc.undo();
-    bat.undo();
+    inc.pop_level();
+    bat.pop_level();
     snapshot(inc, after_inc);
     snapshot(bat, after_bat);
     ASSERT_EQ(after_inc, before) << round;
@@ -195,7 +192,7 @@ TEST(Sparse, BatchPathsAgreeWithIncremental) {
   EXPECT_GT(rejected, 2);
 }
 
-TEST(Sparse, OriginBoundsEqualTheClosedStn) {
+TEST(Johnson, OriginBoundsEqualTheClosedStn) {
   bench::Rng rng(13);
   int consistent = 0;
   for (int round = 0; round < 300; ++round) {
@@ -218,132 +215,6 @@ TEST(Sparse, OriginBoundsEqualTheClosedStn) {
     }
   }
   EXPECT_GT(consistent, 100);
-}
-
-// --- SparseScene against Network ------------------------------------------------
-
-// A random scene of the family, with extra constraints that often
-// contradict it: Ats at random places, random convex relations, tight sizes.
-Problem random_problem(bench::Rng& rng, std::size_t n, int dimensions, bool perturb,
-                       std::size_t constraints_kept) {
-  Problem p = bench::random_scene(n, rng.next()).problem;
-  if (constraints_kept < p.constraints.size()) {
-    p.constraints.erase(p.constraints.begin() + static_cast<std::ptrdiff_t>(constraints_kept),
-                        p.constraints.end());
-  }
-  if (dimensions != 2) {
-    p.dimensions = dimensions;
-    for (Constraint& c : p.constraints) {  // the third axis a copy of the first
-      if (auto* r = std::get_if<BoxRelation>(&c.what)) r->axes[2] = r->axes[0];
-      if (auto* s = std::get_if<SizeConstraint>(&c.what)) s->length[2] = s->length[0];
-      if (auto* a = std::get_if<AtConstraint>(&c.what)) {
-        a->start[2] = a->start[0];
-        a->end[2] = a->end[0];
-      }
-    }
-  }
-  auto object = [&] {
-    return p.id(static_cast<std::size_t>(rng.uniform(0, static_cast<std::int64_t>(n) - 1)));
-  };
-  if (perturb) {
-    const int extra = static_cast<int>(rng.uniform(1, 4));
-    for (int k = 0; k < extra; ++k) {
-      const int kind = static_cast<int>(rng.uniform(0, 2));
-      if (kind == 0) {
-        AtConstraint at{object(), {}, {}};
-        for (int a = 0; a < dimensions; ++a) {
-          const std::int64_t x = rng.uniform(0, 1000);
-          at.start[a] = Range::closed(fixed_from_int(x), fixed_from_int(x + 2));
-        }
-        p.constraints.push_back(Constraint{at, std::nullopt});
-      } else if (kind == 1) {
-        BoxRelation r{object(), object(), {}};
-        for (int a = 0; a < dimensions; ++a) {
-          Relation rel = Relation::from_bits(static_cast<std::uint16_t>(rng.uniform(1, 8191)));
-          r.axes[a] = AxisRelation::of(rel.convex_closure());
-        }
-        p.constraints.push_back(Constraint{r, std::nullopt});
-      } else {
-        SizeConstraint s{object(), {}};
-        for (int a = 0; a < dimensions; ++a) {
-          const std::int64_t x = rng.uniform(5, 60);
-          s.length[a] = Range::closed(fixed_from_int(x), fixed_from_int(x));
-        }
-        p.constraints.push_back(Constraint{s, std::nullopt});
-      }
-    }
-  }
-  return p;
-}
-
-::testing::AssertionResult same_answers(const Problem& p, Fixed grid) {
-  Network net = p.network(grid);
-  const AddResult dense = net.add_all(p.constraints);
-  const SparseScene sparse(p, grid);
-  const AddResult& r = sparse.result();
-  if (bool(dense) != bool(r)) return ::testing::AssertionFailure() << "verdicts differ";
-  if (!std::equal(dense.ids().begin(), dense.ids().end(), r.ids().begin(), r.ids().end())) {
-    return ::testing::AssertionFailure() << "ids differ";
-  }
-  if (dense.conflict() != r.conflict() || dense.conflict_axis() != r.conflict_axis()) {
-    return ::testing::AssertionFailure() << "conflicts differ";
-  }
-  if (!dense) return ::testing::AssertionSuccess();
-  for (int a = 0; a < p.dimensions; ++a) {
-    if (net.axis(a).edges().size() != sparse.edges(a).size()) {
-      return ::testing::AssertionFailure() << "edge counts differ on axis " << a;
-    }
-    for (std::size_t i = 0; i < p.names.size(); ++i) {
-      for (Side s : {Side::start, Side::end}) {
-        if (net.range(p.id(i), a, s) != sparse.range(p.id(i), a, s)) {
-          return ::testing::AssertionFailure() << "range of object " << i << " axis " << a << ": "
-                                               << net.range(p.id(i), a, s).to_string() << " vs "
-                                               << sparse.range(p.id(i), a, s).to_string();
-        }
-      }
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
-
-TEST(Sparse, SceneAgreesWithNetworkOnRandomScenes) {
-  bench::Rng rng(14);
-  int consistent = 0, inconsistent = 0;
-  for (int round = 0; round < 120; ++round) {
-    const std::size_t n = 2 + static_cast<std::size_t>(rng.uniform(0, 60));
-    const int dimensions = round % 5 == 0 ? 3 : 2;
-    // Sometimes few constraints, so that the Network propagates one at a time.
-    const std::size_t kept =
-        round % 4 == 0 ? static_cast<std::size_t>(rng.uniform(0, 6)) : 1u << 20;
-    const Problem p = random_problem(rng, n, dimensions, round % 3 != 0, kept);
-    const Fixed grid = round % 7 == 0 ? Fixed(0.5) : Fixed();
-    ASSERT_TRUE(same_answers(p, grid)) << "round " << round;
-    (p.network(grid).add_all(p.constraints) ? consistent : inconsistent)++;
-  }
-  EXPECT_GT(consistent, 30);
-  EXPECT_GT(inconsistent, 30);
-}
-
-TEST(Sparse, SceneThrowsLikeNetwork) {
-  Problem p;
-  p.dimensions = 1;
-  const ObjectId a = p.object("a");
-  SizeConstraint s{a, {}};
-  s.length[0] = Range{Limit::closed(fixed_from_int(5)), Limit::closed(fixed_from_int(3))};
-  p.constraints.push_back(Constraint{s, std::nullopt});
-  std::string dense, sparse;
-  try {
-    p.network().add_all(p.constraints);
-  } catch (const InvalidConstraint& e) {
-    dense = e.what();
-  }
-  try {
-    SparseScene scene(p);
-  } catch (const InvalidConstraint& e) {
-    sparse = e.what();
-  }
-  EXPECT_EQ(sparse, "Size range [5,3] is empty");
-  EXPECT_EQ(sparse, dense);
 }
 
 }  // namespace
