@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test binary per unit, named after its header.
 function(araplus_test name)
   add_executable(${name}-test ${name}-test.cpp ${ARGN})
-  target_link_libraries(${name}-test PRIVATE araplus::araplus GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name}-test PRIVATE araplus::araplus GTest::gmock GTest::gtest_main)
   target_compile_options(${name}-test PRIVATE -Wall -Wextra -Wpedantic)
   gtest_discover_tests(${name}-test DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -77,3 +77,22 @@ if(ARAPLUS_BENCH)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.py --ara $<TARGET_FILE:ara>
       --write-scene $<TARGET_FILE:write-scene>)
 endif()
+
+# docs/library.md: every example is compiled against the library and run from the
+# project's root; its output must be the one the page shows.
+set(doc_examples ${CMAKE_CURRENT_BINARY_DIR}/doc-examples)
+execute_process(
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_examples.py extract
+          ${PROJECT_SOURCE_DIR}/docs/library.md ${doc_examples}
+  COMMAND_ERROR_IS_FATAL ANY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/library.md)
+file(STRINGS ${doc_examples}/examples.txt doc_example_names)
+foreach(name IN LISTS doc_example_names)
+  add_executable(doc-${name} ${doc_examples}/${name}.cpp)
+  target_link_libraries(doc-${name} PRIVATE araplus::araplus)
+  target_compile_options(doc-${name} PRIVATE -Wall -Wextra -Wpedantic)
+  add_test(NAME doc-${name}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_examples.py run
+            $<TARGET_FILE:doc-${name}> ${doc_examples}/${name}.out
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()

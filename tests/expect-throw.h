@@ -1,18 +1,13 @@
 // SPDX-License-Identifier: MIT
-// EXPECT_THROW_MSG: expects a statement to throw exactly type E with exactly
-// message msg, so error messages are compared verbatim.
+// EXPECT_THROW_MSG: expects a statement to throw E (or a type derived from it)
+// with exactly the message `msg`, so error messages are compared verbatim; gmock's
+// ThrowsMessage matcher does the work.
 #pragma once
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
 
-#define EXPECT_THROW_MSG(stmt, E, msg)             \
-  do {                                             \
-    try {                                          \
-      stmt;                                        \
-      ADD_FAILURE() << "no exception from " #stmt; \
-    } catch (const E& e) {                         \
-      EXPECT_EQ(std::string(e.what()), msg);       \
-    }                                              \
-  } while (false)
+#define EXPECT_THROW_MSG(stmt, E, msg) \
+  EXPECT_THAT([&] { stmt; }, ::testing::ThrowsMessage<E>(::testing::StrEq(msg)))
