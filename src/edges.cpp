@@ -144,13 +144,13 @@ void check_network_shape(int dimensions, Fixed grid) {
   if (grid < Fixed()) throw InvalidConstraint("the grid must not be negative");
 }
 
-RangeError located(const ExactRangeError& e, std::span<const Constraint> cs, std::uint32_t first) {
+void throw_located(const ExactRangeError& e, std::span<const Constraint> cs, std::uint32_t first) {
   const std::size_t i = e.tag() - first;
-  if (e.tag() == kInternal || i >= cs.size()) return RangeError(e.what());
+  if (e.tag() == kInternal || i >= cs.size()) throw RangeError(e.what());
   if (const auto& at = cs[i].source) {
-    return RangeError(Diagnostic{at->file, at->line, at->column, e.what()}.to_string());
+    throw LocatedRangeError(Diagnostic{at->file, at->line, at->column, e.what()});
   }
-  return RangeError("constraint " + std::to_string(e.tag()) + ": " + e.what());
+  throw RangeError("constraint " + std::to_string(e.tag()) + ": " + e.what());
 }
 
 void check_object(ObjectId o, IdFamily family, std::size_t objects) {

@@ -113,7 +113,7 @@ AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
                                                                      : axes_[a].add(edges[a]);
     } catch (const ExactRangeError& e) {
       abandon();
-      throw located(e, cs, first);
+      throw_located(e, cs, first);
     } catch (...) {
       abandon();
       throw;

@@ -31,7 +31,7 @@ SparseScene::SparseScene(const Problem& p, Fixed grid)
     try {
       for (const Edge& e : all) guard.count(e, changes);
     } catch (const ExactRangeError& e) {
-      throw located(e, p.constraints, 0);
+      throw_located(e, p.constraints, 0);
     }
     bounds_[ax] = origin_bounds(all, points);
     if (bounds_[ax].consistent) continue;

@@ -187,6 +187,25 @@ class Limits(Case):
                             "101:4: error: more than 100 errors; the rest of the input is not read")
 
 
+class ExactRange(Case):
+    """The exact range of sums is a documented limit, refused at the line that passes it."""
+
+    def test_the_line_past_the_exact_range_is_named(self):
+        wide = "At" + "[-1000000000,1000000000]" * 4
+        content = "".join(f"O{k} {wide}\n" for k in range(400))
+        message = "error: the bounds of the network sum past the exact range (2^60 millionths)"
+        code, out, err, path = self.check(content)
+        self.assertEqual((code, out), (2, ""))
+        self.assertEqual([l for l in err.splitlines() if ": error: " in l], [f"{path}:145:1: {message}"])
+        code, out, err, path = self.check(content, "--json")
+        self.assertEqual(code, 2)
+        self.assertEqual(json.loads(out), {"errors": [{"file": path, "line": 145, "column": 1,
+                                                       "message": message[len("error: "):]}]})
+        # The same line 145 times is within the range: each pair of points counts once.
+        code, out, err, path = self.check(f"O {wide}\n" * 145 + "O fixed\n")
+        self.assertEqual(code, 0, err)
+
+
 class Names(Case):
     """The `objects` statement, the `axis` statement, and warnings that keep the exit code."""
 

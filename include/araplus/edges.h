@@ -183,11 +183,11 @@ std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
                                        std::span<const std::vector<Edge>> axes, std::size_t points,
                                        int& axis);
 
-/// The RangeError of `e` for a caller that tagged constraint `cs[i]` with
-/// `first + i`: the message prefixed with the constraint's place,
-/// `FILE:LINE:COLUMN: error: `, when it has a source location, else with
-/// `constraint TAG: `.
-RangeError located(const ExactRangeError& e, std::span<const Constraint> cs, std::uint32_t first);
+/// Throws the RangeError of `e` for a caller that tagged constraint `cs[i]` with
+/// `first + i`: a LocatedRangeError (`FILE:LINE:COLUMN: error: ...`) when the
+/// constraint has a source location, else a RangeError prefixed `constraint TAG: `.
+[[noreturn]] void throw_located(const ExactRangeError& e, std::span<const Constraint> cs,
+                                std::uint32_t first);
 
 // --- Constraints as edges -------------------------------------------------------
 

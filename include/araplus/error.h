@@ -60,4 +60,16 @@ class ParseError : public Error {
   std::vector<Diagnostic> diagnostics_;
 };
 
+/// A RangeError raised by a constraint that was read from text: the message is
+/// `FILE:LINE:COLUMN: error: ...`, and `diagnostic()` gives the parts, so a
+/// command reports it like a ParseError.
+class LocatedRangeError : public RangeError {
+ public:
+  explicit LocatedRangeError(Diagnostic d) : RangeError(d.to_string()), diagnostic_(std::move(d)) {}
+  const Diagnostic& diagnostic() const { return diagnostic_; }
+
+ private:
+  Diagnostic diagnostic_;
+};
+
 }  // namespace araplus

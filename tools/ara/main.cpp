@@ -238,6 +238,10 @@ int main(int argc, char** argv) {
     for (const auto& d : e.diagnostics()) say(stderr, d.to_string() + "\n");
     if (in.json) errors_json(e.diagnostics());
     return 2;
+  } catch (const araplus::LocatedRangeError& e) {
+    say(stderr, e.diagnostic().to_string() + "\n");
+    if (in.json) errors_json({e.diagnostic()});
+    return 2;
   } catch (const std::exception& e) {
     say(stderr, fmt::format("ara: {}\n", e.what()));
     if (in.json) errors_json({araplus::Diagnostic{in.file, 0, 0, e.what()}});
