@@ -46,12 +46,15 @@ target_include_directories(araplus PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(araplus PUBLIC cxx_std_20)
 target_compile_options(araplus PRIVATE -Wall -Wextra -Wpedantic)
+# Messages and numbers are formatted with fmt (Debian's libfmt-dev); the installed
+# package finds it again (cmake/araplusConfig.cmake.in).
+find_package(fmt REQUIRED)
+target_link_libraries(araplus PRIVATE fmt::fmt)
 
 # The command line: options by CLI11, JSON by nlohmann-json, text by fmt (Debian's
-# libcli11-dev, nlohmann-json3-dev, libfmt-dev).
+# libcli11-dev, nlohmann-json3-dev).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(fmt REQUIRED)
 add_executable(ara tools/ara/main.cpp tools/ara/values.cpp tools/ara/output.cpp
   tools/ara/report.cpp tools/ara/check.cpp tools/ara/solve.cpp tools/ara/recover.cpp
   tools/ara/render.cpp)

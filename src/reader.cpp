@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "araplus/reader.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -91,20 +93,15 @@ std::size_t utf8_length(std::string_view s, char32_t* code) {
 // What the lexer says about a character it cannot use, at the start of `rest`.
 std::string describe_stray(std::string_view rest) {
   const unsigned char c = static_cast<unsigned char>(rest[0]);
-  char buf[48];
   if (c >= 0x20 && c < 0x7f)
     return std::string("unexpected character '") + static_cast<char>(c) + "'";
-  if (c < 0x80) {
-    std::snprintf(buf, sizeof buf, "unexpected control byte 0x%02x", c);
-    return buf;
-  }
+  if (c < 0x80) return fmt::format("unexpected control byte 0x{:02x}", c);
   char32_t code = 0;
   if (const std::size_t n = utf8_length(rest, &code)) {
-    std::snprintf(buf, sizeof buf, " (U+%04X)", static_cast<unsigned>(code));
-    return "unexpected character '" + std::string(rest.substr(0, n)) + "'" + buf;
+    return fmt::format("unexpected character '{}' (U+{:04X})", rest.substr(0, n),
+                       static_cast<unsigned>(code));
   }
-  std::snprintf(buf, sizeof buf, "invalid UTF-8 byte 0x%02x", c);
-  return buf;
+  return fmt::format("invalid UTF-8 byte 0x{:02x}", c);
 }
 
 // A token's text as a message shows it: long words are cut.
