@@ -57,7 +57,8 @@ struct RecoverCommand {
 int recover(const RecoverCommand& o, std::string& out);
 
 /// `ara render FILE -o OUT.svg|- [--solve|--recover [--rigidity R] [--grid G]]
-/// [--png]` (tools/ara/render.cpp): 0 when consistent or recovered, 1 otherwise.
+/// [--png] [--size WxH] [--objects NAMES] [--crop x0,y0,x1,y1] [--slice z=LO,HI]
+/// [--labels all|none|auto]` (tools/ara/render.cpp): 0 when consistent or recovered, 1 otherwise.
 /// With `-o -` the SVG itself is the answer.
 struct RenderOptions {
   std::string file;
@@ -67,6 +68,12 @@ struct RenderOptions {
   bool recover = false;
   bool png = false;
   SearchOptions search;
+  // What part, how big, which labels (docs/render.md), as given; empty: the default.
+  std::string objects;          // NAME,NAME,...
+  std::string crop;             // x0,y0,x1,y1 (1-D: t0,t1)
+  std::string size;             // WxH
+  std::string slice;            // z=LO,HI
+  std::string labels = "auto";  // all | none | auto
 };
 int render(const RenderOptions& o, std::string& out);
 

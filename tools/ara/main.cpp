@@ -27,7 +27,9 @@ constexpr const char* kSynopsis =
     "  ara solve FILE [--method centered|lower|upper] [--json]\n"
     "  ara describe FILE [--json]\n"
     "  ara recover FILE [--rigidity pairwise|reference] [--grid G] [--json]\n"
-    "  ara render FILE -o OUT.svg|- [--solve | --recover [--rigidity R] [--grid G]] [--png]\n";
+    "  ara render FILE -o OUT.svg|- [--solve | --recover [--rigidity R] [--grid G]] [--png]\n"
+    "             [--size WxH] [--objects NAMES] [--crop x0,y0,x1,y1] [--slice z=LO,HI]\n"
+    "             [--labels all|none|auto]\n";
 
 // Everything the command line can be asked, one member per command.
 struct Request {
@@ -162,6 +164,17 @@ Commands define(CLI::App& app, Request& q) {
   add_search(render, q.render.search);
   for (const char* name : {"--rigidity", "--grid"}) render->get_option(name)->needs(with_recover);
   render->add_flag("--png", q.render.png, "also write OUT.png (rsvg-convert)");
+  render
+      ->add_option("--size", q.render.size, "the canvas in pixels (default: grows with the scene)")
+      ->option_text("WxH");
+  render->add_option("--objects", q.render.objects, "draw only these objects (comma-separated)")
+      ->option_text("NAMES");
+  render->add_option("--crop", q.render.crop, "show only this part of the plane (1-D: t0,t1)")
+      ->option_text("x0,y0,x1,y1");
+  render->add_option("--slice", q.render.slice, "3-D: only the objects meeting this z band")
+      ->option_text("z=LO,HI");
+  render->add_option("--labels", q.render.labels, "auto (default: no overlaps), all or none")
+      ->option_text("L");
 
   for (CLI::App* command : app.get_subcommands({})) command->footer(kExitStatus);
   return {check, solve, describe, recover, render};

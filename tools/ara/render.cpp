@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
-// `ara render FILE -o OUT.svg|- [--solve|--recover] [--png]`.
+// `ara render FILE -o OUT.svg|- [--solve|--recover] [--png]` and the options
+// that choose the part shown, the size and the labels.
 #include "araplus/render.h"
 
 #include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <optional>
+#include <sstream>
 
 #include "araplus/reader.h"
 #include "araplus/recover.h"
@@ -41,6 +45,83 @@ std::string write_png(const std::string& svg_path) {
   return png;
 }
 
+// The numbers of "a,b,c", exactly `count` of them, else an Error in the words of `what`.
+std::vector<double> numbers(const std::string& text, std::size_t count, const std::string& what) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(v)) break;
+    out.push_back(v);
+  }
+  if (out.size() != count || (!text.empty() && text.back() == ',')) {
+    throw Error("render " + what + ": expected " + std::to_string(count) +
+                " numbers separated by commas, got '" + text + "'");
+  }
+  return out;
+}
+
+// The part, the size and the labels of `o`, checked, into `d`.
+void choose_view(const RenderOptions& o, const Problem& p, Drawing& d) {
+  if (o.labels == "auto") {
+    d.labels = Drawing::Labels::automatic;
+  } else if (o.labels == "all") {
+    d.labels = Drawing::Labels::all;
+  } else if (o.labels == "none") {
+    d.labels = Drawing::Labels::none;
+  } else {
+    throw Error("render --labels: expected all, none or auto, got '" + o.labels + "'");
+  }
+  if (!o.size.empty()) {
+    const auto x = o.size.find('x');
+    int w = 0, h = 0;
+    char* end = nullptr;
+    if (x != std::string::npos) {
+      w = static_cast<int>(std::strtol(o.size.c_str(), &end, 10));
+      if (end != o.size.c_str() + x) w = 0;
+      h = static_cast<int>(std::strtol(o.size.c_str() + x + 1, &end, 10));
+      if (*end != '\0') h = 0;
+    }
+    if (w <= 0 || h <= 0 || w > 20000 || h > 20000) {
+      throw Error("render --size: expected WxH in pixels (1 to 20000), got '" + o.size + "'");
+    }
+    d.width = w, d.height = h;
+  }
+  if (!o.objects.empty()) {
+    std::stringstream in(o.objects);
+    std::string name;
+    while (std::getline(in, name, ',')) {
+      const auto id = p.find(name);
+      if (!id) throw Error("render --objects: no object named '" + name + "'");
+      d.objects.push_back(*id);
+    }
+  }
+  if (!o.crop.empty()) {
+    if (p.dimensions == 1) {
+      const auto v = numbers(o.crop, 2, "--crop");
+      d.crop = std::array<double, 4>{v[0], 0, v[1], 0};
+    } else {
+      const auto v = numbers(o.crop, 4, "--crop");
+      d.crop = std::array<double, 4>{v[0], v[1], v[2], v[3]};
+    }
+    const auto& c = *d.crop;
+    if (!(c[0] < c[2]) || (p.dimensions > 1 && !(c[1] < c[3]))) {
+      throw Error("render --crop: expected x0 < x1 and y0 < y1, got '" + o.crop + "'");
+    }
+  }
+  if (!o.slice.empty()) {
+    if (p.dimensions != 3) throw Error("render --slice: the scene is not 3-D");
+    if (!o.slice.starts_with("z=")) {
+      throw Error("render --slice: expected z=LO,HI, got '" + o.slice + "'");
+    }
+    const auto v = numbers(o.slice.substr(2), 2, "--slice");
+    if (!(v[0] <= v[1])) throw Error("render --slice: expected LO <= HI, got '" + o.slice + "'");
+    d.slice = std::array<double, 2>{v[0], v[1]};
+  }
+}
+
 }  // namespace
 
 int render(const RenderOptions& o, std::string& out) {
@@ -51,6 +132,7 @@ int render(const RenderOptions& o, std::string& out) {
   const Problem p = read_input(o.file, o.strict);
   Drawing d;
   d.problem = &p;
+  choose_view(o, p, d);
   int status = 0;
   Network net = p.network();
   Solution placement;
