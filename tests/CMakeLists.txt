@@ -69,6 +69,11 @@ add_test(NAME cli-recover
 add_test(NAME cli-render
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.py --ara $<TARGET_FILE:ara>)
 
+# Every output shown in the docs is the program's (regenerate them with
+# `python3 tests/docs_test.py --ara build/ara --update`).
+add_test(NAME docs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py --ara $<TARGET_FILE:ara>)
+
 # The command line's contract as a whole: JSON Schema (docs/ara-result.schema.json)
 # on every example and on random scenes of bench/write-scene, text against JSON,
 # options per command, checked writes, plurals and 1-D words.
