@@ -434,9 +434,12 @@ class Svg {
       tallest = std::max(tallest, v.height);
     }
     // Wide enough for the title and the legend, at about 7.5 pixels a character.
-    std::size_t text = d_.title.size() + 6;
+    // Wide enough for the title (bold, about 10 pixels a character) and the
+    // legend (about 7.5).
+    std::size_t text = 0;
     for (const std::string& line : legend_lines()) text = std::max(text, line.size());
-    width_ = std::max({left - kGap, 480.0, kMarginLeft + 7.5 * static_cast<double>(text)});
+    width_ = std::max({left - kGap, 480.0, kMarginLeft + 7.5 * static_cast<double>(text),
+                       kMarginLeft + 10.0 * static_cast<double>(d_.title.size()) + 16});
     if (d_.width > 0) width_ = d_.width;
     key_top_ = kMarginTop + tallest + kMarginBottom;
     legend_top_ = key_top_ + kLine * key_rows(width_) + 8;
@@ -487,6 +490,7 @@ class Svg {
     std::vector<std::string> objects;
     Px anchor;
     bool conflict;
+    bool background;  // a fixed object's: labelled last, where room is left
   };
 
   std::string view(const View& v) {
@@ -524,6 +528,7 @@ class Svg {
           c.what);
     }
     std::string fixed, regions, boxes, placements, moves, outlines;
+    std::vector<std::pair<double, std::string>> fixed_at;  // by area: the largest drawn first
     // Labels of objects with the same box on every axis are merged ("fork = Fork");
     // objects that only look alike in this projection keep their own.
     std::map<std::vector<double>, std::size_t> label_of;
@@ -534,14 +539,14 @@ class Svg {
       const VBox b = main_box(i);
       std::vector<double> key(b.lo.begin(), b.lo.begin() + dims_);
       key.insert(key.end(), b.hi.begin(), b.hi.begin() + dims_);
-      key.push_back(move_of(p_.id(i)) ? 1 : 0);
       auto [it, fresh] = label_of.emplace(key, wanted.size());
       if (fresh) {
-        wanted.push_back({text, {p_.names[i]}, anchor, involved[i]});
+        wanted.push_back({text, {p_.names[i]}, anchor, involved[i], background(p_.id(i))});
       } else {
         wanted[it->second].text += " = " + text;
         wanted[it->second].objects.push_back(p_.names[i]);
         wanted[it->second].conflict = wanted[it->second].conflict || involved[i];
+        wanted[it->second].background = wanted[it->second].background && background(p_.id(i));
       }
     };
     auto outline = [&](const Px& r, const std::string& name) {
@@ -566,8 +571,10 @@ class Svg {
         if (r) {
           if (!background(o)) shapes.push_back(*r);  // labels may cover the background
           if (background(o)) {
-            fixed += rect(*r, "object fixed", name,
-                          "fill=\"#f0f0f0\" stroke=\"#969696\" stroke-width=\"1.5\"");
+            fixed_at.push_back({r->w() * r->h(),
+                                rect(*r, "object fixed", name,
+                                     "fill=\"#f0f0f0\" stroke=\"#969696\" stroke-width=\"1.5\"")});
+            label(i, *r, name);
           } else {
             boxes += rect(*r, involved[i] ? "object exact conflict" : "object exact", name,
                           involved[i] ? "fill=\"#c6dbef\" stroke=\"#b2182b\" stroke-width=\"3\""
@@ -641,6 +648,9 @@ class Svg {
         }
       }
     }
+    std::stable_sort(fixed_at.begin(), fixed_at.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& f : fixed_at) fixed += f.second;
     const std::string labels = place_labels(v, wanted, obstacles, shapes);
     // Conflicts above everything, so nothing of another level or object hides them.
     s += fixed + boxes + regions + placements + moves + outlines + labels + axes(v) + "</g>\n";
@@ -659,6 +669,7 @@ class Svg {
     // Conflicts first, then the smallest boxes: they have the fewest good places.
     std::stable_sort(wanted.begin(), wanted.end(), [](const Wanted& a, const Wanted& b) {
       if (a.conflict != b.conflict) return a.conflict;
+      if (a.background != b.background) return b.background;
       return a.anchor.w() * a.anchor.h() < b.anchor.w() * b.anchor.h();
     });
     const Px frame = v.frame();
@@ -672,7 +683,11 @@ class Svg {
         return Px{x - lw / 2, y - lh / 2, x + lw / 2, y + lh / 2};
       };
       std::vector<std::pair<Px, double>> tries;  // place, distance moved
-      if (a.w() >= lw + 2 && a.h() >= lh) tries.push_back({at(cx, cy), 0});
+      if (a.w() >= lw + 2 && a.h() >= lh) {      // inside: a background's in its corner
+        const Px corner{a.x0 + 2, a.y0 + 2, a.x0 + 2 + lw, a.y0 + 2 + lh};
+        tries.push_back({w.background ? corner : at(cx, cy), 0});
+        tries.push_back({w.background ? at(cx, cy) : corner, 0});
+      }
       const double g = kBeside;
       for (const Px& p :
            {at(cx, a.y0 - g - lh / 2), at(cx, a.y1 + g + lh / 2), at(a.x1 + g + lw / 2, cy),

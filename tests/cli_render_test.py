@@ -3,7 +3,11 @@
 """End-to-end tests of `ara render`: the SVG is read with a real XML parser and
 checked for what it shows (one labelled shape per object, placements at the
 solver's coordinates after the view transform, the culprit and its move, the
-legend); the PNG is decoded and checked for size and colours at known places."""
+legend; labels that overlap nothing they must not and stay by their boxes, on
+warehouse floors of 10, 50 and 200 pallets; what --objects, --crop, --size,
+--slice and --labels change); the PNG is decoded and checked for size and
+colours at known places."""
+import random
 import re
 import argparse
 import json
@@ -53,6 +57,69 @@ def view_transform(view):
     f = {k: float(view.get("data-" + k)) for k in ("scale", "left", "bottom", "x0", "y0")}
     return (lambda x: f["left"] + (x - f["x0"]) * f["scale"],
             lambda y: f["bottom"] - (y - f["y0"]) * f["scale"])
+
+
+SVG = "{http://www.w3.org/2000/svg}"
+BESIDE = 4  # pixels: a label this close to its box needs no leader line
+
+
+def warehouse(n, seed=1, conflict=False):
+    """A warehouse floor of n pallets in rows with aisles: most observed (At),
+    every third one loose beside its row neighbour; with `conflict`, a rule the
+    first two observations break."""
+    rnd = random.Random(seed)
+    cols = max(2, int((n * 1.6) ** 0.5))
+    rows = (n + cols - 1) // cols
+    width, height = cols * 14 + 10, rows * 18 + 10
+    lines = ["objects Floor, " + ", ".join(f"P{k:03d}" for k in range(n)),
+             f"Floor At[0,0][0,0][{width},{width}][{height},{height}]", "Floor fixed"]
+    for k in range(n):
+        r, c = divmod(k, cols)
+        x, y = 5 + c * 14, 5 + r * 18
+        w, h = rnd.choice([8, 10, 12]), rnd.choice([8, 10, 12])
+        name = f"P{k:03d}"
+        if k % 3 == 2 and c > 0:
+            lines += [f"{name} <bi[1,3], {{s,d,f,eq,si,di,fi,o,oi}}> P{k - 1:03d}",
+                      f"{name} <d, d> Floor", f"{name} Size[{w},{w}][{h},{h}]"]
+        else:
+            lines.append(f"{name} At[{x},{x}][{y},{y}][{x + w},{x + w}][{y + h},{y + h}]")
+    if conflict:
+        lines.append("P000 <bi[2,inf), *> P001")
+    return "\n".join(lines) + "\n"
+
+
+TWO_SHELVES = """# Two shelf boards: a plate on the bottom one, three cups on the top one.
+dimensions 3
+objects Bottom, Top, Plate, Cup1, Cup2, Cup3
+Bottom At[0,0][0,0][0,0][100,100][30,30][2,2]
+Bottom fixed
+Top    At[0,0][0,0][40,40][100,100][30,30][42,42]
+Top    fixed
+Plate  At[10,10][2,2][2,2][60,60][28,28][4,4]
+Cup1   At[20,20][5,5][42,42][28,28][13,13][52,52]
+Cup2   At[40,40][5,5][42,42][48,48][13,13][52,52]
+Cup3   At[60,60][5,5][42,42][68,68][13,13][52,52]
+"""
+
+
+def box(e):
+    x, y = float(e.get("x")), float(e.get("y"))
+    return (x, y, x + float(e.get("width")), y + float(e.get("height")))
+
+
+def meets(a, b):
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def gap(a, b):
+    dx = max(0.0, b[0] - a[2], a[0] - b[2])
+    dy = max(0.0, b[1] - a[3], a[1] - b[3])
+    return (dx * dx + dy * dy) ** 0.5
+
+
+def on(point, r, slack=0.6):
+    x, y = point
+    return r[0] - slack <= x <= r[2] + slack and r[1] - slack <= y <= r[3] + slack
 
 
 def decode_png(path):
@@ -203,6 +270,219 @@ class Render(unittest.TestCase):
         self.assertEqual(pixel(*centre), (0xa1, 0xd9, 0x9b))  # the placement's green
         self.assertEqual(pixel(int(px(20)), int(py(80))), (0xf0, 0xf0, 0xf0))  # the table
         self.assertEqual(pixel(2, 2), (255, 255, 255))  # the page
+
+    def scene(self, text, name="scene.ara"):
+        path = os.path.join(self.dir.name, name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def check_labels(self, root):
+        """No two labels meet; none covers the title, the legend or a conflict
+        outline; each sits by its object's box or has a leader line to it.
+        Returns how many objects are labelled."""
+        title = next(t for t in root.iter(SVG + "text") if t.get("class") == "title")
+        title_box = (float(title.get("x")), 0, float(title.get("x")) + 10.5 * len(title.text), 32)
+        legend_top = min([float(t.get("y")) - 13 for t in root.iter(SVG + "text")
+                          if t.get("class") == "legend-line"] + [1e9])
+        key = root.find("svg:g[@class='legend']/svg:g[@class='key']", NS)
+        key_top = min(float(r.get("y")) for r in key.iter(SVG + "rect"))
+        labelled = 0
+        for view in root.findall("svg:g[@class='view']", NS):
+            frame = box(view.find("svg:rect[@class='frame']", NS))
+            boxes = [(r.get("data-objects"), box(r)) for r in rects(view, "label-box")]
+            texts = [t for t in view.iter(SVG + "text") if t.get("class") == "label"]
+            self.assertEqual(len(texts), len(boxes))
+            outlines = [box(r) for r in rects(view, "conflict-outline")]
+            shapes = {}
+            for r in view.iter(SVG + "rect"):
+                if r.get("data-object") and "culprit from" != r.get("class"):
+                    shapes.setdefault(r.get("data-object"), []).append(box(r))
+            leaders = {}
+            for l in view.iter(SVG + "line"):
+                if l.get("class") == "leader":
+                    leaders[l.get("data-objects")] = ((float(l.get("x1")), float(l.get("y1"))),
+                                                      (float(l.get("x2")), float(l.get("y2"))))
+            for k, (names, b) in enumerate(boxes):
+                for other_names, other in boxes[k + 1:]:
+                    self.assertFalse(meets(b, other), (names, other_names))
+                self.assertFalse(meets(b, title_box), names)
+                self.assertLess(b[3], min(key_top, legend_top), names)
+                self.assertTrue(b[0] >= frame[0] and b[2] <= frame[2] and b[1] >= frame[1] and
+                                b[3] <= frame[3], names)
+                for o in outlines:
+                    self.assertFalse(meets(b, o), names)
+                for name in names.split():
+                    near = min(gap(b, s) for s in shapes[name])
+                    if near > BESIDE:
+                        self.assertIn(names, leaders, f"{name}: {near} pixels away, no leader")
+                        start, end = leaders[names]
+                        self.assertTrue(any(on(start, s) for s in shapes[name]), name)
+                        self.assertTrue(on(end, b), name)
+                labelled += len(names.split())
+        return labelled
+
+    def test_labels_stay_clear_and_near_at_10_50_and_200_objects(self):
+        for n in (10, 50, 200):
+            for conflict in (False, True):
+                with self.subTest(n=n, conflict=conflict):
+                    text = warehouse(n, seed=n, conflict=conflict)
+                    path = self.scene(text, f"w{n}.ara")
+                    observed = set(re.findall(r"^(\w+) +At", text, re.M))
+                    _, root = self.render(*([] if conflict else ["--solve"]), source=path,
+                                          expect=1 if conflict else 0)
+                    labelled = self.check_labels(root)
+                    if conflict:
+                        self.assertEqual({r.get("data-object") for r in
+                                          rects(root, "conflict-outline")}, {"P000", "P001"})
+                    # Every pallet and the floor: labelled, or named in the legend.
+                    legend = " ".join(t.text for t in root.iter(SVG + "text")
+                                      if t.get("class") == "legend-line")
+                    dropped = re.search(r"Not labelled for lack of room \(hover for the name\): "
+                                        r"(.*)", legend)
+                    drawn = {r.get("data-object") for r in root.iter(SVG + "rect")
+                             if r.get("data-object")}
+                    # Without a consistent network the loose pallets have no region.
+                    self.assertEqual(len(drawn), len(observed) if conflict else n + 1)
+                    if labelled < len(drawn):
+                        self.assertIsNotNone(dropped)
+                    self.assertGreaterEqual(labelled, 0.9 * len(drawn))
+
+    def test_the_canvas_grows_with_the_scene(self):
+        _, small = self.render(source=self.scene(warehouse(10), "w10.ara"))
+        _, large = self.render(source=self.scene(warehouse(200), "w200.ara"))
+        self.assertGreater(float(large.get("width")), 1.8 * float(small.get("width")))
+
+    def test_objects_draws_only_those(self):
+        path = self.scene(warehouse(50), "w50.ara")
+        _, root = self.render("--objects", "P003,P004,P040", source=path)
+        drawn = {r.get("data-object") for r in root.iter(SVG + "rect") if r.get("data-object")}
+        self.assertEqual(drawn, {"P003", "P004", "P040"})
+        labels = {t.text for t in root.iter(SVG + "text") if t.get("class") == "label"}
+        self.assertEqual(labels, {"P003", "P004", "P040"})
+        # The frame is theirs: P003's box spans a good part of it.
+        _, out, _ = ara("check", "--json", path)
+        p3 = json.loads(out)["objects"]["P003"]
+        view = root.find("svg:g[@class='view']", NS)
+        px, _ = view_transform(view)
+        r = next(r for r in rects(root, "object") if r.get("data-object") == "P003")
+        self.assertAlmostEqual(float(r.get("x")), px(p3["x-"][0]), delta=0.01)
+        self.assertLessEqual(float(view.get("data-x0")), p3["x-"][0])
+
+    def test_crop_shows_exactly_that_part(self):
+        path = self.scene(warehouse(50), "w50.ara")
+        _, full = self.render(source=path)
+        _, root = self.render("--crop", "0,0,40,40", source=path)
+        view = root.find("svg:g[@class='view']", NS)
+        self.assertEqual(float(view.get("data-x0")), 0)
+        self.assertEqual(float(view.get("data-y0")), 0)
+        frame = box(view.find("svg:rect[@class='frame']", NS))
+        px, py = view_transform(view)
+        self.assertAlmostEqual(frame[2], px(40), delta=0.01)
+        self.assertAlmostEqual(frame[1], py(40), delta=0.01)
+        _, out, _ = ara("check", "--json", path)
+        objects = json.loads(out)["objects"]
+        drawn = {r.get("data-object") for r in rects(root, "object")}
+        for name, o in objects.items():
+            if name == "Floor" or o["x-"][0] != o["x-"][1]:
+                continue  # the loose ones have regions; the floor spans everything
+            inside = o["x+"][0] <= 40 and o["y+"][0] <= 40
+            outside = o["x-"][0] >= 40 or o["y-"][0] >= 40
+            if inside:
+                self.assertIn(name, drawn)
+            if outside:
+                self.assertNotIn(name, drawn)
+        for r in root.iter(SVG + "rect"):
+            if r.get("data-object"):
+                b = box(r)
+                self.assertTrue(b[0] >= frame[0] - 0.01 and b[2] <= frame[2] + 0.01 and
+                                b[1] >= frame[1] - 0.01 and b[3] <= frame[3] + 0.01)
+        self.assertLess(len(drawn), len({r.get("data-object") for r in rects(full, "object")}))
+
+    def test_size_is_the_canvas(self):
+        path = self.scene(warehouse(50), "w50.ara")
+        svg, root = self.render("--size", "900x700", "--png", source=path)
+        self.assertEqual((root.get("width"), root.get("height")), ("900", "700"))
+        width, height, _ = decode_png(svg[:-4] + ".png")
+        self.assertEqual((width, height), (900, 700))
+        frame = box(root.find("svg:g[@class='view']/svg:rect[@class='frame']", NS))
+        self.assertLessEqual(frame[2], 900)
+        self.assertLessEqual(frame[3], 700 - 56)  # the key below it
+        self.check_labels(root)
+        rc, _, err = ara("render", path, "-o", svg, "--size", "100x100")
+        self.assertEqual(rc, 2)
+        self.assertIn("a canvas of 100x100 leaves no room for the picture", err)
+
+    def test_slice_and_levels(self):
+        path = self.scene(TWO_SHELVES, "shelves.ara")
+        _, root = self.render(source=path)
+        views = root.findall("svg:g[@class='view']", NS)
+        self.assertEqual([v.get("data-axes") for v in views], ["xy", "xy", "xz", "yz"])
+
+        def drawn(view):
+            return {r.get("data-object") for r in view.iter(SVG + "rect") if r.get("data-object")}
+        self.assertEqual(drawn(views[0]), {"Bottom", "Plate"})
+        self.assertEqual(drawn(views[1]), {"Top", "Cup1", "Cup2", "Cup3"})
+        self.assertEqual(drawn(views[3]), {"Bottom", "Top", "Plate", "Cup1", "Cup2", "Cup3"})
+        # Each cup labelled by its own name, though they coincide from the side.
+        side = sorted(t.text for t in views[3].iter(SVG + "text") if t.get("class") == "label")
+        self.assertEqual(side, ["Bottom", "Cup1", "Cup2", "Cup3", "Plate", "Top"])
+        self.check_labels(root)
+        _, root = self.render("--slice", "z=40,60", source=path)
+        views = root.findall("svg:g[@class='view']", NS)
+        self.assertEqual([v.get("data-axes") for v in views], ["xy", "xz", "yz"])
+        for v in views:
+            self.assertEqual(drawn(v), {"Top", "Cup1", "Cup2", "Cup3"})
+        rc, _, err = ara("render", PLACE_CUP, "-o", "-", "--slice", "z=0,1")
+        self.assertEqual((rc, err), (2, "ara: render --slice: the scene is not 3-D\n"))
+
+    def test_conflicts_are_drawn_above_everything(self):
+        path = self.scene(TWO_SHELVES + "Cup2 <bi[30,inf), *, *> Cup1\n", "shelves.ara")
+        _, root = self.render(source=path, expect=1)
+        views = root.findall("svg:g[@class='view']", NS)
+        for view in views:
+            order = [r.get("class") for r in view.iter(SVG + "rect") if r.get("data-object")]
+            outlines = [k for k, c in enumerate(order) if c == "conflict-outline"]
+            self.assertEqual(outlines, list(range(len(order) - len(outlines), len(order))))
+            names = {r.get("data-object") for r in rects(view, "conflict-outline")}
+            # The cups are on the top level: not in the bottom level's view.
+            self.assertEqual(names, set() if view is views[0] else {"Cup1", "Cup2"})
+        self.check_labels(root)
+
+    def test_one_dimension_names_its_axis_and_speaks_of_starts_and_ends(self):
+        path = self.scene("dimensions 1\naxis t\nobjects A, B\nA At[0,0][2,2]\n"
+                          "B <b[1,3]> A\nB Size[1,1]\n", "t.ara")
+        _, root = self.render(source=path)
+        self.assertEqual(root.find("svg:g[@class='view']", NS).get("data-axes"), "t")
+        names = [t.text for t in root.iter(SVG + "text") if t.get("class") == "axis-name"]
+        self.assertEqual(names, ["t"])
+        key = " ".join(t.text for t in root.find("svg:g[@class='legend']", NS).iter(SVG + "text"))
+        self.assertIn("start may go", key)
+        self.assertIn("end may go", key)
+        self.assertNotIn("corner", key)
+
+    def test_labels_all_and_none(self):
+        path = self.scene(warehouse(200, seed=3), "w200.ara")
+        _, root = self.render("--labels", "none", source=path)
+        self.assertEqual([t for t in root.iter(SVG + "text") if t.get("class") == "label"], [])
+        _, root = self.render("--labels", "all", source=path)
+        labelled = [n for r in rects(root, "label-box") for n in r.get("data-objects").split()]
+        self.assertEqual(sorted(labelled), sorted(["Floor"] + [f"P{k:03d}" for k in range(200)]))
+        legend = " ".join(t.text for t in root.iter(SVG + "text") if t.get("class") == "legend-line")
+        self.assertNotIn("Not labelled", legend)
+
+    def test_bad_view_options(self):
+        out = os.path.join(self.dir.name, "x.svg")
+        for args, message in [
+                (["--labels", "some"], "render --labels: expected all, none or auto, got 'some'"),
+                (["--size", "0x10"], "render --size: expected WxH in pixels (1 to 20000), got '0x10'"),
+                (["--size", "800"], "render --size: expected WxH in pixels (1 to 20000), got '800'"),
+                (["--crop", "1,2,3"],
+                 "render --crop: expected 4 numbers separated by commas, got '1,2,3'"),
+                (["--crop", "5,0,1,10"], "render --crop: expected x0 < x1 and y0 < y1, got '5,0,1,10'"),
+                (["--objects", "Cup,Spoon"], "render --objects: no object named 'Spoon'")]:
+            rc, stdout, err = ara("render", PLACE_CUP, "-o", out, *args)
+            self.assertEqual((rc, stdout, err), (2, "", f"ara: {message}\n"), args)
 
     def test_bad_usage(self):
         rc, out, err = ara("render", PLACE_CUP)
