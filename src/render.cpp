@@ -354,7 +354,6 @@ class Svg {
       std::string caption;
     };
     std::vector<Spec> specs;
-    const std::string& t = p_.axis_names[0];
     if (dims_ == 1) specs = {{0, -1, {}, ""}};
     if (dims_ == 2) specs = {{0, 1, {}, ""}};
     if (dims_ == 3) {
@@ -380,7 +379,6 @@ class Svg {
       specs.push_back({0, 2, {}, "x-z, from the front"});
       specs.push_back({1, 2, {}, "y-z, from the side"});
     }
-    (void)t;
     row_extent_ = {0, static_cast<double>(rows())};
     legend_extra_ = extra_lines;
     const double n = static_cast<double>(specs.size());
