@@ -394,7 +394,8 @@ class Options(Case):
                                  ("describe", ["--json", "--strict"]),
                                  ("recover", ["--json", "--rigidity", "--grid", "--strict"]),
                                  ("render", ["-o", "--solve", "--recover", "--png", "--rigidity", "--grid",
-                                             "--strict"])]:
+                                             "--strict", "--size", "--objects", "--crop", "--slice",
+                                             "--labels"])]:
             code, out, err = run(command, "--help")
             self.assertEqual((code, err), (0, ""), command)
             self.assertIn(f"Usage: ara {command} [OPTIONS] FILE", out)
