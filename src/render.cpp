@@ -381,28 +381,40 @@ class Svg {
     }
     row_extent_ = {0, static_cast<double>(rows())};
     legend_extra_ = extra_lines;
-    const double n = static_cast<double>(specs.size());
-    double sum_x = 0, max_x = 0, max_y = 0;
+    // 3-D: the views from above on one line, the front and side views under
+    // them (x under x, as in a technical drawing).
+    auto line_of = [&](const Spec& s) { return dims_ == 3 && s.ay == 2 ? 1 : 0; };
+    const int lines = line_of(specs.back()) + 1;
+    std::vector<double> sum_x(lines, 0), max_y(lines, 0), per_line(lines, 0);
+    double max_x = 0;
     for (const Spec& s : specs) {
-      sum_x += extents_[s.ax].hi - extents_[s.ax].lo;
+      const int l = line_of(s);
+      sum_x[l] += extents_[s.ax].hi - extents_[s.ax].lo;
+      per_line[l] += 1;
       max_x = std::max(max_x, extents_[s.ax].hi - extents_[s.ax].lo);
-      if (s.ay >= 0) max_y = std::max(max_y, extents_[s.ay].hi - extents_[s.ay].lo);
+      if (s.ay >= 0) max_y[l] = std::max(max_y[l], extents_[s.ay].hi - extents_[s.ay].lo);
     }
-    const double fixed_w = (n + 1) * kMarginLeft + (n - 1) * kGap;
+    constexpr double kLineGap = kMarginBottom + 28;  // axis names, then the next captions
     // The canvas grows with the scene: about 40 pixels a side per object on a
     // 2-D plane, never under the old 520 nor over 1600 for the longer side.
     const double count = static_cast<double>(rows());
     const double plot = std::clamp(300 + 75 * std::sqrt(count), kPlot, 1600.0);
-    double scale = plot / std::max(max_x, max_y);
-    if (dims_ == 1) scale = plot / sum_x;
+    double scale = plot / std::max(max_x, *std::max_element(max_y.begin(), max_y.end()));
+    if (dims_ == 1) scale = plot / sum_x[0];
     row_ = kRow;
     if (d_.width > 0) {
       const double key_rows_h = kLine * key_rows(d_.width);
-      const double fixed_h = kMarginTop + kMarginBottom + key_rows_h + 8 +
+      const double fixed_h = kMarginTop + kMarginBottom + (lines - 1) * kLineGap + key_rows_h + 8 +
                              kLine * static_cast<double>(legend_lines().size() + legend_extra_) +
                              16;
-      const double by_w = (d_.width - fixed_w) / sum_x;
-      const double by_h = dims_ == 1 ? HUGE_VAL : (d_.height - fixed_h) / max_y;
+      double by_w = HUGE_VAL, fixed_w = 0, tall = 0;
+      for (int l = 0; l < lines; ++l) {
+        const double w = (per_line[l] + 1) * kMarginLeft + (per_line[l] - 1) * kGap;
+        fixed_w = std::max(fixed_w, w);
+        by_w = std::min(by_w, (d_.width - w) / sum_x[l]);
+        tall += max_y[l];
+      }
+      const double by_h = dims_ == 1 ? HUGE_VAL : (d_.height - fixed_h) / tall;
       scale = std::min(by_w, by_h);
       if (dims_ == 1) row_ = std::min(kRow, (d_.height - fixed_h) / count);
       if (!(scale > 0) || (dims_ == 1 && row_ < 6)) {
@@ -412,8 +424,16 @@ class Svg {
       }
     }
     views_.clear();
-    double left = kMarginLeft, tallest = 0;
+    double left = kMarginLeft, top = kMarginTop, tallest = 0, widest = 0;
+    int line = 0;
     for (const Spec& s : specs) {
+      if (line_of(s) != line) {  // the next line of views
+        line = line_of(s);
+        widest = std::max(widest, left);
+        left = kMarginLeft;
+        top += tallest + kLineGap;
+        tallest = 0;
+      }
       const Extent& ex = extents_[s.ax];
       const Extent& ey = s.ay >= 0 ? extents_[s.ay] : row_extent_;
       View v{s.ax,
@@ -421,7 +441,7 @@ class Svg {
              &ex,
              &ey,
              left,
-             kMarginTop,
+             top,
              scale,
              (ex.hi - ex.lo) * scale,
              s.ay >= 0 ? (ey.hi - ey.lo) * scale : row_ * count,
@@ -431,19 +451,19 @@ class Svg {
       left += v.width + kMarginLeft + kGap;
       tallest = std::max(tallest, v.height);
     }
-    // Wide enough for the title and the legend, at about 7.5 pixels a character.
+    widest = std::max(widest, left);
     // Wide enough for the title (bold, about 10 pixels a character) and the
     // legend (about 7.5).
     std::size_t text = 0;
     for (const std::string& line : legend_lines()) text = std::max(text, line.size());
-    width_ = std::max({left - kGap, 480.0, kMarginLeft + 7.5 * static_cast<double>(text),
+    width_ = std::max({widest - kGap, 480.0, kMarginLeft + 7.5 * static_cast<double>(text),
                        kMarginLeft + 10.0 * static_cast<double>(d_.title.size()) + 16});
     if (d_.width > 0) width_ = d_.width;
-    key_top_ = kMarginTop + tallest + kMarginBottom;
+    key_top_ = top + tallest + kMarginBottom;
     legend_top_ = key_top_ + kLine * key_rows(width_) + 8;
-    const std::size_t lines = legend_lines().size() + static_cast<std::size_t>(legend_extra_);
-    height_ = lines ? legend_top_ + kLine * static_cast<double>(lines) + 8
-                    : key_top_ + kLine * (key_rows(width_) - 1) + 16;
+    const std::size_t said = legend_lines().size() + static_cast<std::size_t>(legend_extra_);
+    height_ = said ? legend_top_ + kLine * static_cast<double>(said) + 8
+                   : key_top_ + kLine * (key_rows(width_) - 1) + 16;
     if (d_.height > 0) height_ = d_.height;
   }
   std::string fmt_size() const {
