@@ -66,8 +66,14 @@ target_compile_definitions(recover-test PRIVATE ARAPLUS_SOURCE_DIR="${PROJECT_SO
 add_test(NAME cli-recover
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_recover_test.py --ara $<TARGET_FILE:ara>)
 
-add_test(NAME cli-render
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.py --ara $<TARGET_FILE:ara>)
+if(ARAPLUS_BENCH)
+  add_test(NAME cli-render
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.py --ara $<TARGET_FILE:ara>
+      --write-scene $<TARGET_FILE:write-scene>)
+else()
+  add_test(NAME cli-render
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.py --ara $<TARGET_FILE:ara>)
+endif()
 
 # Every output shown in the docs is the program's (regenerate them with
 # `python3 tests/docs_test.py --ara build/ara --update`).

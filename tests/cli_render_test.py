@@ -21,6 +21,7 @@ import xml.etree.ElementTree as ET
 import zlib
 
 ARA = None
+WRITE_SCENE = None  # bench/write-scene, when the benchmarks are built
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLE = os.path.join(HERE, "..", "examples", "table-setting.ara")
 PLACE_CUP = os.path.join(HERE, "..", "examples", "place-cup.ara")
@@ -348,6 +349,21 @@ class Render(unittest.TestCase):
                         self.assertIsNotNone(dropped)
                     self.assertGreaterEqual(labelled, 0.9 * len(drawn))
 
+    def test_labels_stay_clear_and_near_on_random_overlapping_scenes(self):
+        # The random family of bench/generator.h: boxes overlap everywhere, so
+        # labels must move away on leader lines, or be dropped.
+        if not WRITE_SCENE:
+            self.skipTest("needs --write-scene (the benchmarks' build)")
+        for n, seed in ((10, 1), (50, 2), (200, 7)):
+            with self.subTest(n=n):
+                text = subprocess.run([WRITE_SCENE, str(n), str(seed)], capture_output=True,
+                                      text=True, check=True).stdout
+                _, root = self.render("--solve", source=self.scene(text, f"r{n}.ara"))
+                labelled = self.check_labels(root)
+                self.assertGreaterEqual(labelled, 0.9 * n)
+                if n == 200:
+                    self.assertTrue(any(l.get("class") == "leader" for l in root.iter(SVG + "line")))
+
     def test_the_canvas_grows_with_the_scene(self):
         _, small = self.render(source=self.scene(warehouse(10), "w10.ara"))
         _, large = self.render(source=self.scene(warehouse(200), "w200.ara"))
@@ -496,6 +512,8 @@ class Render(unittest.TestCase):
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("--ara", required=True)
+    parser.add_argument("--write-scene")
     args, rest = parser.parse_known_args()
     ARA = args.ara
+    WRITE_SCENE = args.write_scene
     unittest.main(argv=[sys.argv[0]] + rest)
