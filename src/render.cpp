@@ -119,7 +119,7 @@ struct VBox {
 
 constexpr double kFont = 12, kCharWidth = 7.2, kLabelHeight = 16;
 constexpr double kBeside = 3;      // the gap between a box and a label beside it
-constexpr double kMaxLeader = 96;  // how far a label may move away, on its leader line
+constexpr double kMaxLeader = 56;  // how far a label may move away, on its leader line
 
 // One view: axis `ax` across, axis `ay` up (ay < 0: the 1-D bars). `band`: the
 // z range of the objects it shows (3-D levels).
@@ -744,6 +744,8 @@ class Svg {
           hidden += p.overlap(sh);
         }
         hidden -= p.overlap(a);  // its own box does not count
+        // Uncluttered: in auto, a label hides at most a third of its area of other boxes.
+        if (d_.labels == Drawing::Labels::automatic && hidden > lw * lh / 3) continue;
         const double cost = std::max(hidden, 0.0) + 12 * d;
         if (cost < best_cost) best_cost = cost, best = {p, d};
       }
