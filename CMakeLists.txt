@@ -52,11 +52,32 @@ target_compile_options(araplus PRIVATE -Wall -Wextra -Wpedantic)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
-add_executable(ara tools/ara/main.cpp tools/ara/values.cpp tools/ara/output.cpp
+# The commands themselves (each answers a Problem) are an internal library, so
+# that the Python bindings give exactly the command line's JSON (python/cli.cpp).
+add_library(ara-commands STATIC tools/ara/values.cpp tools/ara/output.cpp
   tools/ara/report.cpp tools/ara/check.cpp tools/ara/solve.cpp tools/ara/recover.cpp
   tools/ara/render.cpp)
+target_include_directories(ara-commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/ara)
+target_compile_options(ara-commands PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(ara-commands PUBLIC araplus::araplus nlohmann_json::nlohmann_json fmt::fmt)
+add_executable(ara tools/ara/main.cpp)
 target_compile_options(ara PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(ara PRIVATE araplus::araplus CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(ara PRIVATE ara-commands CLI11::CLI11)
+
+# The Python package `araplus` (python/, docs/python.md), from Debian's pybind11
+# against the system python3.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+include(CMakeDependentOption)
+cmake_dependent_option(ARAPLUS_PYTHON "Build the Python bindings" ON "pybind11_FOUND" OFF)
+if(ARAPLUS_PYTHON)
+  # Both libraries go into a shared Python extension.
+  set_target_properties(araplus ara-commands PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+endif()
 
 include(CMakePackageConfigHelpers)
 install(TARGETS araplus EXPORT araplusTargets

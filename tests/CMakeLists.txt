@@ -77,3 +77,19 @@ if(ARAPLUS_BENCH)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.py --ara $<TARGET_FILE:ara>
       --write-scene $<TARGET_FILE:write-scene>)
 endif()
+
+# The Python bindings (python/): pytest through ctest, against the same `ara`.
+# Under the sanitizers the extension would need libasan preloaded into python3,
+# which also reports the interpreter's own allocations: run in Release only.
+if(ARAPLUS_PYTHON AND NOT ARAPLUS_SANITIZE)
+  set(write_scene "")
+  if(ARAPLUS_BENCH)
+    set(write_scene $<TARGET_FILE:write-scene>)
+  endif()
+  add_test(NAME python
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests
+      --ara $<TARGET_FILE:ara> --source ${PROJECT_SOURCE_DIR}
+      --write-scene=${write_scene}
+      --build ${PROJECT_BINARY_DIR})
+  set_tests_properties(python PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

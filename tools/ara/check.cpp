@@ -16,7 +16,10 @@ namespace ara {
 using namespace araplus;
 
 int check(const Input& in, std::string& out) {
-  const Problem p = read_input(in.file, in.strict);
+  return check_answer(read_input(in.file, in.strict), in, out);
+}
+
+int check_answer(const Problem& p, const Input& in, std::string& out) {
   // Large scenes take the sparse path (sparse.h): only consistency, conflicts
   // and bounds against the origin are asked, and those need no N^2 matrix.
   std::optional<Network> net;

@@ -27,6 +27,9 @@ araplus::Problem read_input(const std::string& file, bool strict);
 /// `ara check FILE [--json]`: consistency, the admissible range of every point,
 /// or the conflict (tools/ara/check.cpp).
 int check(const Input& in, std::string& out);
+/// The same answer for a problem already read (`in.file` names it in the text;
+/// `in.strict` is not used). Also what the Python bindings' `to_dict` runs.
+int check_answer(const araplus::Problem& p, const Input& in, std::string& out);
 
 /// `ara solve FILE [--method centered|lower|upper] [--json]` (tools/ara/solve.cpp).
 struct SolveOptions {
@@ -34,9 +37,13 @@ struct SolveOptions {
   std::string method = "centered";
 };
 int solve(const SolveOptions& o, std::string& out);
+/// The same for a problem already read (`o.in.file` names it).
+int solve_answer(const araplus::Problem& p, const SolveOptions& o, std::string& out);
 
 /// `ara describe FILE [--json]` (tools/ara/solve.cpp).
 int describe(const Input& in, std::string& out);
+/// The same for a problem already read (`in.file` names it).
+int describe_answer(const araplus::Problem& p, const Input& in, std::string& out);
 
 /// The search options of `recover` and `render --recover`, as given.
 struct SearchOptions {
@@ -55,6 +62,8 @@ struct RecoverCommand {
   SearchOptions search;
 };
 int recover(const RecoverCommand& o, std::string& out);
+/// The same for a problem already read (`o.in.file` names it).
+int recover_answer(const araplus::Problem& p, const RecoverCommand& o, std::string& out);
 
 /// `ara render FILE -o OUT.svg|- [--solve|--recover [--rigidity R] [--grid G]]
 /// [--png]` (tools/ara/render.cpp): 0 when consistent or recovered, 1 otherwise.
@@ -69,5 +78,7 @@ struct RenderOptions {
   SearchOptions search;
 };
 int render(const RenderOptions& o, std::string& out);
+/// The same for a problem already read (`o.file` names it in the title).
+int render_answer(const araplus::Problem& p, const RenderOptions& o, std::string& out);
 
 }  // namespace ara

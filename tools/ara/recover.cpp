@@ -275,8 +275,12 @@ std::string text_answer(const std::string& file, const Problem& p, const Recover
 }  // namespace
 
 int recover(const RecoverCommand& o, std::string& out) {
+  recover_options(o.search);  // bad options are refused before the file is read
+  return recover_answer(read_input(o.in.file, o.in.strict), o, out);
+}
+
+int recover_answer(const Problem& p, const RecoverCommand& o, std::string& out) {
   const RecoverOptions options = recover_options(o.search);
-  const Problem p = read_input(o.in.file, o.in.strict);
   const Recovery r = recommend_recovery(p, options);
   out = o.in.json ? json_answer(p, r) : text_answer(o.in.file, p, r, options);
   return r.search.outcome == Culprits::Outcome::impossible ? 1 : 0;

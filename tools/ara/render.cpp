@@ -48,7 +48,14 @@ int render(const RenderOptions& o, std::string& out) {
   if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
   const bool to_stdout = o.output == "-";
   if (to_stdout && o.png) throw Error("render --png needs -o OUT.svg, a file, not -");
-  const Problem p = read_input(o.file, o.strict);
+  return render_answer(read_input(o.file, o.strict), o, out);
+}
+
+int render_answer(const Problem& p, const RenderOptions& o, std::string& out) {
+  if (o.output.empty()) throw Error("render needs -o OUT.svg");
+  if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
+  const bool to_stdout = o.output == "-";
+  if (to_stdout && o.png) throw Error("render --png needs -o OUT.svg, a file, not -");
   Drawing d;
   d.problem = &p;
   int status = 0;

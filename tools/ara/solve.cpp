@@ -46,8 +46,12 @@ std::string region_line(const Region& reg, int dims) {
 }  // namespace
 
 int solve(const SolveOptions& o, std::string& out) {
+  method_named(o.method);  // a bad method is refused before the file is read
+  return solve_answer(read_input(o.in.file, o.in.strict), o, out);
+}
+
+int solve_answer(const Problem& p, const SolveOptions& o, std::string& out) {
   const Method method = method_named(o.method);
-  const Problem p = read_input(o.in.file, o.in.strict);
   Network net = p.network();
   const AddResult r = net.add_all(p.constraints);
   if (!r) {
@@ -121,7 +125,10 @@ int solve(const SolveOptions& o, std::string& out) {
 }
 
 int describe(const Input& in, std::string& out) {
-  const Problem p = read_input(in.file, in.strict);
+  return describe_answer(read_input(in.file, in.strict), in, out);
+}
+
+int describe_answer(const Problem& p, const Input& in, std::string& out) {
   Network net = p.network();
   const AddResult r = net.add_all(p.constraints);
   if (!r) {

@@ -1,0 +1,135 @@
+# SPDX-License-Identifier: MIT
+# to_dict() is exactly `ara COMMAND --json`: on every example and on 200 random
+# scenes of the benchmark generator, for check, solve (three methods), describe
+# and recover (both rigidities, with and without a grid). Also the text answers,
+# the pictures, and the malformed inputs of the reader's tests (same messages).
+import ast
+import json
+import pathlib
+import re
+import subprocess
+
+import pytest
+
+import araplus
+
+SOURCE = None
+
+
+def run(ara, *args, cwd=None):
+    return subprocess.run([ara, *args], capture_output=True, text=True, cwd=cwd)
+
+
+def cli_json(ara, *args):
+    r = run(ara, *args, "--json")
+    assert r.returncode in (0, 1), r.stderr
+    return r.returncode, json.loads(r.stdout)
+
+
+def examples():
+    root = pathlib.Path(__import__("os").environ["ARAPLUS_SOURCE"])
+    files = sorted(root.glob("examples/*.ara")) + sorted(root.glob("tests/data/*.ara"))
+    return [f for f in files if f.name != "malformed.ara"]
+
+
+COMMANDS = [
+    ("check", [], lambda p, f: araplus.check(p, file=f)),
+    ("solve", [], lambda p, f: araplus.solve(p, file=f)),
+    ("solve", ["--method", "lower"], lambda p, f: araplus.solve(p, "lower", file=f)),
+    ("solve", ["--method", "upper"], lambda p, f: araplus.solve(p, "upper", file=f)),
+    ("describe", [], lambda p, f: araplus.describe(p, file=f)),
+    ("recover", [], lambda p, f: araplus.recover(p, file=f)),
+    (
+        "recover",
+        ["--rigidity", "reference", "--grid", "1"],
+        lambda p, f: araplus.recover(p, rigidity="reference", grid=1, file=f),
+    ),
+]
+
+
+def same_answers(ara, path, commands=COMMANDS, text=True):
+    p = araplus.read_file(str(path))
+    for command, options, python in commands:
+        status, expected = cli_json(ara, command, *options, str(path))
+        answer = python(p, str(path))
+        assert answer.to_dict() == expected, (command, options, path)
+        assert answer.status == status
+        if text:
+            r = run(ara, command, *options, str(path))
+            assert answer.text() == r.stdout, (command, options, path)
+
+
+@pytest.mark.parametrize("path", examples(), ids=lambda p: p.name)
+def test_every_example_gives_the_cli_json_and_text(ara, path):
+    same_answers(ara, path)
+
+
+@pytest.mark.parametrize("path", examples(), ids=lambda p: p.name)
+def test_every_example_renders_the_cli_svg(ara, path, tmp_path):
+    p = araplus.read_file(str(path))
+    for flags, kw in [([], {}), (["--solve"], {"solve": True}), (["--recover"], {"recover": True})]:
+        r = run(ara, "render", str(path), "-o", "-", *flags)
+        assert araplus.render(p, file=str(path), **kw) == r.stdout
+        out = tmp_path / "scene.svg"
+        assert araplus.render(p, out, file=str(path), **kw) == r.returncode
+        assert out.read_text() == r.stdout
+
+
+def test_200_random_scenes_give_the_cli_json(ara, write_scene, tmp_path):
+    quick = [c for c in COMMANDS if c[1] != ["--method", "upper"]]
+    for seed in range(200):
+        n = 3 + seed % 10
+        path = tmp_path / f"scene-{seed}.ara"
+        scene = subprocess.run(
+            [write_scene, str(n), str(seed)], capture_output=True, text=True, check=True
+        )
+        path.write_text(scene.stdout)
+        same_answers(ara, path, quick, text=False)
+
+
+def cpp_literals(call, source):
+    """The first argument of every `call("...")` in the reader's C++ tests, as text."""
+    out = []
+    for m in re.finditer(re.escape(call) + r"\(\s*((?:\"(?:[^\"\\]|\\.)*\"\s*)+)[,)]", source):
+        parts = re.findall(r"\"((?:[^\"\\]|\\.)*)\"", m.group(1))
+        text = "".join(parts)
+        if "\\x" in text or "\\0" in text:
+            continue  # byte escapes: C++ and Python read them differently
+        out.append(ast.literal_eval('"' + text + '"'))
+    return out
+
+
+def reader_malformed_inputs():
+    root = pathlib.Path(__import__("os").environ["ARAPLUS_SOURCE"])
+    source = (root / "tests/reader-test.cpp").read_text()
+    texts = cpp_literals(" error", source) + cpp_literals(" errors", source)
+    texts += cpp_literals("(error", source) + cpp_literals("(errors", source)
+    return sorted(set(texts))
+
+
+def test_reader_malformed_inputs_raise_with_the_cli_messages(ara, tmp_path):
+    texts = reader_malformed_inputs()
+    assert len(texts) > 50
+    checked = 0
+    for text in texts:
+        (tmp_path / "t.ara").write_text(text)
+        r = run(ara, "check", "t.ara", cwd=tmp_path)
+        if r.returncode != 2:
+            continue  # reads, with these options (a strict-only case)
+        with pytest.raises(araplus.ParseError) as e:
+            araplus.read(text, "t.ara")
+        got = [str(d) for d in e.value.diagnostics]
+        assert got == r.stderr.splitlines(), text
+        assert str(e.value) == got[0]
+        for d in e.value.diagnostics:
+            assert d.file == "t.ara" and d.line >= 1 and d.column >= 0 and d.message
+        checked += 1
+    assert checked > 50
+
+
+def test_the_malformed_example_file(ara, source):
+    path = str(source / "tests/data/malformed.ara")
+    r = run(ara, "check", path)
+    with pytest.raises(araplus.ParseError) as e:
+        araplus.read_file(path)
+    assert [str(d) for d in e.value.diagnostics] == r.stderr.splitlines()
