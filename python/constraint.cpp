@@ -51,7 +51,10 @@ py::tuple ranges_out(const std::array<Range, kMaxDimensions>& rs) {
   return py::make_tuple(rs[0], rs[1], rs[2]);
 }
 
-std::string id_text(ObjectId o) { return "#" + std::to_string(o.index()); }
+std::string id_text(ObjectId o) {
+  std::string s(1, '#');  // appended, not `"#" + ...`: GCC 12 warns falsely on that
+  return s.append(std::to_string(o.index()));
+}
 
 }  // namespace
 

@@ -70,6 +70,9 @@ void bind_error(py::module_& m) {
       PyErr_SetString(invalid_type, e.what());
     } catch (const Error& e) {
       PyErr_SetString(error_type, e.what());
+    } catch (const py::cast_error& e) {
+      // A value of the wrong type where the library needs an id or a sequence.
+      PyErr_SetString(PyExc_TypeError, e.what());
     }
   });
 }

@@ -15,6 +15,7 @@ ObjectId to_object(const Network& net, py::handle o) {
     if (!id) throw InvalidConstraint("no object " + name);
     return *id;
   }
+  if (!py::isinstance<ObjectId>(o)) throw py::type_error("an object is an ObjectId or a name");
   const ObjectId id = o.cast<ObjectId>();
   net.check(id);
   return id;

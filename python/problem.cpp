@@ -15,6 +15,7 @@ ObjectId to_object(const Problem& p, py::handle o) {
     if (!id) throw InvalidConstraint("no object " + name);
     return *id;
   }
+  if (!py::isinstance<ObjectId>(o)) throw py::type_error("an object is an ObjectId or a name");
   const ObjectId id = o.cast<ObjectId>();
   if (!(id.family() == p.family) || id.index() >= p.names.size()) {
     throw InvalidConstraint("object " + std::to_string(id.index()) +

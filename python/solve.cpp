@@ -80,6 +80,7 @@ DimBox NamedSolution::at(py::handle o) const {
     if (it == names.end()) throw py::key_error(n);
     i = static_cast<std::size_t>(it - names.begin());
   } else {
+    if (!py::isinstance<ObjectId>(o)) throw py::type_error("an object is an ObjectId or a name");
     i = o.cast<ObjectId>().index();
   }
   if (i >= solution.boxes.size()) throw py::key_error(py::str(o));

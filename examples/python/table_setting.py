@@ -27,34 +27,44 @@ def knowledge() -> Network:
     return net
 
 
+# What the robot sees, in the table's frame: name, box ((x-, x+), (y-, y+)), the
+# knowledge object it is, and whether it is immovable.
+SEEN = [
+    ("fork", [(31, 37), (11, 30)], "Fork", False),
+    ("knife", [(40, 46), (10, 29)], "Knife", False),
+    ("table2", [(0, 100), (0, 100)], "Table", True),
+]
+
+
+def observe(net: Network, seen):
+    """Adds each observation to `net` one statement at a time (an exact `At` and
+    `<eq, eq>` with its knowledge object); returns the constraints refused."""
+    refused = []
+    for name, box, known, fixed in seen:
+        obj = net.add_object(name)
+        net.set_fixed(obj, fixed)
+        for c in (AtConstraint.box(obj, box), BoxRelation(obj, net[known], "eq", "eq")):
+            result = net.add(c)
+            if not result:  # refused: the network is exactly as it was
+                print(f"   refused {name}: it conflicts with {len(result.conflicting)} constraints")
+                refused.append(c)
+    return refused
+
+
 def main(svg_path=None):
     rules = knowledge()
-    fork, table, knife, cup = (rules[n] for n in ("Fork", "Table", "Knife", "Cup"))
 
-    # 1. Matching: the robot sees a fork, a knife and a table. Does it adhere?
-    seen = [
-        Observation("fork", [(31, 37), (11, 30)], fork),
-        Observation("knife", [(40, 46), (10, 29)], knife),
-        Observation("table2", [(0, 100), (0, 100)], table, fixed=True),
-    ]
-    matched = araplus.match(rules, seen)
+    # 1. Matching: does the observed table adhere to the knowledge?
+    matched = araplus.match(
+        rules, [Observation(n, box, rules[k], fixed) for n, box, k, fixed in SEEN]
+    )
     print("1. adheres:", matched.adheres)
-    print("   observations in the conflict:", [seen[i].name for i in matched.conflicting_observations])
+    print("   observations in the conflict:",
+          [SEEN[i][0] for i in matched.conflicting_observations])
 
-    # 2. Recovery. The same observations added to the network one statement at a
-    # time: the knife's is refused, and the network stays as it was.
+    # 2. Recovery: which observed object to move, and where.
     net = rules.copy()
-    refused = []
-    for o in seen:
-        obj = net.add_object(o.name)
-        if o.fixed:
-            net.set_fixed(obj)
-        for c in (AtConstraint.box(obj, [(o_s, o_e) for o_s, o_e in zip(o_start(o), o_end(o))]),
-                  BoxRelation(obj, net[o_knowledge_name(rules, o)], "eq", "eq")):
-            result = net.add(c)
-            if not result:
-                print("   refused:", c, "conflicts with", len(result.conflicting), "constraints")
-                refused.append(c)
+    refused = observe(net, SEEN)
     recovery = araplus.recommend_recovery(net, refused)
     print("2.", recovery)
     for names, rig in recovery.candidates:
@@ -63,42 +73,24 @@ def main(svg_path=None):
         print(f"   move {move['object']} from {move['observed']} to {move['to']}")
     reference = araplus.recommend_recovery(net, refused, rigidity="reference", grid=1)
     print("   the authors' rigidity on an integer grid:",
-          [f"{rig:.6f}" for _, rig in reference.candidates])
+          ", ".join(f"{rig:.6f}" for _, rig in reference.candidates))
 
     # 3. Instantiation: with the knife picked up, where exactly to put the cup.
     place = rules.copy()
-    for o in seen:
-        if o.name == "knife":
-            continue
-        obj = place.add_object(o.name)
-        assert place.add(AtConstraint.box(obj, [(o_s, o_e) for o_s, o_e in zip(o_start(o), o_end(o))]))
-        assert place.add(BoxRelation(obj, place[o_knowledge_name(rules, o)], "eq", "eq"))
-    cup_place = araplus.instantiate(place, place["Cup"])
-    print("3. put the cup at", cup_place.centered)
-    print("   admissible:", cup_place.region)
-    x_start = place.range("Cup", "x", "start")
-    print(f"   Cup.x- in [{x_start.lo}, {x_start.hi}]")
+    assert not observe(place, [s for s in SEEN if s[0] != "knife"])
+    cup = araplus.instantiate(place, "Cup")
+    print("3. put the cup at", cup.centered)
+    print("   admissible:", cup.region)
+    x = place.range("Cup", "x", "start")
+    print(f"   Cup.x- in {x} (lo {x.lo!r}, hi {x.hi!r})")
 
-    # 4. The picture of the recovery.
-    problem = araplus.problem_of(net, refused)
-    svg = araplus.render(problem, recover=True, file="table setting")
+    # 4. The picture of the recovery, drawn as `ara render --recover` draws it.
+    svg = araplus.render(net, more=refused, recover=True, file="table setting")
     if svg_path:
         with open(svg_path, "w") as f:
             f.write(svg)
         print("4. wrote", svg_path)
-    return recovery, cup_place
-
-
-def o_start(o):
-    return o.box.start
-
-
-def o_end(o):
-    return o.box.end
-
-
-def o_knowledge_name(rules, o):
-    return rules.name(o.knowledge)
+    return recovery, cup
 
 
 if __name__ == "__main__":

@@ -52,7 +52,8 @@ def _problem(what, more=()):
 
 
 def _point_key(problem, axis, side):
-    return problem.axis_names[axis] + _POINTS[side]
+    """`x-`, `y+`: the command line's key of a point (axes x, y, z in JSON)."""
+    return "xyz"[axis] + _POINTS[side]
 
 
 class _Answer:

@@ -16,7 +16,7 @@ def pytest_addoption(parser):
 
 @pytest.fixture(scope="session")
 def ara(request):
-    return request.config.getoption("--ara")
+    return os.path.abspath(request.config.getoption("--ara"))
 
 
 @pytest.fixture(scope="session")

@@ -1,0 +1,42 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""The overhead of the bindings: the paper's scene end to end through Python,
+the same steps as bench/suite-bench's BM_SceneEndToEnd (read, check, recover,
+centred placement). Run:
+    PYTHONPATH=build/python python3 python/bench_scene.py examples/table-setting.ara
+    build/bench/suite-bench --benchmark_filter=SceneEndToEnd
+"""
+
+import sys
+import time
+
+import araplus
+
+
+def end_to_end(text):
+    p = araplus.read(text, "table-setting.ara")
+    net = p.network()
+    if net.add_all(p.constraints):
+        raise SystemExit("the scene should be inconsistent")
+    r = araplus.recommend_recovery(p)
+    if r.outcome != "recovered":
+        raise SystemExit("not recovered")
+    return r.solution.boxes
+
+
+def main(path):
+    text = open(path).read()
+    for _ in range(50):
+        end_to_end(text)  # warm up
+    best = float("inf")
+    for _ in range(5):
+        n = 500
+        start = time.perf_counter()
+        for _ in range(n):
+            end_to_end(text)
+        best = min(best, (time.perf_counter() - start) / n)
+    print(f"python end to end: {best * 1e6:.1f} us per scene (best of 5 x 500)")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "examples/table-setting.ara")
