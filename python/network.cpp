@@ -23,7 +23,13 @@ ObjectId to_object(const Network& net, py::handle o) {
 
 std::vector<Constraint> to_constraints(py::handle cs) {
   std::vector<Constraint> out;
-  for (py::handle c : cs) out.push_back(c.cast<Constraint>());
+  for (py::handle c : cs) {
+    try {
+      out.push_back(c.cast<Constraint>());
+    } catch (const py::cast_error&) {
+      throw py::type_error("a constraint is a BoxRelation, SizeConstraint or AtConstraint");
+    }
+  }
   return out;
 }
 

@@ -59,8 +59,13 @@ void bind_relation(py::module_& m) {
              if (py::isinstance<py::str>(what)) return parse_relation(what.cast<std::string>());
              Relation r;
              for (py::handle a : what) {
-               r = r |
-                   (py::isinstance<py::str>(a) ? atom_of(a.cast<std::string>()) : a.cast<Atom>());
+               if (py::isinstance<py::str>(a)) {
+                 r = r | atom_of(a.cast<std::string>());
+               } else if (py::isinstance<Atom>(a)) {
+                 r = r | a.cast<Atom>();
+               } else {
+                 throw py::type_error("a relation is made of atoms or their names");
+               }
              }
              return r;
            }),

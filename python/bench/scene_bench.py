@@ -3,7 +3,7 @@
 """The overhead of the bindings: the paper's scene end to end through Python,
 the same steps as bench/suite-bench's BM_SceneEndToEnd (read, check, recover,
 centred placement). Run:
-    PYTHONPATH=build/python python3 python/bench_scene.py examples/table-setting.ara
+    PYTHONPATH=build/python python3 python/bench/scene_bench.py examples/table-setting.ara
     build/bench/suite-bench --benchmark_filter=SceneEndToEnd
 """
 
@@ -28,14 +28,17 @@ def main(path):
     text = open(path).read()
     for _ in range(50):
         end_to_end(text)  # warm up
-    best = float("inf")
+    # Wall and CPU time (the machine may be shared: CPU time is the fairer one).
+    wall, cpu = float("inf"), float("inf")
     for _ in range(5):
         n = 500
-        start = time.perf_counter()
+        w, c = time.perf_counter(), time.process_time()
         for _ in range(n):
             end_to_end(text)
-        best = min(best, (time.perf_counter() - start) / n)
-    print(f"python end to end: {best * 1e6:.1f} us per scene (best of 5 x 500)")
+        wall = min(wall, (time.perf_counter() - w) / n)
+        cpu = min(cpu, (time.process_time() - c) / n)
+    print(f"python end to end: {wall * 1e6:.1f} us wall, {cpu * 1e6:.1f} us CPU per scene "
+          "(best of 5 x 500)")
 
 
 if __name__ == "__main__":
