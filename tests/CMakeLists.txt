@@ -107,3 +107,19 @@ foreach(name IN LISTS doc_example_names)
             $<TARGET_FILE:doc-${name}> ${doc_examples}/${name}.out
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The Python bindings (python/): pytest through ctest, against the same `ara`.
+# Under the sanitizers the extension would need libasan preloaded into python3,
+# which also reports the interpreter's own allocations: run in Release only.
+if(ARAPLUS_PYTHON AND NOT ARAPLUS_SANITIZE)
+  set(write_scene "")
+  if(ARAPLUS_BENCH)
+    set(write_scene $<TARGET_FILE:write-scene>)
+  endif()
+  add_test(NAME python
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests
+      --ara $<TARGET_FILE:ara> --source ${PROJECT_SOURCE_DIR}
+      --write-scene=${write_scene}
+      --build ${PROJECT_BINARY_DIR})
+  set_tests_properties(python PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()
