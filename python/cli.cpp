@@ -34,7 +34,11 @@ void bind_cli(py::module_& m) {
       [](const Problem& p, const std::string& file, bool json, const std::string& method) {
         Answer a;
         py::gil_scoped_release unlocked;
-        a.first = ara::solve_answer(p, ara::SolveOptions{{file, json}, method}, a.second);
+        ara::SolveOptions o;  // member by member: GCC 12 warns on the nested braces
+        o.in.file = file;
+        o.in.json = json;
+        o.method = method;
+        a.first = ara::solve_answer(p, o, a.second);
         return a;
       },
       py::arg("problem"), py::arg("file") = "<input>", py::arg("json") = true,
