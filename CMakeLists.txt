@@ -39,6 +39,7 @@ add_library(araplus
   src/render.cpp
   src/rigidity.cpp
   src/recover.cpp
+  src/conflicts.cpp
 )
 add_library(araplus::araplus ALIAS araplus)
 target_include_directories(araplus PUBLIC

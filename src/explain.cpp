@@ -109,6 +109,16 @@ std::string explain(const Constraint& c, std::span<const std::string> names, int
     return s;
   }
   const auto& at = std::get<AtConstraint>(c.what);
+  if (dims == 1) {
+    // An interval has a start and an end, not corners; a window is shown as
+    // written, never as its middle.
+    auto where = [](const Range& r) {
+      return !r.lo.infinite && r.lo == r.hi ? "at " + format_fixed(r.lo.value)
+                                            : "in " + r.to_string();
+    };
+    return names[at.object.index()] + " is observed to start " + where(at.start[0]) + " and end " +
+           where(at.end[0]);
+  }
   return names[at.object.index()] + " is observed with its lower corner at " +
          corner(at.start, dims) + " and its upper corner at " + corner(at.end, dims);
 }

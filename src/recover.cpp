@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <string>
 #include <variant>
 
 #include "araplus/anchored.h"
@@ -310,6 +312,245 @@ Fixed middle(const Range& r) {
   return r.lo.value + Fixed::from_millionths((r.hi.value - r.lo.value).millionths() / 2);
 }
 
+// --- Ranges of an observation ----------------------------------------------------
+
+Limit larger_lo(const Limit& x, const Limit& y) {
+  if (x.infinite) return y;
+  if (y.infinite) return x;
+  if (x.value != y.value) return x.value > y.value ? x : y;
+  return x.open ? x : y;
+}
+Limit smaller_hi(const Limit& x, const Limit& y) {
+  if (x.infinite) return y;
+  if (y.infinite) return x;
+  if (x.value != y.value) return x.value < y.value ? x : y;
+  return x.open ? x : y;
+}
+Range meet(const Range& x, const Range& y) {
+  return {larger_lo(x.lo, y.lo), smaller_hi(x.hi, y.hi)};
+}
+Range hull(const Range& x, const Range& y) {
+  auto lo = [](const Limit& a, const Limit& b) {
+    if (a.infinite || b.infinite) return Limit::unbounded();
+    if (a.value != b.value) return a.value < b.value ? a : b;
+    return a.open ? b : a;
+  };
+  auto hi = [](const Limit& a, const Limit& b) {
+    if (a.infinite || b.infinite) return Limit::unbounded();
+    if (a.value != b.value) return a.value > b.value ? a : b;
+    return a.open ? b : a;
+  };
+  return {lo(x.lo, y.lo), hi(x.hi, y.hi)};
+}
+
+// What `o` was observed at: see Move::observed.
+Region observed_region(const Problem& p, ObjectId o) {
+  Region met, spread;
+  bool first = true;
+  for (const Constraint& c : p.constraints) {
+    const AtConstraint* at = at_of(c);
+    if (!at || at->object != o) continue;
+    for (int a = 0; a < p.dimensions; ++a) {
+      met.lower[a] = first ? at->start[a] : meet(met.lower[a], at->start[a]);
+      met.upper[a] = first ? at->end[a] : meet(met.upper[a], at->end[a]);
+      spread.lower[a] = first ? at->start[a] : hull(spread.lower[a], at->start[a]);
+      spread.upper[a] = first ? at->end[a] : hull(spread.upper[a], at->end[a]);
+    }
+    first = false;
+  }
+  for (int a = 0; a < p.dimensions; ++a) {
+    if (met.lower[a].empty()) met.lower[a] = spread.lower[a];
+    if (met.upper[a].empty()) met.upper[a] = spread.upper[a];
+  }
+  return met;
+}
+
+// `x - ` the nearest value of the closure of `r` (0 inside it).
+Fixed offset(Fixed x, const Range& r) {
+  if (!r.lo.infinite && x < r.lo.value) return x - r.lo.value;
+  if (!r.hi.infinite && x > r.hi.value) return x - r.hi.value;
+  return Fixed();
+}
+
+// --- Nearest placement ---------------------------------------------------------------
+//
+// On one axis, the culprits' points and the origin, with the distances of the
+// closed network between them (`Small`). Why that suffices: a closed STN is
+// decomposable, so a value for some points extends to a solution of the whole
+// network exactly when it satisfies the closed distances among those points and
+// the origin. Each step below adds difference edges among these points and
+// recloses incrementally, so every later step sees the earlier choices, and the
+// final values satisfy the closed network: the culprits can be put there.
+//
+// Everything is on the 1e-6 grid (integers in millionths, non-strict), where a
+// difference system with integer bounds has an integer solution whenever it has
+// a real one; so every least value below, read off integer bounds, is attained.
+
+using Wide = __int128;
+constexpr Wide kNone = static_cast<Wide>(1) << 120;  // no bound
+
+class Small {
+ public:
+  explicit Small(std::size_t m) : m_(m), d_(m * m, kNone) {
+    for (std::size_t i = 0; i < m; ++i) at(i, i) = 0;
+  }
+  Wide& at(std::size_t i, std::size_t j) { return d_[i * m_ + j]; }
+  Wide get(std::size_t i, std::size_t j) const { return d_[i * m_ + j]; }
+  // x_v - x_u <= w, closed again in O(m^2): a shortest path through the new edge
+  // is d(i,u) + w + d(v,j). Precondition (each step chooses inside the bounds):
+  // consistent, w + d(v,u) >= 0.
+  void add(std::size_t u, std::size_t v, Wide w) {
+    if (get(v, u) != kNone && w + get(v, u) < 0) {
+      throw Error("internal error: a nearest placement step left the bounds");
+    }
+    if (w >= get(u, v)) return;
+    for (std::size_t i = 0; i < m_; ++i) {
+      if (get(i, u) == kNone) continue;
+      for (std::size_t j = 0; j < m_; ++j) {
+        if (get(v, j) == kNone) continue;
+        const Wide via = get(i, u) + w + get(v, j);
+        if (via < get(i, j)) at(i, j) = via;
+      }
+    }
+  }
+  // The range of point p: [lo, hi], kNone for no bound (lo as -lo).
+  Wide up(std::size_t p) const { return get(0, p); }
+  Wide down(std::size_t p) const { return get(p, 0); }  // x_p >= -down
+
+ private:
+  std::size_t m_;
+  std::vector<Wide> d_;
+};
+
+// An observed range on the grid: [lo, hi], or no bound (closure values).
+struct Seen {
+  bool has_lo = false, has_hi = false;
+  Wide lo = 0, hi = 0;
+};
+Seen seen(const Range& r) {
+  Seen s;
+  if (!r.lo.infinite) {
+    s.has_lo = true;
+    s.lo = r.lo.value.millionths();
+  }
+  if (!r.hi.infinite) {
+    s.has_hi = true;
+    s.hi = r.hi.value.millionths();
+  }
+  return s;
+}
+
+Wide clamp_wide(Wide x, const Small& net, std::size_t p) {
+  if (net.up(p) != kNone && x > net.up(p)) x = net.up(p);
+  if (net.down(p) != kNone && x < -net.down(p)) x = -net.down(p);
+  return x;
+}
+
+// The nearest values on one axis of the culprits `objects` (point 2i+1 the start
+// of objects[i], 2i+2 its end), from `stn`, read with non-strict bounds (the
+// caller passes an Stn already on the grid). Returns one value per point.
+std::vector<Wide> nearest_on_axis(const Stn& stn, std::span<const ObjectId> objects,
+                                  std::span<const Region> observed, int axis) {
+  const std::size_t k = objects.size(), m = 2 * k + 1;
+  std::vector<PointId> at{stn.origin()};
+  std::vector<Seen> obs{Seen{}};
+  for (std::size_t i = 0; i < k; ++i) {
+    at.push_back(endpoint(objects[i], Side::start));
+    at.push_back(endpoint(objects[i], Side::end));
+    obs.push_back(seen(observed[i].lower[axis]));
+    obs.push_back(seen(observed[i].upper[axis]));
+  }
+  Small net(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t j = 0; j < m; ++j) {
+      const Bound b = stn.distance(at[i], at[j]);
+      if (i != j && b.is_finite()) net.at(i, j) = b.value().millionths();
+    }
+  }
+
+  // 1. Sizes, culprit by culprit: the lengths its observation allows are
+  // [E.lo - S.hi, E.hi - S.lo]; the knowledge allows [-d(e,s), d(s,e)]. Where
+  // they meet the size is kept, else the length is the knowledge's nearest end.
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::size_t s = 2 * i + 1, e = 2 * i + 2;
+    const Seen& S = obs[s];
+    const Seen& E = obs[e];
+    const bool has_lo = E.has_lo && S.has_hi, has_hi = E.has_hi && S.has_lo;
+    const Wide lo = has_lo ? E.lo - S.hi : 0, hi = has_hi ? E.hi - S.lo : 0;
+    const Wide kmax = net.get(s, e), kmin = net.get(e, s) == kNone ? kNone : -net.get(e, s);
+    if (has_hi && kmin != kNone && hi < kmin) {
+      net.add(s, e, kmin);  // longer than observed: the least length the knowledge allows
+    } else if (has_lo && kmax != kNone && lo > kmax) {
+      net.add(e, s, -kmax);  // shorter: the greatest
+    } else {
+      if (has_hi) net.add(s, e, hi);
+      if (has_lo) net.add(e, s, -lo);
+    }
+  }
+
+  // 2. The least largest shift delta. Proof of the formula: the shift bound adds
+  // the edges 0 -> p of weight b_p + delta (x_p <= b_p + delta) and p -> 0 of
+  // weight delta - a_p (x_p >= a_p - delta) to a closed consistent network. A
+  // negative cycle is simple, so it passes through the origin once and uses at
+  // most two new edges; the rest is a path of the old network, at least its
+  // closed distance. So the network stays consistent exactly when
+  //   b_p + delta + d(p,0) >= 0, delta - a_p + d(0,p) >= 0, and
+  //   b_p + delta + d(p,q) + delta - a_q >= 0 for every p, q;
+  // the least integer delta meeting them all is the maximum below (a half rounded up).
+  Wide delta = 0;
+  for (std::size_t p = 1; p < m; ++p) {
+    if (obs[p].has_hi && net.down(p) != kNone) delta = std::max(delta, -net.down(p) - obs[p].hi);
+    if (obs[p].has_lo && net.up(p) != kNone) delta = std::max(delta, obs[p].lo - net.up(p));
+    for (std::size_t q = 1; q < m; ++q) {
+      if (!obs[p].has_hi || !obs[q].has_lo || net.get(p, q) == kNone) continue;
+      const Wide twice = obs[q].lo - obs[p].hi - net.get(p, q);
+      if (twice > 0) delta = std::max(delta, (twice + 1) / 2);
+    }
+  }
+  for (std::size_t p = 1; p < m; ++p) {
+    if (obs[p].has_hi) net.add(0, p, obs[p].hi + delta);
+    if (obs[p].has_lo) net.add(p, 0, delta - obs[p].lo);
+  }
+
+  // 3. Each point in turn: the value of its range nearest the middle of its
+  // observation, which has the least shift the range allows (an unobserved
+  // point: the middle of its range).
+  std::vector<Wide> out;
+  for (std::size_t p = 1; p < m; ++p) {
+    Wide target = 0;
+    const Seen& o = obs[p];
+    if (o.has_lo && o.has_hi) {
+      target = o.lo + (o.hi - o.lo) / 2;
+    } else if (o.has_lo || o.has_hi) {
+      target = o.has_lo ? o.lo : o.hi;
+    } else if (net.up(p) != kNone && net.down(p) != kNone) {
+      target = -net.down(p) + (net.up(p) + net.down(p)) / 2;
+    }
+    const Wide v = clamp_wide(target, net, p);
+    net.add(0, p, v);
+    net.add(p, 0, -v);
+    out.push_back(v);
+  }
+  return out;
+}
+
+// The axis of `net` on the 1e-6 grid (strict `x < c` as `x <= c - 1e-6`), or
+// nothing when it has no grid placement. A network with a grid is on it already.
+std::optional<Stn> grid_axis(const Network& net, int axis) {
+  const Stn& src = net.axis(axis);
+  if (net.grid() > Fixed()) return src;
+  Stn out;
+  out.reserve(src.size());
+  for (std::size_t i = 1; i < src.size(); ++i) out.add_point();
+  std::vector<Edge> edges;
+  edges.reserve(src.edges().size());
+  for (const Edge& e : src.edges()) {
+    edges.push_back(Edge{e.from, e.to, on_grid(e.bound, Fixed::from_millionths(1)), e.tag});
+  }
+  if (!out.add_batch(edges)) return std::nullopt;
+  return out;
+}
+
 }  // namespace
 
 std::vector<Constraint> without_at(const Problem& problem, std::span<const ObjectId> remove) {
@@ -405,21 +646,73 @@ Recovery recommend_recovery(const Problem& problem, const RecoverOptions& option
       throw Error("internal error: the repaired network is inconsistent");
     }
   }
-  out.solution = solve(out.repaired, Method::centered);
-  for (ObjectId o : culprits) {
-    Move move{o, {}, out.solution.boxes[o.index()], region(out.repaired, o)};
+  out.place = options.place;
+  const int dims = problem.dimensions;
+  std::vector<Region> observed;
+  for (ObjectId o : culprits) observed.push_back(observed_region(problem, o));
+  if (options.place == Place::nearest && !culprits.empty()) {
+    std::vector<AtConstraint> pins;
+    for (ObjectId o : culprits) pins.push_back(AtConstraint{o, {}, {}});
+    for (int a = 0; a < dims; ++a) {
+      const std::optional<Stn> grid = grid_axis(out.repaired, a);
+      if (!grid) continue;  // centred there, with solve's note
+      const std::vector<Wide> v = nearest_on_axis(*grid, culprits, observed, a);
+      for (std::size_t i = 0; i < culprits.size(); ++i) {
+        pins[i].start[a] =
+            Range::point(Fixed::from_millionths(static_cast<std::int64_t>(v[2 * i])));
+        pins[i].end[a] =
+            Range::point(Fixed::from_millionths(static_cast<std::int64_t>(v[2 * i + 1])));
+      }
+    }
+    Network pinned = out.repaired;
+    std::vector<Constraint> cs;
+    for (const AtConstraint& at : pins) cs.push_back(Constraint{at, std::nullopt});
+    if (!pinned.add_all(std::move(cs))) {
+      throw Error("internal error: the nearest placement is inconsistent");
+    }
+    out.solution = solve(pinned, Method::centered);
+  } else {
+    out.solution = solve(out.repaired, Method::centered);
+  }
+  for (std::size_t i = 0; i < culprits.size(); ++i) {
+    const ObjectId o = culprits[i];
+    Move move{o,  {}, observed[i], out.solution.boxes[o.index()],
+              {}, {}, true,        region(out.repaired, o)};
     for (const Constraint& c : problem.constraints) {
       const AtConstraint* at = at_of(c);
       if (!at || at->object != o) continue;
-      for (int a = 0; a < problem.dimensions; ++a) {
+      for (int a = 0; a < dims; ++a) {
         move.from.start[a] = middle(at->start[a]);
         move.from.end[a] = middle(at->end[a]);
       }
       break;
     }
+    for (int a = 0; a < dims; ++a) {
+      move.shift.start[a] = offset(move.to.start[a], move.observed.lower[a]);
+      move.shift.end[a] = offset(move.to.end[a], move.observed.upper[a]);
+      move.displacement =
+          std::max({move.displacement, abs(move.shift.start[a]), abs(move.shift.end[a])});
+      // The lengths the observation allows: [E.lo - S.hi, E.hi - S.lo] (closures).
+      const Range& S = move.observed.lower[a];
+      const Range& E = move.observed.upper[a];
+      const Fixed length = move.to.end[a] - move.to.start[a];
+      if (!E.lo.infinite && !S.hi.infinite && length < E.lo.value - S.hi.value)
+        move.size_kept = false;
+      if (!E.hi.infinite && !S.lo.infinite && length > E.hi.value - S.lo.value)
+        move.size_kept = false;
+    }
+    out.displacement = std::max(out.displacement, move.displacement);
     out.moves.push_back(move);
   }
   return out;
+}
+
+std::string_view to_string(Place p) { return p == Place::nearest ? "nearest" : "centred"; }
+
+Place parse_place(std::string_view text) {
+  if (text == "nearest") return Place::nearest;
+  if (text == "centred" || text == "centered") return Place::centred;
+  throw Error("unknown placement '" + std::string(text) + "': expected nearest or centred");
 }
 
 }  // namespace araplus

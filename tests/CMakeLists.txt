@@ -77,3 +77,8 @@ if(ARAPLUS_BENCH)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.py --ara $<TARGET_FILE:ara>
       --write-scene $<TARGET_FILE:write-scene>)
 endif()
+
+# Every conflict with its amount, the least relaxation checked against z3.
+araplus_test(conflicts)
+target_include_directories(conflicts-test SYSTEM PRIVATE ${Z3_INCLUDE_DIR})
+target_link_libraries(conflicts-test PRIVATE ${Z3_LIBRARY})

@@ -121,7 +121,7 @@ class Outcomes(unittest.TestCase):
             self.assertEqual(json.loads(out), {
                 "consistent": False, "dimensions": 1, "culprits": [], "candidates": [],
                 "conflict": [{"line": 3, "column": 1, "text": "B At[5,5][6,6]",
-                              "words": "B is observed with its lower corner at (5) and its upper corner at (6)"},
+                              "words": "B is observed to start at 5 and end at 6"},
                              {"line": 5, "column": 1, "text": "B Size[3,4]", "words": "B measures [3,4] along x"}],
                 "conflict_axis": "x", "movable": ["A"], "fixed": ["B"]})
             code, out, _ = run(path)

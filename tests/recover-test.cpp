@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <z3++.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -484,7 +486,8 @@ TEST(Recover, RepairedNetworkIsTheProblemWithoutTheCulpritsAts) {
     const int objects = 5 + static_cast<int>(seed % 8);
     const int displaced = 1 + static_cast<int>(seed / 8 % 3);
     const Problem p = read_problem(scenes::random_scene(objects, displaced, seed), "scene.ara");
-    const RecoverOptions o{Rigidity::pairwise, seed % 3 == 0 ? fixed_from_int(1) : Fixed()};
+    const RecoverOptions o{Rigidity::pairwise, seed % 3 == 0 ? fixed_from_int(1) : Fixed(),
+                           Place::centred};
     const Recovery r = recommend_recovery(p, o);
     if (r.search.outcome == Culprits::Outcome::impossible) continue;
     SCOPED_TRACE(std::string("seed ").append(std::to_string(seed)));
@@ -544,3 +547,269 @@ TEST(Recover, OnANetworkAndTheConstraintsItRefused) {
 
 }  // namespace
 }  // namespace araplus
+
+// --- Nearest placement against z3 ---------------------------------------------------
+
+namespace {
+
+// A random displaced scene in `dims` dimensions: a fixed table, a row of objects
+// along x with Size rules and gaps, each observed exactly (some off by one
+// millionth or half a unit); `displaced` of them observed shifted on one axis,
+// some also with a size the rules do not admit.
+Problem displaced_scene(std::mt19937& rng, int dims, int displaced) {
+  auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  auto units = [&](int u) {
+    const int r = uniform(0, 5);
+    return Fixed::from_millionths(std::int64_t{u} * kScale + (r == 0 ? 1 : r == 1 ? 500000 : 0));
+  };
+  Problem p;
+  p.dimensions = dims;
+  const int n = uniform(3, 6);
+  const ObjectId table = p.object("table");
+  std::vector<ObjectId> os;
+  for (int i = 0; i < n; ++i) os.push_back(p.object("o" + std::to_string(i)));
+  struct B {
+    std::array<Fixed, 3> lo, hi;
+  };
+  std::vector<B> truth(n);
+  int x = 10;
+  for (int i = 0; i < n; ++i) {
+    const int w = uniform(3, 6);
+    truth[i].lo[0] = units(x);
+    truth[i].hi[0] = truth[i].lo[0] + Fixed(w);
+    x += w + uniform(3, 7);
+    for (int a = 1; a < dims; ++a) {
+      truth[i].lo[a] = units(uniform(8, 20));
+      truth[i].hi[a] = truth[i].lo[a] + Fixed(uniform(3, 8));
+    }
+  }
+  AtConstraint t{table, {}, {}};
+  for (int a = 0; a < dims; ++a) {
+    t.start[a] = Range::point(Fixed());
+    t.end[a] = Range::point(Fixed(a == 0 ? x + 20 : 40));
+  }
+  p.constraints.push_back(Constraint{t, std::nullopt});
+  p.fixed.assign(p.names.size(), false);
+  p.fixed[table.index()] = true;
+  for (int i = 0; i < n; ++i) {
+    BoxRelation in{os[i], table, {}};
+    SizeConstraint size{os[i], {}};
+    for (int a = 0; a < dims; ++a) {
+      in.axes[a] = AxisRelation::of(Atom::d);
+      const Fixed w = truth[i].hi[a] - truth[i].lo[a];
+      size.length[a] = Range::closed(w - Fixed(1), w + Fixed(uniform(0, 1)));
+    }
+    p.constraints.push_back(Constraint{in, std::nullopt});
+    p.constraints.push_back(Constraint{size, std::nullopt});
+    if (i + 1 < n && uniform(0, 9) < 8) {
+      const Fixed gap = truth[i + 1].lo[0] - truth[i].hi[0];
+      BoxRelation next{os[i], os[i + 1], {}};
+      next.axes[0] = AxisRelation::atom(
+          Atom::b, {Range::closed(gap - Fixed(uniform(0, 2)), gap + Fixed(uniform(0, 3)))});
+      p.constraints.push_back(Constraint{next, std::nullopt});
+    }
+  }
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), rng);
+  order.resize(displaced);
+  for (int i = 0; i < n; ++i) {
+    B b = truth[i];
+    if (std::find(order.begin(), order.end(), i) != order.end()) {
+      const int a = uniform(0, dims - 1);
+      const Fixed d = Fixed(uniform(4, 9) * (uniform(0, 1) ? 1 : -1));
+      b.lo[a] += d;
+      b.hi[a] += d;
+      if (uniform(0, 3) == 0) b.hi[a] += Fixed(3);  // a size the rules refuse
+    }
+    AtConstraint at{os[i], {}, {}};
+    for (int a = 0; a < dims; ++a) {
+      at.start[a] = Range::point(b.lo[a]);
+      at.end[a] = Range::point(b.hi[a]);
+    }
+    p.constraints.push_back(Constraint{at, std::nullopt});
+  }
+  return p;
+}
+
+// `x` minus the nearest value of the closed range `r` (0 inside it).
+Fixed offset_for_test(Fixed x, const Range& r) {
+  if (!r.lo.infinite && x < r.lo.value) return x - r.lo.value;
+  if (!r.hi.infinite && x > r.hi.value) return x - r.hi.value;
+  return Fixed();
+}
+
+// The least value of `objective` (integers, millionths) under `cs`.
+std::int64_t z3_least(z3::context& ctx, const std::vector<z3::expr>& cs,
+                      const z3::expr& objective) {
+  z3::optimize opt(ctx);
+  for (const z3::expr& c : cs) opt.add(c);
+  const z3::optimize::handle h = opt.minimize(objective);
+  if (opt.check() != z3::sat) throw std::runtime_error("z3: not sat");
+  const z3::expr v = opt.lower(h);
+  std::int64_t num = 0;
+  if (!v.is_numeral() || !Z3_get_numeral_int64(ctx, v, &num)) {
+    throw std::runtime_error("z3: no finite optimum: " + v.to_string());
+  }
+  return num;
+}
+
+}  // namespace
+
+TEST(Nearest, PaperSceneMovesTheKnifeTheLeastAndKeepsItsSize) {
+  const Problem p = read_problem_file(kTableSetting);
+  for (Fixed grid : {Fixed{0}, fixed_from_int(1)}) {
+    const Recovery r = recommend_recovery(p, {Rigidity::pairwise, grid, Place::nearest});
+    ASSERT_EQ(r.moves.size(), 1u);
+    const Move& m = r.moves[0];
+    EXPECT_EQ(p.names[m.object.index()], "knife");
+    // The admissible x- starts at 61: the knife moves right by 21, 6 wide and 19 tall.
+    EXPECT_EQ(m.to.start[0], Fixed(61));
+    EXPECT_EQ(m.to.end[0], Fixed(67));
+    EXPECT_EQ(m.to.start[1], Fixed(10));
+    EXPECT_EQ(m.to.end[1], Fixed(29));
+    EXPECT_EQ(m.displacement, Fixed(21));
+    EXPECT_EQ(r.displacement, Fixed(21));
+    EXPECT_TRUE(m.size_kept);
+    EXPECT_EQ(m.shift.start[0], Fixed(21));
+    EXPECT_EQ(m.shift.start[1], Fixed());
+    EXPECT_EQ(m.observed.lower[0], Range::point(Fixed(40)));
+    // The centred placement moves it further and changes its size.
+    const Recovery c = recommend_recovery(p, {Rigidity::pairwise, grid, Place::centred});
+    EXPECT_GT(c.moves[0].displacement, m.displacement);
+    EXPECT_FALSE(c.moves[0].size_kept);
+    // The loose cup is centred around the moved knife: the whole is consistent.
+    Network net = r.repaired;
+    for (std::size_t i = 0; i < p.names.size(); ++i) {
+      AtConstraint at{p.id(i), {}, {}};
+      for (int a = 0; a < 2; ++a) {
+        at.start[a] = Range::point(r.solution.boxes[i].start[a]);
+        at.end[a] = Range::point(r.solution.boxes[i].end[a]);
+      }
+      ASSERT_TRUE(net.add(Constraint{at, std::nullopt})) << p.names[i];
+    }
+  }
+  EXPECT_EQ(parse_place("centered"), Place::centred);
+  EXPECT_EQ(to_string(Place::nearest), "nearest");
+  EXPECT_THROW(parse_place("middle"), Error);
+}
+
+// Each step of the nearest placement is the optimum z3 finds on the same axis
+// (the repaired network's constraints on the 1e-6 grid, integers in millionths),
+// given what the earlier steps chose: every culprit's size deviation in turn,
+// then the largest shift, then each point's shift in turn. The sizes are kept
+// whenever z3 can keep them, and the culprits' boxes are consistent with the rest.
+TEST(Nearest, EveryStepIsTheOptimumOnRandomDisplacedScenes) {
+  std::mt19937 rng(13);
+  int scenes = 0, changed_size = 0, culprit_count[4] = {0, 0, 0, 0}, by_dims[4] = {0, 0, 0, 0};
+  for (int round = 0; scenes < 300 && round < 3000; ++round) {
+    const int dims = 1 + round % 3;
+    const Problem p = displaced_scene(rng, dims, 1 + round / 3 % 3);
+    const Recovery r = recommend_recovery(p, {Rigidity::pairwise, Fixed(), Place::nearest});
+    const std::size_t k = r.moves.size();
+    if (r.search.outcome != Culprits::Outcome::recovered || k < 1 || k > 3) continue;
+    ++scenes;
+    ++culprit_count[k];
+    ++by_dims[dims];
+    SCOPED_TRACE("round " + std::to_string(round));
+    // Consistent: the problem without the culprits' At, with them at their new boxes.
+    {
+      Network net = p.network();
+      std::vector<Constraint> cs = without_at(p, r.search.culprits());
+      for (const Move& m : r.moves) {
+        AtConstraint at{m.object, {}, {}};
+        for (int a = 0; a < dims; ++a) {
+          at.start[a] = Range::point(m.to.start[a]);
+          at.end[a] = Range::point(m.to.end[a]);
+        }
+        cs.push_back(Constraint{at, std::nullopt});
+      }
+      ASSERT_TRUE(net.add_all(std::move(cs)));
+    }
+    Fixed largest;
+    for (int a = 0; a < dims; ++a) {
+      z3::context ctx;
+      const Network& net = r.repaired;
+      std::vector<z3::expr> v, cs;
+      for (std::size_t i = 0; i < net.axis(a).size(); ++i) {
+        v.push_back(ctx.int_const(("v" + std::to_string(i)).c_str()));
+      }
+      auto c_of = [&](std::int64_t m) { return ctx.int_val(static_cast<int64_t>(m)); };
+      auto impose = [&](const Edge& e) {  // on the grid: x < c is x <= c - 1e-6
+        const std::int64_t c = e.bound.value().millionths() - (e.bound.strict() ? 1 : 0);
+        cs.push_back(v[e.to.index()] - v[e.from.index()] <= c_of(c));
+      };
+      cs.push_back(v[0] == 0);
+      for (const Network::Entry& entry : net.constraints()) {
+        const auto metric = net.metric(entry.constraint);
+        for (const Edge& e : metric[a]) impose(e);
+      }
+      for (std::size_t i = 0; i < p.names.size(); ++i) {
+        impose(Edge{endpoint(p.id(i), Side::end), endpoint(p.id(i), Side::start),
+                    Bound::lt(Fixed()), 0});
+      }
+      auto pt = [&](ObjectId o, Side s) { return v[endpoint(o, s).index()]; };
+      auto value = [&](const Move& m, Side s) {
+        return (s == Side::start ? m.to.start[a] : m.to.end[a]).millionths();
+      };
+      auto distance = [&](const z3::expr& x, const Range& r, const std::string& name) {
+        z3::expr d = ctx.int_const(name.c_str());
+        cs.push_back(d >= 0);
+        if (!r.lo.infinite) cs.push_back(d >= c_of(r.lo.value.millionths()) - x);
+        if (!r.hi.infinite) cs.push_back(d >= x - c_of(r.hi.value.millionths()));
+        return d;
+      };
+      // 1. Sizes, culprit by culprit.
+      for (std::size_t i = 0; i < k; ++i) {
+        const Move& m = r.moves[i];
+        const Range& S = m.observed.lower[a];
+        const Range& E = m.observed.upper[a];
+        const Range lengths = Range::closed(E.lo.value - S.hi.value, E.hi.value - S.lo.value);
+        const z3::expr len = pt(m.object, Side::end) - pt(m.object, Side::start);
+        const z3::expr dev = distance(len, lengths, "dev" + std::to_string(i));
+        const std::int64_t best = z3_least(ctx, cs, dev);
+        const Fixed ours = abs(offset_for_test(m.to.end[a] - m.to.start[a], lengths));
+        EXPECT_EQ(ours.millionths(), best) << "size of culprit " << i << " axis " << a;
+        if (best > 0) ++changed_size;
+        cs.push_back(dev <= c_of(best));
+      }
+      // 2. The largest shift.
+      z3::expr delta = ctx.int_const("delta");
+      std::vector<z3::expr> shifts;
+      Fixed ours;
+      for (std::size_t i = 0; i < k; ++i) {
+        const Move& m = r.moves[i];
+        for (Side s : {Side::start, Side::end}) {
+          const Range& seen = s == Side::start ? m.observed.lower[a] : m.observed.upper[a];
+          shifts.push_back(distance(pt(m.object, s), seen,
+                                    "s" + std::to_string(i) + (s == Side::start ? "-" : "+")));
+          cs.push_back(shifts.back() <= delta);
+          ours = std::max(ours, abs(s == Side::start ? m.shift.start[a] : m.shift.end[a]));
+        }
+      }
+      const std::int64_t best = z3_least(ctx, cs, delta);
+      EXPECT_EQ(ours.millionths(), best) << "largest shift, axis " << a;
+      largest = std::max(largest, ours);
+      cs.push_back(delta <= c_of(best));
+      // 3. Each point in turn.
+      std::size_t j = 0;
+      for (std::size_t i = 0; i < k; ++i) {
+        const Move& m = r.moves[i];
+        for (Side s : {Side::start, Side::end}) {
+          const std::int64_t least = z3_least(ctx, cs, shifts[j]);
+          const Fixed shift = s == Side::start ? m.shift.start[a] : m.shift.end[a];
+          EXPECT_EQ(abs(shift).millionths(), least) << "point " << j << " axis " << a;
+          cs.push_back(pt(m.object, s) == c_of(value(m, s)));
+          ++j;
+        }
+      }
+    }
+    EXPECT_EQ(r.displacement, largest);
+  }
+  EXPECT_EQ(scenes, 300);
+  EXPECT_GT(culprit_count[1], 50);
+  EXPECT_GT(culprit_count[2], 30);
+  EXPECT_GT(culprit_count[3], 10);
+  EXPECT_GT(changed_size, 10);
+  for (int d = 1; d <= 3; ++d) EXPECT_GT(by_dims[d], 50) << d;
+}

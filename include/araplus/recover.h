@@ -14,11 +14,27 @@
 
 namespace araplus {
 
+/// Where a recovery puts the culprits (docs/recover.md).
+enum class Place {
+  /// The least displacement from where each culprit was observed, its size kept
+  /// when the knowledge admits it: what an arm can execute.
+  nearest,
+  /// The centred solution of the repaired network (the paper's Section V).
+  centred,
+};
+
+/// `nearest`, `centred`.
+std::string_view to_string(Place p);
+/// `nearest`, `centred` (also `centered`). Throws Error for anything else.
+Place parse_place(std::string_view text);
+
 /// How to search: the rigidity heuristic and the grid semantics of the networks
-/// (`Network`'s `grid`: strict `x < y` read as `x + grid <= y`; 0 is exact).
+/// (`Network`'s `grid`: strict `x < y` read as `x + grid <= y`; 0 is exact);
+/// and where to put the culprits.
 struct RecoverOptions {
   Rigidity rigidity = Rigidity::pairwise;
   Fixed grid = Fixed();
+  Place place = Place::nearest;
 };
 
 /// One culprit set that restores consistency, and the rigidity of the network
@@ -114,8 +130,18 @@ struct Move {
   /// Where it was observed: the middle of each bound of its first `At` (an
   /// unbounded end counts as the other end; 0 when both are unbounded).
   Box from;
-  /// Its new placement: its box in the centred solution of the repaired network.
+  /// Where it was observed, as written: per point, the range its `At`s allow
+  /// (intersected when it has several; their hull when those disagree).
+  Region observed;
+  /// Its new placement: with `Place::nearest` the nearest box (see
+  /// `recommend_recovery`), with `Place::centred` its box in the centred solution.
   Box to;
+  /// Per point, `to` minus the nearest value of `observed` (0 inside it).
+  Box shift;
+  /// The largest `|shift|` of its points: how far it moves.
+  Fixed displacement;
+  /// Whether its length on every axis is one the observation allows.
+  bool size_kept = true;
   /// Its admissible region in the repaired network, as an executive searches it.
   Region region;
 };
@@ -129,14 +155,34 @@ struct Recovery {
   /// its constraints are those of the problem in order, except that the `At`s of
   /// the movable objects that stay come last (still in problem order).
   Network repaired;
-  /// The centred solution (Section V) of `repaired`; no boxes when `impossible`.
+  /// The centred solution (Section V) of `repaired` with every culprit put at
+  /// its `Move::to` (so the objects still loose are centred around the moved
+  /// ones; with `Place::centred`, simply the centred solution of `repaired`); no
+  /// boxes when `impossible`.
   Solution solution;
   /// One per culprit, in the order of `search.culprits()`.
   std::vector<Move> moves;
+  Place place = Place::nearest;
+  /// The largest displacement of the moves (0 without moves).
+  Fixed displacement;
 };
 
-/// `find_culprits`, then the centred solution of the network without the chosen
-/// culprits. Throws like `find_culprits`.
+/// `find_culprits`, then where to put the chosen culprits (`options.place`) and
+/// every other object (`solution`). Throws like `find_culprits`.
+///
+/// `Place::nearest` decides each axis on its own (the axes share no constraint),
+/// on the 1e-6 grid (the repaired network read with strict `x < c` as
+/// `x <= c - 1e-6`, as `solve` does, so the boxes satisfy strict bounds), in
+/// three steps, each exact and each keeping what the earlier ones chose:
+///  1. sizes: for each culprit in order, its length as near as the knowledge
+///     allows to the lengths its observation allows (kept when they meet);
+///  2. the largest shift of any culprit point on the axis, least;
+///  3. each point in turn (culprits in order, start then end), the value nearest
+///     its observation.
+/// Every step reads bounds of the closed network restricted to the culprits'
+/// points and the origin, to which it adds difference edges (docs/recover.md).
+/// On an axis with no placement on the grid (a gap below 1e-6), the culprits
+/// keep their centred places there and a note says so.
 Recovery recommend_recovery(const Problem& problem, const RecoverOptions& options = {});
 /// The same for a network and the constraints it refused: see `find_culprits`.
 Recovery recommend_recovery(const Network& net, std::span<const Constraint> more,

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "araplus/conflicts.h"
 #include "araplus/reader.h"
 #include "araplus/scene.h"
 #include "commands.h"
@@ -15,8 +16,67 @@ namespace ara {
 
 using namespace araplus;
 
+namespace {
+
+// `--conflicts K`: a whole number, at least 1; nothing for all.
+std::size_t conflict_limit(const std::string& k) {
+  if (k.empty()) return 0;
+  const auto v = parse_fixed(k);
+  if (!v || v->millionths() % kScale != 0 || *v < Fixed(1)) {
+    throw Error("invalid --conflicts " + k + ": expected a whole number, at least 1");
+  }
+  return static_cast<std::size_t>(v->millionths() / kScale);
+}
+
+// The bound the words name: its constraint's place, and how much it alone is short.
+Json blamed_json(const Problem& p, const ConflictBound& b) {
+  const Constraint& c = p.constraints[b.constraint];
+  return {{"line", c.source ? c.source->line : 0},
+          {"column", c.source ? c.source->column : 0},
+          {"shortfall", number(b.shortfall)}};
+}
+
+// What `check` answers for an inconsistent problem: what solve and describe
+// answer (the first conflict), then every disjoint conflict with its amount.
+std::string inconsistent_check(const Input& in, const Problem& p, const Conflict& first) {
+  const std::size_t limit = conflict_limit(in.conflicts);
+  const std::vector<ConflictAmount> all = find_conflicts(p, ConflictOptions{limit, Fixed()});
+  if (in.json) {
+    Json j = {{"consistent", false}, {"dimensions", p.dimensions}};
+    add_conflict(j, p, first);
+    Json list = Json::array();
+    for (const ConflictAmount& c : all) {
+      Json one = Json::object();
+      add_conflict(one, p, Conflict{c.constraints, c.axis});
+      Json entry = {{"constraints", one["conflict"]},     {"axis", axis_text(c.axis)},
+                    {"amount", number(c.amount)},         {"amount_strict", c.strict},
+                    {"blamed", blamed_json(p, c.blamed)}, {"words", c.words}};
+      list.push_back(std::move(entry));
+    }
+    j["conflicts"] = std::move(list);
+    return dump(j) + "\n";
+  }
+  std::string out = in.file + ": inconsistent.\n" + conflict_text(p, first);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (i > 0) {
+      out += fmt::format("Conflict {} of {}, disjoint from the ones above:\n", i + 1, all.size());
+      out += conflict_text(p, Conflict{all[i].constraints, all[i].axis});
+    }
+    out += fmt::format("By how much: {}.\n", all[i].words);
+  }
+  if (all.size() > 1 || limit != 0) {
+    out += fmt::format(
+        "{} found{}.\n", count(all.size(), "disjoint conflict", "disjoint conflicts"),
+        limit != 0 && all.size() == limit ? fmt::format(" (at most {} asked)", limit) : "");
+  }
+  return out;
+}
+
+}  // namespace
+
 int check(const Input& in, std::string& out) {
   const Problem p = read_input(in.file, in.strict);
+  conflict_limit(in.conflicts);  // a bad --conflicts is an error whatever the answer
   // Large scenes take the sparse path (sparse.h): only consistency, conflicts
   // and bounds against the origin are asked, and those need no N^2 matrix.
   std::optional<Network> net;
@@ -30,7 +90,7 @@ int check(const Input& in, std::string& out) {
     r = net->add_all(p.constraints);
   }
   if (!r) {
-    out = inconsistent(in.file, in.json, p, conflict_of(p, r));
+    out = inconsistent_check(in, p, conflict_of(p, r));
     return 1;
   }
   auto range_of = [&](std::size_t i, int a, Side s) {

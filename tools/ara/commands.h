@@ -16,7 +16,8 @@ namespace ara {
 struct Input {
   std::string file;
   bool json = false;
-  bool strict = false;  // --strict: warnings are errors
+  bool strict = false;      // --strict: warnings are errors
+  std::string conflicts{};  // check --conflicts K: at most K conflicts (empty: all)
 };
 
 /// Reads the problem of `file` (`-`: standard input), printing the reader's
@@ -41,7 +42,8 @@ int describe(const Input& in, std::string& out);
 /// The search options of `recover` and `render --recover`, as given.
 struct SearchOptions {
   std::string rigidity = "pairwise";
-  std::string grid;  // strict x < y read as x + G <= y; empty: exact
+  std::string grid;               // strict x < y read as x + G <= y; empty: exact
+  std::string place = "nearest";  // recover --place nearest|centred
 };
 /// The library's options; throws Error for an unknown rigidity or a bad grid.
 araplus::RecoverOptions recover_options(const SearchOptions& o);

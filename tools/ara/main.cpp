@@ -23,10 +23,11 @@ constexpr const char* kExitStatus =
 
 constexpr const char* kSynopsis =
     "Each command takes only its own options (ara COMMAND --help):\n"
-    "  ara check FILE [--json]\n"
+    "  ara check FILE [--conflicts K] [--json]\n"
     "  ara solve FILE [--method centered|lower|upper] [--json]\n"
     "  ara describe FILE [--json]\n"
-    "  ara recover FILE [--rigidity pairwise|reference] [--grid G] [--json]\n"
+    "  ara recover FILE [--rigidity pairwise|reference] [--grid G] [--place nearest|centred] "
+    "[--json]\n"
     "  ara render FILE -o OUT.svg|- [--solve | --recover [--rigidity R] [--grid G]] [--png]\n";
 
 // Everything the command line can be asked, one member per command.
@@ -128,6 +129,10 @@ Commands define(CLI::App& app, Request& q) {
   CLI::App* check = app.add_subcommand(
       "check", "is the network consistent; the admissible range of every point, or the conflict");
   add_input(check, q.check);
+  check
+      ->add_option("--conflicts", q.check.conflicts,
+                   "list at most K disjoint conflicts of an inconsistent network (default all)")
+      ->option_text("K");
 
   CLI::App* solve =
       app.add_subcommand("solve", "one placement of every object that satisfies every constraint");
@@ -147,6 +152,10 @@ Commands define(CLI::App& app, Request& q) {
       "where to put them");
   add_input(recover, q.recover.in);
   add_search(recover, q.recover.search);
+  recover
+      ->add_option("--place", q.recover.search.place,
+                   "nearest (the least move, sizes kept; default) or centred (Section V)")
+      ->option_text("P");
 
   CLI::App* render = app.add_subcommand(
       "render", "a picture: objects, admissible regions, the centred placement or the recovery");

@@ -21,6 +21,7 @@ RecoverOptions recover_options(const SearchOptions& o) {
   RecoverOptions r;
   r.rigidity = parse_rigidity(o.rigidity);
   if (!o.grid.empty()) r.grid = nonnegative_option("--grid", o.grid);
+  r.place = parse_place(o.place);
   return r;
 }
 
@@ -52,38 +53,34 @@ std::string region_text(const Region& r, int dims) {
   return "lower corner " + lower + "; upper corner " + upper;
 }
 
-// The first `At` of `o`: what was observed, as written (a window, not its middle).
-const AtConstraint* observation(const Problem& p, ObjectId o) {
-  for (const Constraint& c : p.constraints) {
-    const auto* a = std::get_if<AtConstraint>(&c.what);
-    if (a && a->object == o) return a;
-  }
-  return nullptr;
-}
-
-// `x [40,46], y [10,29]` for an exact observation; the window of every point
-// otherwise: `x- [38,42], x+ [44,48], y- ...`.
-std::string observed_text(const AtConstraint& at, int dims) {
+// `x [40,46], y [10,29]` for an exact observation (Move::observed); the window
+// of every point otherwise: `x- [38,42], x+ [44,48], y- ...` (never its middle).
+std::string observed_text(const Region& at, int dims) {
   bool exact = true;
-  for (int a = 0; a < dims; ++a) exact = exact && only_value(at.start[a]) && only_value(at.end[a]);
+  for (int a = 0; a < dims; ++a)
+    exact = exact && only_value(at.lower[a]) && only_value(at.upper[a]);
   std::string s;
   for (int a = 0; a < dims; ++a) {
     s += a ? ", " : "";
-    s += exact ? fmt::format("{} [{},{}]", axis_name(a), *only_value(at.start[a]),
-                             *only_value(at.end[a]))
-               : fmt::format("{} {}, {} {}", point_key(a, Side::start), text(at.start[a]),
-                             point_key(a, Side::end), text(at.end[a]));
+    s += exact ? fmt::format("{} [{},{}]", axis_name(a), *only_value(at.lower[a]),
+                             *only_value(at.upper[a]))
+               : fmt::format("{} {}, {} {}", point_key(a, Side::start), text(at.lower[a]),
+                             point_key(a, Side::end), text(at.upper[a]));
   }
   return s;
 }
 
-Json observed_json(const AtConstraint& at, int dims, bool opens) {
-  Json j = Json::object();
+// `x- +21, x+ +21, y- 0, y+ 0`: how far each point moves from its observation.
+std::string shift_text(const Box& shift, int dims) {
+  std::string s;
   for (int a = 0; a < dims; ++a) {
-    j[point_key(a, Side::start)] = opens ? open(at.start[a]) : range(at.start[a]);
-    j[point_key(a, Side::end)] = opens ? open(at.end[a]) : range(at.end[a]);
+    for (Side side : {Side::start, Side::end}) {
+      const Fixed v = side == Side::start ? shift.start[a] : shift.end[a];
+      s += fmt::format("{}{} {}{}", s.empty() ? "" : ", ", point_key(a, side),
+                       v > Fixed() ? "+" : "", text(v));
+    }
   }
-  return j;
+  return s;
 }
 
 // An `At` that puts `o` exactly at `b`.
@@ -183,11 +180,12 @@ std::string json_answer(const Problem& p, const Recovery& r) {
     Json moves = Json::array();
     for (const Move& m : r.moves) {
       Json move = {{"object", p.names[m.object.index()]}};
-      if (const AtConstraint* seen = observation(p, m.object)) {
-        move["observed"] = observed_json(*seen, dims, false);
-        move["observed_open"] = observed_json(*seen, dims, true);
-      }
+      move["observed"] = region(m.observed, dims);
+      move["observed_open"] = region_open(m.observed, dims);
       move["to"] = box(m.to, dims);
+      move["shift"] = box(m.shift, dims);
+      move["displacement"] = number(m.displacement);
+      move["size_kept"] = m.size_kept;
       move["region"] = region(m.region, dims);
       move["region_open"] = region_open(m.region, dims);
       moves.push_back(std::move(move));
@@ -201,6 +199,8 @@ std::string json_answer(const Problem& p, const Recovery& r) {
     j["notes"] = r.solution.notes;
     j["note_codes"] = note_codes(r.solution.notes);
     j["placed_consistent"] = placed.consistent;
+    j["place"] = std::string(to_string(r.place));
+    j["displacement"] = number(r.displacement);
   }
   return dump(j) + "\n";
 }
@@ -243,20 +243,29 @@ std::string text_answer(const std::string& file, const Problem& p, const Recover
     out += fmt::format("  remove {:<{}}  rigidity {:.6f}{}\n", list(p, cand.remove), width,
                        cand.rigidity, i == c.chosen ? "   <- chosen" : "");
   }
-  out += fmt::format("\nRecovery: move {}.\n", list(p, culprits));
+  out += fmt::format("\nRecovery: move {}", list(p, culprits));
+  out += r.place == Place::nearest
+             ? fmt::format(" by the least displacement, {} (the largest shift of a {}).\n",
+                           text(r.displacement), p.dimensions == 1 ? "start or end" : "corner")
+             : std::string(" to the centred solution (Section V).\n");
   std::size_t nw = 0;
   for (const auto& n : p.names) nw = std::max(nw, n.size());
   const std::string pad(nw + 2, ' ');
   for (const Move& m : r.moves) {
-    const AtConstraint* seen = observation(p, m.object);
     out += fmt::format("  {:<{}}  observed at {}\n", p.names[m.object.index()], nw,
-                       seen ? observed_text(*seen, p.dimensions) : box_text(m.from, p.dimensions));
+                       observed_text(m.observed, p.dimensions));
     out += fmt::format("  {}put it at   {}\n", pad, box_text(m.to, p.dimensions));
+    out += fmt::format(
+        "  {}moved by    {} ({}); {}\n", pad, text(m.displacement),
+        shift_text(m.shift, p.dimensions),
+        m.size_kept ? "size kept" : "size changed: the knowledge does not admit the observed one");
     out += fmt::format("  {}admissible: {}\n", pad, region_text(m.region, p.dimensions));
   }
   const Placed placed = place(p, r);
   if (!placed.loose.empty()) {
-    out += "Then place the objects that are still loose (the same centred solution):\n";
+    out += r.place == Place::nearest
+               ? "Then place the objects that are still loose (centred around the moved ones):\n"
+               : "Then place the objects that are still loose (the same centred solution):\n";
     for (ObjectId l : placed.loose) {
       out += fmt::format("  {:<{}}  at {}\n", p.names[l.index()], nw,
                          box_text(r.solution.boxes[l.index()], p.dimensions));
