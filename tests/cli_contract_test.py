@@ -278,7 +278,11 @@ class TextAndJson(Case):
             self.assertTrue(out.startswith(f"{path}: inconsistent.\n"))
             self.assertIn(f"the contradiction is on the {j['conflict_axis']} axis", out)
             shown = re.findall(r"^  line (\d+): (.*)\n      (.*)$", out, re.M)
-            self.assertEqual(shown, [(str(e["line"]), e["text"], e["words"]) for e in j["conflict"]])
+            self.assertEqual(j["conflicts"][0]["constraints"], j["conflict"])
+            every = [e for c in j["conflicts"] for e in c["constraints"]]
+            self.assertEqual(shown, [(str(e["line"]), e["text"], e["words"]) for e in every])
+            amounts = re.findall(r"^By how much: (.*)\.$", out, re.M)
+            self.assertEqual(amounts, [c["words"] for c in j["conflicts"]])
             return
         rows = [l.split() for l in out.splitlines()[2:]]
         self.assertEqual([r[0] for r in rows], list(j["objects"]))
@@ -295,7 +299,8 @@ class TextAndJson(Case):
         if code == 2:
             return
         if not j["consistent"]:
-            self.assertEqual(out, run("check", path)[1])
+            # check says the same, then by how much and the other conflicts.
+            self.assertTrue(run("check", path)[1].startswith(out))
             return
         lines = out.splitlines()
         dims = j["dimensions"]
@@ -389,10 +394,10 @@ class Options(Case):
         code, out, err = run("--help")
         self.assertEqual((code, err), (0, ""))
         self.assertIn("Usage: ara [OPTIONS] SUBCOMMAND", out)
-        for command, options in [("check", ["--json", "--strict"]),
+        for command, options in [("check", ["--json", "--strict", "--conflicts"]),
                                  ("solve", ["--json", "--method", "--strict"]),
                                  ("describe", ["--json", "--strict"]),
-                                 ("recover", ["--json", "--rigidity", "--grid", "--strict"]),
+                                 ("recover", ["--json", "--rigidity", "--grid", "--strict", "--place"]),
                                  ("render", ["-o", "--solve", "--recover", "--png", "--rigidity", "--grid",
                                              "--strict"])]:
             code, out, err = run(command, "--help")
@@ -470,7 +475,8 @@ class Words(Case):
         self.assertEqual(out, f"{one}: inconsistent.\n"
                               "This constraint cannot hold (the contradiction is on the x axis):\n"
                               "  line 1: A At[5,5][0,0][1,1][1,1]\n"
-                              "      A is observed with its lower corner at (5, 0) and its upper corner at (1, 1)\n")
+                              "      A is observed with its lower corner at (5, 0) and its upper corner at (1, 1)\n"
+                              "By how much: A.x- must be less than 1; it is observed at 5: more than 4 over.\n")
         single = self.write("single.ara", "A At[0,0][0,0][1,1][1,1]\n")
         self.assertTrue(run("check", single)[1].startswith(f"{single}: consistent (1 object, 1 constraint, 2-D).\n"))
         self.assertTrue(run("solve", single)[1].startswith(

@@ -54,7 +54,7 @@ class TableSetting(unittest.TestCase):
         # The first contract's keys, then those added by issue 13.
         self.assertEqual(list(r), ["consistent", "dimensions", "culprits", "candidates", "placement",
                                    "conflict", "conflict_axis", "movable", "fixed", "chosen", "moves",
-                                   "loose", "notes", "note_codes", "placed_consistent"])
+                                   "loose", "notes", "note_codes", "placed_consistent", "place", "displacement"])
         self.assertIs(r["consistent"], False)
         self.assertEqual(r["culprits"], ["knife"])
         self.assertEqual([c["remove"] for c in r["candidates"]], [["fork"], ["knife"]])
@@ -89,9 +89,11 @@ class TableSetting(unittest.TestCase):
         self.assertIn("Observed objects that may be moved: fork and knife (table2 is fixed).", out)
         self.assertIn("  remove fork   rigidity 0.272078\n", out)
         self.assertIn("  remove knife  rigidity 0.271767   <- chosen\n", out)
-        self.assertIn("Recovery: move knife.\n", out)
+        self.assertIn("Recovery: move knife by the least displacement, 21 (the largest shift of a "
+                      "corner).\n", out)
         self.assertIn("  knife   observed at x [40,46], y [10,29]\n", out)
-        self.assertIn("put it at   x [", out)
+        self.assertIn("put it at   x [61,67], y [10,29]\n", out)
+        self.assertIn("moved by    21 (x- +21, x+ +21, y- 0, y+ 0); size kept\n", out)
         self.assertIn("admissible: lower corner x- [", out)
         self.assertIn("  Cup     at x [", out)
         self.assertIn("with knife and Cup placed there, the scene is consistent.\n", out)

@@ -104,11 +104,16 @@ class Solve(Files):
         self.assertEqual(rc, 1)
         rc_check, check_out, _ = ara("check", path, "--json")
         self.assertEqual(rc_check, 1)
-        self.assertEqual(json.loads(out), json.loads(check_out))
+        # check adds every conflict with its amount after the first one.
+        checked = json.loads(check_out)
+        del checked["conflicts"]
+        self.assertEqual(json.loads(out), checked)
         self.assertEqual(list(json.loads(out)), ["consistent", "dimensions", "conflict", "conflict_axis"])
         rc, text, _ = ara("solve", path)
         rc_check, check_text, _ = ara("check", path)
-        self.assertEqual((rc, text), (1, check_text))
+        self.assertEqual(rc, 1)
+        self.assertTrue(check_text.startswith(text), check_text)
+        self.assertTrue(check_text[len(text):].startswith("By how much: "), check_text)
 
     def test_bad_method_is_a_usage_error(self):
         rc, out, err = ara("solve", "-", "--method", "middle", stdin=KNOWLEDGE)

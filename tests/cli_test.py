@@ -117,8 +117,12 @@ class Case(unittest.TestCase):
         """`path` is inconsistent; its conflict quotes source lines that are
         inconsistent on their own. Returns the conflict."""
         result = self.check_json(path, 1)
-        self.assertEqual(list(result), ["consistent", "dimensions", "conflict", "conflict_axis"])
+        self.assertEqual(list(result), ["consistent", "dimensions", "conflict", "conflict_axis",
+                                        "conflicts"])
         self.assertIs(result["consistent"], False)
+        # The first of every conflict is the conflict, with the same axis.
+        self.assertEqual(result["conflicts"][0]["constraints"], result["conflict"])
+        self.assertEqual(result["conflicts"][0]["axis"], result["conflict_axis"])
         conflict = result["conflict"]
         self.assertGreater(len(conflict), 0)
         with open(path, encoding="utf-8") as f:
