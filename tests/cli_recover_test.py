@@ -167,6 +167,62 @@ class Errors(unittest.TestCase):
             self.assertTrue(err.startswith(path + ":1:"), err)
 
 
+class Place(unittest.TestCase):
+    """--place nearest (the default) and centred, in text and JSON alike."""
+
+    def test_nearest_moves_the_knife_least_and_keeps_its_size(self):
+        for extra in ([], ["--place", "nearest"]):
+            code, out, _ = run(TABLE, "--json", *extra)
+            self.assertEqual(code, 0)
+            j = json.loads(out)
+            self.assertEqual((j["place"], j["displacement"]), ("nearest", 21))
+            move = j["moves"][0]
+            self.assertEqual(move["to"], {"x-": 61, "x+": 67, "y-": 10, "y+": 29})
+            self.assertEqual(move["shift"], {"x-": 21, "x+": 21, "y-": 0, "y+": 0})
+            self.assertEqual((move["displacement"], move["size_kept"]), (21, True))
+            self.assertEqual(move["observed"], {"x-": [40, 40], "x+": [46, 46], "y-": [10, 10], "y+": [29, 29]})
+            self.assertEqual(j["placement"]["knife"], move["to"])
+
+    def test_centred_is_the_papers_placement(self):
+        for word in ("centred", "centered"):
+            code, out, _ = run(TABLE, "--json", "--place", word)
+            self.assertEqual(code, 0)
+            j = json.loads(out)
+            self.assertEqual(j["place"], "centred")
+            move = j["moves"][0]
+            self.assertEqual(move["to"], {"x-": 67.5, "x+": 73.5, "y-": 12.5, "y+": 33.5})
+            self.assertEqual(move["displacement"], 27.5)
+            self.assertIs(move["size_kept"], False)
+        code, out, _ = run(TABLE, "--place", "centred")
+        self.assertIn("Recovery: move knife to the centred solution (Section V).\n", out)
+        self.assertIn("moved by    27.5 (x- +27.5, x+ +27.5, y- +2.5, y+ +4.5); size changed", out)
+
+    def test_text_says_what_the_json_says(self):
+        for place in ("nearest", "centred"):
+            _, out, _ = run(TABLE, "--place", place)
+            j = json.loads(run(TABLE, "--json", "--place", place)[1])
+            for move in j["moves"]:
+                shift = ", ".join(f"{k} {'+' if v > 0 else ''}{v:g}" for k, v in move["shift"].items())
+                self.assertIn(f"moved by    {move['displacement']:g} ({shift})", out)
+                to = move["to"]
+                self.assertIn(f"put it at   x [{to['x-']:g},{to['x+']:g}], y [{to['y-']:g},{to['y+']:g}]", out)
+            for name, b in j["loose"].items():
+                self.assertIn(f"{name}     at x [{b['x-']:g},{b['x+']:g}], y [{b['y-']:g},{b['y+']:g}]", out)
+
+    def test_one_dimension_says_start_or_end(self):
+        text = "dimensions 1\nobjects A, B\nB At[0,0][4,4]\nB fixed\nA At[2,2][6,6]\nA <bi[1,2]> B\n"
+        with Scene(text) as path:
+            code, out, _ = run(path)
+            self.assertEqual(code, 0)
+            self.assertIn("Recovery: move A by the least displacement, 3 (the largest shift of a start or end).\n", out)
+            self.assertIn("put it at   x [5,9]\n", out)
+
+    def test_bad_place_is_an_error(self):
+        code, out, err = run(TABLE, "--place", "middle")
+        self.assertEqual((code, out), (2, ""))
+        self.assertEqual(err, "ara: unknown placement 'middle': expected nearest or centred\n")
+
+
 if __name__ == "__main__":
     if "--ara" in sys.argv:
         i = sys.argv.index("--ara")

@@ -445,5 +445,43 @@ def main():
     unittest.main(argv=[sys.argv[0]] + rest)
 
 
+
+class Conflicts(Case):
+    """Every disjoint conflict with its amount, and --conflicts K."""
+
+    SCENE = ("dimensions 1\nobjects Bowl, Plate, A, B\nBowl At[50,50][60,60]\n"
+             "Plate At[40,40][50,50]\nBowl <bi[6,inf)> Plate\nA At[0,0][2,2]\nA Size[3,4]\n"
+             "B At[10,10][12,12]\nB Size[3,4]\n")
+
+    def test_every_conflict_with_its_amount(self):
+        path = self.write("three.ara", self.SCENE)
+        code, out, _ = run("check", path)
+        self.assertEqual(code, 1)
+        self.assertIn("By how much: Bowl.x- must be at least 56; it is observed at 50: 6 short.\n", out)
+        self.assertIn("Conflict 2 of 3, disjoint from the ones above:\n", out)
+        self.assertIn("By how much: A.x- must be at most -1; it is observed at 0: 1 over.\n", out)
+        self.assertTrue(out.endswith("3 disjoint conflicts found.\n"), out)
+        j = self.check_json(path, 1)
+        self.assertEqual([c["amount"] for c in j["conflicts"]], [6, 1, 1])
+        self.assertEqual([c["axis"] for c in j["conflicts"]], ["x", "x", "x"])
+        # The first is the conflict the Network reports; the rest in the order found.
+        lines = [[e["line"] for e in c["constraints"]] for c in j["conflicts"]]
+        self.assertEqual(lines[0], [3, 4, 5])
+        self.assertEqual(sorted(lines[1:]), [[6, 7], [8, 9]])
+        self.assertEqual(j["conflicts"][0]["blamed"], {"line": 3, "column": 1, "shortfall": 6})
+
+    def test_the_cap(self):
+        path = self.write("three.ara", self.SCENE)
+        code, out, _ = run("check", "--conflicts", "2", path)
+        self.assertEqual(code, 1)
+        self.assertTrue(out.endswith("2 disjoint conflicts found (at most 2 asked).\n"), out)
+        code, out, _ = run("check", "--conflicts", "1", "--json", path)
+        self.assertEqual(len(json.loads(out)["conflicts"]), 1)
+        for bad in ("0", "1.5", "x"):
+            code, out, err = run("check", "--conflicts", bad, path)
+            self.assertEqual((code, out), (2, ""))
+            self.assertIn(f"ara: invalid --conflicts {bad}: expected a whole number, at least 1\n", err)
+
+
 if __name__ == "__main__":
     main()
