@@ -386,7 +386,6 @@ Fixed offset(Fixed x, const Range& r) {
 // difference system with integer bounds has an integer solution whenever it has
 // a real one; so every least value below, read off integer bounds, is attained.
 
-using Wide = __int128;
 constexpr Wide kNone = static_cast<Wide>(1) << 120;  // no bound
 
 class Small {
@@ -627,7 +626,7 @@ Recovery recommend_recovery(const Problem& problem, const RecoverOptions& option
     Search(problem, options, pre).run();
     choose(pre.result);
   }
-  Recovery out{std::move(pre.result), std::move(pre.net), {}, {}};
+  Recovery out{std::move(pre.result), std::move(pre.net), {}, {}, options.place, Fixed()};
   if (out.search.outcome == Culprits::Outcome::impossible) return out;
   const std::span<const ObjectId> culprits = out.search.culprits();
   if (out.search.outcome == Culprits::Outcome::recovered) {

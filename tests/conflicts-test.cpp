@@ -11,6 +11,9 @@
 
 #include "araplus/reader.h"
 
+// GCC 12 warns falsely about `"A" + std::to_string(g)` (its bug 105329).
+#pragma GCC diagnostic ignored "-Wrestrict"
+
 using namespace araplus;
 
 namespace {
