@@ -123,3 +123,8 @@ if(ARAPLUS_PYTHON AND NOT ARAPLUS_SANITIZE)
       --build ${PROJECT_BINARY_DIR})
   set_tests_properties(python PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
+
+# Every conflict with its amount, the least relaxation checked against z3.
+araplus_test(conflicts)
+target_include_directories(conflicts-test SYSTEM PRIVATE ${Z3_INCLUDE_DIR})
+target_link_libraries(conflicts-test PRIVATE ${Z3_LIBRARY})
