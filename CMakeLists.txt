@@ -24,6 +24,7 @@ add_library(araplus
   src/relation.cpp
   src/bound.cpp
   src/edges.cpp
+  src/potentials.cpp
   src/stn.cpp
   src/anchored.cpp
   src/closure.cpp

@@ -3,16 +3,20 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <optional>
+#include <queue>
 #include <variant>
 
 #include "araplus/edges.h"
 #include "araplus/scene.h"
+#include "potentials.h"
 
 namespace araplus {
 namespace {
 
 using Edges = std::array<std::vector<Edge>, kMaxDimensions>;
+constexpr std::uint32_t kNone = 0xffffffffu;
 
 // The edges of the constraints with `keep[tag]`, and every interval's positive
 // length, per axis.
@@ -39,82 +43,153 @@ Edges edges_of(const Problem& p, const Edges& all, const std::vector<char>& keep
 // strict edges of the optimal cycles are counted too. A residual cycle never has
 // unbounded capacity: the internal edges (x+ -> x- only) form no cycle.
 
+// The finite edges of one axis of a conflict, renumbered onto the points its
+// constraints touch; an interval's positive length comes along where both its
+// ends are touched (elsewhere it closes no cycle). Every search below costs what
+// the conflict has, not what the scene has.
+struct Compact {
+  std::vector<Edge> edges;
+  std::size_t points = 0;
+  std::vector<PointId> original;  // each point's id in the scene
+};
+
+Compact compact(std::span<const Edge> edges, std::size_t points) {
+  Compact out;
+  std::vector<std::uint32_t> slot(points, kNone);
+  auto at = [&](PointId p) {
+    std::uint32_t& s = slot[p.index()];
+    if (s == kNone) {
+      s = static_cast<std::uint32_t>(out.points++);
+      out.original.push_back(p);
+    }
+    return PointId::at(s);
+  };
+  for (const Edge& e : edges) {
+    if (e.tag == kInternal || e.bound.is_infinite()) continue;
+    out.edges.push_back(Edge{at(e.from), at(e.to), e.bound, e.tag});
+  }
+  for (const Edge& e : edges) {
+    if (e.tag != kInternal || e.bound.is_infinite()) continue;
+    if (slot[e.from.index()] == kNone || slot[e.to.index()] == kNone) continue;
+    out.edges.push_back(Edge{at(e.from), at(e.to), e.bound, e.tag});
+  }
+  return out;
+}
+
 struct Arc {
-  std::size_t from, to;
+  std::uint32_t from, to;
   std::int64_t cap;  // residual capacity
   Wide cost;         // PathWeight, packed
 };
 constexpr std::int64_t kUnbounded = std::int64_t{1} << 40;
 
-// The least cost of a circulation over `edges` (PathWeight, packed).
-Wide least_circulation(std::span<const Edge> edges, std::size_t points) {
+// The least circulation over `c`: its cost (PathWeight, packed) and, when its
+// flow splits into exactly one negative cycle (and cycles of weight zero), that
+// cycle's edges (indices into `c.edges`).
+struct Circulation {
+  Wide cost = 0;
+  int negative_cycles = 0;  // in one decomposition of the flow; 2 means two or more
+  std::vector<std::uint32_t> cycle;
+};
+
+// The flow of `arcs` (forward arc 2i of edge i) split into cycles, greedily.
+void decompose(std::vector<Arc> arcs, std::size_t points, std::int64_t unbounded,
+               Circulation& out) {
+  std::vector<std::int64_t> flow(arcs.size() / 2);
+  for (std::size_t i = 0; i < flow.size(); ++i) {
+    const std::int64_t cap = arcs[2 * i + 1].cap;  // the reverse arc's residual: the flow
+    flow[i] = cap;
+  }
+  std::vector<std::vector<std::uint32_t>> out_of(points);
+  for (std::uint32_t i = 0; i < flow.size(); ++i) {
+    if (flow[i] > 0) out_of[arcs[2 * i].from].push_back(i);
+  }
+  std::vector<std::uint32_t> at(points, 0xffffffffu), path;
+  for (std::uint32_t s = 0; s < points && out.negative_cycles < 2; ++s) {
+    for (;;) {
+      // Walk positive flow from s until a point repeats; take that cycle off.
+      path.clear();
+      std::uint32_t x = s;
+      auto next = [&](std::uint32_t y) -> std::int64_t {
+        auto& list = out_of[y];
+        while (!list.empty() && flow[list.back()] == 0) list.pop_back();
+        return list.empty() ? -1 : static_cast<std::int64_t>(list.back());
+      };
+      if (next(x) < 0) break;
+      while (at[x] == 0xffffffffu) {
+        at[x] = static_cast<std::uint32_t>(path.size());
+        const auto k = static_cast<std::uint32_t>(next(x));
+        path.push_back(k);
+        x = arcs[2 * k].to;
+      }
+      const std::vector<std::uint32_t> cycle(path.begin() + at[x], path.end());
+      for (const std::uint32_t k : path) at[arcs[2 * k].from] = 0xffffffffu;
+      std::int64_t push = unbounded;
+      Wide weight = 0;
+      for (const std::uint32_t k : cycle) {
+        push = std::min(push, flow[k]);
+        weight += arcs[2 * k].cost;
+      }
+      for (const std::uint32_t k : cycle) flow[k] -= push;
+      if (weight < 0 && ++out.negative_cycles == 1) out.cycle = cycle;
+      if (out.negative_cycles >= 2) return;
+    }
+  }
+}
+
+Circulation least_circulation(const Compact& c) {
   std::vector<Arc> arcs;
-  for (const Edge& e : edges) {
-    if (e.bound.is_infinite()) continue;
-    const Wide c = PathWeight::of(e.bound).packed();
+  for (const Edge& e : c.edges) {
+    const Wide w = PathWeight::of(e.bound).packed();
     const std::int64_t cap = e.tag == kInternal ? kUnbounded : 1;
-    arcs.push_back(Arc{e.from.index(), e.to.index(), cap, c});
-    arcs.push_back(Arc{e.to.index(), e.from.index(), 0, -c});
+    arcs.push_back(Arc{e.from.index(), e.to.index(), cap, w});
+    arcs.push_back(Arc{e.to.index(), e.from.index(), 0, -w});
   }
   Wide total = 0;
-  std::vector<Wide> dist(points);
-  std::vector<std::ptrdiff_t> pred(points);
+  std::vector<detail::Digraph::Arc> residual;
+  std::vector<std::uint32_t> which, cycle;
+  std::vector<Wide> h;
   for (int round = 0; round < 100000; ++round) {
-    std::fill(dist.begin(), dist.end(), Wide(0));
-    std::fill(pred.begin(), pred.end(), -1);
-    std::ptrdiff_t last = -1;
-    for (std::size_t pass = 0; pass < points; ++pass) {
-      last = -1;
-      for (std::size_t i = 0; i < arcs.size(); ++i) {
-        const Arc& a = arcs[i];
-        if (a.cap > 0 && dist[a.from] + a.cost < dist[a.to]) {
-          dist[a.to] = dist[a.from] + a.cost;
-          pred[a.to] = static_cast<std::ptrdiff_t>(i);
-          last = static_cast<std::ptrdiff_t>(a.to);
-        }
-      }
-      if (last < 0) return total;
+    residual.clear();
+    which.clear();
+    for (std::uint32_t i = 0; i < arcs.size(); ++i) {
+      if (arcs[i].cap <= 0) continue;
+      residual.push_back({arcs[i].from, arcs[i].to, arcs[i].cost});
+      which.push_back(i);
     }
-    // A node relaxed in the last pass leads back into a negative cycle.
-    std::size_t v = static_cast<std::size_t>(last);
-    for (std::size_t i = 0; i < points; ++i) v = arcs[pred[v]].from;
-    std::vector<std::size_t> cycle;
-    std::size_t u = v;
-    do {
-      cycle.push_back(static_cast<std::size_t>(pred[u]));
-      u = arcs[pred[u]].from;
-    } while (u != v);
+    const detail::Digraph g(residual, c.points);
+    if (detail::potentials(g, h, &cycle)) {
+      Circulation out{total, 0, {}};
+      decompose(std::move(arcs), c.points, kUnbounded, out);
+      return out;
+    }
     std::int64_t push = kUnbounded;
-    for (std::size_t i : cycle) push = std::min(push, arcs[i].cap);
-    for (std::size_t i : cycle) {
-      arcs[i].cap -= push;
-      arcs[i ^ 1].cap += push;
-      total += arcs[i].cost * push;
+    for (std::uint32_t k : cycle) push = std::min(push, arcs[which[k]].cap);
+    for (std::uint32_t k : cycle) {
+      Arc& arc = arcs[which[k]];
+      arc.cap -= push;
+      arcs[which[k] ^ 1].cap += push;
+      total += arc.cost * push;
     }
   }
   throw Error("internal error: the least relaxation did not converge");
 }
 
-// The least weight of a path from `s` to `t` over `edges` without edge `skip`,
-// or nothing when there is none or a negative cycle remains.
-std::optional<PathWeight> shortest(std::span<const Edge> edges, std::size_t skip,
-                                   std::size_t points, PointId s, PointId t) {
-  std::vector<std::optional<PathWeight>> dist(points);
-  dist[s.index()] = PathWeight();
-  for (std::size_t pass = 0; pass <= points; ++pass) {
-    bool changed = false;
-    for (std::size_t i = 0; i < edges.size(); ++i) {
-      const Edge& e = edges[i];
-      if (i == skip || e.bound.is_infinite() || !dist[e.from.index()]) continue;
-      const PathWeight via = *dist[e.from.index()] + PathWeight::of(e.bound);
-      if (!dist[e.to.index()] || via < *dist[e.to.index()]) {
-        dist[e.to.index()] = via;
-        changed = true;
-      }
-    }
-    if (!changed) return dist[t.index()];
+// Whether every point of `c` has one edge in and one out, all on one cycle.
+bool simple_cycle(const Compact& c) {
+  if (c.edges.size() != c.points || c.points == 0) return false;
+  std::vector<std::uint32_t> next(c.points, kNone), in(c.points, 0);
+  for (const Edge& e : c.edges) {
+    if (next[e.from.index()] != kNone || ++in[e.to.index()] > 1) return false;
+    next[e.from.index()] = e.to.index();
   }
-  return std::nullopt;  // a negative cycle without `skip`
+  std::size_t length = 0;
+  std::uint32_t x = 0;
+  do {
+    x = next[x];
+    ++length;
+  } while (x != 0 && length <= c.points);
+  return length == c.points;
 }
 
 // --- Words ---------------------------------------------------------------------------
@@ -197,9 +272,16 @@ ConflictAmount measure(const Problem& p, const Edges& all, std::vector<std::uint
   for (std::uint32_t t : tags) keep[t] = 1;
   const Edges mine = edges_of(p, all, keep);
   const std::size_t points = point_count(p.names.size());
+  std::array<Compact, kMaxDimensions> axes;
+  for (int a = 0; a < p.dimensions; ++a) axes[a] = compact(mine[a], points);
   Wide sum = 0;
+  std::array<Wide, kMaxDimensions> least{};
+  Circulation flowing;  // on the conflict's axis
   for (int a = 0; a < p.dimensions; ++a) {
-    const PathWeight cost = PathWeight::from_packed(least_circulation(mine[a], points));
+    Circulation circ = least_circulation(axes[a]);
+    least[a] = circ.cost;
+    if (a == axis) flowing = std::move(circ);
+    const PathWeight cost = PathWeight::from_packed(least[a]);
     sum += -cost.sum();
     if (cost.strict() > 0) out.strict = true;
   }
@@ -216,17 +298,22 @@ ConflictAmount measure(const Problem& p, const Edges& all, std::vector<std::uint
     if (b.constraint != best->constraint) return b.constraint < best->constraint;
     return total > *best_total;
   };
-  const std::vector<Edge>& es = mine[axis];
-  for (std::size_t i = 0; i < es.size(); ++i) {
-    const Edge& e = es[i];
-    if (e.tag == kInternal || e.bound.is_infinite()) continue;
-    const auto d = shortest(es, i, points, e.to, e.from);
-    if (!d) continue;
+  const Compact& es = axes[axis];
+  // On a conflict that is one simple cycle of weight W, the rest of the cycle
+  // implies W - w against each edge: no search per edge.
+  const bool one_cycle = simple_cycle(es);
+  PathWeight whole;
+  if (one_cycle) {
+    for (const Edge& e : es.edges) whole = whole + PathWeight::of(e.bound);
+  }
+  auto consider = [&](std::size_t i, const std::optional<PathWeight>& d) {
+    const Edge& e = es.edges[i];
+    if (!d) return;
     const PathWeight cycle = PathWeight::of(e.bound) + *d;
-    if (!(cycle < PathWeight())) continue;  // not on a negative cycle
+    if (!(cycle < PathWeight())) return;  // not on a negative cycle
     ConflictBound b{e.tag,
-                    e.from,
-                    e.to,
+                    es.original[e.from.index()],
+                    es.original[e.to.index()],
                     e.bound,
                     Bound::from_raw(d->raw()),
                     Fixed::from_millionths(static_cast<std::int64_t>(-cycle.sum()))};
@@ -234,6 +321,67 @@ ConflictAmount measure(const Problem& p, const Edges& all, std::vector<std::uint
       best = b;
       best_total = cycle.packed();
     }
+  };
+  // The user bounds in the order `better` prefers them at equal shortfall (no
+  // bound falls short by less than the conflict's least relaxation on its axis:
+  // the first that equals it, once its constraint is done, is the answer).
+  std::vector<std::uint32_t> bounds;
+  for (std::uint32_t i = 0; i < es.edges.size(); ++i) {
+    if (es.edges[i].tag != kInternal) bounds.push_back(i);
+  }
+  std::stable_sort(bounds.begin(), bounds.end(), [&](std::uint32_t x, std::uint32_t y) {
+    const std::uint32_t tx = es.edges[x].tag, ty = es.edges[y].tag;
+    const int rx = kind_rank(p.constraints[tx]), ry = kind_rank(p.constraints[ty]);
+    return rx != ry ? rx < ry : tx < ty;
+  });
+  // A bound alone can absorb the conflict only if every negative cycle passes
+  // through it: then the least circulation is one cycle through it, and the
+  // bound falls short by exactly the least relaxation. So the candidates are
+  // the bounds of the one negative cycle of the least circulation (none when it
+  // has two), and the first that absorbs it, in that order, is the answer.
+  std::vector<char> on_cycle(es.edges.size(), one_cycle ? 1 : 0);
+  if (flowing.negative_cycles == 1) {
+    for (const std::uint32_t i : flowing.cycle) on_cycle[i] = 1;
+  }
+  detail::IncrementalPotentials potentials(es.edges, es.points);
+  detail::AllBut all_but(potentials, es.edges.size());
+  Wide d = 0;
+  for (std::size_t first = 0; first < bounds.size() && !best;) {
+    std::size_t last = first;
+    while (last < bounds.size() && es.edges[bounds[last]].tag == es.edges[bounds[first]].tag) {
+      ++last;
+    }
+    for (std::size_t j = first; j < last; ++j) {
+      const std::uint32_t i = bounds[j];
+      const Edge& e = es.edges[i];
+      if (!on_cycle[i]) continue;
+      if (one_cycle) {
+        consider(i, whole - PathWeight::of(e.bound));
+      } else if (all_but.make(std::span(&i, 1)) &&
+                 potentials.distance(e.to.index(), e.from.index(), d)) {
+        consider(i, PathWeight::from_packed(d));
+      }
+    }
+    first = last;
+  }
+  // Where no bound alone can (each cycle has a parallel one), the first
+  // constraint in that order, each of its bounds against the rest without the
+  // whole constraint, which irreducibility makes consistent.
+  for (std::size_t first = 0; first < bounds.size() && !best;) {
+    std::size_t last = first;
+    while (last < bounds.size() && es.edges[bounds[last]].tag == es.edges[bounds[first]].tag) {
+      ++last;
+    }
+    const std::span<const std::uint32_t> mine(bounds.data() + first, last - first);
+    if (all_but.make(mine)) {
+      for (const std::uint32_t i : mine) {
+        const Edge& e = es.edges[i];
+        if (potentials.distance(e.to.index(), e.from.index(), d)) {
+          consider(i, PathWeight::from_packed(d));
+        }
+      }
+    }
+    first = last;
   }
   if (best) {
     out.blamed = *best;

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <string>
+#include <unordered_map>
+
+#include "potentials.h"
 
 namespace araplus {
 
@@ -39,86 +42,150 @@ void MagnitudeGuard::revert(const Change& c) {
 }
 
 std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size_t points) {
-  // A walk of Bellman-Ford can grow far beyond `points` edges around a negative
-  // cycle, past PathWeight's packing, so sums and counts are kept apart here.
-  struct Weight {
-    Wide sum = 0;
-    std::int64_t strict = 0;
-    bool operator<(const Weight& o) const {
-      return sum < o.sum || (sum == o.sum && strict > o.strict);
-    }
-  };
-  std::vector<Weight> dist(points);  // a virtual source at distance 0 from every point
-  std::vector<std::int64_t> parent(points, -1);
-  std::size_t last = points;
-  for (std::size_t round = 0; round <= points; ++round) {
-    last = points;
-    for (std::size_t k = 0; k < edges.size(); ++k) {
-      const Edge& e = edges[k];
-      if (e.bound.is_infinite()) continue;
-      const Weight& from = dist[e.from.index()];
-      Weight cand{from.sum + e.bound.value().millionths(),
-                  from.strict + (e.bound.strict() ? 1 : 0)};
-      if (cand < dist[e.to.index()]) {
-        dist[e.to.index()] = cand;
-        parent[e.to.index()] = static_cast<std::int64_t>(k);
-        last = e.to.index();
-      }
-    }
-    if (last == points) return {};  // converged: no negative cycle
-  }
-  // `last` was relaxed in round points + 1; walking back `points` parents lands on the cycle.
-  std::size_t x = last;
-  for (std::size_t k = 0; k < points; ++k) x = edges[parent[x]].from.index();
+  const std::span<const Edge> parts[1] = {edges};
+  const detail::Digraph g(parts, points);
+  std::vector<Wide> h;
+  std::vector<std::uint32_t> cycle;
+  if (detail::potentials(g, h, &cycle)) return {};
   std::vector<std::uint32_t> tags;
-  std::size_t y = x;
-  do {
-    const Edge& e = edges[parent[y]];
-    if (e.tag != kInternal) tags.push_back(e.tag);
-    y = e.from.index();
-  } while (y != x);
+  for (const std::uint32_t i : cycle) {
+    if (edges[i].tag != kInternal) tags.push_back(edges[i].tag);
+  }
   std::sort(tags.begin(), tags.end());
   tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
   return tags;
 }
 
+namespace {
+
+// The edges of a conflict's constraints on each axis, renumbered onto the
+// points they touch (the intervals' positive lengths along where both ends are
+// touched: elsewhere they close no cycle), with incremental potentials: each
+// trial of the deletion filter costs what changes from the trial before, not
+// what the scene has.
+class ConflictEdges {
+ public:
+  ConflictEdges(const std::vector<std::uint32_t>& tags, std::span<const std::vector<Edge>> axes,
+                std::size_t points)
+      : tags_(tags), in_(tags.size(), 1), edges_of_(tags.size()) {
+    std::vector<std::uint32_t> slot(points, kFree), used;
+    lists_.reserve(axes.size());  // the potentials keep spans of the lists
+    potentials_.reserve(axes.size());
+    subsets_.reserve(axes.size());
+    for (std::size_t b = 0; b < axes.size(); ++b) {
+      std::vector<Edge>& list = lists_.emplace_back();
+      std::uint32_t count = 0;
+      auto at = [&](PointId p) {
+        std::uint32_t& s = slot[p.index()];
+        if (s == kFree) {
+          s = count++;
+          used.push_back(p.index());
+        }
+        return PointId::at(s);
+      };
+      for (const Edge& e : axes[b]) {
+        const std::size_t t = index(e.tag);
+        if (t == kFree) continue;
+        edges_of_[t].push_back({b, static_cast<std::uint32_t>(list.size())});
+        list.push_back(Edge{at(e.from), at(e.to), e.bound, e.tag});
+      }
+      for (const Edge& e : axes[b]) {
+        if (e.tag != kInternal || slot[e.from.index()] == kFree || slot[e.to.index()] == kFree) {
+          continue;
+        }
+        list.push_back(Edge{at(e.from), at(e.to), e.bound, e.tag});
+      }
+      for (const std::uint32_t p : used) slot[p] = kFree;
+      used.clear();
+      subsets_.emplace_back(potentials_.emplace_back(list, count), list.size());
+    }
+  }
+
+  // Whether the conflict's constraints but `tag` (kNoTag: all of them) hold
+  // together; if not, sets `cycle` to the tags of a negative cycle among them,
+  // each once, in the cycle's order, and `axis` to its axis.
+  static constexpr std::uint32_t kNoTag = 0xfffffffeu;
+  bool consistent_without(std::uint32_t tag, std::vector<std::uint32_t>& cycle, int& axis) {
+    std::vector<std::vector<std::uint32_t>> out(lists_.size());
+    if (tag != kNoTag) {
+      for (const auto& [b, i] : edges_of_[index(tag)]) out[b].push_back(i);
+    }
+    for (std::size_t b = 0; b < lists_.size(); ++b) {
+      if (subsets_[b].make(out[b])) continue;
+      // The cycle comes backwards from its closing edge.
+      cycle.clear();
+      const auto& arcs = potentials_[b].cycle();
+      for (auto k = arcs.rbegin(); k != arcs.rend(); ++k) {
+        const std::uint32_t t = lists_[b][*k].tag;
+        if (t != kInternal && std::find(cycle.begin(), cycle.end(), t) == cycle.end()) {
+          cycle.push_back(t);
+        }
+      }
+      axis = static_cast<int>(b);
+      return false;
+    }
+    return true;
+  }
+
+  // Takes every tag not in `kept` (sorted) out of the conflict.
+  void keep_only(const std::vector<std::uint32_t>& kept) {
+    for (std::size_t x = 0; x < tags_.size(); ++x) {
+      if (!in_[x] || std::binary_search(kept.begin(), kept.end(), tags_[x])) continue;
+      in_[x] = 0;
+      for (const auto& [b, i] : edges_of_[x]) subsets_[b].drop(i);
+    }
+  }
+
+ private:
+  static constexpr std::uint32_t kFree = 0xffffffffu;
+  std::size_t index(std::uint32_t tag) const {
+    const auto it = std::lower_bound(tags_.begin(), tags_.end(), tag);
+    return it != tags_.end() && *it == tag ? static_cast<std::size_t>(it - tags_.begin()) : kFree;
+  }
+
+  std::vector<std::uint32_t> tags_;  // the first conflict, sorted
+  std::vector<char> in_;             // per tag: still in the conflict
+  std::vector<std::vector<std::pair<std::size_t, std::uint32_t>>> edges_of_;  // (axis, edge)
+  std::vector<std::vector<Edge>> lists_;
+  std::vector<detail::IncrementalPotentials> potentials_;
+  std::vector<detail::AllBut> subsets_;
+};
+
+}  // namespace
+
 std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
                                        std::span<const std::vector<Edge>> axes, std::size_t points,
                                        int& axis) {
-  std::vector<Edge> edges;  // reused by every trial
-  auto cycle_among = [&](const std::vector<std::uint32_t>& tags) {
-    for (std::size_t b = 0; b < axes.size(); ++b) {
-      edges.clear();
-      for (const Edge& e : axes[b]) {
-        if (e.tag == kInternal || std::binary_search(tags.begin(), tags.end(), e.tag)) {
-          edges.push_back(e);
-        }
-      }
-      std::vector<std::uint32_t> cycle = negative_cycle(edges, points);
-      if (!cycle.empty()) {
-        axis = static_cast<int>(b);
-        return cycle;
-      }
-    }
-    return std::vector<std::uint32_t>{};
-  };
+  std::sort(conflict.begin(), conflict.end());
+  conflict.erase(std::unique(conflict.begin(), conflict.end()), conflict.end());
+  ConflictEdges edges(conflict, axes, points);
   // A tag whose removal leaves the rest consistent is needed, and stays needed
-  // in every inconsistent subset; any other one goes.
-  std::vector<std::uint32_t> needed;
-  for (;;) {
-    auto next = std::find_if(conflict.begin(), conflict.end(), [&](std::uint32_t t) {
-      return std::find(needed.begin(), needed.end(), t) == needed.end();
-    });
-    if (next == conflict.end()) return conflict;
-    std::vector<std::uint32_t> trial = conflict;
-    trial.erase(trial.begin() + (next - conflict.begin()));
-    std::vector<std::uint32_t> smaller = cycle_among(trial);
-    if (smaller.empty()) {
-      needed.push_back(*next);
+  // in every inconsistent subset; any other one goes, and the cycle left
+  // without it (a subset that keeps every needed tag) replaces the conflict.
+  // The tags are tried in the order of the first cycle, each trial downstream
+  // of the one before, so re-adding the previous tag lowers few potentials; so
+  // ordered, the needed tags are always a prefix of `conflict`.
+  std::vector<std::uint32_t> cycle;
+  if (edges.consistent_without(ConflictEdges::kNoTag, cycle, axis)) return conflict;
+  std::unordered_map<std::uint32_t, std::size_t> rank;
+  for (std::size_t i = 0; i < cycle.size(); ++i) rank[cycle[i]] = i;
+  auto shrink = [&](std::vector<std::uint32_t> tags) {
+    std::sort(tags.begin(), tags.end(),
+              [&](std::uint32_t x, std::uint32_t y) { return rank.at(x) < rank.at(y); });
+    conflict = tags;
+    std::sort(tags.begin(), tags.end());
+    edges.keep_only(tags);
+  };
+  shrink(cycle);
+  for (std::size_t needed = 0; needed < conflict.size();) {
+    if (edges.consistent_without(conflict[needed], cycle, axis)) {
+      ++needed;
     } else {
-      conflict = std::move(smaller);
+      shrink(cycle);
     }
   }
+  std::sort(conflict.begin(), conflict.end());
+  return conflict;
 }
 
 namespace {

@@ -8,6 +8,8 @@
 #include <limits>
 #include <thread>
 
+#include "potentials.h"
+
 namespace araplus {
 namespace {
 
@@ -18,82 +20,9 @@ using Key = Wide;
 
 constexpr Key kFar = Key{1} << 120;  // beyond every reduced distance
 
-Key key_of(std::int64_t raw) { return PathWeight::of(Bound::from_raw(raw)).packed(); }
 std::int64_t raw_of(Key k) { return PathWeight::from_packed(k).raw(); }
 
-// The finite edges as adjacency lists (compressed rows), forward or reversed.
-struct Graph {
-  std::size_t n = 0;
-  std::vector<std::uint32_t> first;  // n + 1 offsets
-  std::vector<std::uint32_t> head;
-  std::vector<Key> weight;
-  bool negative_loop = false;  // an edge from a point to itself below zero
-
-  Graph(std::span<const std::span<const Edge>> parts, std::size_t points, bool reversed)
-      : n(points) {
-    first.assign(n + 1, 0);
-    for (const auto part : parts) {
-      for (const Edge& e : part) {
-        if (e.bound.is_infinite()) continue;
-        if (e.from == e.to) {
-          if (e.bound.raw() < kRawZero) negative_loop = true;
-          continue;
-        }
-        ++first[(reversed ? e.to : e.from).index() + 1];
-      }
-    }
-    for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
-    head.resize(first[n]);
-    weight.resize(first[n]);
-    std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
-    for (const auto part : parts) {
-      for (const Edge& e : part) {
-        if (e.bound.is_infinite() || e.from == e.to) continue;
-        const std::uint32_t u = (reversed ? e.to : e.from).index();
-        const std::uint32_t k = next[u]++;
-        head[k] = (reversed ? e.from : e.to).index();
-        weight[k] = key_of(e.bound.raw());
-      }
-    }
-  }
-};
-
-// Potentials h with h(v) <= h(u) + w(u, v) for every edge, from a virtual source
-// at weight 0 from every point (SPFA, a FIFO queue). False on a negative cycle:
-// a point whose current path from the virtual source has n or more real edges.
-bool potentials(const Graph& g, std::vector<Key>& h) {
-  if (g.negative_loop) return false;
-  const std::size_t n = g.n;
-  h.assign(n, 0);
-  std::vector<std::uint32_t> length(n, 0), queue(n + 1);
-  std::vector<char> queued(n, 1);
-  std::size_t front = 0, back = 0, count = n;
-  for (std::size_t i = 0; i < n; ++i) queue[back++] = static_cast<std::uint32_t>(i);
-  back %= queue.size();
-  while (count > 0) {
-    const std::uint32_t u = queue[front];
-    front = (front + 1) % queue.size();
-    --count;
-    queued[u] = 0;
-    const Key hu = h[u];
-    for (std::uint32_t k = g.first[u]; k < g.first[u + 1]; ++k) {
-      const std::uint32_t v = g.head[k];
-      const Key c = hu + g.weight[k];
-      if (c < h[v]) {
-        h[v] = c;
-        length[v] = length[u] + 1;
-        if (length[v] >= n) return false;
-        if (!queued[v]) {
-          queued[v] = 1;
-          queue[back] = v;
-          back = (back + 1) % queue.size();
-          ++count;
-        }
-      }
-    }
-  }
-  return true;
-}
+using Graph = detail::Digraph;
 
 // The reduced weights w(u, v) + h(u) - h(v) >= 0 of every arc, and the same in
 // 64 bits when they fit. A reduced weight is a pair (sum, count) with |count| <=
@@ -272,7 +201,7 @@ bool close_sparse(std::span<const Edge> edges, std::span<const Edge> more, std::
   const std::span<const Edge> parts[2] = {edges, more};
   const Graph g(parts, n, false);
   std::vector<Key> h;
-  if (!potentials(g, h)) return false;
+  if (!detail::potentials(g, h)) return false;
   const unsigned threads = kernel_threads(opt, n, n);
   std::atomic<std::size_t> next{0};
   constexpr std::size_t kChunk = 8;
@@ -310,7 +239,7 @@ OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n) {
   std::vector<Key> h;
   {
     const Graph forward(parts, n, false);
-    if (!potentials(forward, h)) {
+    if (!detail::potentials(forward, h)) {
       b.consistent = false;
       return b;
     }
@@ -336,7 +265,7 @@ bool edges_consistent(std::span<const Edge> edges, std::size_t n) {
   const std::span<const Edge> parts[1] = {edges};
   const Graph g(parts, n, false);
   std::vector<Key> h;
-  return potentials(g, h);
+  return detail::potentials(g, h);
 }
 
 }  // namespace araplus

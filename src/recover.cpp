@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <climits>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -90,11 +93,69 @@ struct Prelude {
   }
 };
 
-void choose(Culprits& c) {
-  c.chosen = 0;
-  for (std::size_t i = 1; i < c.candidates.size(); ++i) {
-    if (c.candidates[i].rigidity < c.candidates[c.chosen].rigidity) c.chosen = i;
+// The least rigidity, ties to the first.
+std::size_t least_rigid(const std::vector<Candidate>& cs) {
+  std::size_t chosen = 0;
+  for (std::size_t i = 1; i < cs.size(); ++i) {
+    if (cs[i].rigidity < cs[chosen].rigidity) chosen = i;
   }
+  return chosen;
+}
+
+void choose(Culprits& c) {
+  c.chosen = least_rigid(c.candidates);
+  if (!c.candidates.empty()) c.chosen_set = c.candidates[c.chosen].remove;
+}
+
+// The limits of one search (RecoverOptions): a deadline, read every 256 nodes,
+// and the most culprit sets one group may have.
+class Budget {
+ public:
+  explicit Budget(const RecoverOptions& o)
+      : max_(o.max_candidates),
+        timeout_(o.timeout),
+        deadline_(std::chrono::steady_clock::now() + o.timeout) {}
+
+  void tick() {
+    if (timeout_.count() <= 0 || (++ticks_ & 255) != 0) return;
+    if (std::chrono::steady_clock::now() < deadline_) return;
+    throw SearchLimitError("the culprit search passed its time limit of " +
+                           Fixed::ratio(timeout_.count(), 1000).to_string() + " s");
+  }
+  // After a group's `sets`-th culprit set of `size` objects.
+  void count(std::size_t sets, std::size_t size) const {
+    if (max_ == 0 || sets <= max_) return;
+    throw SearchLimitError("one group of candidates has more than " + std::to_string(max_) +
+                           " culprit sets of the least size (" + std::to_string(size) +
+                           (size == 1 ? " object" : " objects") + " each)");
+  }
+  std::size_t max() const { return max_; }
+
+ private:
+  std::size_t max_;
+  std::chrono::milliseconds timeout_;
+  std::chrono::steady_clock::time_point deadline_;
+  std::uint32_t ticks_ = 0;
+};
+
+// One `At` edge of a candidate, on its axis.
+struct AxisEdge {
+  int axis;
+  Edge edge;
+};
+
+// Per movable object: the edges of its `At` constraints.
+std::vector<std::vector<AxisEdge>> candidate_edges(const Problem& p, const Prelude& pre) {
+  std::vector<std::vector<AxisEdge>> out(pre.result.movable.size());
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    for (std::size_t i : pre.ats[j]) {
+      const auto metric = pre.net.metric(p.constraints[i]);
+      for (int a = 0; a < pre.net.dimensions(); ++a) {
+        for (const Edge& e : metric[a]) out[j].push_back(AxisEdge{a, e});
+      }
+    }
+  }
+  return out;
 }
 
 // The network of one search node: the closed base plus the `At` edges of the
@@ -119,6 +180,24 @@ class Node {
     if (axes_[axis].add(tagged, &blocker)) return true;
     other = blocker == kInternal ? kBase : static_cast<std::int32_t>(blocker);
     return false;
+  }
+
+  // Whether `e` (on `axis`, at the origin) would close a negative cycle.
+  bool closes(int axis, const Edge& e) const {
+    const AnchoredStn& s = axes_[axis];
+    const PointId o = s.base().origin();
+    if (e.bound.is_infinite()) return false;
+    const Bound back = e.from == o ? s.distance(e.to, o) : s.distance(o, e.from);
+    return e.bound + back < Bound::zero();
+  }
+
+  // Adds every edge of `edges`, tagged `by`; false at the first that closes a cycle.
+  bool add_all(std::span<const AxisEdge> edges, std::int32_t by) {
+    std::int32_t other = kBase;
+    for (const AxisEdge& ae : edges) {
+      if (!add(ae.axis, ae.edge, by, other)) return false;
+    }
+    return true;
   }
 
   void push_level() {
@@ -154,37 +233,34 @@ class Node {
 // done. Once no drop is left, the rest is added in one go.
 class Search {
  public:
-  Search(const Problem& p, const RecoverOptions& o, Prelude& pre)
-      : options_(o), pre_(pre), m_(pre.result.movable.size()), net_(pre.net) {
-    edges_.resize(m_);
-    for (std::size_t j = 0; j < m_; ++j) {
-      for (std::size_t i : pre.ats[j]) {
-        const auto metric = pre.net.metric(p.constraints[i]);
-        for (int a = 0; a < pre.net.dimensions(); ++a) {
-          for (const Edge& e : metric[a]) edges_[j].push_back(AxisEdge{a, e});
-        }
-      }
-    }
+  // Over the candidates `movable` (sorted by name, with their edges) on top of
+  // the consistent network `base`; the sets go to `out`.
+  Search(const RecoverOptions& o, const Network& base, std::span<const ObjectId> movable,
+         std::vector<std::vector<AxisEdge>> edges, std::vector<Candidate>& out, Budget& budget)
+      : options_(o),
+        movable_(movable),
+        m_(movable.size()),
+        edges_(std::move(edges)),
+        out_(out),
+        budget_(budget),
+        net_(base) {
     state_.assign(m_, kUndecided);
     used_.assign(m_, 0);
   }
 
   // Every culprit set of the least size, in name order.
   void run() {
-    for (std::size_t k = 1; k <= m_ && pre_.result.candidates.empty(); ++k) {
+    for (std::size_t k = 1; k <= m_ && out_.empty(); ++k) {
       if (feasible(0, k)) visit(0, k);
     }
   }
 
  private:
   enum : char { kUndecided, kKept, kDropped };
-  struct AxisEdge {
-    int axis;
-    Edge edge;
-  };
 
   // Precondition: `feasible(i, budget)`. Leaves `net_` as it found it.
   void visit(std::size_t i, std::size_t budget) {
+    budget_.tick();
     if (budget == 0) {  // keep all the rest
       net_.push_level();
       if (keep(net_, i, m_)) record(net_);
@@ -205,10 +281,12 @@ class Search {
   void record(const Node& net) {
     Candidate c;
     for (std::size_t j = 0; j < m_; ++j) {
-      if (state_[j] == kDropped) c.remove.push_back(pre_.result.movable[j]);
+      if (state_[j] == kDropped) c.remove.push_back(movable_[j]);
     }
     c.rigidity = net.rigidity(options_.rigidity);
-    pre_.result.candidates.push_back(std::move(c));
+    const std::size_t size = c.remove.size();
+    out_.push_back(std::move(c));
+    budget_.count(out_.size(), size);
   }
 
   // Adds the edges of candidates [from, to); on a conflict learns it (the
@@ -294,14 +372,130 @@ class Search {
   }
 
   const RecoverOptions& options_;
-  Prelude& pre_;
+  std::span<const ObjectId> movable_;
   std::size_t m_;
-  std::vector<std::vector<AxisEdge>> edges_;           // per candidate: its `At` edges
+  std::vector<std::vector<AxisEdge>> edges_;  // per candidate: its `At` edges
+  std::vector<Candidate>& out_;
+  Budget& budget_;
   std::vector<std::vector<std::uint32_t>> conflicts_;  // candidate indices, sorted
   std::vector<char> state_;                            // per candidate; i.. are undecided at node i
   std::vector<char> used_;
   Node net_;  // the base plus the candidates kept at the current node
 };
+
+// The independent groups of the candidates (see find_culprits), each a list of
+// candidate indices in name order, the groups by their first: a candidate that
+// cannot be kept at all is a group of its own; the others are joined by every
+// pair that cannot be kept together (one edge of one closes a negative cycle
+// with the base and the other; with the base closed, an O(1) test per edge).
+std::vector<std::vector<std::size_t>> independent_groups(
+    const Network& base, const std::vector<std::vector<AxisEdge>>& edges, Budget& budget) {
+  const std::size_t m = edges.size();
+  Node node(base);
+  std::vector<char> alone(m, 0), paired(m, 0);
+  for (std::size_t j = 0; j < m; ++j) {
+    budget.tick();
+    node.push_level();
+    alone[j] = !node.add_all(edges[j], static_cast<std::int32_t>(j));
+    node.pop_level();
+  }
+  std::vector<std::size_t> root(m);
+  for (std::size_t j = 0; j < m; ++j) root[j] = j;
+  auto find = [&](std::size_t x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  for (std::size_t j = 0; j < m; ++j) {
+    if (alone[j]) continue;
+    node.push_level();
+    node.add_all(edges[j], static_cast<std::int32_t>(j));
+    for (std::size_t l = j + 1; l < m; ++l) {
+      budget.tick();
+      if (alone[l]) continue;
+      const bool clash = std::any_of(edges[l].begin(), edges[l].end(), [&](const AxisEdge& ae) {
+        return node.closes(ae.axis, ae.edge);
+      });
+      if (!clash) continue;
+      paired[j] = paired[l] = 1;
+      root[find(l)] = find(j);
+    }
+    node.pop_level();
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<std::size_t> slot(m, m);
+  for (std::size_t j = 0; j < m; ++j) {
+    if (alone[j]) {
+      groups.push_back({j});
+    } else if (paired[j]) {
+      std::size_t& g = slot[find(j)];
+      if (g == m) {
+        g = groups.size();
+        groups.emplace_back();
+      }
+      groups[g].push_back(j);
+    }
+  }
+  return groups;
+}
+
+// The product of the groups' counts, saturating at SIZE_MAX.
+std::size_t product_of(const std::vector<CulpritGroup>& groups) {
+  std::size_t n = 1;
+  for (const CulpritGroup& g : groups) {
+    const std::size_t k = g.candidates.size();
+    n = k != 0 && n > SIZE_MAX / k ? SIZE_MAX : n * k;
+  }
+  return n;
+}
+
+// The search of `find_culprits` on a prelude whose outcome is `recovered`.
+void search(const Problem& p, const RecoverOptions& o, Prelude& pre) {
+  Budget budget(o);
+  Culprits& r = pre.result;
+  const std::vector<std::vector<AxisEdge>> edges = candidate_edges(p, pre);
+  const auto groups = independent_groups(pre.net, edges, budget);
+  // Every group on top of the base and the candidates in no group (kept in
+  // every least set), the other groups' candidates left out.
+  std::vector<char> grouped(edges.size(), 0);
+  for (const auto& g : groups) {
+    for (std::size_t j : g) grouped[j] = 1;
+  }
+  Network loose = pre.net;
+  std::vector<Constraint> kept;
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    if (grouped[j]) continue;
+    for (std::size_t i : pre.ats[j]) kept.push_back(p.constraints[i]);
+  }
+  if (!loose.add_all(std::move(kept))) {
+    throw Error("internal error: the candidates in no conflict are inconsistent");
+  }
+  for (const auto& g : groups) {
+    CulpritGroup out;
+    std::vector<std::vector<AxisEdge>> mine;
+    for (std::size_t j : g) {
+      out.objects.push_back(r.movable[j]);
+      mine.push_back(edges[j]);
+    }
+    Search(o, loose, out.objects, std::move(mine), out.candidates, budget).run();
+    out.chosen = least_rigid(out.candidates);
+    r.groups.push_back(std::move(out));
+  }
+  const std::size_t sets = product_of(r.groups);
+  if (r.groups.size() == 1) {
+    r.candidates = r.groups.front().candidates;  // the same sets and rigidities
+  } else if (o.max_candidates == 0 || sets <= o.max_candidates) {
+    Search(o, pre.net, r.movable, edges, r.candidates, budget).run();
+  } else {
+    for (const CulpritGroup& g : r.groups) {
+      const auto& set = g.candidates[g.chosen].remove;
+      r.chosen_set.insert(r.chosen_set.end(), set.begin(), set.end());
+    }
+    std::sort(r.chosen_set.begin(), r.chosen_set.end(),
+              [&](ObjectId a, ObjectId b) { return p.names[a.index()] < p.names[b.index()]; });
+    return;
+  }
+  choose(r);
+}
 
 // Fills the middle of a range into `out`: see Move::from.
 Fixed middle(const Range& r) {
@@ -587,10 +781,33 @@ Recovery recommend_recovery(const Network& net, std::span<const Constraint> more
 
 Culprits find_culprits(const Problem& problem, const RecoverOptions& options) {
   Prelude pre(problem, options);
-  if (pre.done) return std::move(pre.result);
-  Search(problem, options, pre).run();
-  choose(pre.result);
+  if (!pre.done) search(problem, options, pre);
   return std::move(pre.result);
+}
+
+std::string Culprits::candidate_count() const {
+  if (outcome != Outcome::recovered) return "0";
+  // Decimal digits, least significant first, times each group's count.
+  __extension__ using Carry = unsigned __int128;  // a digit times a count, plus carry
+  std::vector<int> digits{1};
+  auto times = [&](std::size_t k) {
+    Carry carry = 0;
+    for (int& d : digits) {
+      carry += static_cast<Carry>(d) * k;
+      d = static_cast<int>(carry % 10);
+      carry /= 10;
+    }
+    for (; carry > 0; carry /= 10) digits.push_back(static_cast<int>(carry % 10));
+  };
+  if (groups.empty()) {
+    times(candidates.size());
+  } else {
+    for (const CulpritGroup& g : groups) times(g.candidates.size());
+  }
+  while (digits.size() > 1 && digits.back() == 0) digits.pop_back();
+  std::string out;
+  for (auto it = digits.rbegin(); it != digits.rend(); ++it) out += static_cast<char>('0' + *it);
+  return out;
 }
 
 Culprits find_culprits_reference(const Problem& problem, const RecoverOptions& options) {
@@ -622,10 +839,7 @@ Culprits find_culprits_reference(const Problem& problem, const RecoverOptions& o
 
 Recovery recommend_recovery(const Problem& problem, const RecoverOptions& options) {
   Prelude pre(problem, options);
-  if (!pre.done) {
-    Search(problem, options, pre).run();
-    choose(pre.result);
-  }
+  if (!pre.done) search(problem, options, pre);
   Recovery out{std::move(pre.result), std::move(pre.net), {}, {}, options.place, Fixed()};
   if (out.search.outcome == Culprits::Outcome::impossible) return out;
   const std::span<const ObjectId> culprits = out.search.culprits();

@@ -30,6 +30,8 @@ add_test(NAME cli
 # memory), `objects` and `axis`, through `ara check`.
 add_test(NAME cli-reader
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_reader_test.py --ara $<TARGET_FILE:ara>)
+add_test(NAME cli-hostile
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_hostile_test.py --ara $<TARGET_FILE:ara>)
 
 # The property test against z3 (Debian's libz3-dev, installed by scripts/setup.sh).
 find_path(Z3_INCLUDE_DIR z3++.h REQUIRED)

@@ -397,8 +397,8 @@ class Options(Case):
         for command, options in [("check", ["--json", "--strict", "--conflicts"]),
                                  ("solve", ["--json", "--method", "--strict"]),
                                  ("describe", ["--json", "--strict"]),
-                                 ("recover", ["--json", "--rigidity", "--grid", "--strict", "--place"]),
-                                 ("render", ["-o", "--solve", "--recover", "--png", "--rigidity", "--grid",
+                                 ("recover", ["--json", "--rigidity", "--grid", "--strict", "--place", "--max-candidates", "--timeout"]),
+                                 ("render", ["-o", "--solve", "--recover", "--png", "--rigidity", "--grid", "--max-candidates", "--timeout",
                                              "--strict", "--size", "--objects", "--crop", "--slice",
                                              "--labels"])]:
             code, out, err = run(command, "--help")

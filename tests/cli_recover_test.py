@@ -54,7 +54,8 @@ class TableSetting(unittest.TestCase):
         # The first contract's keys, then those added by issue 13.
         self.assertEqual(list(r), ["consistent", "dimensions", "culprits", "candidates", "placement",
                                    "conflict", "conflict_axis", "movable", "fixed", "chosen", "moves",
-                                   "loose", "notes", "note_codes", "placed_consistent", "place", "displacement"])
+                                   "loose", "notes", "note_codes", "placed_consistent", "place", "displacement",
+                                   "groups", "candidate_count"])
         self.assertIs(r["consistent"], False)
         self.assertEqual(r["culprits"], ["knife"])
         self.assertEqual([c["remove"] for c in r["candidates"]], [["fork"], ["knife"]])

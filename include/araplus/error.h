@@ -72,4 +72,12 @@ class LocatedRangeError : public RangeError {
   Diagnostic diagnostic_;
 };
 
+/// A search that stopped at a limit its caller set (a culprit search past its
+/// number of candidate sets or its time), rather than answer late or at
+/// unbounded size. Nothing is answered; the message names the limit.
+class SearchLimitError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace araplus

@@ -3,8 +3,10 @@
 // scene contradicts the rules, which observed objects to move, and where.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -30,11 +32,17 @@ Place parse_place(std::string_view text);
 
 /// How to search: the rigidity heuristic and the grid semantics of the networks
 /// (`Network`'s `grid`: strict `x < y` read as `x + grid <= y`; 0 is exact);
-/// and where to put the culprits.
+/// where to put the culprits; and the limits of the search.
 struct RecoverOptions {
   Rigidity rigidity = Rigidity::pairwise;
   Fixed grid = Fixed();
   Place place = Place::nearest;
+  /// At most this many culprit sets are listed: past it, independent groups are
+  /// answered as a product (see `Culprits::groups`), and a single group with
+  /// more sets than this stops the search with SearchLimitError. 0: no limit.
+  std::size_t max_candidates = 1000;
+  /// The search's budget of wall-clock time; past it, SearchLimitError. Zero: none.
+  std::chrono::milliseconds timeout{0};
 };
 
 /// One culprit set that restores consistency, and the rigidity of the network
@@ -43,6 +51,18 @@ struct Candidate {
   /// Objects whose `At` constraints are dropped, sorted by name.
   std::vector<ObjectId> remove;
   double rigidity = 0;
+};
+
+/// Candidates whose culprit sets are chosen independently of every other
+/// group's: no constraint set that cannot hold together involves two groups.
+struct CulpritGroup {
+  /// Its movable objects, sorted by name.
+  std::vector<ObjectId> objects;
+  /// Its culprit sets of the least size, in name order. With several groups,
+  /// each rigidity is that of the network without this set and without the
+  /// other groups' objects' `At`s (docs/recover.md).
+  std::vector<Candidate> candidates;
+  std::size_t chosen = 0;
 };
 
 /// What a culprit search found.
@@ -61,17 +81,29 @@ struct Culprits {
   std::vector<std::size_t> conflict;
   int conflict_axis = -1;
   /// Every culprit set of the least size that restores consistency, in the
-  /// order of their sorted object names (empty unless `recovered`).
+  /// order of their sorted object names (empty unless `recovered`). Empty too
+  /// when there are more than `RecoverOptions::max_candidates`: the sets are then
+  /// the product of `groups` (one set of each group, united), not enumerated.
   std::vector<Candidate> candidates;
   /// The index in `candidates` of the chosen set: least rigidity, ties to the
-  /// first in name order. Meaningful only when `recovered`.
+  /// first in name order. Meaningful only when `recovered` and listed.
   std::size_t chosen = 0;
+  /// When `recovered`: the independent groups of candidates, sorted by their
+  /// first object's name; the culprit sets are one set of each group, united.
+  /// With one group, its candidates are `candidates`.
+  std::vector<CulpritGroup> groups;
+  /// The chosen culprits, sorted by name: `candidates[chosen]`, or, when the sets
+  /// are not listed, the union of every group's chosen set (empty unless `recovered`).
+  std::vector<ObjectId> chosen_set;
 
   /// The chosen set's objects (empty unless `recovered`).
   std::span<const ObjectId> culprits() const {
     if (outcome != Outcome::recovered) return {};
-    return candidates[chosen].remove;
+    return chosen_set;
   }
+  /// How many culprit sets of the least size there are: the product of the
+  /// groups' counts, in decimal (it can pass 2^64).
+  std::string candidate_count() const;
 };
 
 /// `consistent`, `recovered`, `impossible`.
@@ -105,8 +137,18 @@ std::string_view to_string(Culprits::Outcome o);
 /// The result is exactly that of `find_culprits_reference`, rigidities bit for bit
 /// (both come from the same unique closure).
 ///
+/// Independent groups: since every `At` edge touches the origin, a simple
+/// negative cycle holds at most two of them, so the candidate sets that cannot
+/// hold together are single candidates (which every culprit set drops) and
+/// pairs; the groups are the connected parts of that graph of pairs (a single
+/// candidate that must go is a group of its own), and the least culprit sets
+/// are exactly one least set of each group, united. Up to `max_candidates`
+/// sets they are listed and chosen as above; past it each group is searched and
+/// chosen on its own, and the answer is their product.
+///
 /// Throws InvalidConstraint for a malformed constraint, RangeError when the
-/// bounds leave the exact range; nothing else.
+/// bounds leave the exact range, SearchLimitError past `max_candidates` sets in
+/// one group or past `timeout`; nothing else.
 Culprits find_culprits(const Problem& problem, const RecoverOptions& options = {});
 
 /// The same search for a network built in code and constraints it refused (or

@@ -21,11 +21,10 @@ namespace {
 // `--conflicts K`: a whole number, at least 1; nothing for all.
 std::size_t conflict_limit(const std::string& k) {
   if (k.empty()) return 0;
-  const auto v = parse_fixed(k);
-  if (!v || v->millionths() % kScale != 0 || *v < Fixed(1)) {
+  const auto v = whole_number(k);
+  if (!v || *v < 1)
     throw Error("invalid --conflicts " + k + ": expected a whole number, at least 1");
-  }
-  return static_cast<std::size_t>(v->millionths() / kScale);
+  return *v;
 }
 
 // The bound the words name: its constraint's place, and how much it alone is short.
@@ -111,8 +110,8 @@ int check_answer(const Problem& p, const Input& in, std::string& out) {
           open_ends[point_key(a, s)] = open(r);
         }
       }
-      objects[p.names[i]] = std::move(points);
-      opens[p.names[i]] = std::move(open_ends);
+      append(objects, p.names[i], std::move(points));
+      append(opens, p.names[i], std::move(open_ends));
     }
     out = dump({{"consistent", true},
                 {"dimensions", p.dimensions},

@@ -49,8 +49,10 @@ int describe_answer(const araplus::Problem& p, const Input& in, std::string& out
 /// The search options of `recover` and `render --recover`, as given.
 struct SearchOptions {
   std::string rigidity = "pairwise";
-  std::string grid;               // strict x < y read as x + G <= y; empty: exact
-  std::string place = "nearest";  // recover --place nearest|centred
+  std::string grid;                     // strict x < y read as x + G <= y; empty: exact
+  std::string place = "nearest";        // recover --place nearest|centred
+  std::string max_candidates = "1000";  // list at most N culprit sets (0: no limit)
+  std::string timeout = "60";           // seconds of search (0: none)
 };
 /// The library's options; throws Error for an unknown rigidity or a bad grid.
 araplus::RecoverOptions recover_options(const SearchOptions& o);

@@ -19,7 +19,8 @@ namespace {
 
 constexpr const char* kExitStatus =
     "FILE may be - for standard input.\n"
-    "Exit status: 0 yes (consistent, solved, recovered), 1 no, 2 bad input or usage.";
+    "Exit status: 0 yes (consistent, solved, recovered), 1 no, 2 bad input or usage, 3 a search "
+    "limit (--max-candidates, --timeout) reached.";
 
 constexpr const char* kSynopsis =
     "Each command takes only its own options (ara COMMAND --help):\n"
@@ -54,6 +55,15 @@ void add_search(CLI::App* command, ara::SearchOptions& s) {
       ->option_text("R");
   command->add_option("--grid", s.grid, "read strict x < y as x + G <= y (G >= 0; default exact)")
       ->option_text("G");
+  command
+      ->add_option("--max-candidates", s.max_candidates,
+                   "list at most N culprit sets; past it, independent groups are given as a "
+                   "product (default 1000; 0: no limit)")
+      ->option_text("N");
+  command
+      ->add_option("--timeout", s.timeout,
+                   "stop the culprit search after S seconds, exit 3 (default 60; 0: none)")
+      ->option_text("S");
 }
 
 // Help without CLI11's type names and option relations: `--grid G`, `FILE`.
@@ -171,7 +181,9 @@ Commands define(CLI::App& app, Request& q) {
   CLI::Option* with_recover = render->add_flag(
       "--recover", q.render.recover, "draw the recovery of an inconsistent scene (or --solve)");
   add_search(render, q.render.search);
-  for (const char* name : {"--rigidity", "--grid"}) render->get_option(name)->needs(with_recover);
+  for (const char* name : {"--rigidity", "--grid", "--max-candidates", "--timeout"}) {
+    render->get_option(name)->needs(with_recover);
+  }
   render->add_flag("--png", q.render.png, "also write OUT.png (rsvg-convert)");
   render
       ->add_option("--size", q.render.size, "the canvas in pixels (default: grows with the scene)")
@@ -260,6 +272,11 @@ int main(int argc, char** argv) {
     for (const auto& d : e.diagnostics()) say(stderr, d.to_string() + "\n");
     if (in.json) errors_json(e.diagnostics());
     return 2;
+  } catch (const araplus::SearchLimitError& e) {
+    const std::string what = std::string(e.what()) + " (see --max-candidates and --timeout)";
+    say(stderr, fmt::format("ara: {}\n", what));
+    if (in.json) errors_json({araplus::Diagnostic{in.file, 0, 0, what}});
+    return 3;
   } catch (const araplus::LocatedRangeError& e) {
     say(stderr, e.diagnostic().to_string() + "\n");
     if (in.json) errors_json({e.diagnostic()});

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <variant>
 
 #include "araplus/explain.h"
@@ -22,6 +23,9 @@ RecoverOptions recover_options(const SearchOptions& o) {
   r.rigidity = parse_rigidity(o.rigidity);
   if (!o.grid.empty()) r.grid = nonnegative_option("--grid", o.grid);
   r.place = parse_place(o.place);
+  r.max_candidates = whole_option("--max-candidates", o.max_candidates);
+  r.timeout =
+      std::chrono::milliseconds(nonnegative_option("--timeout", o.timeout).millionths() / 1000);
   return r;
 }
 
@@ -176,7 +180,7 @@ std::string json_answer(const Problem& p, const Recovery& r) {
   j["movable"] = names(p, c.movable);
   j["fixed"] = names(p, fixed_objects(p));
   if (c.outcome == Culprits::Outcome::recovered) {
-    j["chosen"] = c.chosen;
+    j["chosen"] = c.candidates.empty() ? Json(nullptr) : Json(c.chosen);
     Json moves = Json::array();
     for (const Move& m : r.moves) {
       Json move = {{"object", p.names[m.object.index()]}};
@@ -201,6 +205,18 @@ std::string json_answer(const Problem& p, const Recovery& r) {
     j["placed_consistent"] = placed.consistent;
     j["place"] = std::string(to_string(r.place));
     j["displacement"] = number(r.displacement);
+    Json groups = Json::array();
+    for (const CulpritGroup& g : c.groups) {
+      Json sets = Json::array();
+      for (const Candidate& k : g.candidates) {
+        sets.push_back({{"remove", names(p, k.remove)}, {"rigidity", k.rigidity}});
+      }
+      groups.push_back({{"objects", names(p, g.objects)},
+                        {"candidates", std::move(sets)},
+                        {"chosen", g.chosen}});
+    }
+    j["groups"] = std::move(groups);
+    j["candidate_count"] = c.candidate_count();
   }
   return dump(j) + "\n";
 }
@@ -232,16 +248,31 @@ std::string text_answer(const std::string& file, const Problem& p, const Recover
   std::string how = fmt::format("{} rigidity", to_string(options.rigidity));
   if (const auto g = grid_text(options.grid))
     how += fmt::format(", strict x < y read as x + {} <= y", *g);
-  out += fmt::format(
-      "Culprit sets of the least size, {}, that restore consistency, each with the\n"
-      "rigidity of the network without it (the least rigid is chosen; {}):\n",
-      k, how);
-  std::size_t width = 0;
-  for (const Candidate& cand : c.candidates) width = std::max(width, list(p, cand.remove).size());
-  for (std::size_t i = 0; i < c.candidates.size(); ++i) {
-    const Candidate& cand = c.candidates[i];
-    out += fmt::format("  remove {:<{}}  rigidity {:.6f}{}\n", list(p, cand.remove), width,
-                       cand.rigidity, i == c.chosen ? "   <- chosen" : "");
+  auto sets = [&](const std::vector<Candidate>& cs, std::size_t chosen, const char* indent) {
+    std::size_t width = 0;
+    for (const Candidate& cand : cs) width = std::max(width, list(p, cand.remove).size());
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      out += fmt::format("{}remove {:<{}}  rigidity {:.6f}{}\n", indent, list(p, cs[i].remove),
+                         width, cs[i].rigidity, i == chosen ? "   <- chosen" : "");
+    }
+  };
+  if (!c.candidates.empty()) {
+    out += fmt::format(
+        "Culprit sets of the least size, {}, that restore consistency, each with the\n"
+        "rigidity of the network without it (the least rigid is chosen; {}):\n",
+        k, how);
+    sets(c.candidates, c.chosen, "  ");
+  } else {
+    out += fmt::format(
+        "Culprit sets of the least size, {}, that restore consistency: {}, one set of each of\n"
+        "{} independent groups, united (more than --max-candidates {}, so not listed). Each\n"
+        "group's sets, with the rigidity of the network without the set and without the\n"
+        "other groups' observations (the least rigid of each is chosen; {}):\n",
+        k, c.candidate_count(), c.groups.size(), options.max_candidates, how);
+    for (std::size_t g = 0; g < c.groups.size(); ++g) {
+      out += fmt::format("  group {} ({}):\n", g + 1, list(p, c.groups[g].objects));
+      sets(c.groups[g].candidates, c.groups[g].chosen, "    ");
+    }
   }
   out += fmt::format("\nRecovery: move {}", list(p, culprits));
   out += r.place == Place::nearest
@@ -290,6 +321,7 @@ int recover(const RecoverCommand& o, std::string& out) {
 
 int recover_answer(const Problem& p, const RecoverCommand& o, std::string& out) {
   const RecoverOptions options = recover_options(o.search);
+  require_dense(p, o.in.file, "recover");
   const Recovery r = recommend_recovery(p, options);
   out = o.in.json ? json_answer(p, r) : text_answer(o.in.file, p, r, options);
   return r.search.outcome == Culprits::Outcome::impossible ? 1 : 0;

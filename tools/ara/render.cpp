@@ -137,6 +137,7 @@ int render_answer(const Problem& p, const RenderOptions& o, std::string& out) {
   if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
   const bool to_stdout = o.output == "-";
   if (to_stdout && o.png) throw Error("render --png needs -o OUT.svg, a file, not -");
+  require_dense(p, o.file, "render");
   Drawing d;
   d.problem = &p;
   choose_view(o, p, d);
@@ -167,10 +168,17 @@ int render_answer(const Problem& p, const RenderOptions& o, std::string& out) {
         rigidities += fmt::format("{}{} {:.6f}", rigidities.empty() ? "" : ", ", set, k.rigidity);
       }
       d.title = o.file + ": inconsistent; recovered by moving " + names;
-      d.legend.push_back(fmt::format("Culprits: {} (least rigidity {:.6f})", names,
-                                     c.candidates[c.chosen].rigidity));
-      d.legend.push_back("Candidate sets and the rigidity of the network without them: " +
-                         rigidities);
+      if (c.candidates.empty()) {  // a product of independent groups, not listed
+        d.legend.push_back(
+            fmt::format("Culprits: {} (the least rigid set of each of {} "
+                        "independent groups; {} sets in all)",
+                        names, c.groups.size(), c.candidate_count()));
+      } else {
+        d.legend.push_back(fmt::format("Culprits: {} (least rigidity {:.6f})", names,
+                                       c.candidates[c.chosen].rigidity));
+        d.legend.push_back("Candidate sets and the rigidity of the network without them: " +
+                           rigidities);
+      }
       for (const Move& m : recovery->moves) d.moves.push_back({m.object, m.from, m.to});
     } else {
       status = 1;

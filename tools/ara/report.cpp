@@ -152,4 +152,23 @@ Problem read_input(const std::string& file, bool strict) {
   return p;
 }
 
+void require_dense(const Problem& p, const std::string& file, std::string_view command) {
+  const std::size_t dims = static_cast<std::size_t>(p.dimensions);
+  auto bytes = [&](std::size_t objects) {
+    const double points = 2.0 * static_cast<double>(objects) + 1;
+    return 2 * dims * points * points * sizeof(std::int64_t);
+  };
+  const double need = bytes(p.names.size());
+  if (need <= static_cast<double>(kDenseBytes)) return;
+  std::size_t most = 1;
+  while (bytes(most * 2) <= static_cast<double>(kDenseBytes)) most *= 2;
+  for (std::size_t step = most / 2; step > 0; step /= 2) {
+    if (bytes(most + step) <= static_cast<double>(kDenseBytes)) most += step;
+  }
+  throw Error(fmt::format(
+      "{}: {} needs {:.1f} GB of distance matrices for {} (at most 1 GiB, {} objects in {}-D); "
+      "ara check answers scenes of any size",
+      file, command, need / 1e9, count(p.names.size(), "object", "objects"), most, dims));
+}
+
 }  // namespace ara

@@ -21,6 +21,16 @@ struct Conflict {
   int axis = -1;
 };
 
+/// The most memory the dense closed matrices of one command may take: 1 GiB.
+inline constexpr std::size_t kDenseBytes = std::size_t{1} << 30;
+
+/// Throws Error, before any matrix is allocated, when `command` (solve,
+/// describe, recover, render: they need the dense closure, two matrices of
+/// (2n + 1)^2 words per axis while closing) would take more than kDenseBytes on
+/// `p`: "FILE: solve needs 12.8 GB of distance matrices for 10000 objects (at
+/// most 1 GiB, 2895 objects in 2-D); ara check answers scenes of any size".
+void require_dense(const araplus::Problem& p, const std::string& file, std::string_view command);
+
 /// The conflict named by a rejected AddResult (from `Network::add_all(p.constraints)`).
 Conflict conflict_of(const araplus::Problem& p, const araplus::AddResult& r);
 

@@ -52,6 +52,7 @@ int solve(const SolveOptions& o, std::string& out) {
 
 int solve_answer(const Problem& p, const SolveOptions& o, std::string& out) {
   const Method method = method_named(o.method);
+  require_dense(p, o.in.file, "solve");
   Network net = p.network();
   const AddResult r = net.add_all(p.constraints);
   if (!r) {
@@ -129,6 +130,7 @@ int describe(const Input& in, std::string& out) {
 }
 
 int describe_answer(const Problem& p, const Input& in, std::string& out) {
+  require_dense(p, in.file, "describe");
   Network net = p.network();
   const AddResult r = net.add_all(p.constraints);
   if (!r) {

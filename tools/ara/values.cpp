@@ -91,9 +91,23 @@ Fixed nonnegative_option(std::string_view option, const std::string& value) {
   std::string why;
   const auto f = parse_fixed(value, &why);
   if (!f) throw Error(fmt::format("invalid {} {}: {}", option, value, why));
-  if (*f < Fixed())
-    throw Error(fmt::format("invalid {} {}: the grid must not be negative", option, value));
+  if (*f < Fixed()) {
+    throw Error(fmt::format("invalid {} {}: {} must not be negative", option, value,
+                            option == "--grid" ? "the grid" : "it"));
+  }
   return *f;
+}
+
+std::optional<std::size_t> whole_number(const std::string& value) {
+  const auto v = parse_fixed(value);
+  if (!v || v->millionths() % kScale != 0 || *v < Fixed()) return std::nullopt;
+  return static_cast<std::size_t>(v->millionths() / kScale);
+}
+
+std::size_t whole_option(std::string_view option, const std::string& value) {
+  const auto n = whole_number(value);
+  if (!n) throw Error(fmt::format("invalid {} {}: expected a whole number", option, value));
+  return *n;
 }
 
 std::string point_key(int axis, Side side) {
@@ -139,6 +153,13 @@ std::string dump(const Json& j) {
   std::string out;
   write(out, j);
   return out;
+}
+
+void append(Json& object, std::string key, Json value) {
+  if (!object.is_object()) object = Json::object();
+  auto& keys = object.get_ref<Json::object_t&>();
+  static_cast<std::vector<Json::object_t::value_type>&>(keys).emplace_back(std::move(key),
+                                                                           std::move(value));
 }
 
 }  // namespace ara

@@ -41,6 +41,10 @@ std::optional<std::string> grid_text(araplus::Fixed grid);
 /// A decimal option value (`--grid 0.5`): throws Error "invalid OPTION VALUE: why"
 /// when it is not a number of the format or is negative.
 araplus::Fixed nonnegative_option(std::string_view option, const std::string& value);
+/// A whole number of the format, 0 or more (`12`, `1e3`); nothing otherwise.
+std::optional<std::size_t> whole_number(const std::string& value);
+/// `whole_number`, or Error "invalid OPTION VALUE: expected a whole number".
+std::size_t whole_option(std::string_view option, const std::string& value);
 
 // --- Points of a box, in the contract's order ----------------------------------
 
@@ -61,5 +65,8 @@ std::string box_text(const araplus::Box& b, int dimensions);
 /// One line of JSON, `{"a": 1, "b": [1, 2]}`: keys in order, exact decimals,
 /// strings as UTF-8 (invalid bytes replaced).
 std::string dump(const Json& j);
+/// Adds `key`, which `object` does not have yet, in O(1): ordered_json's own
+/// insertion searches the keys first, quadratic over 100,000 objects.
+void append(Json& object, std::string key, Json value);
 
 }  // namespace ara

@@ -1,0 +1,553 @@
+// SPDX-License-Identifier: MIT
+#include "potentials.h"
+
+#include <algorithm>
+#include <functional>
+#include <queue>
+#include <utility>
+
+namespace araplus::detail {
+
+Digraph::Digraph(std::span<const std::span<const Edge>> parts, std::size_t points, bool reversed)
+    : n(points) {
+  first.assign(n + 1, 0);
+  std::uint32_t index = 0;
+  for (const auto part : parts) {
+    for (const Edge& e : part) {
+      const std::uint32_t i = index++;
+      if (e.bound.is_infinite()) continue;
+      if (e.from == e.to) {
+        if (e.bound.raw() < kRawZero && negative_loop == kNone) negative_loop = i;
+        continue;
+      }
+      ++first[(reversed ? e.to : e.from).index() + 1];
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+  head.resize(first[n]);
+  weight.resize(first[n]);
+  edge.resize(first[n]);
+  std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+  index = 0;
+  for (const auto part : parts) {
+    for (const Edge& e : part) {
+      const std::uint32_t i = index++;
+      if (e.bound.is_infinite() || e.from == e.to) continue;
+      const std::uint32_t k = next[(reversed ? e.to : e.from).index()]++;
+      head[k] = (reversed ? e.from : e.to).index();
+      weight[k] = PathWeight::of(e.bound).packed();
+      edge[k] = i;
+    }
+  }
+}
+
+Digraph::Digraph(std::span<const Arc> arcs, std::size_t points) : n(points) {
+  first.assign(n + 1, 0);
+  for (std::size_t i = 0; i < arcs.size(); ++i) {
+    const Arc& a = arcs[i];
+    if (a.from == a.to) {
+      if (a.weight < 0 && negative_loop == kNone) negative_loop = static_cast<std::uint32_t>(i);
+      continue;
+    }
+    ++first[a.from + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+  head.resize(first[n]);
+  weight.resize(first[n]);
+  edge.resize(first[n]);
+  std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+  for (std::size_t i = 0; i < arcs.size(); ++i) {
+    const Arc& a = arcs[i];
+    if (a.from == a.to) continue;
+    const std::uint32_t k = next[a.from]++;
+    head[k] = a.to;
+    weight[k] = a.weight;
+    edge[k] = static_cast<std::uint32_t>(i);
+  }
+}
+
+namespace {
+
+constexpr std::uint32_t kNone = Digraph::kNone;
+
+// The strongly connected components of `g` (Tarjan's, without recursion): the
+// points grouped by component in `members`, component c at
+// [begin[c], begin[c + 1]), in reverse topological order (every arc leaving
+// component c enters one of a lower number).
+struct Components {
+  std::vector<std::uint32_t> of;  // the component of each point
+  std::vector<std::uint32_t> members;
+  std::vector<std::uint32_t> begin;
+
+  explicit Components(const Digraph& g) : of(g.n, kNone) {
+    const std::size_t n = g.n;
+    std::vector<std::uint32_t> index(n, kNone), low(n, 0), stack;
+    std::vector<char> on_stack(n, 0);
+    struct Frame {
+      std::uint32_t v, k;
+    };
+    std::vector<Frame> call;
+    std::uint32_t counter = 0;
+    auto enter = [&](std::uint32_t v) {
+      index[v] = low[v] = counter++;
+      stack.push_back(v);
+      on_stack[v] = 1;
+      call.push_back(Frame{v, g.first[v]});
+    };
+    for (std::uint32_t s = 0; s < n; ++s) {
+      if (index[s] != kNone) continue;
+      enter(s);
+      while (!call.empty()) {
+        const std::uint32_t v = call.back().v;
+        if (call.back().k < g.first[v + 1]) {
+          const std::uint32_t w = g.head[call.back().k++];
+          if (index[w] == kNone) {
+            enter(w);
+          } else if (on_stack[w]) {
+            low[v] = std::min(low[v], index[w]);
+          }
+          continue;
+        }
+        call.pop_back();
+        if (!call.empty()) low[call.back().v] = std::min(low[call.back().v], low[v]);
+        if (low[v] != index[v]) continue;
+        const auto c = static_cast<std::uint32_t>(begin.size());
+        begin.push_back(static_cast<std::uint32_t>(members.size()));
+        std::uint32_t x;
+        do {
+          x = stack.back();
+          stack.pop_back();
+          on_stack[x] = 0;
+          of[x] = c;
+          members.push_back(x);
+        } while (x != v);
+      }
+    }
+    begin.push_back(static_cast<std::uint32_t>(members.size()));
+  }
+  std::size_t count() const { return begin.size() - 1; }
+};
+
+// The label-correcting pass itself, one component at a time.
+class Solver {
+ public:
+  Solver(const Digraph& g, std::vector<Wide>& h)
+      : g_(g),
+        h_(h),
+        comps_(g),
+        parent_(g.n, kNone),
+        tail_(g.head.size()),
+        length_(g.n, 0),
+        via_(g.n, kNone),
+        dfs_(g.n, 0),
+        scanned_(g.n, 0),
+        queued_(g.n, 0),
+        on_path_(g.n, 0) {
+    for (std::uint32_t u = 0; u < g.n; ++u) {
+      for (std::uint32_t k = g.first[u]; k < g.first[u + 1]; ++k) tail_[k] = u;
+    }
+  }
+
+  // False on a negative cycle, its arcs then in `cycle_arcs`.
+  bool run() {
+    h_.assign(g_.n, 0);
+    for (std::size_t c = comps_.count(); c-- > 0;) {
+      const std::span<const std::uint32_t> nodes(comps_.members.data() + comps_.begin[c],
+                                                 comps_.begin[c + 1] - comps_.begin[c]);
+      if (nodes.size() > 1 && !settle(static_cast<std::uint32_t>(c), nodes)) return false;
+      // Final labels: relax the arcs into later components once.
+      for (const std::uint32_t u : nodes) {
+        for (std::uint32_t k = g_.first[u]; k < g_.first[u + 1]; ++k) {
+          const std::uint32_t v = g_.head[k];
+          if (comps_.of[v] == c) continue;
+          const Wide cand = h_[u] + g_.weight[k];
+          if (cand < h_[v]) {
+            h_[v] = cand;
+            parent_[v] = k;
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  std::vector<std::uint32_t> cycle_arcs;
+
+ private:
+  bool improves(std::uint32_t k) const { return h_[tail_[k]] + g_.weight[k] < h_[g_.head[k]]; }
+
+  // Goldberg-Radzik passes inside component `c`: each pass scans, in
+  // topological order of the improving arcs, the points reachable by improving
+  // arcs from those whose label changed since they were last scanned.
+  bool settle(std::uint32_t c, std::span<const std::uint32_t> nodes) {
+    const std::size_t m = nodes.size();
+    for (const std::uint32_t v : nodes) length_[v] = 0;
+    std::vector<std::uint32_t> changed(nodes.begin(), nodes.end()), roots, order;
+    struct Frame {
+      std::uint32_t v, k;
+    };
+    std::vector<Frame> call;
+    std::size_t passes = 0;
+    for (std::uint32_t pass = ++stamp_; !changed.empty(); pass = ++stamp_) {
+      if (++passes > m + 1) return bellman_ford(c, nodes);  // not expected; bounds the worst case
+      roots.clear();
+      for (const std::uint32_t u : changed) {
+        for (std::uint32_t k = g_.first[u]; k < g_.first[u + 1]; ++k) {
+          if (comps_.of[g_.head[k]] == c && improves(k)) {
+            roots.push_back(u);
+            break;
+          }
+        }
+      }
+      // Depth-first over improving arcs: postorder, and a cycle of improving
+      // arcs is a negative cycle.
+      order.clear();
+      for (const std::uint32_t s : roots) {
+        if (dfs_[s] == pass) continue;
+        dfs_[s] = pass;
+        on_path_[s] = 1;
+        call.push_back(Frame{s, g_.first[s]});
+        while (!call.empty()) {
+          const std::uint32_t u = call.back().v;
+          if (call.back().k < g_.first[u + 1]) {
+            const std::uint32_t k = call.back().k++;
+            const std::uint32_t v = g_.head[k];
+            if (comps_.of[v] != c || !improves(k)) continue;
+            if (on_path_[v]) {
+              cycle_arcs.assign({k});
+              for (std::size_t i = call.size(); call[i - 1].v != v; --i) {
+                cycle_arcs.push_back(via_[call[i - 1].v]);
+              }
+              return false;
+            }
+            if (dfs_[v] == pass) continue;
+            dfs_[v] = pass;
+            on_path_[v] = 1;
+            via_[v] = k;  // the arc that entered v on the search's path
+            call.push_back(Frame{v, g_.first[v]});
+            continue;
+          }
+          on_path_[u] = 0;
+          order.push_back(u);
+          call.pop_back();
+        }
+      }
+      changed.clear();
+      for (std::size_t i = order.size(); i-- > 0;) {
+        const std::uint32_t u = order[i];
+        scanned_[u] = pass;
+        for (std::uint32_t k = g_.first[u]; k < g_.first[u + 1]; ++k) {
+          const std::uint32_t v = g_.head[k];
+          if (comps_.of[v] != c) continue;
+          const Wide cand = h_[u] + g_.weight[k];
+          if (!(cand < h_[v])) continue;
+          h_[v] = cand;
+          parent_[v] = k;
+          length_[v] = length_[u] + 1;
+          if (length_[v] >= m) return cycle_from(c, v, nodes);
+          // Scanned later in this pass unless already scanned or not reached.
+          if ((scanned_[v] == pass || dfs_[v] != pass) && queued_[v] != pass) {
+            queued_[v] = pass;
+            changed.push_back(v);
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  // A label set through `m` arcs of the component closes a negative cycle; the
+  // parents lead into one (every cycle of the parent graph is negative), or,
+  // should they reach a root first, Bellman-Ford finds one.
+  bool cycle_from(std::uint32_t c, std::uint32_t v, std::span<const std::uint32_t> nodes) {
+    std::vector<std::uint32_t> seen_at;
+    const std::uint32_t mark = ++stamp_;
+    std::uint32_t x = v;
+    for (std::size_t step = 0; step <= nodes.size(); ++step) {
+      if (scanned_[x] == mark) {  // revisited: x is on a cycle of parents
+        cycle_arcs.clear();
+        std::uint32_t y = x;
+        do {
+          cycle_arcs.push_back(parent_[y]);
+          y = tail_[parent_[y]];
+        } while (y != x);
+        return false;
+      }
+      scanned_[x] = mark;
+      const std::uint32_t k = parent_[x];
+      if (k == kNone || comps_.of[tail_[k]] != c) break;
+      x = tail_[k];
+    }
+    return bellman_ford(c, nodes);
+  }
+
+  // Plain Bellman-Ford inside component `c`, from the current labels: a
+  // point relaxed in round m + 1 leads back into a negative cycle.
+  bool bellman_ford(std::uint32_t c, std::span<const std::uint32_t> nodes) {
+    const std::size_t m = nodes.size();
+    std::uint32_t last = kNone;
+    for (std::size_t round = 0; round <= m; ++round) {
+      last = kNone;
+      for (const std::uint32_t u : nodes) {
+        for (std::uint32_t k = g_.first[u]; k < g_.first[u + 1]; ++k) {
+          const std::uint32_t v = g_.head[k];
+          if (comps_.of[v] != c) continue;
+          const Wide cand = h_[u] + g_.weight[k];
+          if (cand < h_[v]) {
+            h_[v] = cand;
+            parent_[v] = k;
+            last = v;
+          }
+        }
+      }
+      if (last == kNone) return true;
+    }
+    std::uint32_t x = last;
+    for (std::size_t i = 0; i < m; ++i) x = tail_[parent_[x]];
+    cycle_arcs.clear();
+    std::uint32_t y = x;
+    do {
+      cycle_arcs.push_back(parent_[y]);
+      y = tail_[parent_[y]];
+    } while (y != x);
+    return false;
+  }
+
+  const Digraph& g_;
+  std::vector<Wide>& h_;
+  Components comps_;
+  std::vector<std::uint32_t> parent_, tail_, length_, via_;
+  // Per-point pass stamps: reached by the pass's search, scanned, queued.
+  std::vector<std::uint32_t> dfs_, scanned_, queued_;
+  std::vector<char> on_path_;
+  std::uint32_t stamp_ = 0;
+};
+
+}  // namespace
+
+bool potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_t>* cycle) {
+  if (g.negative_loop != Digraph::kNone) {
+    if (cycle) cycle->assign({g.negative_loop});
+    return false;
+  }
+  Solver s(g, h);
+  if (s.run()) return true;
+  if (cycle) {
+    cycle->clear();
+    for (const std::uint32_t k : s.cycle_arcs) cycle->push_back(g.edge[k]);
+  }
+  return false;
+}
+
+}  // namespace araplus::detail
+
+namespace araplus::detail {
+
+IncrementalPotentials::IncrementalPotentials(std::span<const Edge> edges, std::size_t points)
+    : edges_(edges),
+      first_(points + 1, 0),
+      order_(edges.size()),
+      weight_(edges.size()),
+      h_(points, 0),
+      best_(points, 0),
+      parent_(points, kNone),
+      active_(edges.size(), 0),
+      done_(points, 0) {
+  for (const Edge& e : edges) ++first_[e.from.index() + 1];
+  for (std::size_t i = 0; i < points; ++i) first_[i + 1] += first_[i];
+  std::vector<std::uint32_t> next(first_.begin(), first_.end() - 1);
+  for (std::uint32_t i = 0; i < edges.size(); ++i) {
+    order_[next[edges[i].from.index()]++] = i;
+    weight_[i] = edges[i].bound.is_infinite() ? Wide(0) : PathWeight::of(edges[i].bound).packed();
+  }
+}
+
+bool IncrementalPotentials::add(std::size_t i) {
+  const Edge& e = edges_[i];
+  if (e.bound.is_infinite()) {
+    active_[i] = 1;
+    return true;
+  }
+  const std::uint32_t u = e.from.index(), v = e.to.index();
+  const Wide start = h_[u] + weight_[i] - h_[v];  // how much v must come down
+  if (start >= 0) {
+    active_[i] = 1;
+    return true;
+  }
+  if (u == v) {
+    cycle_.assign({static_cast<std::uint32_t>(i)});
+    return false;
+  }
+  // Points by how far their potential comes down, most first: each settled
+  // point comes down by exactly that (reduced weights are non-negative, so the
+  // amounts popped only grow); reaching u closes the cycle u -> v -> ... -> u.
+  using Item = std::pair<Wide, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  std::vector<std::pair<std::uint32_t, Wide>> log;  // old potentials, to undo
+  auto reset = [&] {
+    for (const std::uint32_t x : touched_) {
+      done_[x] = 0;
+      best_[x] = 0;
+      parent_[x] = kNone;
+    }
+    touched_.clear();
+  };
+  best_[v] = start;
+  parent_[v] = static_cast<std::uint32_t>(i);
+  touched_.push_back(v);
+  heap.push({start, v});
+  bool ok = true;
+  while (!heap.empty() && ok) {
+    const auto [g, x] = heap.top();
+    heap.pop();
+    if (done_[x] || g != best_[x]) continue;
+    done_[x] = 1;
+    log.push_back({x, h_[x]});
+    h_[x] += g;
+    for (std::uint32_t k = first_[x]; k < first_[x + 1]; ++k) {
+      const std::uint32_t j = order_[k];
+      if (!active_[j] || edges_[j].bound.is_infinite()) continue;
+      const std::uint32_t y = edges_[j].to.index();
+      if (done_[y]) continue;
+      const Wide c = h_[x] + weight_[j] - h_[y];
+      if (c >= 0 || c >= best_[y]) continue;
+      if (best_[y] == 0 && parent_[y] == kNone) touched_.push_back(y);
+      best_[y] = c;
+      parent_[y] = j;
+      if (y == u) {  // u itself would come down: the new edge closes a negative cycle
+        cycle_.clear();
+        for (std::uint32_t z = u; z != v; z = edges_[parent_[z]].from.index()) {
+          cycle_.push_back(parent_[z]);
+        }
+        cycle_.push_back(static_cast<std::uint32_t>(i));
+        ok = false;
+        break;
+      }
+      heap.push({c, y});
+    }
+  }
+  if (!ok) {
+    for (auto it = log.rbegin(); it != log.rend(); ++it) h_[it->first] = it->second;
+  } else {
+    active_[i] = 1;
+  }
+  reset();
+  return ok;
+}
+
+bool IncrementalPotentials::add_all(std::span<const std::uint32_t> which) {
+  std::vector<Edge> edges;
+  std::vector<std::uint32_t> index;
+  for (std::uint32_t i = 0; i < edges_.size(); ++i) {
+    if (active_[i]) {
+      edges.push_back(edges_[i]);
+      index.push_back(i);
+    }
+  }
+  for (const std::uint32_t i : which) {
+    edges.push_back(edges_[i]);
+    index.push_back(i);
+  }
+  const std::span<const Edge> parts[1] = {edges};
+  const Digraph g(parts, h_.size());
+  std::vector<Wide> h;
+  std::vector<std::uint32_t> cycle;
+  if (!potentials(g, h, &cycle)) {
+    cycle_.clear();
+    for (const std::uint32_t k : cycle) cycle_.push_back(index[k]);
+    return false;
+  }
+  h_ = std::move(h);
+  for (const std::uint32_t i : which) active_[i] = 1;
+  return true;
+}
+
+bool IncrementalPotentials::distance(std::uint32_t s, std::uint32_t t, Wide& out) {
+  using Item = std::pair<Wide, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  // best_ holds reduced distances here, parent_ marks the points reached.
+  best_[s] = 0;
+  parent_[s] = s;
+  touched_.push_back(s);
+  heap.push({0, s});
+  bool found = false;
+  while (!heap.empty()) {
+    const auto [d, x] = heap.top();
+    heap.pop();
+    if (done_[x] || d != best_[x]) continue;
+    done_[x] = 1;
+    if (x == t) {
+      found = true;
+      out = d - h_[s] + h_[t];
+      break;
+    }
+    for (std::uint32_t k = first_[x]; k < first_[x + 1]; ++k) {
+      const std::uint32_t j = order_[k];
+      if (!active_[j] || edges_[j].bound.is_infinite()) continue;
+      const std::uint32_t y = edges_[j].to.index();
+      const Wide c = d + weight_[j] + h_[x] - h_[y];
+      if (parent_[y] != kNone && c >= best_[y]) continue;
+      if (parent_[y] == kNone) touched_.push_back(y);
+      best_[y] = c;
+      parent_[y] = x;
+      heap.push({c, y});
+    }
+  }
+  for (const std::uint32_t x : touched_) {
+    done_[x] = 0;
+    best_[x] = 0;
+    parent_[x] = kNone;
+  }
+  touched_.clear();
+  return found;
+}
+
+}  // namespace araplus::detail
+
+namespace araplus::detail {
+
+bool AllBut::make(std::span<const std::uint32_t> out) {
+  for (const std::uint32_t i : out) {
+    p_.remove(i);
+    if (!pending_[i]) {
+      pending_[i] = 1;
+      waiting_.push_back(i);
+    }
+  }
+  std::vector<std::uint32_t> add;
+  std::vector<std::uint32_t> still;  // out now, wanted later
+  for (const std::uint32_t i : waiting_) {
+    if (dropped_[i]) {
+      pending_[i] = 0;
+    } else if (std::find(out.begin(), out.end(), i) != out.end()) {
+      still.push_back(i);
+    } else if (!p_.active(i)) {
+      add.push_back(i);
+    } else {
+      pending_[i] = 0;
+    }
+  }
+  // Many at once (the first call) in one batch pass, a few by propagation.
+  bool ok = true;
+  if (add.size() > 16) {
+    ok = p_.add_all(add);
+  } else {
+    for (const std::uint32_t i : add) {
+      if (!p_.add(i)) {
+        ok = false;
+        break;
+      }
+    }
+  }
+  waiting_ = std::move(still);
+  for (const std::uint32_t i : add) {
+    if (p_.active(i)) {
+      pending_[i] = 0;
+    } else {
+      waiting_.push_back(i);
+    }
+  }
+  return ok;
+}
+
+}  // namespace araplus::detail

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+// Internal to the library: the one label-correcting shortest-path pass under
+// every sparse consistency test (edges.h's negative cycles, johnson.h's
+// potentials). Worst case O(V E), as Bellman-Ford; near-linear where the graph
+// allows: strongly connected components are solved one at a time in
+// topological order (a chain or tree of constraints is one pass), and inside a
+// component each pass scans the points in the topological order of the arcs
+// that currently improve a label (Goldberg and Radzik's order), so a bounded
+// chain is settled in a few passes rather than one step per pass.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "araplus/edges.h"
+
+namespace araplus::detail {
+
+/// The finite edges of a difference graph as compressed adjacency rows, each
+/// arc with its weight (PathWeight, packed) and the index of its edge among the
+/// parts given (counted across the parts in order).
+struct Digraph {
+  std::size_t n = 0;
+  std::vector<std::uint32_t> first;  // n + 1 offsets into head, weight, edge
+  std::vector<std::uint32_t> head;
+  std::vector<Wide> weight;
+  std::vector<std::uint32_t> edge;
+  /// An edge from a point to itself below zero (a negative cycle of one edge),
+  /// or kNone.
+  std::uint32_t negative_loop = kNone;
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+
+  /// Points below `points`; `reversed` turns every arc around.
+  Digraph(std::span<const std::span<const Edge>> parts, std::size_t points, bool reversed = false);
+
+  /// One arc given directly, with any weight of the group (a residual arc's
+  /// negated weight, say); its index in the span is its `edge`.
+  struct Arc {
+    std::uint32_t from, to;
+    Wide weight;
+  };
+  Digraph(std::span<const Arc> arcs, std::size_t points);
+};
+
+/// Potentials `h` with `h[v] <= h[u] + w` for every arc (shortest distances
+/// from a virtual source at weight 0 to every point), or a negative cycle.
+/// Returns true and sets `h` when there is no negative cycle; else returns
+/// false and, when `cycle` is given, sets it to the edge indices (`Digraph::edge`)
+/// of one negative cycle. Labels are weights of walks of fewer than `n` arcs,
+/// so with guarded edges (edges.h) they fit the packing.
+bool potentials(const Digraph& g, std::vector<Wide>& h,
+                std::vector<std::uint32_t>* cycle = nullptr);
+
+}  // namespace araplus::detail
+
+namespace araplus::detail {
+
+/// Potentials of a changing subset of a fixed list of edges: an edge leaves in
+/// O(1) (potentials stay valid), and joins by Cotton and Maler's propagation,
+/// which visits only the points whose potential it lowers, in the order of
+/// how much, and finds the negative cycle the edge would close (then nothing
+/// changes). The deletion filter and the blame of a conflict test hundreds of
+/// neighbouring subsets this way, each at the cost of what changes.
+class IncrementalPotentials {
+ public:
+  /// Every edge inactive, every potential 0. Edges over points below `points`.
+  IncrementalPotentials(std::span<const Edge> edges, std::size_t points);
+
+  bool active(std::size_t i) const { return active_[i] != 0; }
+  void remove(std::size_t i) { active_[i] = 0; }
+  /// Activates edge `i`; returns false, changing nothing, when it would close a
+  /// negative cycle, whose edge indices are then in `cycle()`.
+  bool add(std::size_t i);
+  /// Activates the edges `which` together with one batch pass (`potentials`),
+  /// cheaper than one by one when there are many; on a negative cycle returns
+  /// false, changing nothing, the cycle in `cycle()`.
+  bool add_all(std::span<const std::uint32_t> which);
+  const std::vector<std::uint32_t>& cycle() const { return cycle_; }
+
+  /// The least weight (PathWeight, packed) of a path from `s` to `t` over the
+  /// active edges, or false when there is none: Dijkstra on reduced weights.
+  bool distance(std::uint32_t s, std::uint32_t t, Wide& out);
+
+ private:
+  std::span<const Edge> edges_;
+  std::vector<std::uint32_t> first_, order_;  // out-edges of each point, by index
+  std::vector<Wide> weight_, h_, best_;
+  std::vector<std::uint32_t> parent_, touched_, cycle_;
+  std::vector<char> active_, done_;
+};
+
+}  // namespace araplus::detail
+
+namespace araplus::detail {
+
+/// Every edge of an IncrementalPotentials but a few, one set of few after
+/// another: `make(out)` leaves exactly the edges of `out` (and the dropped ones)
+/// inactive, re-adding only what the previous call left out. The deletion
+/// filter and a conflict's blame are sequences of such neighbouring subsets.
+class AllBut {
+ public:
+  /// Over every edge of `p` (all inactive at first).
+  explicit AllBut(IncrementalPotentials& p, std::size_t edges)
+      : p_(p), pending_(edges, 1), dropped_(edges, 0) {
+    for (std::uint32_t i = 0; i < edges; ++i) waiting_.push_back(i);
+  }
+  /// Makes the active edges every edge not dropped and not in `out`; false when
+  /// those have a negative cycle (`potentials().cycle()`), some then still out.
+  bool make(std::span<const std::uint32_t> out);
+  /// Takes edge `i` out for good.
+  void drop(std::uint32_t i) {
+    dropped_[i] = 1;
+    p_.remove(i);
+  }
+  IncrementalPotentials& potentials() { return p_; }
+
+ private:
+  IncrementalPotentials& p_;
+  std::vector<char> pending_, dropped_;
+  std::vector<std::uint32_t> waiting_;  // maybe inactive and wanted
+};
+
+}  // namespace araplus::detail
