@@ -112,11 +112,9 @@ class ConflictEdges {
     }
     for (std::size_t b = 0; b < lists_.size(); ++b) {
       if (subsets_[b].make(out[b])) continue;
-      // The cycle comes backwards from its closing edge.
       cycle.clear();
-      const auto& arcs = potentials_[b].cycle();
-      for (auto k = arcs.rbegin(); k != arcs.rend(); ++k) {
-        const std::uint32_t t = lists_[b][*k].tag;
+      for (const std::uint32_t k : potentials_[b].cycle()) {
+        const std::uint32_t t = lists_[b][k].tag;
         if (t != kInternal && std::find(cycle.begin(), cycle.end(), t) == cycle.end()) {
           cycle.push_back(t);
         }

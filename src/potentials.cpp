@@ -334,7 +334,9 @@ bool potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_
   if (s.run()) return true;
   if (cycle) {
     cycle->clear();
-    for (const std::uint32_t k : s.cycle_arcs) cycle->push_back(g.edge[k]);
+    // Found backwards from its closing arc; given in the order of the walk.
+    for (auto k = s.cycle_arcs.rbegin(); k != s.cycle_arcs.rend(); ++k)
+      cycle->push_back(g.edge[*k]);
   }
   return false;
 }
@@ -420,6 +422,7 @@ bool IncrementalPotentials::add(std::size_t i) {
           cycle_.push_back(parent_[z]);
         }
         cycle_.push_back(static_cast<std::uint32_t>(i));
+        std::reverse(cycle_.begin(), cycle_.end());  // in the order of the walk
         ok = false;
         break;
       }

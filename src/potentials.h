@@ -48,8 +48,8 @@ struct Digraph {
 /// from a virtual source at weight 0 to every point), or a negative cycle.
 /// Returns true and sets `h` when there is no negative cycle; else returns
 /// false and, when `cycle` is given, sets it to the edge indices (`Digraph::edge`)
-/// of one negative cycle. Labels are weights of walks of fewer than `n` arcs,
-/// so with guarded edges (edges.h) they fit the packing.
+/// of one negative cycle, in the order of the walk. Labels are weights of walks of fewer than `n`
+/// arcs, so with guarded edges (edges.h) they fit the packing.
 bool potentials(const Digraph& g, std::vector<Wide>& h,
                 std::vector<std::uint32_t>* cycle = nullptr);
 
@@ -71,7 +71,7 @@ class IncrementalPotentials {
   bool active(std::size_t i) const { return active_[i] != 0; }
   void remove(std::size_t i) { active_[i] = 0; }
   /// Activates edge `i`; returns false, changing nothing, when it would close a
-  /// negative cycle, whose edge indices are then in `cycle()`.
+  /// negative cycle, whose edge indices are then in `cycle()`, in walk order.
   bool add(std::size_t i);
   /// Activates the edges `which` together with one batch pass (`potentials`),
   /// cheaper than one by one when there are many; on a negative cycle returns

@@ -477,6 +477,68 @@ TEST(Recover, FastSearchEqualsReferenceOnRandomScenes) {
   EXPECT_GT(several, 20);
 }
 
+// The culprit sets as a product of independent groups are exactly the
+// reference's sets: one set of each group, united, every combination once.
+TEST(Recover, IndependentGroupsMultiplyToTheReferenceSets) {
+  int products = 0, refused = 0;
+  for (std::uint32_t seed = 1; seed <= 400; ++seed) {
+    const int objects = 5 + static_cast<int>(seed % 8);
+    const int displaced = 1 + static_cast<int>(seed / 8 % 3);
+    const Problem p = read_problem(scenes::random_scene(objects, displaced, seed), "scene.ara");
+    RecoverOptions o;
+    const Culprits ref = find_culprits_reference(p, o);
+    if (ref.outcome != Culprits::Outcome::recovered || ref.culprits().size() > 3) continue;
+    SCOPED_TRACE(std::string("seed ").append(std::to_string(seed)));
+    const Culprits listed = find_culprits(p, o);
+    ASSERT_FALSE(listed.groups.empty());
+    EXPECT_EQ(listed.candidate_count(), std::to_string(ref.candidates.size()));
+    o.max_candidates = 2;
+    if (ref.candidates.size() <= 2) continue;
+    const bool too_many =
+        std::any_of(listed.groups.begin(), listed.groups.end(),
+                    [](const CulpritGroup& g) { return g.candidates.size() > 2; });
+    Culprits c;
+    try {
+      c = find_culprits(p, o);
+    } catch (const SearchLimitError&) {  // a group with more sets than the limit
+      ++refused;
+      EXPECT_TRUE(too_many);
+      continue;
+    }
+    EXPECT_FALSE(too_many);
+    ++products;
+    EXPECT_TRUE(c.candidates.empty());
+    ASSERT_GT(c.groups.size(), 1u);
+    std::vector<Strings> product{{}};
+    for (const CulpritGroup& g : c.groups) {
+      std::vector<Strings> next;
+      for (const Strings& so_far : product) {
+        for (const Candidate& k : g.candidates) {
+          Strings u = so_far;
+          for (const std::string& n : names(p, k.remove)) u.push_back(n);
+          std::sort(u.begin(), u.end());
+          next.push_back(u);
+        }
+      }
+      product = std::move(next);
+    }
+    std::sort(product.begin(), product.end());
+    std::vector<Strings> expected;
+    for (const Candidate& k : ref.candidates) expected.push_back(names(p, k.remove));
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(product, expected);
+    EXPECT_EQ(c.candidate_count(), std::to_string(ref.candidates.size()));
+    Strings chosen;
+    for (const CulpritGroup& g : c.groups) {
+      for (const std::string& n : names(p, g.candidates[g.chosen].remove)) chosen.push_back(n);
+    }
+    std::sort(chosen.begin(), chosen.end());
+    EXPECT_EQ(names(p, c.culprits()), chosen);
+  }
+  EXPECT_GT(products, 5);
+  EXPECT_GT(refused, 5);
+}
+
 TEST(Recover, RepairedNetworkIsTheProblemWithoutTheCulpritsAts) {
   // `repaired` is built from the search's base plus the kept `At`s; its closure
   // and its centred solution must be those of the problem without the culprits'

@@ -1,0 +1,204 @@
+// SPDX-License-Identifier: MIT
+// Tests of the label-correcting pass and the incremental potentials (the
+// library's internal src/potentials.h) against Floyd-Warshall on PathWeight,
+// on seeded random graphs with strict zero cycles, parallel edges, self-loops
+// and negative cycles; and the worst shapes the pass is ordered for.
+#include "../src/potentials.h"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace araplus::detail {
+namespace {
+
+using Dist = std::vector<std::vector<std::optional<PathWeight>>>;
+
+// All pairs by Floyd-Warshall; nothing when a negative cycle exists.
+std::optional<Dist> closure(const std::vector<Edge>& edges, std::size_t n) {
+  Dist d(n, std::vector<std::optional<PathWeight>>(n));
+  for (std::size_t i = 0; i < n; ++i) d[i][i] = PathWeight();
+  for (const Edge& e : edges) {
+    if (e.bound.is_infinite()) continue;
+    auto& x = d[e.from.index()][e.to.index()];
+    const PathWeight w = PathWeight::of(e.bound);
+    if (!x || w < *x) x = w;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        if (!d[i][k] || !d[k][j]) continue;
+        const PathWeight via = *d[i][k] + *d[k][j];
+        if (!d[i][j] || via < *d[i][j]) d[i][j] = via;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (*d[i][i] < PathWeight()) return std::nullopt;
+  }
+  return d;
+}
+
+std::vector<Edge> random_edges(std::mt19937& rng, std::size_t n, std::size_t m) {
+  std::uniform_int_distribution<std::uint32_t> point(0, static_cast<std::uint32_t>(n - 1));
+  std::uniform_int_distribution<int> value(-3, 8), kind(0, 9);
+  std::vector<Edge> edges;
+  for (std::size_t k = 0; k < m; ++k) {
+    const int v = value(rng), t = kind(rng);
+    const Bound b = t == 0 ? Bound::infinity() : t < 5 ? Bound::lt(Fixed(v)) : Bound::le(Fixed(v));
+    edges.push_back(
+        Edge{PointId::at(point(rng)), PointId::at(point(rng)), b, static_cast<std::uint32_t>(k)});
+  }
+  return edges;
+}
+
+// The edges of `cycle` (indices) form a closed walk of negative weight.
+void expect_negative_cycle(const std::vector<Edge>& edges,
+                           const std::vector<std::uint32_t>& cycle) {
+  ASSERT_FALSE(cycle.empty());
+  PathWeight w;
+  for (std::size_t k = 0; k < cycle.size(); ++k) {
+    const Edge& e = edges[cycle[k]];
+    const Edge& next = edges[cycle[(k + 1) % cycle.size()]];
+    EXPECT_EQ(e.to, next.from) << "not a closed walk";
+    w = w + PathWeight::of(e.bound);
+  }
+  EXPECT_TRUE(w < PathWeight());
+}
+
+TEST(Potentials, AgreeWithFloydWarshallOnRandomGraphs) {
+  std::mt19937 rng(7);
+  int consistent = 0, inconsistent = 0;
+  for (int round = 0; round < 3000; ++round) {
+    const std::size_t n = 1 + rng() % 12, m = rng() % (3 * n + 1);
+    const std::vector<Edge> edges = random_edges(rng, n, m);
+    const std::span<const Edge> parts[1] = {edges};
+    const Digraph g(parts, n);
+    std::vector<Wide> h;
+    std::vector<std::uint32_t> cycle;
+    const bool ok = potentials(g, h, &cycle);
+    const auto d = closure(edges, n);
+    ASSERT_EQ(ok, d.has_value()) << "round " << round;
+    if (!ok) {
+      ++inconsistent;
+      expect_negative_cycle(edges, cycle);
+      continue;
+    }
+    ++consistent;
+    for (const Edge& e : edges) {
+      if (e.bound.is_finite()) {
+        EXPECT_LE(h[e.to.index()], h[e.from.index()] + PathWeight::of(e.bound).packed());
+      }
+    }
+  }
+  EXPECT_GT(consistent, 500);
+  EXPECT_GT(inconsistent, 500);
+}
+
+TEST(Potentials, ChainsAndBoundedChainsSettle) {
+  // A chain of strict edges backwards (one pass in topological order) and one
+  // with bounds both ways (one component): the exact potentials.
+  const std::size_t n = 20000;
+  std::vector<Edge> edges;
+  for (std::uint32_t i = 0; i + 1 < n; ++i) {
+    edges.push_back(Edge{PointId::at(i + 1), PointId::at(i), Bound::lt(Fixed()), i});
+    edges.push_back(Edge{PointId::at(i), PointId::at(i + 1), Bound::le(Fixed(2)), i});
+  }
+  const std::span<const Edge> parts[1] = {edges};
+  std::vector<Wide> h;
+  ASSERT_TRUE(potentials(Digraph(parts, n), h));
+  EXPECT_EQ(h[0], PathWeight::of(Bound::lt(Fixed())).packed() * static_cast<Wide>(n - 1));
+  edges.push_back(Edge{PointId::at(0), PointId::at(n - 1), Bound::lt(Fixed()), 0});
+  const std::span<const Edge> closed[1] = {edges};
+  std::vector<std::uint32_t> cycle;
+  ASSERT_FALSE(potentials(Digraph(closed, n), h, &cycle));
+  expect_negative_cycle(edges, cycle);
+}
+
+TEST(IncrementalPotentials, AgreeWithARebuildOnRandomSequences) {
+  std::mt19937 rng(11);
+  for (int round = 0; round < 400; ++round) {
+    const std::size_t n = 2 + rng() % 10, m = 1 + rng() % (3 * n);
+    const std::vector<Edge> edges = random_edges(rng, n, m);
+    IncrementalPotentials p(edges, n);
+    std::vector<char> active(m, 0);
+    for (int step = 0; step < 60; ++step) {
+      const std::uint32_t i = static_cast<std::uint32_t>(rng() % m);
+      if (active[i] && rng() % 2 == 0) {
+        p.remove(i);
+        active[i] = 0;
+        continue;
+      }
+      if (active[i]) continue;
+      std::vector<Edge> with;
+      for (std::uint32_t k = 0; k < m; ++k) {
+        if (active[k] || k == i) with.push_back(edges[k]);
+      }
+      const bool expected = closure(with, n).has_value();
+      ASSERT_EQ(p.add(i), expected) << "round " << round << " step " << step;
+      if (!expected) {
+        expect_negative_cycle(edges, p.cycle());
+        for (std::uint32_t k : p.cycle()) EXPECT_TRUE(active[k] || k == i);
+        continue;
+      }
+      active[i] = 1;
+      // Every distance over the active edges, by Dijkstra on the potentials.
+      std::vector<Edge> now;
+      for (std::uint32_t k = 0; k < m; ++k) {
+        if (active[k]) now.push_back(edges[k]);
+      }
+      const auto d = closure(now, n);
+      ASSERT_TRUE(d);
+      for (std::uint32_t s = 0; s < n; ++s) {
+        for (std::uint32_t t = 0; t < n; ++t) {
+          Wide got = 0;
+          const bool reached = p.distance(s, t, got);
+          ASSERT_EQ(reached, (*d)[s][t].has_value());
+          if (reached) {
+            EXPECT_TRUE(got == (*d)[s][t]->packed());
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(AllBut, LeavesExactlyTheEdgesAsked) {
+  std::mt19937 rng(5);
+  for (int round = 0; round < 300; ++round) {
+    const std::size_t n = 2 + rng() % 8, m = 1 + rng() % (2 * n);
+    const std::vector<Edge> edges = random_edges(rng, n, m);
+    IncrementalPotentials p(edges, n);
+    AllBut all_but(p, m);
+    std::vector<char> dropped(m, 0);
+    for (int step = 0; step < 20; ++step) {
+      if (rng() % 5 == 0) {
+        const std::uint32_t k = static_cast<std::uint32_t>(rng() % m);
+        all_but.drop(k);
+        dropped[k] = 1;
+      }
+      std::vector<std::uint32_t> out;
+      for (std::uint32_t k = 0; k < m; ++k) {
+        if (rng() % 4 == 0) out.push_back(k);
+      }
+      std::vector<Edge> wanted;
+      for (std::uint32_t k = 0; k < m; ++k) {
+        if (!dropped[k] && std::find(out.begin(), out.end(), k) == out.end()) {
+          wanted.push_back(edges[k]);
+        }
+      }
+      const bool expected = closure(wanted, n).has_value();
+      ASSERT_EQ(all_but.make(out), expected) << "round " << round << " step " << step;
+      if (!expected) continue;
+      for (std::uint32_t k = 0; k < m; ++k) {
+        const bool in = !dropped[k] && std::find(out.begin(), out.end(), k) == out.end();
+        EXPECT_EQ(p.active(k), in) << k;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace araplus::detail
