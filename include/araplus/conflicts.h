@@ -64,7 +64,9 @@ struct ConflictOptions {
 /// edges, each user bound with capacity 1 and the intervals' positive lengths
 /// unbounded; it is solved by cancelling negative cycles (docs/ara-format.md).
 ///
-/// Cost: one Bellman-Ford and one deletion filter per conflict, O(N E) each.
+/// Cost: per conflict one label-correcting pass over the rest of the scene and
+/// the deletion filter; the amount and the blame work on the conflict's edges
+/// only (docs/design.md).
 /// Throws InvalidConstraint for a malformed constraint, RangeError past the
 /// exact range.
 std::vector<ConflictAmount> find_conflicts(const Problem& problem,

@@ -169,7 +169,8 @@ class PathWeight {
 
 /// The tags of a negative cycle among `edges` (any points below `points`), or
 /// nothing when they are consistent; internal tags left out, sorted, each once.
-/// Bellman-Ford on the edges themselves with PathWeight order. O(points * edges).
+/// The label-correcting pass of src/potentials.h on the edges themselves, with
+/// PathWeight order: O(points * edges) at worst, one pass on a chain or tree.
 std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size_t points);
 
 /// Shrinks `conflict`, the tags of an inconsistent set of edges, to an
@@ -178,7 +179,8 @@ std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size
 /// tagged kInternal always stays, and a trial set is inconsistent when a
 /// negative cycle closes on any axis (a constraint's other axes can make a
 /// subset inconsistent too). Sets `axis` to the axis of the final cycle.
-/// Deletion filter: O(|conflict|) runs of `negative_cycle` per axis.
+/// Deletion filter on the conflict's own edges and points, in the order of its
+/// cycle, each trial an incremental update of the trial before (src/potentials.h).
 std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
                                        std::span<const std::vector<Edge>> axes, std::size_t points,
                                        int& axis);

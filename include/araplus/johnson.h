@@ -15,7 +15,7 @@
 namespace araplus {
 
 /// The all-pairs closure of `edges` and `more` (points below `n`) by Johnson's
-/// method: potentials from one Bellman-Ford (SPFA) with negative-cycle detection,
+/// method: potentials from one label-correcting pass with negative-cycle detection,
 /// then one Dijkstra per source on the reduced weights, written to the `n x n`
 /// matrix at `out` (row `i` at `out + i * stride`) as raw bounds, with the
 /// diagonal `Bound::zero()`. Only entries with `i, j < n` are written.
@@ -36,7 +36,8 @@ bool close_sparse(std::span<const Edge> edges, std::span<const Edge> more, std::
                   std::int64_t* out, std::size_t stride, ClosureOptions opt = {});
 
 /// True when `edges` (points below `n`) have no negative cycle: the potentials of
-/// `close_sparse` alone (SPFA), O(V E) at worst, memory O(n + E).
+/// `close_sparse` alone (src/potentials.h): O(V E) at worst, one pass on a
+/// chain or tree of constraints; memory O(n + E).
 bool edges_consistent(std::span<const Edge> edges, std::size_t n);
 
 /// The rule `Stn::add_batch` uses to choose between the dense kernel and
@@ -58,7 +59,7 @@ struct OriginBounds {
   Range range(std::size_t p) const { return Range::from_bounds(down[p], up[p]); }
 };
 
-/// The bounds against the origin of the points below `n`: SPFA potentials with
+/// The bounds against the origin of the points below `n`: potentials with
 /// negative-cycle detection over the whole graph (so `consistent` is the
 /// consistency of every edge, reachable from the origin or not), then one
 /// Dijkstra forward and one on the reversed graph. Identical to

@@ -36,9 +36,9 @@ class SparseScene {
   /// Throws what `p.network(grid).add_all(p.constraints)` would throw, with the
   /// same message: InvalidConstraint for a malformed constraint, RangeError when
   /// an axis's bounds sum past the exact range (naming the constraint as
-  /// Network does). Cost: one SPFA and two Dijkstras
-  /// per axis when consistent; a conflict costs what the Network's does (Bellman-
-  /// Ford over the edges, O(N E) per trial of the deletion filter).
+  /// Network does). Cost: one label-correcting pass and two Dijkstras per axis
+  /// when consistent; a conflict costs what the Network's does (one more pass
+  /// for the cycle, then the deletion filter on the cycle's constraints only).
   explicit SparseScene(const Problem& p, Fixed grid = Fixed());
 
   explicit operator bool() const { return static_cast<bool>(result_); }
