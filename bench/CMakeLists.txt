@@ -31,3 +31,9 @@ add_executable(solve-bench solve-bench.cpp)
 target_link_libraries(solve-bench PRIVATE araplus::araplus benchmark::benchmark)
 target_compile_options(solve-bench PRIVATE -Wall -Wextra -Wpedantic)
 add_dependencies(bench solve-bench)
+
+# The hostile shapes of issue 14: ordered label correcting against FIFO.
+add_executable(hostile-bench hostile-bench.cpp)
+target_link_libraries(hostile-bench PRIVATE araplus::araplus benchmark::benchmark)
+target_compile_options(hostile-bench PRIVATE -Wall -Wextra -Wpedantic)
+add_dependencies(bench hostile-bench)
