@@ -21,6 +21,7 @@ PyObject* new_type(py::module_& m, const char* name, PyObject* base, const char*
 PyObject* error_type = nullptr;
 PyObject* range_type = nullptr;
 PyObject* invalid_type = nullptr;
+PyObject* limit_type = nullptr;
 PyObject* parse_type = nullptr;
 
 }  // namespace
@@ -51,6 +52,8 @@ void bind_error(py::module_& m) {
   invalid_type = new_type(m, "InvalidConstraint", error_type,
                           "A malformed constraint or an object of another network; nothing "
                           "changed.");
+  limit_type = new_type(m, "SearchLimitError", error_type,
+                        "A search stopped at a limit its caller set (max_candidates, timeout).");
   parse_type = new_type(m, "ParseError", error_type,
                         "A text that could not be read: `diagnostics` holds every problem "
                         "found, in order.");
@@ -68,6 +71,8 @@ void bind_error(py::module_& m) {
       PyErr_SetString(range_type, e.what());
     } catch (const InvalidConstraint& e) {
       PyErr_SetString(invalid_type, e.what());
+    } catch (const SearchLimitError& e) {
+      PyErr_SetString(limit_type, e.what());
     } catch (const Error& e) {
       PyErr_SetString(error_type, e.what());
     } catch (const py::cast_error& e) {

@@ -4,6 +4,8 @@
 // problem or on a network and the constraints it refused.
 #include "araplus/recover.h"
 
+#include <chrono>
+
 #include "common.h"
 #include "objects.h"
 #include "solution.h"
@@ -12,11 +14,15 @@ namespace araplus::python {
 
 namespace {
 
-RecoverOptions options(py::handle rigidity, py::handle grid) {
+RecoverOptions options(py::handle rigidity, py::handle grid, std::size_t max_candidates,
+                       double timeout) {
   RecoverOptions o;
   o.rigidity = to_rigidity(rigidity);
   o.grid = to_fixed(grid);
   if (o.grid < Fixed()) throw InvalidConstraint("the grid is at least 0");
+  if (!(timeout >= 0)) throw InvalidConstraint("the timeout is at least 0 seconds");
+  o.max_candidates = max_candidates;
+  o.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(timeout * 1000));
   return o;
 }
 
@@ -53,6 +59,17 @@ void bind_recover(py::module_& m) {
                std::to_string(c.rigidity) + ")";
       });
 
+  py::class_<CulpritGroup>(m, "CulpritGroup",
+                           "Candidates whose culprit sets are chosen independently of the "
+                           "other groups'.")
+      .def_readonly("objects", &CulpritGroup::objects)
+      .def_readonly("candidates", &CulpritGroup::candidates)
+      .def_readonly("chosen", &CulpritGroup::chosen)
+      .def("__repr__", [](const CulpritGroup& g) {
+        return "CulpritGroup(" + std::to_string(g.objects.size()) + " objects, " +
+               std::to_string(g.candidates.size()) + " candidates)";
+      });
+
   py::class_<Culprits>(m, "Culprits", "What a culprit search found.")
       .def_property_readonly("outcome",
                              [](const Culprits& c) { return std::string(to_string(c.outcome)); })
@@ -61,6 +78,10 @@ void bind_recover(py::module_& m) {
       .def_readonly("conflict_axis", &Culprits::conflict_axis)
       .def_readonly("candidates", &Culprits::candidates)
       .def_readonly("chosen", &Culprits::chosen)
+      .def_readonly("groups", &Culprits::groups)
+      .def_property_readonly(
+          "candidate_count",
+          [](const Culprits& c) { return py::int_(py::str(c.candidate_count())); })
       .def_property_readonly("culprits",
                              [](const Culprits& c) {
                                return std::vector<ObjectId>(c.culprits().begin(),
@@ -116,26 +137,30 @@ void bind_recover(py::module_& m) {
 
   m.def(
       "find_culprits",
-      [](const Problem& p, py::handle rigidity, py::handle grid) {
-        const RecoverOptions o = options(rigidity, grid);
+      [](const Problem& p, py::handle rigidity, py::handle grid, std::size_t max_candidates,
+         double timeout) {
+        const RecoverOptions o = options(rigidity, grid, max_candidates, timeout);
         py::gil_scoped_release unlocked;
         return find_culprits(p, o);
       },
-      py::arg("problem"), py::arg("rigidity") = "pairwise", py::arg("grid") = 0);
+      py::arg("problem"), py::arg("rigidity") = "pairwise", py::arg("grid") = 0,
+      py::arg("max_candidates") = 1000, py::arg("timeout") = 0.0);
   m.def(
       "find_culprits",
-      [](const Network& net, py::iterable more, py::handle rigidity, py::handle grid) {
-        const RecoverOptions o = options(rigidity, grid);
+      [](const Network& net, py::iterable more, py::handle rigidity, py::handle grid,
+         std::size_t max_candidates, double timeout) {
+        const RecoverOptions o = options(rigidity, grid, max_candidates, timeout);
         const std::vector<Constraint> cs = to_constraints(more);
         py::gil_scoped_release unlocked;
         return find_culprits(net, cs, o);
       },
       py::arg("network"), py::arg("more") = py::list(), py::arg("rigidity") = "pairwise",
-      py::arg("grid") = 0);
+      py::arg("grid") = 0, py::arg("max_candidates") = 1000, py::arg("timeout") = 0.0);
   m.def(
       "recommend_recovery",
-      [](const Problem& p, py::handle rigidity, py::handle grid) {
-        const RecoverOptions o = options(rigidity, grid);
+      [](const Problem& p, py::handle rigidity, py::handle grid, std::size_t max_candidates,
+         double timeout) {
+        const RecoverOptions o = options(rigidity, grid, max_candidates, timeout);
         Recovery r;
         {
           py::gil_scoped_release unlocked;
@@ -144,11 +169,13 @@ void bind_recover(py::module_& m) {
         return named(std::move(r), p);
       },
       py::arg("problem"), py::arg("rigidity") = "pairwise", py::arg("grid") = 0,
+      py::arg("max_candidates") = 1000, py::arg("timeout") = 0.0,
       "Which observed objects to move, and where (Section VI).");
   m.def(
       "recommend_recovery",
-      [](const Network& net, py::iterable more, py::handle rigidity, py::handle grid) {
-        const RecoverOptions o = options(rigidity, grid);
+      [](const Network& net, py::iterable more, py::handle rigidity, py::handle grid,
+         std::size_t max_candidates, double timeout) {
+        const RecoverOptions o = options(rigidity, grid, max_candidates, timeout);
         const std::vector<Constraint> cs = to_constraints(more);
         Recovery r;
         {
@@ -158,7 +185,7 @@ void bind_recover(py::module_& m) {
         return named(std::move(r), net);
       },
       py::arg("network"), py::arg("more") = py::list(), py::arg("rigidity") = "pairwise",
-      py::arg("grid") = 0,
+      py::arg("grid") = 0, py::arg("max_candidates") = 1000, py::arg("timeout") = 0.0,
       "The same for a network and the constraints it refused (e.g. AddResult's).");
 }
 

@@ -26,6 +26,7 @@ Source = Union["Problem", "Network"]
 # --- error.h -----------------------------------------------------------------
 class Error(Exception): ...
 class RangeError(Error): ...
+class SearchLimitError(Error): ...
 class InvalidConstraint(Error): ...
 class ParseError(Error):
     diagnostics: list[Diagnostic]
@@ -368,6 +369,11 @@ class Candidate:
     remove: list[ObjectId]
     rigidity: float
 
+class CulpritGroup:
+    objects: list[ObjectId]
+    candidates: list[Candidate]
+    chosen: int
+
 class Culprits:
     @property
     def outcome(self) -> str: ...
@@ -376,6 +382,9 @@ class Culprits:
     conflict_axis: int
     candidates: list[Candidate]
     chosen: int
+    groups: list[CulpritGroup]
+    @property
+    def candidate_count(self) -> int: ...
     @property
     def culprits(self) -> list[ObjectId]: ...
 
@@ -396,9 +405,10 @@ class Recovery:
     def moves(self) -> list[dict[str, Any]]: ...
 
 def find_culprits(what: Source, more: Iterable[ConstraintLike] = ..., rigidity: Rigidity | str = ...,
-                  grid: Number = ...) -> Culprits: ...
+                  grid: Number = ..., max_candidates: int = ..., timeout: float = ...) -> Culprits: ...
 def recommend_recovery(what: Source, more: Iterable[ConstraintLike] = ...,
-                       rigidity: Rigidity | str = ..., grid: Number = ...) -> Recovery: ...
+                       rigidity: Rigidity | str = ..., grid: Number = ..., max_candidates: int = ...,
+                       timeout: float = ...) -> Recovery: ...
 
 # --- render.h ----------------------------------------------------------------
 def render_drawing(problem: Problem, network: Network | None = None, title: str = "",

@@ -218,3 +218,23 @@ def test_random_bad_values_raise_and_never_crash():
             raised += 1
             assert len(net.constraints()) == before
     assert raised > 1000
+
+
+def test_independent_culprit_groups_and_search_limits():
+    # Three pairs each too close for its rule: 2^3 culprit sets, three groups.
+    lines = ["dimensions 1"]
+    for i in range(3):
+        lines += [f"P{i} <b[5,inf)> Q{i}", f"P{i} At[{100 * i},{100 * i}][{100 * i + 1},{100 * i + 1}]",
+                  f"Q{i} At[{100 * i + 2},{100 * i + 2}][{100 * i + 3},{100 * i + 3}]"]
+    p = araplus.read("\n".join(lines) + "\n", "pairs.ara")
+    c = araplus.find_culprits(p)
+    assert (c.candidate_count, len(c.candidates), len(c.groups)) == (8, 8, 3)
+    assert [[p.names[o.index] for o in g.objects] for g in c.groups] == [["P0", "Q0"], ["P1", "Q1"], ["P2", "Q2"]]
+    product = araplus.find_culprits(p, max_candidates=4)
+    assert (product.candidate_count, product.candidates) == (8, [])
+    assert len(product.culprits) == 3
+    with pytest.raises(araplus.SearchLimitError, match="more than 1 culprit sets"):
+        araplus.find_culprits(p, max_candidates=1)
+    assert issubclass(araplus.SearchLimitError, araplus.Error)
+    with pytest.raises(araplus.InvalidConstraint):
+        araplus.find_culprits(p, timeout=-1)
