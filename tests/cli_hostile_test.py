@@ -138,6 +138,18 @@ class Recovery(Scene):
         self.assertEqual((r.status, r.err), (2, "ara: invalid --max-candidates x: expected a whole number\n"))
 
 
+    def test_a_placement_framed_beyond_1e9_is_checked(self):
+        # The centred solution frames A's unbounded start below -1e9; checking the
+        # placement must not re-read it as an `At` (whose bounds stop at 1e9).
+        path = self.write(["dimensions 1", "objects A, B", "A At(-inf,inf)(-inf,-999999990]", "B At[5,5][3,3]"])
+        for extra in ([], ["--json"]):
+            r = run(["recover", path, *extra])
+            self.assertEqual((r.status, r.err), (0, ""), r)
+        j = json.loads(r.out)
+        self.assertEqual((j["culprits"], j["placed_consistent"]), (["B"], True))
+        self.assertLess(j["loose"]["A"]["x-"], -1e9)
+
+
 class Dense(Scene):
     def test_10000_objects_are_refused_up_front_by_the_dense_commands(self):
         n = 10000

@@ -87,16 +87,6 @@ std::string shift_text(const Box& shift, int dims) {
   return s;
 }
 
-// An `At` that puts `o` exactly at `b`.
-Constraint at(ObjectId o, const Box& b, int dims) {
-  AtConstraint c{o, {}, {}};
-  for (int a = 0; a < dims; ++a) {
-    c.start[a] = exactly(b.start[a]);
-    c.end[a] = exactly(b.end[a]);
-  }
-  return Constraint{c, std::nullopt};
-}
-
 Conflict conflict_of(const Culprits& c) { return {c.conflict, c.conflict_axis}; }
 
 std::string conflict_story(const Problem& p, const Culprits& c) {
@@ -134,17 +124,41 @@ struct Placed {
   bool consistent = true;
 };
 
+// Pinned as difference edges on each axis rather than as `At` constraints: a
+// centred box may frame an unbounded end beyond the format's 1e9, which an `At`
+// would refuse, while the exact range of the network holds it.
 Placed place(const Problem& p, const Recovery& r) {
   Placed out;
-  Network placed = r.repaired;
-  for (const Move& m : r.moves) {
-    out.consistent = out.consistent && placed.add(at(m.object, m.to, p.dimensions));
-  }
+  std::vector<Stn> axes;
+  for (int a = 0; a < p.dimensions; ++a) axes.push_back(r.repaired.axis(a));
+  auto pin = [&](ObjectId o, const Box& b) {
+    for (int a = 0; a < p.dimensions; ++a) {
+      const PointId origin = axes[a].origin();
+      std::vector<Edge> edges;
+      for (Side side : {Side::start, Side::end}) {
+        const PointId x = endpoint(o, side);
+        const Fixed v = side == Side::start ? b.start[a] : b.end[a];
+        edges.push_back(Edge{origin, x, Bound::le(v), kInternal});
+        edges.push_back(Edge{x, origin, Bound::le(-v), kInternal});
+      }
+      if (!axes[a].add(edges)) return false;
+    }
+    return true;
+  };
+  auto exact = [&](ObjectId o) {
+    for (int a = 0; a < p.dimensions; ++a) {
+      for (Side side : {Side::start, Side::end}) {
+        if (!only_value(axes[a].range(endpoint(o, side)))) return false;
+      }
+    }
+    return true;
+  };
+  for (const Move& m : r.moves) out.consistent = out.consistent && pin(m.object, m.to);
   for (std::size_t i = 0; i < p.names.size() && out.consistent; ++i) {
-    if (!placed.is_exact(p.id(i))) out.loose.push_back(p.id(i));
+    if (!exact(p.id(i))) out.loose.push_back(p.id(i));
   }
   for (ObjectId l : out.loose) {
-    out.consistent = out.consistent && placed.add(at(l, r.solution.boxes[l.index()], p.dimensions));
+    out.consistent = out.consistent && pin(l, r.solution.boxes[l.index()]);
   }
   return out;
 }
