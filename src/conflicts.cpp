@@ -397,6 +397,14 @@ std::vector<ConflictAmount> find_conflicts(const Problem& problem, const Conflic
   const SparseScene scene(problem, options.grid);  // checks every constraint
   const AddResult& first = scene.result();
   if (first) return {};
+  std::vector<std::size_t> tags;
+  for (ConstraintId id : first.conflict()) tags.push_back(id.value());
+  return find_conflicts(problem, tags, first.conflict_axis(), options);
+}
+
+std::vector<ConflictAmount> find_conflicts(const Problem& problem,
+                                           std::span<const std::size_t> first, int first_axis,
+                                           const ConflictOptions& options) {
   const int dims = problem.dimensions;
   const std::size_t points = point_count(problem.names.size());
   Edges all;
@@ -412,8 +420,8 @@ std::vector<ConflictAmount> find_conflicts(const Problem& problem, const Conflic
   std::vector<ConflictAmount> out;
   std::vector<char> keep(problem.constraints.size(), 1);
   std::vector<std::uint32_t> tags;
-  for (ConstraintId id : first.conflict()) tags.push_back(id.value());
-  int axis = first.conflict_axis();
+  for (std::size_t i : first) tags.push_back(static_cast<std::uint32_t>(i));
+  int axis = first_axis;
   while (true) {
     for (std::uint32_t t : tags) keep[t] = 0;
     out.push_back(measure(problem, all, std::move(tags), axis));

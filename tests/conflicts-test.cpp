@@ -184,6 +184,24 @@ TEST(Conflicts, PlantedIndependentErrorsAreAllFoundIrreducibleAndMeasuredExactly
     SCOPED_TRACE(s);
     const auto found = find_conflicts(p);
     ASSERT_EQ(found.size(), static_cast<std::size_t>(planted));
+    {  // The same from the first conflict of the caller's own check.
+      Network net = p.network();
+      const AddResult r = net.add_all(p.constraints);
+      ASSERT_FALSE(r);
+      std::vector<std::size_t> first;
+      for (std::size_t i = 0; i < r.ids().size(); ++i) {
+        if (std::binary_search(r.conflict().begin(), r.conflict().end(), r.ids()[i])) {
+          first.push_back(i);
+        }
+      }
+      const auto again = find_conflicts(p, first, r.conflict_axis());
+      ASSERT_EQ(again.size(), found.size());
+      for (std::size_t i = 0; i < found.size(); ++i) {
+        EXPECT_EQ(again[i].constraints, found[i].constraints);
+        EXPECT_EQ(again[i].amount, found[i].amount);
+        EXPECT_EQ(again[i].words, found[i].words);
+      }
+    }
     ++by_count[planted];
     std::vector<char> used(p.constraints.size(), 0);
     for (const ConflictAmount& c : found) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,14 @@ struct ConflictOptions {
 /// Throws InvalidConstraint for a malformed constraint, RangeError past the
 /// exact range.
 std::vector<ConflictAmount> find_conflicts(const Problem& problem,
+                                           const ConflictOptions& options = {});
+
+/// The same, from the first conflict already found by the caller's own check
+/// of `problem` (`first`, indices into its constraints, on axis `first_axis`,
+/// as `Network::add_all` or `SparseScene` reported it), so that the check is
+/// not done twice. Precondition: the constraints were checked (that check).
+std::vector<ConflictAmount> find_conflicts(const Problem& problem,
+                                           std::span<const std::size_t> first, int first_axis,
                                            const ConflictOptions& options = {});
 
 }  // namespace araplus

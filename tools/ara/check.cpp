@@ -39,7 +39,8 @@ Json blamed_json(const Problem& p, const ConflictBound& b) {
 // answer (the first conflict), then every disjoint conflict with its amount.
 std::string inconsistent_check(const Input& in, const Problem& p, const Conflict& first) {
   const std::size_t limit = conflict_limit(in.conflicts);
-  const std::vector<ConflictAmount> all = find_conflicts(p, ConflictOptions{limit, Fixed()});
+  const std::vector<ConflictAmount> all =
+      find_conflicts(p, first.constraints, first.axis, ConflictOptions{limit, Fixed()});
   if (in.json) {
     Json j = {{"consistent", false}, {"dimensions", p.dimensions}};
     add_conflict(j, p, first);
