@@ -40,6 +40,7 @@ add_library(araplus
   src/rigidity.cpp
   src/recover.cpp
   src/conflicts.cpp
+  src/search.cpp
 )
 add_library(araplus::araplus ALIAS araplus)
 target_include_directories(araplus PUBLIC

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <utility>
@@ -196,6 +197,10 @@ std::string shown(const Token& t) {
 
 constexpr const char* kAtomList = "b, bi, m, mi, o, oi, s, si, d, di, f, fi, eq";
 
+// The disjuncts one constraint may have, so that a line cannot multiply out
+// into unbounded memory (the contract's Limits).
+constexpr std::size_t kMaxDisjuncts = 4096;
+
 // The parser of one line.
 class LineParser {
  public:
@@ -301,35 +306,13 @@ class LineParser {
     fail(t, std::string("expected a relation (one of ") + kAtomList + "), found " + shown(t));
   }
 
-  // `*`, `{b,m,o}`, or an atom with optional bounds.
-  AxisRelation axis_relation() {
-    if (at_punct('*')) {
-      next();
-      if (at_punct('[') || at_punct('(')) {
-        fail(peek(),
-             "bounds on the universal relation * are not allowed; bounds go on a single atomic "
-             "relation");
-      }
-      return AxisRelation::of(Relation::all());
-    }
-    if (at_punct('{')) {
-      const Token open = next();
-      Relation r;
-      do {
-        r = r | Relation(atom_name(next()));
-      } while (at_punct(',') && (next(), true));
-      expect('}', "to close the set of relations");
-      if (at_punct('[') || at_punct('(')) {
-        if (r.is_atomic()) {
-          fail(peek(), "bounds on the set {" + r.to_string() + "} are not allowed; write " +
-                           r.to_string() + "[...] without braces");
-        }
-        fail(peek(), "bounds on the disjunction " + r.to_string() +
-                         " are not allowed; bounds go on a single atomic relation");
-      }
-      check_convex(r, open);
-      return AxisRelation::of(r);
-    }
+  // The convex relations on one axis whose disjunction the text says: one for
+  // `*`, an atom or a convex set (the paper's kind), more for a set that is not
+  // convex (its convex cover) or holds bounded atoms (each its own).
+  using Alternatives = std::vector<AxisRelation>;
+
+  // An atom with optional bounds: `b`, `b[10,15]`, `d[5,inf)[5,20]`.
+  AxisRelation atom_relation() {
     const Token name = next();
     const Atom a = atom_name(name);
     const Token first_bound = peek();
@@ -349,32 +332,96 @@ class LineParser {
     return ar;
   }
 
-  void check_convex(Relation r, const Token& at) {
-    if (!r.is_convex()) {
-      fail(at, "relation " + r.to_string() + " is not convex; its convex closure is " +
-                   r.convex_closure().to_string());
+  // `*`, `{b,m,o}`, `{b[2,inf), bi[2,inf)}`, or an atom with optional bounds.
+  Alternatives axis_relation() {
+    if (at_punct('*')) {
+      next();
+      if (at_punct('[') || at_punct('(')) {
+        fail(peek(),
+             "bounds on the universal relation * are not allowed; bounds go on a single atomic "
+             "relation");
+      }
+      return {AxisRelation::of(Relation::all())};
     }
+    if (!at_punct('{')) return {atom_relation()};
+    const Token open = next();
+    Relation plain, all;
+    Alternatives bounded;
+    do {
+      const AxisRelation ar = atom_relation();
+      all = all | ar.relation;
+      if (!ar.bounded) {
+        plain = plain | ar.relation;
+      } else if (bounded.size() < kMaxDisjuncts) {
+        bounded.push_back(ar);
+      } else {
+        fail(open, too_many_disjuncts());
+      }
+    } while (at_punct(',') && (next(), true));
+    expect('}', "to close the set of relations");
+    if (at_punct('[') || at_punct('(')) {
+      if (all.is_atomic() && bounded.empty()) {
+        fail(peek(), "bounds on the set {" + all.to_string() + "} are not allowed; write " +
+                         all.to_string() + "[...] without braces");
+      }
+      fail(peek(), "bounds on the disjunction " + all.to_string() +
+                       " are not allowed; bounds go on a single atomic relation");
+    }
+    Alternatives out;
+    for (Relation piece : plain.convex_cover()) out.push_back(AxisRelation::of(piece));
+    out.insert(out.end(), bounded.begin(), bounded.end());
+    return out;
   }
 
-  // `<rx, ry>`.
-  std::array<AxisRelation, kMaxDimensions> tuple_relation() {
+  static std::string too_many_disjuncts() {
+    return "the relation has more than " + std::to_string(kMaxDisjuncts) +
+           " disjuncts, the limit of a constraint";
+  }
+
+  // One relation per axis, `<rx, ry>`, each with its alternatives.
+  std::array<Alternatives, kMaxDimensions> tuple_alternatives(const char* in = "the relation") {
     const Token open = next();
-    std::array<AxisRelation, kMaxDimensions> axes{};
+    std::array<Alternatives, kMaxDimensions> axes{};
     int n = 0;
     for (;;) {
-      AxisRelation ar = axis_relation();
-      if (n < kMaxDimensions) axes[n] = ar;
+      Alternatives ar = axis_relation();
+      if (n < kMaxDimensions) axes[n] = std::move(ar);
       ++n;
       if (at_punct(',')) {
         next();
         continue;
       }
       if (at_punct('>')) break;
-      fail(peek(), "expected ',' or '>' in the relation, found " + shown(peek()));
+      fail(peek(), std::string("expected ',' or '>' in ") + in + ", found " + shown(peek()));
     }
     next();
     check_axes(n, open);
     return axes;
+  }
+
+  // Every choice of one alternative per axis: the disjuncts of a relation
+  // whose axes are disjunctions (a conjunction of disjunctions, multiplied out).
+  std::vector<Disjunct> product(const std::array<Alternatives, kMaxDimensions>& axes,
+                                const Token& at) const {
+    std::size_t count = 1;
+    for (int a = 0; a < dims_; ++a) {
+      count *= axes[a].size();
+      if (count > kMaxDisjuncts) fail(at, too_many_disjuncts());
+    }
+    std::vector<Disjunct> out(count);
+    std::size_t stride = count;
+    for (int a = 0; a < dims_; ++a) {
+      stride /= axes[a].size();
+      for (std::size_t k = 0; k < count; ++k) out[k][a] = axes[a][(k / stride) % axes[a].size()];
+    }
+    return out;
+  }
+
+  // `<rx, ry>`: its disjuncts (one, of the convex kind, unless an axis is a
+  // disjunction).
+  std::vector<Disjunct> tuple_relation() {
+    const Token open = peek();
+    return product(tuple_alternatives(), open);
   }
 
   void check_axes(int n, const Token& at) {
@@ -387,67 +434,152 @@ class LineParser {
   }
 
   // The paper's set-of-atoms notation, `{<b,o>, <m,o>}`; in 1-D also `{b, m}`.
-  std::array<AxisRelation, kMaxDimensions> set_relation() {
+  // A set of plain atoms that is a product of one relation per axis is that
+  // product (a convex relation when each axis is, as before); any other set is
+  // the disjunction of its elements, with elements that differ on one axis
+  // merged where their union there is convex.
+  std::vector<Disjunct> set_relation() {
     const Token open = next();
-    std::set<std::array<int, kMaxDimensions>> tuples;
-    std::array<Relation, kMaxDimensions> per_axis{};
+    std::vector<std::array<Alternatives, kMaxDimensions>> elements;
+    bool plain_atoms = true;  // every element a tuple of atoms without bounds
+    std::set<std::array<int, kMaxDimensions>> seen;
     do {
-      std::array<int, kMaxDimensions> tuple{};
+      std::array<Alternatives, kMaxDimensions> element{};
       if (at_punct('<')) {
-        const Token t_open = next();
-        int n = 0;
-        for (;;) {
-          const Token t = next();
-          const Atom a = atom_name(t);
-          if (at_punct('[') || at_punct('(')) {
-            fail(peek(),
-                 "bounds are not allowed inside a set of atoms (a disjunction); bounds go on a "
-                 "single atomic relation");
-          }
-          if (n < kMaxDimensions) {
-            tuple[n] = static_cast<int>(a);
-            per_axis[n] = per_axis[n] | Relation(a);
-          }
-          ++n;
-          if (at_punct(',')) {
-            next();
-            continue;
-          }
-          if (at_punct('>')) break;
-          fail(peek(), "expected ',' or '>' in the atom, found " + shown(peek()));
-        }
-        next();
-        check_axes(n, t_open);
+        element = tuple_alternatives("the atom");
       } else if (dims_ == 1) {
-        const Atom a = atom_name(next());
-        tuple[0] = static_cast<int>(a);
-        per_axis[0] = per_axis[0] | Relation(a);
+        element[0] = {atom_relation()};
       } else {
         fail(peek(), "expected '<' to start an atom of the set, found " + shown(peek()));
       }
-      tuples.insert(tuple);
+      bool plain = true;
+      std::array<int, kMaxDimensions> tuple{};
+      for (int a = 0; a < dims_; ++a) {
+        plain = plain && element[a].size() == 1 && !element[a][0].bounded &&
+                element[a][0].relation.is_atomic();
+        if (plain) tuple[a] = static_cast<int>(element[a][0].relation.atom());
+      }
+      plain_atoms = plain_atoms && plain;
+      if (plain && !seen.insert(tuple).second) continue;  // a repeated atom costs nothing
+      if (elements.size() >= kMaxDisjuncts) fail(open, too_many_disjuncts());
+      elements.push_back(std::move(element));
     } while (at_punct(',') && (next(), true));
     expect('}', "to close the set of atoms");
-    std::size_t product = 1;
-    for (int a = 0; a < dims_; ++a) product *= static_cast<std::size_t>(per_axis[a].size());
-    if (tuples.size() != product) {
-      fail(open,
-           "the set of atoms is not a product of one relation per axis, so it has no convex "
-           "metric translation; write one relation per axis, such as <" +
-               product_hint(per_axis) + ">");
+    if (plain_atoms) {
+      std::set<std::array<int, kMaxDimensions>> tuples;
+      std::array<Relation, kMaxDimensions> per_axis{};
+      for (const auto& e : elements) {
+        std::array<int, kMaxDimensions> tuple{};
+        for (int a = 0; a < dims_; ++a) {
+          tuple[a] = static_cast<int>(e[a][0].relation.atom());
+          per_axis[a] = per_axis[a] | e[a][0].relation;
+        }
+        tuples.insert(tuple);
+      }
+      std::size_t product_size = 1;
+      for (int a = 0; a < dims_; ++a) product_size *= static_cast<std::size_t>(per_axis[a].size());
+      if (tuples.size() == product_size) {
+        std::array<Alternatives, kMaxDimensions> axes{};
+        for (int a = 0; a < dims_; ++a) {
+          for (Relation piece : per_axis[a].convex_cover())
+            axes[a].push_back(AxisRelation::of(piece));
+        }
+        return product(axes, open);
+      }
     }
-    std::array<AxisRelation, kMaxDimensions> axes{};
-    for (int a = 0; a < dims_; ++a) {
-      check_convex(per_axis[a], open);
-      axes[a] = AxisRelation::of(per_axis[a]);
+    std::vector<Disjunct> out;
+    for (const auto& e : elements) {
+      for (Disjunct& d : product(e, open)) {
+        if (std::none_of(out.begin(), out.end(), [&](const Disjunct& o) { return same(o, d); })) {
+          if (out.size() >= kMaxDisjuncts) fail(open, too_many_disjuncts());
+          out.push_back(std::move(d));
+        }
+      }
     }
-    return axes;
+    merge(out);
+    return out;
   }
 
-  std::string product_hint(const std::array<Relation, kMaxDimensions>& per_axis) const {
-    std::string s;
-    for (int a = 0; a < dims_; ++a) s += (a ? ", " : "") + per_axis[a].convex_closure().to_string();
-    return s;
+  bool same(const Disjunct& x, const Disjunct& y) const {
+    for (int a = 0; a < dims_; ++a) {
+      const AxisRelation &p = x[a], &q = y[a];
+      if (p.relation != q.relation || p.bounded != q.bounded) return false;
+      if (p.bounded) {
+        for (int k = 0; k < info(p.relation.atom()).slot_count; ++k) {
+          if (!(p.slots[k] == q.slots[k])) return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  // Merges disjuncts without bounds that differ on one axis only, where their
+  // union on that axis is convex; drops one inside another. Few disjuncts only:
+  // the merge is cubic, and a cover need not be the least to be exact.
+  void merge(std::vector<Disjunct>& ds) const {
+    constexpr std::size_t kMergeAtMost = 64;
+    if (ds.size() > kMergeAtMost) return;
+    const auto plain = [&](const Disjunct& d) {
+      for (int a = 0; a < dims_; ++a) {
+        if (d[a].bounded) return false;
+      }
+      return true;
+    };
+    for (bool merged = true; merged;) {
+      merged = false;
+      for (std::size_t i = 0; i < ds.size() && !merged; ++i) {
+        for (std::size_t j = 0; j < ds.size() && !merged; ++j) {
+          if (i == j || !plain(ds[i]) || !plain(ds[j])) continue;
+          int differ = 0, axis = 0;
+          bool inside = true;  // ds[j] inside ds[i]
+          for (int a = 0; a < dims_; ++a) {
+            const Relation ri = ds[i][a].relation, rj = ds[j][a].relation;
+            if (ri != rj) ++differ, axis = a;
+            inside = inside && (ri & rj) == rj;
+          }
+          if (inside) {
+            ds.erase(ds.begin() + static_cast<std::ptrdiff_t>(j));
+            merged = true;
+          } else if (differ == 1 && (ds[i][axis].relation | ds[j][axis].relation).is_convex()) {
+            ds[i][axis].relation = ds[i][axis].relation | ds[j][axis].relation;
+            ds.erase(ds.begin() + static_cast<std::ptrdiff_t>(j));
+            merged = true;
+          }
+        }
+      }
+    }
+  }
+
+  // `apart` or `apart[d]`, after the keyword: on some axis one box is before the
+  // other or meets it (`apart`), or before it by a gap of at least d.
+  std::vector<Disjunct> apart() {
+    std::optional<Fixed> gap;
+    if (at_punct('[') || at_punct('(')) {
+      if (!at_punct('[')) fail(peek(), "expected '[' to give the gap of apart, found '('");
+      next();
+      const Token t = next();
+      const Limit l = limit(t, false);
+      if (l.infinite || l.value < Fixed()) {
+        fail(t, "the gap of apart must be a number, at least 0, found " + shown(t));
+      }
+      expect(']', "after the gap of apart");
+      gap = l.value;
+    }
+    std::vector<Disjunct> out;
+    for (int a = 0; a < dims_; ++a) {
+      for (Atom side : {Atom::b, Atom::bi}) {
+        Disjunct d{};
+        for (int o = 0; o < dims_; ++o) d[o] = AxisRelation::of(Relation::all());
+        if (gap) {
+          d[a] = AxisRelation::atom(side, {Range{Limit{*gap, false, false}, Limit::unbounded()}});
+        } else {
+          d[a] = AxisRelation::of(side == Atom::b ? Relation(Atom::b) | Relation(Atom::m)
+                                                  : Relation(Atom::mi) | Relation(Atom::bi));
+        }
+        out.push_back(d);
+      }
+    }
+    return out;
   }
 
   std::array<Range, kMaxDimensions> take(const Ranges& rs, std::size_t from) const {
@@ -620,7 +752,7 @@ class Reader {
   }
 
   void add(Constraint c, const Token& first) {
-    if (problem_.constraints.size() >= options_.limits.constraints) {
+    if (problem_.constraints.size() + problem_.disjunctions.size() >= options_.limits.constraints) {
       throw LimitError{first.column, "more than " +
                                          counted(options_.limits.constraints, "constraint") +
                                          ", the limit of a problem"};
@@ -665,14 +797,7 @@ class Reader {
     const Token second = p.peek();
     auto where = [&] { return SourceLocation{file_, number, first.column, trimmed(line)}; };
     if (p.at_punct('<') || p.at_punct('{')) {
-      auto axes = p.at_punct('<') ? p.tuple_relation() : p.set_relation();
-      const Token b = p.next();
-      if (b.kind != Token::word || !is_name(b.text)) {
-        p.fail(b, "expected an object name after the relation, found " + shown(b));
-      }
-      p.expect_end();
-      const ObjectId oa = object(first, number), ob = object(b, number);
-      add({BoxRelation{oa, ob, axes}, where()}, first);
+      relation(p, first, p.at_punct('<') ? p.tuple_relation() : p.set_relation(), number, where());
       return;
     }
     if (!is_name(first.text) || first.kind != Token::word) {
@@ -680,6 +805,10 @@ class Reader {
                       "expected an object name or 'dimensions', found " + shown(first)};
     }
     const Token keyword = p.next();
+    if (keyword.kind == Token::word && keyword.text == "apart") {
+      relation(p, first, p.apart(), number, where());
+      return;
+    }
     if (keyword.kind == Token::word && keyword.text == "fixed") {
       p.expect_end();
       problem_.fixed[object(first, number).index()] = true;
@@ -699,6 +828,28 @@ class Reader {
     }
     p.fail(second, "expected a relation <...>, Size, At or fixed after " + shown(first) +
                        ", found " + shown(keyword));
+  }
+
+  // The rest of `A RELATION B`, after the relation's disjuncts: one disjunct is
+  // a convex relation (the paper's kind), more a Disjunction.
+  void relation(LineParser& p, const Token& first, std::vector<Disjunct> ds, std::int64_t number,
+                SourceLocation where) {
+    const Token b = p.next();
+    if (b.kind != Token::word || !is_name(b.text)) {
+      p.fail(b, "expected an object name after the relation, found " + shown(b));
+    }
+    p.expect_end();
+    const ObjectId oa = object(first, number), ob = object(b, number);
+    if (problem_.constraints.size() + problem_.disjunctions.size() >= options_.limits.constraints) {
+      throw LimitError{first.column, "more than " +
+                                         counted(options_.limits.constraints, "constraint") +
+                                         ", the limit of a problem"};
+    }
+    if (ds.size() == 1) {
+      problem_.constraints.push_back({BoxRelation{oa, ob, ds[0]}, std::move(where)});
+    } else {
+      problem_.disjunctions.push_back({oa, ob, std::move(ds), std::move(where)});
+    }
   }
 
   // `objects A, B, C`: the objects in that order; no other name may be used.

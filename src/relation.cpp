@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "araplus/relation.h"
 
+#include <algorithm>
 #include <bit>
 #include <cassert>
 
@@ -169,6 +170,55 @@ Relation Relation::convex_closure() const {
 }
 
 bool Relation::is_convex() const { return !empty() && convex_closure() == *this; }
+
+namespace {
+
+// Whether some `k` of `pieces[from..]` cover `left`; the chosen ones in `out`.
+bool cover_with(std::uint16_t left, const std::vector<std::uint16_t>& pieces, std::size_t from,
+                int k, std::vector<std::uint16_t>& out) {
+  if (left == 0) return true;
+  if (k == 0) return false;
+  // The least atom still uncovered must be in some chosen piece: try only those,
+  // so each cover is met once.
+  const std::uint16_t low = static_cast<std::uint16_t>(left & (0u - left));
+  for (std::size_t i = from; i < pieces.size(); ++i) {
+    if (!(pieces[i] & low)) continue;
+    out.push_back(pieces[i]);
+    if (cover_with(static_cast<std::uint16_t>(left & ~pieces[i]), pieces, 0, k - 1, out))
+      return true;
+    out.pop_back();
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<Relation> Relation::convex_cover() const {
+  if (empty()) return {};
+  if (is_convex()) return {*this};
+  // The maximal convex relations inside this one (at most 2^13 subsets to look at).
+  std::vector<std::uint16_t> convex;
+  for (std::uint16_t sub = bits_;; sub = static_cast<std::uint16_t>((sub - 1) & bits_)) {
+    if (sub != 0 && from_bits(sub).is_convex()) convex.push_back(sub);
+    if (sub == 0) break;
+  }
+  std::vector<std::uint16_t> maximal;
+  for (std::uint16_t c : convex) {
+    const bool inside_other = std::any_of(convex.begin(), convex.end(),
+                                          [&](std::uint16_t o) { return o != c && (o & c) == c; });
+    if (!inside_other) maximal.push_back(c);
+  }
+  std::sort(maximal.begin(), maximal.end());
+  std::vector<std::uint16_t> chosen;
+  for (int k = 2; !cover_with(bits_, maximal, 0, k, chosen); ++k) chosen.clear();
+  std::vector<Relation> out;
+  for (std::uint16_t c : chosen) out.push_back(from_bits(c));
+  std::sort(out.begin(), out.end(), [](Relation x, Relation y) {
+    return std::countr_zero(x.bits()) < std::countr_zero(y.bits()) ||
+           (std::countr_zero(x.bits()) == std::countr_zero(y.bits()) && x.bits() < y.bits());
+  });
+  return out;
+}
 
 std::string Relation::to_string() const {
   if (is_universal()) return "*";

@@ -128,3 +128,6 @@ endif()
 araplus_test(conflicts)
 target_include_directories(conflicts-test SYSTEM PRIVATE ${Z3_INCLUDE_DIR})
 target_link_libraries(conflicts-test PRIVATE ${Z3_LIBRARY})
+
+# The disjunction search: verdicts, scenarios, irreducible conflicts.
+araplus_test(search)

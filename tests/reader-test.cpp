@@ -399,25 +399,123 @@ TEST(ReaderErrors, BoundsOnADisjunction) {
   EXPECT_EQ(error("A <{b}[1,2], b> B"),
             "t.ara:1:7: error: bounds on the set {b} are not allowed; write b[...] without braces");
   EXPECT_EQ(
-      error("A {<b[1,2],o>, <m,o>} B"),
-      "t.ara:1:6: error: bounds are not allowed inside a set of atoms (a disjunction); bounds go "
-      "on a single atomic relation");
+      error("A <{b[2,inf), bi[2,inf)}[1,2], *> B"),
+      "t.ara:1:25: error: bounds on the disjunction {b,bi} are not allowed; bounds go on a single "
+      "atomic relation");
 }
 
-TEST(ReaderErrors, NonConvexSetNamesItsClosure) {
-  EXPECT_EQ(error("A <{b,o}, b> B"),
-            "t.ara:1:4: error: relation {b,o} is not convex; its convex closure is {b,m,o}");
-  EXPECT_EQ(error("A <b, {b,bi}> B"),
-            "t.ara:1:7: error: relation {b,bi} is not convex; its convex closure is *");
-  EXPECT_EQ(error("A {<b,o>, <o,o>} B"),
-            "t.ara:1:3: error: relation {b,o} is not convex; its convex closure is {b,m,o}");
-  EXPECT_EQ(error("dimensions 1\nA {b, o} B"),
-            "t.ara:2:3: error: relation {b,o} is not convex; its convex closure is {b,m,o}");
-  // A set that is not a product of per-axis relations.
+// A set that is not convex, holds bounded atoms or is no product is the
+// disjunction of convex relations (docs/ara-format.md, "Disjunctions").
+std::string disjuncts_of(const std::string& text) {
+  const Problem p = read(text);
+  EXPECT_TRUE(p.constraints.empty()) << text;
+  if (p.disjunctions.size() != 1) return "not one disjunction";
+  std::string out;
+  for (const Disjunct& d : p.disjunctions[0].disjuncts) {
+    out += out.empty() ? "<" : " | <";
+    for (int a = 0; a < p.dimensions; ++a) {
+      out += a ? ", " : "";
+      out += d[a].relation.to_string();
+      if (d[a].bounded) {
+        for (int k = 0; k < info(d[a].relation.atom()).slot_count; ++k)
+          out += d[a].slots[k].to_string();
+      }
+    }
+    out += ">";
+  }
+  return out;
+}
+
+TEST(ReaderDisjunctions, NonConvexSetIsItsFewestConvexCover) {
+  EXPECT_EQ(disjuncts_of("A <{b,o}, b> B"), "<b, b> | <o, b>");
+  EXPECT_EQ(disjuncts_of("A <b, {b,bi}> B"), "<b, b> | <b, bi>");
+  EXPECT_EQ(disjuncts_of("A <{b,bi}, {b,bi}> B"), "<b, b> | <b, bi> | <bi, b> | <bi, bi>");
+  // Not equal: fi, s, si and f are pairwise in no convex relation without eq,
+  // so four are the fewest.
+  EXPECT_EQ(disjuncts_of("dimensions 1\nA <{b,m,o,fi,di,s,si,d,f,oi,mi,bi}> B"),
+            "<{b,m,o,fi,di}> | <{b,m,o,s,d}> | <{di,si,oi,mi,bi}> | <{d,f,oi,mi,bi}>");
+  EXPECT_EQ(disjuncts_of("dimensions 1\nA <{b,m,mi,bi}> B"), "<{b,m}> | <{mi,bi}>");
+  EXPECT_EQ(disjuncts_of("dimensions 1\nA {b, o} B"), "<b> | <o>");
+  // A convex set is one relation, as before: no search.
+  const Problem convex = read("A <{b,m,o}, *> B");
+  EXPECT_EQ(convex.constraints.size(), 1u);
+  EXPECT_TRUE(convex.disjunctions.empty());
+}
+
+TEST(ReaderDisjunctions, BoundsOnTheAtomsOfASet) {
+  EXPECT_EQ(disjuncts_of("A <{b[2,inf), bi[2,inf)}, *> B"), "<b[2,inf), *> | <bi[2,inf), *>");
+  EXPECT_EQ(disjuncts_of("dimensions 1\nA <{b[5,inf), m}> B"), "<m> | <b[5,inf)>");
+  EXPECT_EQ(disjuncts_of("dimensions 1\nA {b[1,2], b[7,9]} B"), "<b[1,2]> | <b[7,9]>");
+  // One bounded atom in braces is that atom.
+  const Problem one = read("A <{b[1,2]}, *> B");
+  ASSERT_EQ(one.constraints.size(), 1u);
+  EXPECT_TRUE(std::get<BoxRelation>(one.constraints[0].what).axes[0].bounded);
+}
+
+TEST(ReaderDisjunctions, SetsOfBoxAtoms) {
+  EXPECT_EQ(disjuncts_of("A {<b,*>, <bi,*>, <*,b>, <*,bi>} B"),
+            "<b, *> | <bi, *> | <*, b> | <*, bi>");
+  EXPECT_EQ(disjuncts_of("A {<b[2,inf),*>, <*,b[3,inf)>} B"), "<b[2,inf), *> | <*, b[3,inf)>");
+  // A product of sets that are not convex on an axis.
+  EXPECT_EQ(disjuncts_of("A {<b,o>, <o,o>} B"), "<b, o> | <o, o>");
+  // No product: the elements, merged where they differ on one axis and their
+  // union there is convex.
+  EXPECT_EQ(disjuncts_of("A {<b,o>, <m,d>} B"), "<b, o> | <m, d>");
+  EXPECT_EQ(disjuncts_of("A {<b,o>, <m,o>, <bi,d>} B"), "<{b,m}, o> | <bi, d>");
+  EXPECT_EQ(disjuncts_of("A {<b,*>, <b,o>, <bi,b>} B"), "<b, *> | <bi, b>");
+  // A product of convex relations is one relation, as before.
+  const Problem convex = read("A {<b,o>, <m,o>} B");
+  ASSERT_EQ(convex.constraints.size(), 1u);
+  EXPECT_EQ(std::get<BoxRelation>(convex.constraints[0].what).axes[0].relation,
+            Relation(Atom::b) | Relation(Atom::m));
+}
+
+TEST(ReaderDisjunctions, Apart) {
+  EXPECT_EQ(disjuncts_of("A apart B"), "<{b,m}, *> | <{mi,bi}, *> | <*, {b,m}> | <*, {mi,bi}>");
+  EXPECT_EQ(disjuncts_of("A apart[2] B"),
+            "<b[2,inf), *> | <bi[2,inf), *> | <*, b[2,inf)> | <*, bi[2,inf)>");
+  EXPECT_EQ(disjuncts_of("dimensions 1\nA apart[0.5] B"), "<b[0.5,inf)> | <bi[0.5,inf)>");
+  EXPECT_EQ(disjuncts_of("dimensions 3\nA apart B"),
+            "<{b,m}, *, *> | <{mi,bi}, *, *> | <*, {b,m}, *> | <*, {mi,bi}, *> | <*, *, {b,m}> | "
+            "<*, *, {mi,bi}>");
+  const Problem p = read("A apart B\n");
+  ASSERT_TRUE(p.disjunctions[0].source);
+  EXPECT_EQ(p.disjunctions[0].source->line, 1);
+  EXPECT_EQ(p.disjunctions[0].source->text, "A apart B");
+}
+
+TEST(ReaderErrors, MalformedDisjunctions) {
+  EXPECT_EQ(error("A apart[-1] B"),
+            "t.ara:1:9: error: the gap of apart must be a number, at least 0, found '-1'");
+  EXPECT_EQ(error("A apart[inf] B"),
+            "t.ara:1:9: error: the gap of apart must be a number, at least 0, found 'inf'");
+  EXPECT_EQ(error("A apart(1) B"),
+            "t.ara:1:8: error: expected '[' to give the gap of apart, found '('");
+  EXPECT_EQ(error("A apart[1,2] B"),
+            "t.ara:1:10: error: expected ']' after the gap of apart, found ','");
+  EXPECT_EQ(error("A apart B C"), "t.ara:1:11: error: expected end of line, found 'C'");
+  EXPECT_EQ(error("A apart"),
+            "t.ara:1:8: error: expected an object name after the relation, found end of line");
+  EXPECT_EQ(error("A <{b[1,2], x}, *> B"),
+            "t.ara:1:13: error: unknown relation 'x'; expected one of b, bi, m, mi, o, oi, s, si, "
+            "d, di, f, fi, eq, a set {...} or *");
+  EXPECT_EQ(error("A <{b[1,2][3,4], bi}, *> B"),
+            "t.ara:1:6: error: relation b takes 1 bound, found 2");
+  EXPECT_EQ(error("A {<b>, <bi,*>} B"),
+            "t.ara:1:4: error: expected 2 axis relations (the network has 2 dimensions), found 1");
+  std::string many = "A <{";
+  for (int k = 0; k < 4097; ++k) many += k ? ",b[1,2]" : "b[1,2]";
   EXPECT_EQ(
-      error("A {<b,o>, <m,d>} B"),
-      "t.ara:1:3: error: the set of atoms is not a product of one relation per axis, so it has "
-      "no convex metric translation; write one relation per axis, such as <{b,m}, {o,s,d}>");
+      error(many + "}, *> B"),
+      "t.ara:1:4: error: the relation has more than 4096 disjuncts, the limit of a constraint");
+  std::string product = "A <{";
+  for (int k = 0; k < 65; ++k) product += k ? ",b[1,2]" : "b[1,2]";
+  product += "}, {";
+  for (int k = 0; k < 65; ++k) product += k ? ",bi[1,2]" : "bi[1,2]";
+  product += "}> B";
+  EXPECT_EQ(
+      error(product),
+      "t.ara:1:3: error: the relation has more than 4096 disjuncts, the limit of a constraint");
 }
 
 TEST(ReaderErrors, LowerAboveUpperAndEmptyRanges) {
@@ -588,19 +686,21 @@ TEST(ReaderErrors, EveryErrorIsReportedInOrder) {
       "Knife <x, di> Cup\n"        // 2: unknown relation
       "Cup Size[4,7][7,4]\n"       // 3: lower above upper
       "\n"
-      "Cup <{b,o}, b> Plate\n"    // 5: not convex
-      "fork At[31,31][11,11]\n"   // 6: wrong count
-      "knife <b, b> fork # ok\n"  // fine
-      "spoon <b[1,2, b> fork\n";  // 8: truncated
-  EXPECT_EQ(errors(text),
-            (std::vector<std::string>{
-                "t.ara:2:8: error: unknown relation 'x'; expected one of b, bi, m, mi, o, "
-                "oi, s, si, d, di, f, fi, eq, a set {...} or *",
-                "t.ara:3:15: error: lower bound 7 is above upper bound 4",
-                "t.ara:5:6: error: relation {b,o} is not convex; its convex closure is {b,m,o}",
-                "t.ara:6:6: error: At takes 4 ranges in 2 dimensions, found 2",
-                "t.ara:8:13: error: expected ']' or ')' after 2, found ','",
-            }));
+      "Cup <{b,o}[1,2], b> Plate\n"  // 5: bounds on a set
+      "fork At[31,31][11,11]\n"      // 6: wrong count
+      "knife <b, b> fork # ok\n"     // fine
+      "spoon <b[1,2, b> fork\n";     // 8: truncated
+  EXPECT_EQ(
+      errors(text),
+      (std::vector<std::string>{
+          "t.ara:2:8: error: unknown relation 'x'; expected one of b, bi, m, mi, o, "
+          "oi, s, si, d, di, f, fi, eq, a set {...} or *",
+          "t.ara:3:15: error: lower bound 7 is above upper bound 4",
+          "t.ara:5:11: error: bounds on the disjunction {b,o} are not allowed; bounds go on a "
+          "single atomic relation",
+          "t.ara:6:6: error: At takes 4 ranges in 2 dimensions, found 2",
+          "t.ara:8:13: error: expected ']' or ')' after 2, found ','",
+      }));
   // The file name is the one given.
   try {
     read_problem("A <x, b> B", "dir/scene one.ara");

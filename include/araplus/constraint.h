@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "araplus/bound.h"
 #include "araplus/relation.h"
@@ -114,6 +115,24 @@ struct AtConstraint {
 struct Constraint {
   std::variant<BoxRelation, SizeConstraint, AtConstraint> what;
   std::optional<SourceLocation> source;
+};
+
+/// The axis relations of one disjunct of a Disjunction: one convex relation per
+/// axis (an atom may carry bounds), as in a BoxRelation.
+using Disjunct = std::array<AxisRelation, kMaxDimensions>;
+
+/// `a r b` where r is not convex: the constraint holds when one of its disjuncts
+/// holds (`A <{b,bi}, *> B`, `A apart B`). Each disjunct is a convex box
+/// relation, so a choice of one disjunct per Disjunction (a scenario) is a
+/// network of the convex kind. Decided by search (search.h).
+struct Disjunction {
+  ObjectId a;
+  ObjectId b;
+  std::vector<Disjunct> disjuncts;
+  std::optional<SourceLocation> source;
+
+  /// The disjunct `k` as a convex constraint, with the disjunction's source.
+  Constraint choose(std::size_t k) const { return {BoxRelation{a, b, disjuncts[k]}, source}; }
 };
 
 }  // namespace araplus

@@ -27,6 +27,9 @@ struct Problem {
   std::vector<std::string> names;
   std::vector<bool> fixed;
   std::vector<Constraint> constraints;
+  /// The non-convex constraints (disjunctions), in the order written; empty for
+  /// a network of the paper's convex kind, which is decided without search.
+  std::vector<Disjunction> disjunctions;
   /// Likely slips that do not stop the read (severity `warning`), in order.
   std::vector<Diagnostic> warnings;
   /// The family of the problem's object ids, shared by `network()` (and copies).

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace araplus {
 
@@ -86,6 +87,12 @@ class Relation {
   bool is_convex() const;
   /// The smallest convex relation that contains this one (empty stays empty).
   Relation convex_closure() const;
+
+  /// The fewest convex relations whose union is this one, each contained in it:
+  /// the relation itself when convex, `b` and `bi` for `{b,bi}`; none when empty.
+  /// Ordered by their least atom (in Atom order), so the cover is the same on
+  /// every run. A non-convex relation is the disjunction of its cover.
+  std::vector<Relation> convex_cover() const;
 
   /// `b`, `{b,m,o}` or `*`, in the notation of the `.ara` format.
   std::string to_string() const;

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+// Problems with disjunctions (non-convex relations, `apart`, bounded disjuncts),
+// decided exactly by search: a scenario is one disjunct per Disjunction, and a
+// problem is consistent when some scenario is a consistent network.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "araplus/problem.h"
+
+namespace araplus {
+
+/// What a search did. `nodes`: decisions tried (a disjunct chosen for a
+/// constraint); `backtracks`: decisions undone; `pruned`: disjuncts dropped by
+/// forward checking; `forced`: constraints committed because one disjunct was
+/// left.
+struct SearchStats {
+  std::uint64_t nodes = 0;
+  std::uint64_t backtracks = 0;
+  std::uint64_t pruned = 0;
+  std::uint64_t forced = 0;
+  SearchStats& operator+=(const SearchStats& o);
+};
+
+struct SearchOptions {
+  /// Drop, after each decision, the disjuncts the closed network refutes, and
+  /// commit a constraint left with one (off: plain chronological backtracking,
+  /// every disjunct tried by adding it).
+  bool forward_checking = true;
+};
+
+/// The outcome of a search: consistent or not, and the scenario found.
+struct SearchResult {
+  bool consistent = false;
+  /// For each of `Problem::disjunctions`, in order, the index of the disjunct
+  /// chosen (empty when inconsistent).
+  std::vector<std::size_t> scenario;
+  SearchStats stats;
+};
+
+/// Decides `p`, disjunctions included, exactly: complete backtracking over the
+/// disjunctions on one Stn per axis (the convex constraints closed first),
+/// backtracking through the Stn's trail levels (no copy of a matrix per node);
+/// the constraint with the fewest disjuncts left is chosen first, its disjuncts
+/// in the order written. Without disjunctions it is one closure. Throws
+/// InvalidConstraint for a malformed constraint, RangeError past the exact range.
+SearchResult search(const Problem& p, const SearchOptions& options = {});
+
+/// The network of one scenario as a problem of the convex kind: `p`'s convex
+/// constraints, then the chosen disjunct of each disjunction (with the
+/// disjunction's source), and no disjunctions. Precondition: one index per
+/// disjunction, each in range.
+Problem scenario_problem(const Problem& p, std::span<const std::size_t> scenario);
+
+/// An input constraint of a problem: `Problem::disjunctions[index]` when
+/// `disjunctive`, else `Problem::constraints[index]`.
+struct ConstraintRef {
+  bool disjunctive = false;
+  std::size_t index = 0;
+  friend bool operator==(const ConstraintRef&, const ConstraintRef&) = default;
+};
+
+/// The source line of a constraint (0 for one built in code).
+std::int64_t line_of(const Problem& p, ConstraintRef c);
+
+/// `p` with only the constraints `keep` (same objects, ids and fixed flags).
+Problem subproblem(const Problem& p, std::span<const ConstraintRef> keep);
+
+/// An irreducible set of `p`'s constraints, convex and disjunctive, with no
+/// consistent scenario: without any one of them the rest has one. In input
+/// order (by line). Each test is a search (a deletion filter over blocks that
+/// halve). Precondition: `search(p)` is inconsistent. `stats`, when given, gets
+/// the statistics of every search it ran, added up.
+std::vector<ConstraintRef> irreducible_conflict(const Problem& p, SearchStats* stats = nullptr);
+
+}  // namespace araplus
