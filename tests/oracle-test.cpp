@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -22,6 +23,9 @@
 #include <vector>
 
 #include "araplus/network.h"
+#include "araplus/reader.h"
+#include "araplus/search.h"
+#include "araplus/solve.h"
 
 using namespace araplus;
 
@@ -1084,6 +1088,338 @@ TEST(Oracle, RandomNetworksAgreeWithZ3) {
       EXPECT_GE(slot_shapes[shape], 50) << "too few bound slots " << shape;
     }
   }
+}
+
+// --- Disjunctions (issue 10) ----------------------------------------------------
+//
+// Random problems with non-convex sets, bounded disjuncts, sets of box atoms
+// across axes and `apart`, written as `.ara` text, read and decided by search;
+// z3 gets each constraint as a disjunction of its atoms' point relations over
+// the reals (strict kept strict), written here from the atom table, not from
+// the reader's expansion.
+
+// One statement of a disjunctive case: its text and its meaning in z3, over the
+// points `p[object][axis][side]`.
+struct Statement {
+  std::string text;
+  std::function<z3::expr(const std::vector<std::array<std::array<z3::expr, 2>, 3>>&)> meaning;
+};
+
+struct DisjunctiveCase {
+  int dims = 2;
+  int objects = 2;
+  std::vector<Statement> statements;  // line i + 2 (line 1 is `dimensions`)
+  std::string text() const {
+    std::string out = "dimensions " + std::to_string(dims) + "\n";
+    for (const Statement& s : statements) out += s.text + "\n";
+    return out;
+  }
+};
+
+using Points = std::vector<std::array<std::array<z3::expr, 2>, 3>>;
+
+z3::expr num_of(Fixed v) { return z3ctx().real_val(static_cast<int64_t>(v.millionths())); }
+
+z3::expr within_range(const z3::expr& x, const Range& r) {
+  z3::expr e = z3ctx().bool_val(true);
+  if (!r.lo.infinite) e = e && (r.lo.open ? x > num_of(r.lo.value) : x >= num_of(r.lo.value));
+  if (!r.hi.infinite) e = e && (r.hi.open ? x < num_of(r.hi.value) : x <= num_of(r.hi.value));
+  return e;
+}
+
+// An atom on one axis between the endpoints `q` (A-, A+, B-, B+): with bounds,
+// its equalities and slots; without, its point relations.
+z3::expr atom_holds(const AtomSpec& s, const std::array<z3::expr, 4>& q,
+                    const std::array<Range, 3>* slots) {
+  z3::expr e = z3ctx().bool_val(true);
+  if (slots) {
+    for (const Gap& g : s.equal) e = e && (q[g.from] == q[g.to]);
+    for (std::size_t k = 0; k < s.slots.size(); ++k)
+      e = e && within_range(q[s.slots[k].to] - q[s.slots[k].from], (*slots)[k]);
+    return e;
+  }
+  for (const PointRel& pr : s.rels)
+    e = e && (pr.op == '<' ? q[pr.x] < q[pr.y] : q[pr.x] == q[pr.y]);
+  return e;
+}
+
+// One element of an axis set: an atom, bounded or not.
+struct AxisAtom {
+  const AtomSpec* atom;
+  bool bounded = false;
+  std::array<Range, 3> slots{};
+};
+
+std::string text_of(const AxisAtom& a) {
+  std::string out = a.atom->name;
+  if (a.bounded) {
+    for (std::size_t k = 0; k < a.atom->slots.size(); ++k) out += a.slots[k].to_string();
+  }
+  return out;
+}
+
+// A random axis relation as text and meaning: `*`, an atom (maybe bounded), or
+// a set of 2 to 6 atoms, some bounded.
+struct AxisChoice {
+  std::string text;
+  std::vector<AxisAtom> atoms;  // empty: `*`
+};
+
+AxisChoice random_axis_choice(Rng& rng, bool star_allowed) {
+  AxisChoice c;
+  if (star_allowed && rng.chance(30)) {
+    c.text = "*";
+    return c;
+  }
+  const int n = rng.chance(25) ? 1 : rng.between(2, 6);
+  for (int i = 0; i < n; ++i) {
+    AxisAtom a{&atoms()[rng.below(13)]};
+    if (!a.atom->slots.empty() && rng.chance(20)) {
+      a.bounded = true;
+      for (std::size_t k = 0; k < a.atom->slots.size(); ++k) a.slots[k] = random_gap(rng);
+    }
+    c.atoms.push_back(a);
+  }
+  if (n == 1) {
+    c.text = text_of(c.atoms[0]);
+  } else {
+    c.text = "{";
+    for (int i = 0; i < n; ++i) c.text += (i ? ", " : "") + text_of(c.atoms[i]);
+    c.text += "}";
+  }
+  return c;
+}
+
+z3::expr axis_holds(const AxisChoice& c, const std::array<z3::expr, 4>& q) {
+  if (c.atoms.empty()) return z3ctx().bool_val(true);
+  z3::expr_vector any(z3ctx());
+  for (const AxisAtom& a : c.atoms)
+    any.push_back(atom_holds(*a.atom, q, a.bounded ? &a.slots : nullptr));
+  return z3::mk_or(any);
+}
+
+std::array<z3::expr, 4> ends(const Points& p, int a, int b, int axis) {
+  return {p[a][axis][0], p[a][axis][1], p[b][axis][0], p[b][axis][1]};
+}
+
+DisjunctiveCase random_disjunctive_case(Rng& rng) {
+  DisjunctiveCase k;
+  k.dims = rng.between(1, 3);
+  k.objects = rng.between(2, 5);
+  const int dims = k.dims;
+  // Objects inside a container [0, W]^D, so that apart and sizes make it tight.
+  const int width = rng.between(3, 9);
+  for (int o = 0; o < k.objects; ++o) {
+    std::string name = object_name(o);
+    std::string at = name + " At";
+    for (int e = 0; e < 2; ++e) {
+      for (int a = 0; a < dims; ++a) {
+        at += e == 0 ? "[0,inf)" : "(-inf," + std::to_string(width) + "]";
+      }
+    }
+    k.statements.push_back({at, [o, dims, width](const Points& p) {
+                              z3::expr e = z3ctx().bool_val(true);
+                              for (int a = 0; a < dims; ++a)
+                                e = e && p[o][a][0] >= 0 &&
+                                    p[o][a][1] <= num_of(fixed_from_int(width));
+                              return e;
+                            }});
+    if (rng.chance(70)) {
+      std::string size = name + " Size";
+      std::vector<Range> lengths;
+      for (int a = 0; a < dims; ++a) {
+        lengths.push_back(rng.chance(20) ? random_range(rng, 1, 4)
+                                         : Range::closed(fixed_from_int(rng.between(1, 3)),
+                                                         fixed_from_int(rng.between(3, 4))));
+        size += lengths.back().to_string();
+      }
+      k.statements.push_back({size, [o, lengths](const Points& p) {
+                                z3::expr e = z3ctx().bool_val(true);
+                                for (std::size_t a = 0; a < lengths.size(); ++a)
+                                  e = e && within_range(p[o][a][1] - p[o][a][0], lengths[a]);
+                                return e;
+                              }});
+    }
+  }
+  const int relations = rng.between(1, 2 * k.objects);
+  for (int i = 0; i < relations; ++i) {
+    const int a = rng.below(k.objects);
+    int b = rng.below(k.objects - 1);
+    if (b >= a) ++b;
+    const std::string A = object_name(a), B = object_name(b);
+    const int kind = rng.below(100);
+    if (kind < 30) {  // apart, apart[d]
+      const bool gap = rng.chance(50);
+      const Fixed d = rng.chance(20) ? kHalf : fixed_from_int(rng.between(0, 2));
+      k.statements.push_back(
+          {A + " apart" + (gap ? "[" + d.to_string() + "]" : std::string()) + " " + B,
+           [a, b, dims, gap, d](const Points& p) {
+             z3::expr_vector any(z3ctx());
+             const z3::expr g = gap ? num_of(d) : z3ctx().real_val(0);
+             for (int x = 0; x < dims; ++x) {
+               any.push_back(p[b][x][0] - p[a][x][1] >= g);
+               any.push_back(p[a][x][0] - p[b][x][1] >= g);
+             }
+             return z3::mk_or(any);
+           }});
+    } else if (kind < 75) {  // one relation per axis, sets on some
+      std::vector<AxisChoice> axes;
+      std::string text = A + " <";
+      for (int x = 0; x < dims; ++x) {
+        axes.push_back(random_axis_choice(rng, true));
+        text += (x ? ", " : "") + axes.back().text;
+      }
+      text += "> " + B;
+      k.statements.push_back({text, [a, b, axes](const Points& p) {
+                                z3::expr e = z3ctx().bool_val(true);
+                                for (std::size_t x = 0; x < axes.size(); ++x)
+                                  e = e && axis_holds(axes[x], ends(p, a, b, static_cast<int>(x)));
+                                return e;
+                              }});
+    } else {  // a set of box atoms across axes: {<r1, *>, <*, r2>, ...}
+      const int n = rng.between(2, 4);
+      std::vector<std::vector<AxisChoice>> elements;
+      std::string text = A + " {";
+      for (int i2 = 0; i2 < n; ++i2) {
+        std::vector<AxisChoice> e;
+        text += i2 ? ", " : "";
+        text += dims == 1 ? "" : "<";
+        for (int x = 0; x < dims; ++x) {
+          AxisChoice c = dims == 1 ? AxisChoice{} : random_axis_choice(rng, true);
+          if (dims == 1) {  // in 1-D the elements are atoms
+            AxisAtom at{&atoms()[rng.below(13)]};
+            if (!at.atom->slots.empty() && rng.chance(25)) {
+              at.bounded = true;
+              for (std::size_t s = 0; s < at.atom->slots.size(); ++s) at.slots[s] = random_gap(rng);
+            }
+            c.atoms.push_back(at);
+            c.text = text_of(at);
+          }
+          text += (x ? ", " : "") + c.text;
+          e.push_back(c);
+        }
+        text += dims == 1 ? "" : ">";
+        elements.push_back(e);
+      }
+      text += "} " + B;
+      k.statements.push_back({text, [a, b, elements](const Points& p) {
+                                z3::expr_vector any(z3ctx());
+                                for (const auto& e : elements) {
+                                  z3::expr all = z3ctx().bool_val(true);
+                                  for (std::size_t x = 0; x < e.size(); ++x)
+                                    all =
+                                        all && axis_holds(e[x], ends(p, a, b, static_cast<int>(x)));
+                                  any.push_back(all);
+                                }
+                                return z3::mk_or(any);
+                              }});
+    }
+  }
+  return k;
+}
+
+// z3 on a disjunctive case: every statement under its own indicator.
+class DisjunctiveOracle {
+ public:
+  explicit DisjunctiveOracle(const DisjunctiveCase& k)
+      : solver_(z3ctx(), z3::solver::simple()), indicators_(z3ctx()) {
+    z3::context& c = z3ctx();
+    for (int o = 0; o < k.objects; ++o) {
+      std::array<std::array<z3::expr, 2>, 3> box{{{c.real_val(0), c.real_val(0)},
+                                                  {c.real_val(0), c.real_val(0)},
+                                                  {c.real_val(0), c.real_val(0)}}};
+      for (int a = 0; a < k.dims; ++a) {
+        for (int s = 0; s < 2; ++s) {
+          box[a][s] =
+              c.real_const((object_name(o) + "_" + std::to_string(a) + std::to_string(s)).c_str());
+        }
+        solver_.add(box[a][0] < box[a][1]);
+      }
+      points_.push_back(box);
+    }
+    for (std::size_t i = 0; i < k.statements.size(); ++i) {
+      const z3::expr b = c.bool_const(("s" + std::to_string(i)).c_str());
+      indicators_.push_back(b);
+      solver_.add(z3::implies(b, k.statements[i].meaning(points_)));
+    }
+  }
+  bool sat(const std::vector<std::size_t>& which) {
+    z3::expr_vector assume(z3ctx());
+    for (std::size_t i : which) assume.push_back(indicators_[static_cast<unsigned>(i)]);
+    const z3::check_result r = solver_.check(assume);
+    if (r == z3::unknown) throw std::runtime_error("z3 answered unknown");
+    return r == z3::sat;
+  }
+  // Whether statement i holds at the placement.
+  bool holds(const DisjunctiveCase& k, std::size_t i, const std::vector<Box>& boxes) {
+    z3::solver s(z3ctx());
+    for (std::size_t o = 0; o < boxes.size(); ++o) {
+      for (int a = 0; a < k.dims; ++a) {
+        s.add(points_[o][a][0] == num_of(boxes[o].start[a]));
+        s.add(points_[o][a][1] == num_of(boxes[o].end[a]));
+      }
+    }
+    s.add(k.statements[i].meaning(points_));
+    return s.check() == z3::sat;
+  }
+
+ private:
+  z3::solver solver_;
+  Points points_;
+  z3::expr_vector indicators_;
+};
+
+TEST(Oracle, DisjunctiveNetworksAgreeWithZ3) {
+  const int cases = case_count();
+  Rng rng(0xd15u);
+  int consistent = 0, inconsistent = 0, disjunctive = 0;
+  SearchStats total;
+  for (int n = 0; n < cases; ++n) {
+    const DisjunctiveCase k = random_disjunctive_case(rng);
+    const std::string text = k.text();
+    SCOPED_TRACE(text);
+    const Problem p = read_problem(text, "case.ara");
+    disjunctive += !p.disjunctions.empty();
+    DisjunctiveOracle z(k);
+    std::vector<std::size_t> all(k.statements.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    const SearchResult r = search(p);
+    total += r.stats;
+    ASSERT_EQ(r.consistent, z.sat(all)) << "case " << n;
+    // Plain chronological backtracking gives the same verdict.
+    ASSERT_EQ(search(p, SearchOptions{.forward_checking = false}).consistent, r.consistent);
+    if (r.consistent) {
+      ++consistent;
+      const Problem s = scenario_problem(p, r.scenario);
+      Network net = s.network();
+      ASSERT_TRUE(net.add_all(s.constraints));
+      const Solution sol = araplus::solve(net, Method::centered);
+      if (!sol.exact) continue;  // an unattainable strict bound: noted, not a placement
+      for (std::size_t i = 0; i < k.statements.size(); ++i) {
+        ASSERT_TRUE(z.holds(k, i, sol.boxes)) << "line " << i + 2 << " fails at the placement";
+      }
+    } else {
+      ++inconsistent;
+      const std::vector<ConstraintRef> conflict = irreducible_conflict(p);
+      std::vector<std::size_t> which;
+      for (const ConstraintRef& c : conflict)
+        which.push_back(static_cast<std::size_t>(line_of(p, c) - 2));
+      ASSERT_FALSE(z.sat(which)) << "the conflict holds in z3";
+      for (std::size_t drop = 0; drop < which.size(); ++drop) {
+        std::vector<std::size_t> fewer = which;
+        fewer.erase(fewer.begin() + static_cast<std::ptrdiff_t>(drop));
+        ASSERT_TRUE(z.sat(fewer)) << "the conflict is not irreducible without line "
+                                  << which[drop] + 2;
+      }
+    }
+  }
+  std::cout << cases << " disjunctive cases: " << consistent << " consistent, " << inconsistent
+            << " inconsistent, " << disjunctive << " with disjunctions; " << total.nodes
+            << " nodes, " << total.backtracks << " backtracks, " << total.pruned << " pruned, "
+            << total.forced << " forced\n";
+  EXPECT_GT(consistent, cases / 10);
+  EXPECT_GT(inconsistent, cases / 10);
+  EXPECT_GT(disjunctive, cases / 2);
 }
 
 }  // namespace
