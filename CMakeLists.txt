@@ -61,7 +61,7 @@ find_package(nlohmann_json REQUIRED)
 # that the Python bindings give exactly the command line's JSON (python/cli.cpp).
 add_library(ara-commands STATIC tools/ara/values.cpp tools/ara/output.cpp
   tools/ara/report.cpp tools/ara/check.cpp tools/ara/solve.cpp tools/ara/recover.cpp
-  tools/ara/render.cpp)
+  tools/ara/render.cpp tools/ara/scenario.cpp)
 target_include_directories(ara-commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/ara)
 target_compile_options(ara-commands PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(ara-commands PUBLIC araplus::araplus nlohmann_json::nlohmann_json fmt::fmt)

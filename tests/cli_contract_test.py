@@ -82,7 +82,8 @@ def commands(path):
     for method in ("centered", "lower", "upper"):
         yield "solve", ["solve", "--json", "--method", method, path]
     yield "describe", ["describe", "--json", path]
-    yield "recover", ["recover", "--json", path]
+    if "apart" not in os.path.basename(path):  # recover takes no disjunctions yet
+        yield "recover", ["recover", "--json", path]
 
 
 class Case(unittest.TestCase):
@@ -195,6 +196,46 @@ class Schema(Case):
         self.assertFalse(VALIDATORS["solve"].is_valid(j))
 
 
+class Disjunctions(Case):
+    """Problems with disjunctions (docs/ara-format.md, Disjunctions): the scenario by
+    line, a placement that keeps every `apart`, a conflict through disjunctions."""
+
+    def test_the_cups_apart(self):
+        cups = os.path.join(ROOT, "examples", "cups-apart.ara")
+        code, j = self.answer("check", ["check", "--json", cups])
+        self.assertEqual(code, 0)
+        self.assertEqual([(s["line"], s["text"]) for s in j["scenario"]],
+                         [(9, "Cup1 apart[2] Cup2"), (10, "Cup2 apart[2] Cup3"), (11, "Cup1 apart[2] Cup3")])
+        code, j = self.answer("solve", ["solve", "--json", cups])
+        self.assertEqual((code, j["exact"]), (0, True))
+        box = j["placement"]
+        for a, b in [("Cup1", "Cup2"), ("Cup2", "Cup3"), ("Cup1", "Cup3")]:
+            gaps = [box[b][f"{x}-"] - box[a][f"{x}+"] for x in "xy"] + \
+                   [box[a][f"{x}-"] - box[b][f"{x}+"] for x in "xy"]
+            self.assertGreaterEqual(max(gaps), 2, (a, b, box))
+        self.assertEqual(len(j["scenario"]), 3)
+        code, j = self.answer("describe", ["describe", "--json", cups])
+        self.assertEqual(code, 0)
+
+    def test_a_conflict_through_disjunctions(self):
+        tight = os.path.join(HERE, "data", "cups-apart-tight.ara")
+        code, j = self.answer("check", ["check", "--json", tight])
+        self.assertEqual((code, j["conflict_axis"]), (1, None))
+        self.assertEqual([c["line"] for c in j["conflict"]], list(range(2, 12)))
+        self.assertTrue(j["conflict"][-1]["words"].startswith("one of these holds: (1) on x, Cup1 is left of Cup3"))
+        code, j = self.answer("solve", ["solve", "--json", tight])
+        self.assertEqual((code, len(j["conflict"])), (1, 10))
+        code, out, err = run("recover", "--json", tight)
+        self.assertEqual(code, 2)
+        self.assertIn("recover does not take disjunctive constraints yet (line 9)", err)
+
+    def test_convex_conflicts_are_answered_as_before(self):
+        path = self.write("c.ara", "A At[0,0][0,0][1,1][1,1]\nA Size[2,2][1,1]\nA apart B\n")
+        code, j = self.answer("check", ["check", "--json", path])
+        self.assertEqual((code, j["conflict_axis"]), (1, "x"))
+        self.assertEqual([c["line"] for c in j["conflict"]], [1, 2])
+
+
 class Uniform(Case):
     def test_key_order_and_dimensions_everywhere(self):
         for path, dims in [(os.path.join(HERE, "data", "lunch-1d.ara"), 1), (PLACE_CUP, 2),
@@ -274,6 +315,11 @@ class TextAndJson(Case):
         _, j = self.answer("check", ["check", "--json", path])
         if code == 2:
             return
+        if not j["consistent"] and "conflicts" not in j:  # through disjunctive constraints
+            self.assertTrue(out.startswith(f"{path}: inconsistent: no scenario"))
+            shown = re.findall(r"^  line (\d+): (.*)\n      (.*)$", out, re.M)
+            self.assertEqual(shown, [(str(e["line"]), e["text"], e["words"]) for e in j["conflict"]])
+            return
         if not j["consistent"]:
             self.assertTrue(out.startswith(f"{path}: inconsistent.\n"))
             self.assertIn(f"the contradiction is on the {j['conflict_axis']} axis", out)
@@ -284,7 +330,14 @@ class TextAndJson(Case):
             amounts = re.findall(r"^By how much: (.*)\.$", out, re.M)
             self.assertEqual(amounts, [c["words"] for c in j["conflicts"]])
             return
-        rows = [l.split() for l in out.splitlines()[2:]]
+        lines = out.splitlines()
+        start = next(i for i, l in enumerate(lines) if l.startswith("Admissible range")) + 1
+        if "scenario" in j:
+            chosen = re.findall(r"^  line (\d+): (.*)\n      chosen (\d+) of \d+: (.*)$", out, re.M)
+            self.assertEqual(chosen, [(str(s["line"]), s["text"], str(s["disjunct"] + 1), s["relation"])
+                                      for s in j["scenario"]])
+            self.assertEqual(lines[start - 1], "Admissible range of every point in this scenario:")
+        rows = [l.split() for l in lines[start:]]
         self.assertEqual([r[0] for r in rows], list(j["objects"]))
         for row in rows:
             name = row[0]

@@ -11,6 +11,7 @@
 #include "araplus/scene.h"
 #include "commands.h"
 #include "report.h"
+#include "scenario.h"
 
 namespace ara {
 
@@ -74,6 +75,41 @@ std::string inconsistent_check(const Input& in, const Problem& p, const Conflict
 
 }  // namespace
 
+// The convex constraints of `p` alone, when they are inconsistent already: the
+// answer is then today's, whatever the disjunctions.
+std::optional<std::pair<Problem, Conflict>> convex_conflict(const Problem& p) {
+  Problem convex = p;
+  convex.disjunctions.clear();
+  Network net = convex.network();
+  const AddResult r = net.add_all(convex.constraints);
+  if (r) return std::nullopt;
+  Conflict c = conflict_of(convex, r);
+  return std::pair{std::move(convex), std::move(c)};
+}
+
+int disjunctive_check(const Problem& p, const Input& in, std::string& out) {
+  const Decided d = decide(p);
+  if (!d.result.consistent) {
+    if (auto c = convex_conflict(p)) {
+      out = inconsistent_check(in, c->first, c->second);
+    } else {
+      out = disjunctive_inconsistent(in.file, in.json, p, true);
+    }
+    return 1;
+  }
+  const int status = check_answer(*d.scenario, in, out);
+  if (in.json) {
+    append_key(out, "scenario", scenario_json(p, d.result));
+    append_key(out, "search", search_json(d.result.stats));
+    return status;
+  }
+  const std::string ranges = "Admissible range of every point:\n";
+  const std::size_t at = out.find(ranges);
+  out = out.substr(0, at) + scenario_text(p, d.result) +
+        "Admissible range of every point in this scenario:\n" + out.substr(at + ranges.size());
+  return status;
+}
+
 int check(const Input& in, std::string& out) {
   conflict_limit(in.conflicts);  // a bad --conflicts is an error, before the file is read
   return check_answer(read_input(in.file, in.strict), in, out);
@@ -81,6 +117,7 @@ int check(const Input& in, std::string& out) {
 
 int check_answer(const Problem& p, const Input& in, std::string& out) {
   conflict_limit(in.conflicts);
+  if (!p.disjunctions.empty()) return disjunctive_check(p, in, out);
   // Large scenes take the sparse path (sparse.h): only consistency, conflicts
   // and bounds against the origin are asked, and those need no N^2 matrix.
   std::optional<Network> net;

@@ -32,6 +32,11 @@ int check(const Input& in, std::string& out);
 /// `in.strict` is not used). Also what the Python bindings' `to_dict` runs.
 int check_answer(const araplus::Problem& p, const Input& in, std::string& out);
 
+/// `check` on a problem with disjunctions: decided by search (search.h); the
+/// scenario found, by line, and the ranges within it; or a conflict among
+/// constraints of both kinds.
+int disjunctive_check(const araplus::Problem& p, const Input& in, std::string& out);
+
 /// `ara solve FILE [--method centered|lower|upper] [--json]` (tools/ara/solve.cpp).
 struct SolveOptions {
   Input in;

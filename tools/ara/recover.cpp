@@ -289,6 +289,12 @@ int recover(const RecoverCommand& o, std::string& out) {
 }
 
 int recover_answer(const Problem& p, const RecoverCommand& o, std::string& out) {
+  if (!p.disjunctions.empty()) {
+    throw Error(
+        "recover does not take disjunctive constraints yet (line " +
+        std::to_string(p.disjunctions.front().source ? p.disjunctions.front().source->line : 0) +
+        "); ara check decides them and names a conflict");
+  }
   const RecoverOptions options = recover_options(o.search);
   const Recovery r = recommend_recovery(p, options);
   out = o.in.json ? json_answer(p, r) : text_answer(o.in.file, p, r, options);

@@ -6,12 +6,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "araplus/describe.h"
 #include "araplus/explain.h"
 #include "araplus/reader.h"
 #include "commands.h"
 #include "report.h"
+#include "scenario.h"
 
 namespace ara {
 namespace {
@@ -43,6 +45,21 @@ std::string region_line(const Region& reg, int dims) {
   return lower + "  " + upper;
 }
 
+// A problem with disjunctions: no scenario (the answer, exit 1, in `out`), or the
+// scenario found, a problem of the convex kind, to answer on.
+std::optional<Decided> with_scenario(const Problem& p, const std::string& file, bool json,
+                                     std::string& out) {
+  Decided d = decide(p);
+  if (d.result.consistent) return d;
+  Problem convex = p;
+  convex.disjunctions.clear();
+  Network net = convex.network();
+  const AddResult r = net.add_all(convex.constraints);
+  out = r ? disjunctive_inconsistent(file, json, p, false)
+          : inconsistent(file, json, convex, conflict_of(convex, r));
+  return std::nullopt;
+}
+
 }  // namespace
 
 int solve(const SolveOptions& o, std::string& out) {
@@ -52,6 +69,19 @@ int solve(const SolveOptions& o, std::string& out) {
 
 int solve_answer(const Problem& p, const SolveOptions& o, std::string& out) {
   const Method method = method_named(o.method);
+  if (!p.disjunctions.empty()) {
+    const std::optional<Decided> d = with_scenario(p, o.in.file, o.in.json, out);
+    if (!d) return 1;
+    const int status = solve_answer(*d->scenario, o, out);
+    if (o.in.json) {
+      append_key(out, "scenario", scenario_json(p, d->result));
+      append_key(out, "search", search_json(d->result.stats));
+    } else {
+      const std::size_t first = out.find('\n') + 1;
+      out = out.substr(0, first) + scenario_text(p, d->result) + out.substr(first);
+    }
+    return status;
+  }
   Network net = p.network();
   const AddResult r = net.add_all(p.constraints);
   if (!r) {
@@ -129,6 +159,10 @@ int describe(const Input& in, std::string& out) {
 }
 
 int describe_answer(const Problem& p, const Input& in, std::string& out) {
+  if (!p.disjunctions.empty()) {
+    const std::optional<Decided> d = with_scenario(p, in.file, in.json, out);
+    return d ? describe_answer(*d->scenario, in, out) : 1;
+  }
   Network net = p.network();
   const AddResult r = net.add_all(p.constraints);
   if (!r) {

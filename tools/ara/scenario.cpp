@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+#include "scenario.h"
+
+#include <fmt/format.h>
+
+#include "araplus/explain.h"
+#include "report.h"
+
+namespace ara {
+
+using namespace araplus;
+
+Decided decide(const Problem& p) {
+  Decided d{search(p), std::nullopt};
+  if (d.result.consistent) d.scenario = scenario_problem(p, d.result.scenario);
+  return d;
+}
+
+std::string disjunct_text(const Disjunct& d, int dimensions) {
+  std::string out = "<";
+  for (int a = 0; a < dimensions; ++a) {
+    out += a ? ", " : "";
+    const AxisRelation& ar = d[a];
+    out += ar.relation.to_string();
+    if (ar.bounded) {
+      for (int k = 0; k < info(ar.relation.atom()).slot_count; ++k) out += ar.slots[k].to_string();
+    }
+  }
+  return out + ">";
+}
+
+namespace {
+
+std::string disjunction_words(const Problem& p, const Disjunction& d) {
+  std::string out = "one of these holds: ";
+  for (std::size_t k = 0; k < d.disjuncts.size(); ++k) {
+    out += fmt::format("{}({}) {}", k ? "; or " : "", k + 1,
+                       explain(d.choose(k), p.names, p.dimensions));
+  }
+  return out;
+}
+
+const SourceLocation& where(const std::optional<SourceLocation>& s) {
+  static const SourceLocation none{};
+  return s ? *s : none;
+}
+
+}  // namespace
+
+Json scenario_json(const Problem& p, const SearchResult& r) {
+  Json list = Json::array();
+  for (std::size_t j = 0; j < p.disjunctions.size(); ++j) {
+    const Disjunction& d = p.disjunctions[j];
+    const SourceLocation& at = where(d.source);
+    list.push_back({{"line", at.line},
+                    {"column", at.column},
+                    {"text", at.text},
+                    {"disjunct", r.scenario[j]},
+                    {"relation", disjunct_text(d.disjuncts[r.scenario[j]], p.dimensions)}});
+  }
+  return list;
+}
+
+Json search_json(const SearchStats& s) {
+  return {
+      {"nodes", s.nodes}, {"backtracks", s.backtracks}, {"pruned", s.pruned}, {"forced", s.forced}};
+}
+
+std::string scenario_text(const Problem& p, const SearchResult& r) {
+  std::string out =
+      fmt::format("Scenario found ({}; the disjunct chosen for each; {} by search):\n",
+                  count(p.disjunctions.size(), "disjunctive constraint", "disjunctive constraints"),
+                  count(r.stats.nodes, "decision", "decisions"));
+  for (std::size_t j = 0; j < p.disjunctions.size(); ++j) {
+    const Disjunction& d = p.disjunctions[j];
+    const SourceLocation& at = where(d.source);
+    out += fmt::format("  line {}: {}\n      chosen {} of {}: {}\n", at.line, at.text,
+                       r.scenario[j] + 1, d.disjuncts.size(),
+                       disjunct_text(d.disjuncts[r.scenario[j]], p.dimensions));
+  }
+  return out;
+}
+
+std::string disjunctive_inconsistent(const std::string& file, bool json, const Problem& p,
+                                     bool with_search) {
+  SearchStats stats;
+  const std::vector<ConstraintRef> conflict = irreducible_conflict(p, &stats);
+  if (json) {
+    Json list = Json::array();
+    for (const ConstraintRef& c : conflict) {
+      const auto& source =
+          c.disjunctive ? p.disjunctions[c.index].source : p.constraints[c.index].source;
+      const SourceLocation& at = where(source);
+      list.push_back(
+          {{"line", at.line},
+           {"column", at.column},
+           {"text", at.text},
+           {"words", c.disjunctive ? disjunction_words(p, p.disjunctions[c.index])
+                                   : explain(p.constraints[c.index], p.names, p.dimensions)}});
+    }
+    Json j = {{"consistent", false},
+              {"dimensions", p.dimensions},
+              {"conflict", std::move(list)},
+              {"conflict_axis", nullptr}};
+    if (with_search) j["search"] = search_json(stats);
+    return dump(j) + "\n";
+  }
+  std::string out = file + ": inconsistent: no scenario of the disjunctive constraints is.\n";
+  out += conflict.size() == 1
+             ? std::string("This constraint cannot hold:\n")
+             : fmt::format(
+                   "These {} constraints cannot all hold at once, whichever disjuncts are "
+                   "chosen:\n",
+                   conflict.size());
+  for (const ConstraintRef& c : conflict) {
+    const auto& source =
+        c.disjunctive ? p.disjunctions[c.index].source : p.constraints[c.index].source;
+    const SourceLocation& at = where(source);
+    out += fmt::format("  line {}: {}\n      {}\n", at.line, at.text,
+                       c.disjunctive ? disjunction_words(p, p.disjunctions[c.index])
+                                     : explain(p.constraints[c.index], p.names, p.dimensions));
+  }
+  return out;
+}
+
+void append_key(std::string& answer, const std::string& key, const Json& value) {
+  const std::size_t close = answer.rfind('}');
+  answer =
+      answer.substr(0, close) + ", " + dump(Json(key)) + ": " + dump(value) + answer.substr(close);
+}
+
+}  // namespace ara
