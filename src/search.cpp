@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <iterator>
 #include <utility>
 
 #include "araplus/edges.h"
@@ -13,6 +14,8 @@ namespace araplus {
 SearchStats& SearchStats::operator+=(const SearchStats& o) {
   nodes += o.nodes;
   backtracks += o.backtracks;
+  backjumps += o.backjumps;
+  nogoods += o.nogoods;
   pruned += o.pruned;
   forced += o.forced;
   return *this;
@@ -29,11 +32,32 @@ bool refutes(const Stn& stn, const Edge& e) {
   return back.is_finite() && e.bound.is_finite() && add_raw(e.bound.raw(), back.raw()) < kRawZero;
 }
 
+// Variables (indices of Problem::disjunctions) as a sorted set without repeats.
+using VarSet = std::vector<std::uint32_t>;
+
+void unite(VarSet& into, const VarSet& more) {
+  VarSet out;
+  out.reserve(into.size() + more.size());
+  std::set_union(into.begin(), into.end(), more.begin(), more.end(), std::back_inserter(out));
+  into = std::move(out);
+}
+
+bool contains(const VarSet& s, std::uint32_t v) {
+  return std::binary_search(s.begin(), s.end(), v);
+}
+
 // The search over one problem: the convex constraints closed once in one Stn
-// per axis, then one decision level per chosen disjunct.
+// per axis, then one decision level per chosen disjunct. With learning, each
+// refuted disjunct keeps why (the constraints whose chosen disjuncts close the
+// negative cycle, read off the shortest path that refutes it), so a dead end
+// jumps back to the latest decision it involves and is kept as a nogood.
 class Engine {
  public:
-  Engine(const Problem& p, const SearchOptions& options) : dims_(p.dimensions), options_(options) {
+  Engine(const Problem& p, const SearchOptions& options)
+      : dims_(p.dimensions),
+        options_(options),
+        learning_(options.forward_checking && options.learning),
+        first_tag_(static_cast<std::uint32_t>(p.constraints.size())) {
     check_network_shape(dims_, Fixed());
     const std::size_t points = point_count(p.names.size());
     AxisEdges base;
@@ -44,7 +68,6 @@ class Engine {
       check_constraint(p.constraints[i], dims_, p.names.size(), p.family);
       translate(p.constraints[i], dims_, Fixed(), static_cast<std::uint32_t>(i), base);
     }
-    const auto first = static_cast<std::uint32_t>(p.constraints.size());
     vars_.resize(p.disjunctions.size());
     for (std::size_t j = 0; j < p.disjunctions.size(); ++j) {
       const Disjunction& d = p.disjunctions[j];
@@ -53,22 +76,31 @@ class Engine {
         const Constraint c = d.choose(k);
         check_constraint(c, dims_, p.names.size(), p.family);
         AxisEdges edges;
-        translate(c, dims_, Fixed(), first + static_cast<std::uint32_t>(j), edges);
+        translate(c, dims_, Fixed(), first_tag_ + static_cast<std::uint32_t>(j), edges);
         v.edges.push_back(std::move(edges));
       }
       v.live.assign(d.disjuncts.size(), true);
+      v.why.resize(d.disjuncts.size());
       v.left = d.disjuncts.size();
     }
     for (int a = 0; a < dims_; ++a) {
       stn_[a].reserve(points);
       while (stn_[a].size() < points) stn_[a].add_point();
       consistent_ = consistent_ && static_cast<bool>(stn_[a].add_batch(base[a]));
+      if (learning_) {
+        out_[a].resize(points);
+        for (const Edge& e : base[a]) out_[a][e.from.index()].push_back(e);
+      }
     }
+    stamp_.assign(points, 0);
+    seen_.assign(vars_.size(), 0);
   }
 
   SearchResult run() {
     SearchResult r;
-    if (consistent_ && (!options_.forward_checking || forward_check()) && descend()) {
+    VarSet conflict;
+    if (consistent_ && (!options_.forward_checking || forward_check(conflict)) &&
+        descend(conflict)) {
       r.consistent = true;
       for (const Var& v : vars_) r.scenario.push_back(v.chosen);
     }
@@ -80,8 +112,10 @@ class Engine {
   struct Var {
     std::vector<AxisEdges> edges;  // per disjunct, per axis
     std::vector<bool> live;        // not refuted yet
+    std::vector<VarSet> why;       // per refuted disjunct: the constraints that refute it
     std::size_t left = 0;          // live disjuncts
     bool assigned = false;
+    bool forced = false;  // assigned because one disjunct was left
     std::size_t chosen = 0;
   };
   // A change to undo on backtracking: a disjunct dropped, or a variable assigned.
@@ -90,55 +124,190 @@ class Engine {
     std::size_t disjunct;  // kAssigned: the variable was assigned
   };
   static constexpr std::size_t kAssigned = static_cast<std::size_t>(-1);
+  struct Mark {
+    std::size_t undo;
+    std::size_t added;
+  };
+  // A learned nogood: these choices cannot all hold.
+  using Nogood = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // (var, disjunct)
+  static constexpr std::size_t kMaxNogoods = 2048;
+  static constexpr std::size_t kMaxNogoodSize = 12;
 
-  bool refuted(const AxisEdges& edges) const {
-    for (int a = 0; a < dims_; ++a) {
-      for (const Edge& e : edges[a]) {
-        if (refutes(stn_[a], e)) return true;
+  // The constraints on the negative cycle that `e` closes with the matrix: the
+  // tags of a shortest path from e.to back to e.from, found edge by edge (an
+  // edge (x, y) is on one when its weight and d(y, from) make d(x, from)). All
+  // assigned constraints when the walk does not get through (zero cycles).
+  VarSet explain(int a, const Edge& e) {
+    VarSet out;
+    const Stn& stn = stn_[a];
+    const std::uint32_t target = e.from.index();
+    std::uint32_t x = e.to.index();
+    ++stamp_now_;
+    while (x != target) {
+      stamp_[x] = stamp_now_;
+      const std::int64_t dx = stn.distance(PointId::at(x), e.from).raw();
+      bool stepped = false;
+      for (const Edge& f : out_[a][x]) {
+        const std::uint32_t y = f.to.index();
+        if (stamp_[y] == stamp_now_ || !f.bound.is_finite()) continue;
+        const std::int64_t dy = stn.distance(f.to, e.from).raw();
+        if (dy == kRawInf || add_raw(f.bound.raw(), dy) != dx) continue;
+        if (f.tag != kInternal && f.tag >= first_tag_) out.push_back(f.tag - first_tag_);
+        x = y;
+        stepped = true;
+        break;
+      }
+      if (!stepped) return assigned();
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  VarSet assigned() const {
+    VarSet out;
+    for (std::uint32_t j = 0; j < vars_.size(); ++j) {
+      if (vars_[j].assigned) out.push_back(j);
+    }
+    return out;
+  }
+
+  // `s` with every forced constraint replaced by the constraints that forced
+  // it, until only decisions are left.
+  VarSet resolved(const VarSet& s) {
+    VarSet out;
+    std::vector<std::uint32_t> work(s.begin(), s.end());
+    ++seen_now_;
+    while (!work.empty()) {
+      const std::uint32_t v = work.back();
+      work.pop_back();
+      if (seen_[v] == seen_now_) continue;
+      seen_[v] = seen_now_;
+      const Var& var = vars_[v];
+      if (var.assigned && var.forced) {
+        for (std::size_t k = 0; k < var.live.size(); ++k) {
+          if (!var.live[k]) work.insert(work.end(), var.why[k].begin(), var.why[k].end());
+        }
+      } else {
+        out.push_back(v);
       }
     }
-    return false;
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  // The first edge of a disjunct the network refutes, or none.
+  const Edge* refuting(const AxisEdges& edges, int& axis) const {
+    for (int a = 0; a < dims_; ++a) {
+      for (const Edge& e : edges[a]) {
+        if (refutes(stn_[a], e)) {
+          axis = a;
+          return &e;
+        }
+      }
+    }
+    return nullptr;
   }
 
   // Adds disjunct k of var j, edge by edge, each first tested against the
   // matrix (so that no addition fails, and none runs Bellman-Ford for its
-  // cycle). False when the network refutes it; the caller's level undoes the
-  // edges added so far.
-  bool assign(std::size_t j, std::size_t k) {
+  // cycle). False when the network refutes it, with why in `conflict`; the
+  // caller's level undoes the edges added so far.
+  bool assign(std::size_t j, std::size_t k, bool forced, VarSet& conflict) {
     Var& v = vars_[j];
     v.assigned = true;
+    v.forced = forced;
     v.chosen = k;
     undo_.push_back({j, kAssigned});
     for (int a = 0; a < dims_; ++a) {
       for (const Edge& e : v.edges[k][a]) {
-        if (refutes(stn_[a], e)) return false;
+        if (refutes(stn_[a], e)) {
+          if (learning_) {
+            conflict = explain(a, e);
+            unite(conflict, VarSet{static_cast<std::uint32_t>(j)});
+            conflict = resolved(conflict);
+          }
+          return false;
+        }
         [[maybe_unused]] const Status s = stn_[a].add(std::span<const Edge>(&e, 1));
+        if (learning_) {
+          out_[a][e.from.index()].push_back(e);
+          added_.push_back({a, e.from.index()});
+        }
       }
     }
     return true;
   }
 
-  // Drops every disjunct the network refutes; commits a constraint left with
-  // one; until nothing changes. False when a constraint has none left.
-  bool forward_check() {
+  void drop(std::size_t j, std::size_t k, VarSet why) {
+    Var& v = vars_[j];
+    v.live[k] = false;
+    --v.left;
+    ++stats_.pruned;
+    v.why[k] = std::move(why);
+    undo_.push_back({j, k});
+  }
+
+  // The nogoods: a nogood with all its choices made but one drops that one.
+  // False (with why) when a nogood holds whole.
+  bool check_nogoods(bool& changed, VarSet& conflict) {
+    for (const Nogood& g : nogoods_) {
+      std::size_t open = g.size();
+      bool holds = true;
+      for (std::size_t i = 0; i < g.size() && holds; ++i) {
+        const Var& v = vars_[g[i].first];
+        if (!v.assigned) {
+          if (open != g.size() || !v.live[g[i].second]) holds = false;
+          open = i;
+        } else if (v.chosen != g[i].second) {
+          holds = false;
+        }
+      }
+      if (!holds) continue;
+      VarSet why;
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        if (i != open) why.push_back(g[i].first);
+      }
+      std::sort(why.begin(), why.end());
+      if (open == g.size()) {
+        conflict = resolved(why);
+        return false;
+      }
+      drop(g[open].first, g[open].second, std::move(why));
+      changed = true;
+    }
+    return true;
+  }
+
+  // Drops every disjunct the network (or a nogood) refutes; commits a
+  // constraint left with one; until nothing changes. False when a constraint
+  // has none left, with why in `conflict`.
+  bool forward_check(VarSet& conflict) {
     for (bool changed = true; changed;) {
       changed = false;
+      if (learning_ && !check_nogoods(changed, conflict)) return false;
       for (std::size_t j = 0; j < vars_.size(); ++j) {
         Var& v = vars_[j];
         if (v.assigned) continue;
         for (std::size_t k = 0; k < v.live.size(); ++k) {
-          if (!v.live[k] || !refuted(v.edges[k])) continue;
-          v.live[k] = false;
-          --v.left;
-          ++stats_.pruned;
-          undo_.push_back({j, k});
+          if (!v.live[k]) continue;
+          int axis = 0;
+          const Edge* e = refuting(v.edges[k], axis);
+          if (e) drop(j, k, learning_ ? explain(axis, *e) : VarSet{});
         }
-        if (v.left == 0) return false;
+        if (v.left == 0) {
+          if (learning_) {
+            VarSet all;
+            for (const VarSet& w : v.why) unite(all, w);
+            conflict = resolved(all);
+          }
+          return false;
+        }
         if (v.left == 1) {
           const std::size_t k = static_cast<std::size_t>(
               std::find(v.live.begin(), v.live.end(), true) - v.live.begin());
           ++stats_.forced;
-          if (!assign(j, k)) return false;
+          if (!assign(j, k, true, conflict)) return false;
           changed = true;
         }
       }
@@ -158,17 +327,23 @@ class Engine {
     return best;
   }
 
-  void push() {
+  Mark push() {
     for (int a = 0; a < dims_; ++a) stn_[a].push_level();
+    return {undo_.size(), added_.size()};
   }
-  void pop(std::size_t undo_mark) {
+  void pop(const Mark& m) {
     for (int a = 0; a < dims_; ++a) stn_[a].pop_level();
-    while (undo_.size() > undo_mark) {
+    while (added_.size() > m.added) {
+      out_[added_.back().first][added_.back().second].pop_back();
+      added_.pop_back();
+    }
+    while (undo_.size() > m.undo) {
       const Undo u = undo_.back();
       undo_.pop_back();
       Var& v = vars_[u.var];
       if (u.disjunct == kAssigned) {
         v.assigned = false;
+        v.forced = false;
       } else {
         v.live[u.disjunct] = true;
         ++v.left;
@@ -176,28 +351,68 @@ class Engine {
     }
   }
 
-  bool descend() {
+  void learn(const VarSet& conflict) {
+    if (conflict.empty() || conflict.size() > kMaxNogoodSize || nogoods_.size() >= kMaxNogoods) {
+      return;
+    }
+    Nogood g;
+    for (std::uint32_t v : conflict) g.push_back({v, static_cast<std::uint32_t>(vars_[v].chosen)});
+    nogoods_.push_back(std::move(g));
+    ++stats_.nogoods;
+  }
+
+  // Finds a consistent choice for every constraint left; false with the
+  // decisions that make it impossible (conflict-directed backjumping: a dead
+  // end that does not involve this level's decision goes straight back past it).
+  bool descend(VarSet& conflict) {
     const std::size_t j = choose();
     if (j == vars_.size()) return true;
+    const auto jv = static_cast<std::uint32_t>(j);
+    VarSet acc;
+    if (learning_) {
+      for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
+        if (!vars_[j].live[k]) unite(acc, resolved(vars_[j].why[k]));
+      }
+    }
     for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
       if (!vars_[j].live[k]) continue;
       ++stats_.nodes;
-      const std::size_t mark = undo_.size();
-      push();
-      if (assign(j, k) && (!options_.forward_checking || forward_check()) && descend()) {
+      const Mark mark = push();
+      VarSet c;
+      if (assign(j, k, false, c) && (!options_.forward_checking || forward_check(c)) &&
+          descend(c)) {
         return true;
       }
       pop(mark);
       ++stats_.backtracks;
+      if (!learning_) continue;
+      if (!contains(c, jv)) {
+        ++stats_.backjumps;
+        conflict = std::move(c);
+        return false;
+      }
+      c.erase(std::lower_bound(c.begin(), c.end(), jv));
+      unite(acc, c);
     }
+    if (learning_) learn(acc);
+    conflict = std::move(acc);
     return false;
   }
 
   int dims_;
   SearchOptions options_;
+  bool learning_;
+  std::uint32_t first_tag_;
   std::array<Stn, kMaxDimensions> stn_;
+  std::array<std::vector<std::vector<Edge>>, kMaxDimensions> out_;  // edges by their from point
+  std::vector<std::pair<int, std::uint32_t>> added_;  // (axis, from) of each decision edge
   std::vector<Var> vars_;
   std::vector<Undo> undo_;
+  std::vector<Nogood> nogoods_;
+  std::vector<std::uint64_t> stamp_;  // points visited by the current explanation
+  std::uint64_t stamp_now_ = 0;
+  std::vector<std::uint64_t> seen_;  // variables met by the current resolution
+  std::uint64_t seen_now_ = 0;
   bool consistent_ = true;
   SearchStats stats_;
 };

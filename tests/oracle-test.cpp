@@ -1386,7 +1386,9 @@ TEST(Oracle, DisjunctiveNetworksAgreeWithZ3) {
     const SearchResult r = search(p);
     total += r.stats;
     ASSERT_EQ(r.consistent, z.sat(all)) << "case " << n;
-    // Plain chronological backtracking gives the same verdict.
+    // Forward checking without learning, and plain chronological backtracking,
+    // give the same verdict.
+    ASSERT_EQ(search(p, SearchOptions{.learning = false}).consistent, r.consistent);
     ASSERT_EQ(search(p, SearchOptions{.forward_checking = false}).consistent, r.consistent);
     if (r.consistent) {
       ++consistent;
@@ -1415,7 +1417,8 @@ TEST(Oracle, DisjunctiveNetworksAgreeWithZ3) {
   }
   std::cout << cases << " disjunctive cases: " << consistent << " consistent, " << inconsistent
             << " inconsistent, " << disjunctive << " with disjunctions; " << total.nodes
-            << " nodes, " << total.backtracks << " backtracks, " << total.pruned << " pruned, "
+            << " nodes, " << total.backtracks << " backtracks, " << total.backjumps
+            << " backjumps, " << total.nogoods << " nogoods, " << total.pruned << " pruned, "
             << total.forced << " forced\n";
   EXPECT_GT(consistent, cases / 10);
   EXPECT_GT(inconsistent, cases / 10);

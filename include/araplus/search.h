@@ -14,12 +14,16 @@
 namespace araplus {
 
 /// What a search did. `nodes`: decisions tried (a disjunct chosen for a
-/// constraint); `backtracks`: decisions undone; `pruned`: disjuncts dropped by
-/// forward checking; `forced`: constraints committed because one disjunct was
-/// left.
+/// constraint); `backtracks`: decisions undone; `backjumps`: dead ends that
+/// jumped back over a decision they do not involve (conflict-directed
+/// backjumping); `nogoods`: sets of choices learned not to hold together;
+/// `pruned`: disjuncts dropped by forward checking (by the network or a
+/// nogood); `forced`: constraints committed because one disjunct was left.
 struct SearchStats {
   std::uint64_t nodes = 0;
   std::uint64_t backtracks = 0;
+  std::uint64_t backjumps = 0;
+  std::uint64_t nogoods = 0;
   std::uint64_t pruned = 0;
   std::uint64_t forced = 0;
   SearchStats& operator+=(const SearchStats& o);
@@ -30,6 +34,11 @@ struct SearchOptions {
   /// commit a constraint left with one (off: plain chronological backtracking,
   /// every disjunct tried by adding it).
   bool forward_checking = true;
+  /// Explain each refuted disjunct by the negative cycle that refutes it (the
+  /// constraints on its shortest path), jump back from a dead end to the latest
+  /// decision it involves, and keep each dead end as a nogood (needs
+  /// forward_checking; off: chronological backtracking).
+  bool learning = true;
 };
 
 /// The outcome of a search: consistent or not, and the scenario found.
