@@ -5,6 +5,7 @@
 #include <array>
 #include <iterator>
 #include <utility>
+#include <variant>
 
 #include "araplus/edges.h"
 #include "araplus/stn.h"
@@ -430,6 +431,54 @@ Problem scenario_problem(const Problem& p, std::span<const std::size_t> scenario
     out.constraints.push_back(p.disjunctions[j].choose(scenario[j]));
   }
   return out;
+}
+
+namespace {
+
+// The next combination of `k` of `n` (indices ascending), false after the last.
+bool next_combination(std::vector<std::size_t>& c, std::size_t n) {
+  const std::size_t k = c.size();
+  for (std::size_t i = k; i-- > 0;) {
+    if (c[i] < n - k + i) {
+      ++c[i];
+      for (std::size_t j = i + 1; j < k; ++j) c[j] = c[j - 1] + 1;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Problem recovery_scenario(const Problem& p, std::size_t max_searches) {
+  const SearchResult whole = search(p);
+  if (whole.consistent) return scenario_problem(p, whole.scenario);
+  std::vector<std::size_t> movable;  // object indices
+  for (std::size_t o = 0; o < p.names.size(); ++o) {
+    const bool has_at =
+        std::any_of(p.constraints.begin(), p.constraints.end(), [&](const Constraint& c) {
+          const auto* at = std::get_if<AtConstraint>(&c.what);
+          return at && at->object.index() == o;
+        });
+    if (has_at && !(o < p.fixed.size() && p.fixed[o])) movable.push_back(o);
+  }
+  std::size_t searches = 1;
+  for (std::size_t k = 1; k <= movable.size(); ++k) {
+    std::vector<std::size_t> pick(k);
+    for (std::size_t i = 0; i < k; ++i) pick[i] = i;
+    do {
+      if (searches++ >= max_searches) break;
+      Problem without = p;
+      std::erase_if(without.constraints, [&](const Constraint& c) {
+        const auto* at = std::get_if<AtConstraint>(&c.what);
+        return at && std::any_of(pick.begin(), pick.end(),
+                                 [&](std::size_t i) { return at->object.index() == movable[i]; });
+      });
+      const SearchResult r = search(without);
+      if (r.consistent) return scenario_problem(p, r.scenario);
+    } while (next_combination(pick, movable.size()));
+  }
+  return scenario_problem(p, std::vector<std::size_t>(p.disjunctions.size(), 0));
 }
 
 std::int64_t line_of(const Problem& p, ConstraintRef c) {

@@ -82,8 +82,7 @@ def commands(path):
     for method in ("centered", "lower", "upper"):
         yield "solve", ["solve", "--json", "--method", method, path]
     yield "describe", ["describe", "--json", path]
-    if "apart" not in os.path.basename(path):  # recover takes no disjunctions yet
-        yield "recover", ["recover", "--json", path]
+    yield "recover", ["recover", "--json", path]
 
 
 class Case(unittest.TestCase):
@@ -225,9 +224,9 @@ class Disjunctions(Case):
         self.assertTrue(j["conflict"][-1]["words"].startswith("one of these holds: (1) on x, Cup1 is left of Cup3"))
         code, j = self.answer("solve", ["solve", "--json", tight])
         self.assertEqual((code, len(j["conflict"])), (1, 10))
-        code, out, err = run("recover", "--json", tight)
-        self.assertEqual(code, 2)
-        self.assertIn("recover does not take disjunctive constraints yet (line 9)", err)
+        # Recovery by search: dropping the tray's observation restores a scenario.
+        code, j = self.answer("recover", ["recover", "--json", tight])
+        self.assertEqual((code, j["culprits"]), (0, ["Tray"]))
 
     def test_convex_conflicts_are_answered_as_before(self):
         path = self.write("c.ara", "A At[0,0][0,0][1,1][1,1]\nA Size[2,2][1,1]\nA apart B\n")

@@ -64,6 +64,17 @@ SearchResult search(const Problem& p, const SearchOptions& options = {});
 /// disjunction, each in range.
 Problem scenario_problem(const Problem& p, std::span<const std::size_t> scenario);
 
+/// The scenario on which recovery (recover.h) and pictures of an inconsistent
+/// problem are taken, as a problem of the convex kind (see `scenario_problem`):
+/// the scenario `search(p)` finds when there is one; otherwise the one found
+/// for `p` without the `At`s of the first culprit set that has one (sets of
+/// movable objects, not fixed and with an `At`, fewest first, then in object
+/// order; at most `max_searches` searches); otherwise the first disjunct of
+/// each constraint. So a culprit set of the result restores `p` too, and the
+/// fewest culprits of the result are the fewest of `p` when such a set was
+/// found.
+Problem recovery_scenario(const Problem& p, std::size_t max_searches = 4096);
+
 /// An input constraint of a problem: `Problem::disjunctions[index]` when
 /// `disjunctive`, else `Problem::constraints[index]`.
 struct ConstraintRef {

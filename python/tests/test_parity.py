@@ -34,7 +34,7 @@ def examples():
 
 
 # The test inputs that do not read: checked against the CLI's messages below.
-MALFORMED = ("malformed.ara", "apart-not-convex.ara")
+MALFORMED = ("malformed.ara",)
 
 
 COMMANDS = [

@@ -10,6 +10,7 @@
 
 #include "araplus/explain.h"
 #include "araplus/reader.h"
+#include "araplus/search.h"
 #include "commands.h"
 #include "report.h"
 
@@ -290,10 +291,9 @@ int recover(const RecoverCommand& o, std::string& out) {
 
 int recover_answer(const Problem& p, const RecoverCommand& o, std::string& out) {
   if (!p.disjunctions.empty()) {
-    throw Error(
-        "recover does not take disjunctive constraints yet (line " +
-        std::to_string(p.disjunctions.front().source ? p.disjunctions.front().source->line : 0) +
-        "); ara check decides them and names a conflict");
+    // Each consistency test is a search: the recovery of the scenario found
+    // for the first culprit set that restores one (search.h).
+    return recover_answer(recovery_scenario(p), o, out);
   }
   const RecoverOptions options = recover_options(o.search);
   const Recovery r = recommend_recovery(p, options);

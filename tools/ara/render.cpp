@@ -135,18 +135,9 @@ int render(const RenderOptions& o, std::string& out) {
 
 int render_answer(const Problem& p, const RenderOptions& o, std::string& out) {
   if (!p.disjunctions.empty()) {
-    // The picture of the scenario found; without one, of the convex constraints'
-    // conflict, or a refusal (a conflict through disjunctions has no picture yet).
-    const SearchResult found = search(p);
-    if (found.consistent) return render_answer(scenario_problem(p, found.scenario), o, out);
-    Problem convex = p;
-    convex.disjunctions.clear();
-    if (convex.network().add_all(convex.constraints)) {
-      throw Error(
-          "render: no scenario of the disjunctive constraints is consistent; ara check "
-          "names the conflict");
-    }
-    return render_answer(convex, o, out);
+    // The picture of the scenario found; of an inconsistent problem, of the
+    // scenario its recovery is taken on (search.h).
+    return render_answer(recovery_scenario(p), o, out);
   }
   if (o.output.empty()) throw Error("render needs -o OUT.svg");
   if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
