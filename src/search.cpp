@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <iterator>
 #include <utility>
 #include <variant>
 
 #include "araplus/edges.h"
+#include "araplus/network.h"
 #include "araplus/stn.h"
 
 namespace araplus {
@@ -479,6 +481,74 @@ Problem recovery_scenario(const Problem& p, std::size_t max_searches) {
     } while (next_combination(pick, movable.size()));
   }
   return scenario_problem(p, std::vector<std::size_t>(p.disjunctions.size(), 0));
+}
+
+namespace {
+
+// `r` widened to hold `more`, each end keeping its strictness.
+Range widen(const Range& r, const Range& more) {
+  Range out = r;
+  if (!out.lo.infinite && (more.lo.infinite || more.lo.value < out.lo.value ||
+                           (more.lo.value == out.lo.value && !more.lo.open))) {
+    out.lo = more.lo;
+  }
+  if (!out.hi.infinite && (more.hi.infinite || more.hi.value > out.hi.value ||
+                           (more.hi.value == out.hi.value && !more.hi.open))) {
+    out.hi = more.hi;
+  }
+  return out;
+}
+
+// Every point's range in scenario `scenario` of `p`, widening `into`.
+void widen_by(const Problem& p, std::span<const std::size_t> scenario, std::vector<BoxRanges>& into,
+              bool first) {
+  const Problem s = scenario_problem(p, scenario);
+  Network net = s.network();
+  [[maybe_unused]] const bool ok = static_cast<bool>(net.add_all(s.constraints));
+  assert(ok);
+  for (std::size_t o = 0; o < p.names.size(); ++o) {
+    for (int a = 0; a < p.dimensions; ++a) {
+      for (int side = 0; side < 2; ++side) {
+        const Range r = net.range(p.id(o), a, side == 0 ? Side::start : Side::end);
+        into[o][a][side] = first ? r : widen(into[o][a][side], r);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<BoxRanges> hull(const Problem& p, SearchStats* stats) {
+  std::vector<BoxRanges> out(p.names.size());
+  const SearchResult first = search(p);
+  if (stats) *stats += first.stats;
+  if (!first.consistent) return out;
+  widen_by(p, first.scenario, out, true);
+  for (std::size_t o = 0; o < p.names.size(); ++o) {
+    for (int a = 0; a < p.dimensions; ++a) {
+      for (int side = 0; side < 2; ++side) {
+        for (int up = 0; up < 2; ++up) {
+          for (;;) {
+            const Range best = out[o][a][side];
+            const Limit end = up ? best.hi : best.lo;
+            if (end.infinite) break;
+            // Beyond the best: past a closed end, or at an open one.
+            const Limit beyond{end.value, !end.open, false};
+            AtConstraint at{p.id(o), {}, {}};
+            (side == 0 ? at.start : at.end)[a] =
+                up ? Range{beyond, Limit::unbounded()} : Range{Limit::unbounded(), beyond};
+            Problem more = p;
+            more.constraints.push_back({at, std::nullopt});
+            const SearchResult r = search(more);
+            if (stats) *stats += r.stats;
+            if (!r.consistent) break;
+            widen_by(p, r.scenario, out, false);
+          }
+        }
+      }
+    }
+  }
+  return out;
 }
 
 std::int64_t line_of(const Problem& p, ConstraintRef c) {

@@ -1350,6 +1350,45 @@ class DisjunctiveOracle {
     if (r == z3::unknown) throw std::runtime_error("z3 answered unknown");
     return r == z3::sat;
   }
+  // Whether every statement and `extra` hold together.
+  bool sat_with(const z3::expr& extra) {
+    solver_.push();
+    solver_.add(extra);
+    z3::expr_vector assume(z3ctx());
+    for (unsigned i = 0; i < indicators_.size(); ++i) assume.push_back(indicators_[i]);
+    const z3::check_result r = solver_.check(assume);
+    solver_.pop();
+    if (r == z3::unknown) throw std::runtime_error("z3 answered unknown");
+    return r == z3::sat;
+  }
+  const z3::expr& point(std::size_t o, int a, int side) const { return points_[o][a][side]; }
+
+  // Empty when `r` is exactly the range z3 admits for point (o, a, side).
+  std::string compare_hull(std::size_t o, int a, int side, const Range& r) {
+    const z3::expr& x = point(o, a, side);
+    const z3::expr tenth = z3ctx().real_val(1, 10);  // 1e-7 units: inputs are on a 1e-6 grid
+    const z3::expr far = num_of(fixed_from_int(1000000));
+    auto want = [&](bool yes, const z3::expr& q, const char* what) -> std::string {
+      return sat_with(q) == yes ? "" : std::string(what) + (yes ? " is unsat" : " is sat");
+    };
+    std::string why;
+    if (r.hi.infinite) {
+      why += want(true, x > far, "x > far");
+    } else {
+      const z3::expr c = num_of(r.hi.value);
+      why += r.hi.open ? want(false, x >= c, "x >= hi") + want(true, x > c - tenth, "x > hi - e")
+                       : want(false, x > c, "x > hi") + want(true, x == c, "x = hi");
+    }
+    if (r.lo.infinite) {
+      why += want(true, x < -far, "x < -far");
+    } else {
+      const z3::expr c = num_of(r.lo.value);
+      why += r.lo.open ? want(false, x <= c, "x <= lo") + want(true, x < c + tenth, "x < lo + e")
+                       : want(false, x < c, "x < lo") + want(true, x == c, "x = lo");
+    }
+    return why;
+  }
+
   // Whether statement i holds at the placement.
   bool holds(const DisjunctiveCase& k, std::size_t i, const std::vector<Box>& boxes) {
     z3::solver s(z3ctx());
@@ -1372,7 +1411,7 @@ class DisjunctiveOracle {
 TEST(Oracle, DisjunctiveNetworksAgreeWithZ3) {
   const int cases = case_count();
   Rng rng(0xd15u);
-  int consistent = 0, inconsistent = 0, disjunctive = 0;
+  int consistent = 0, inconsistent = 0, disjunctive = 0, hulls = 0;
   SearchStats total;
   for (int n = 0; n < cases; ++n) {
     const DisjunctiveCase k = random_disjunctive_case(rng);
@@ -1396,6 +1435,21 @@ TEST(Oracle, DisjunctiveNetworksAgreeWithZ3) {
       Network net = s.network();
       ASSERT_TRUE(net.add_all(s.constraints));
       const Solution sol = araplus::solve(net, Method::centered);
+      if (consistent % 5 == 1) {  // the hull over all scenarios is z3's optimum, end by end
+        SearchStats hs;
+        const std::vector<BoxRanges> h = hull(p, &hs);
+        total += hs;
+        ++hulls;
+        for (std::size_t o = 0; o < p.names.size(); ++o) {
+          for (int a = 0; a < k.dims; ++a) {
+            for (int side = 0; side < 2; ++side) {
+              ASSERT_EQ(z.compare_hull(o, a, side, h[o][a][side]), "")
+                  << p.names[o] << " axis " << a << " side " << side << " hull "
+                  << h[o][a][side].to_string();
+            }
+          }
+        }
+      }
       if (!sol.exact) continue;  // an unattainable strict bound: noted, not a placement
       for (std::size_t i = 0; i < k.statements.size(); ++i) {
         ASSERT_TRUE(z.holds(k, i, sol.boxes)) << "line " << i + 2 << " fails at the placement";
@@ -1419,7 +1473,7 @@ TEST(Oracle, DisjunctiveNetworksAgreeWithZ3) {
             << " inconsistent, " << disjunctive << " with disjunctions; " << total.nodes
             << " nodes, " << total.backtracks << " backtracks, " << total.backjumps
             << " backjumps, " << total.nogoods << " nogoods, " << total.pruned << " pruned, "
-            << total.forced << " forced\n";
+            << total.forced << " forced; " << hulls << " hulls\n";
   EXPECT_GT(consistent, cases / 10);
   EXPECT_GT(inconsistent, cases / 10);
   EXPECT_GT(disjunctive, cases / 2);

@@ -4,6 +4,7 @@
 // problem is consistent when some scenario is a consistent network.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -63,6 +64,18 @@ SearchResult search(const Problem& p, const SearchOptions& options = {});
 /// disjunction's source), and no disjunctions. Precondition: one index per
 /// disjunction, each in range.
 Problem scenario_problem(const Problem& p, std::span<const std::size_t> scenario);
+
+/// The ranges of one object's points: `[axis][0]` its start (`x-`), `[axis][1]`
+/// its end (`x+`).
+using BoxRanges = std::array<std::array<Range, 2>, kMaxDimensions>;
+
+/// The exact range of every point over all the consistent scenarios of `p`
+/// (their union's hull, strictness kept), by object. Each end is found by
+/// searches that ask for a value beyond the best so far (past a closed end, or
+/// at an open one), until none has one; every scenario found widens every point.
+/// Precondition: `search(p)` is consistent. `stats`, when given, gets the
+/// statistics of every search, added up.
+std::vector<BoxRanges> hull(const Problem& p, SearchStats* stats = nullptr);
 
 /// The scenario on which recovery (recover.h) and pictures of an inconsistent
 /// problem are taken, as a problem of the convex kind (see `scenario_problem`):
