@@ -216,6 +216,17 @@ class Disjunctions(Case):
         code, j = self.answer("describe", ["describe", "--json", cups])
         self.assertEqual(code, 0)
 
+    def test_hull(self):
+        cups = os.path.join(ROOT, "examples", "cups-apart.ara")
+        code, j = self.answer("check", ["check", "--hull", "--json", cups])
+        self.assertEqual(code, 0)
+        self.assertEqual(j["objects"]["Cup1"]["x-"], [0, 2])  # in the scenario found
+        self.assertEqual(j["hull"]["Cup1"]["x-"], [0, 22])    # over all scenarios
+        self.assertEqual(j["hull"]["Cup3"]["y+"], [8, 10])
+        self.assertEqual(list(j)[-2:], ["hull", "hull_open"])
+        code, j = self.answer("check", ["check", "--hull", "--json", PLACE_CUP])
+        self.assertEqual((j["hull"], j["hull_open"]), (j["objects"], j["objects_open"]))
+
     def test_a_conflict_through_disjunctions(self):
         tight = os.path.join(HERE, "data", "cups-apart-tight.ara")
         code, j = self.answer("check", ["check", "--json", tight])

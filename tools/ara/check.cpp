@@ -9,6 +9,7 @@
 #include "araplus/conflicts.h"
 #include "araplus/reader.h"
 #include "araplus/scene.h"
+#include "araplus/search.h"
 #include "commands.h"
 #include "report.h"
 #include "scenario.h"
@@ -75,6 +76,8 @@ std::string inconsistent_check(const Input& in, const Problem& p, const Conflict
 
 }  // namespace
 
+namespace {
+
 // The convex constraints of `p` alone, when they are inconsistent already: the
 // answer is then today's, whatever the disjunctions.
 std::optional<std::pair<Problem, Conflict>> convex_conflict(const Problem& p) {
@@ -87,6 +90,58 @@ std::optional<std::pair<Problem, Conflict>> convex_conflict(const Problem& p) {
   return std::pair{std::move(convex), std::move(c)};
 }
 
+// `--hull`: every point's range over all scenarios, as JSON `hull` and
+// `hull_open` or as a table after the answer.
+void add_hull(const Problem& p, const Input& in, std::string& out) {
+  std::vector<BoxRanges> h;
+  if (p.disjunctions.empty()) {  // one scenario: the ranges themselves
+    Network net = p.network();
+    net.add_all(p.constraints);
+    h.resize(p.names.size());
+    for (std::size_t o = 0; o < p.names.size(); ++o) {
+      for (int a = 0; a < p.dimensions; ++a) {
+        h[o][a] = {net.range(p.id(o), a, Side::start), net.range(p.id(o), a, Side::end)};
+      }
+    }
+  } else {
+    h = hull(p);
+  }
+  if (in.json) {
+    Json ranges = Json::object(), opens = Json::object();
+    for (std::size_t o = 0; o < p.names.size(); ++o) {
+      Json points = Json::object(), open_ends = Json::object();
+      for (int a = 0; a < p.dimensions; ++a) {
+        for (int s = 0; s < 2; ++s) {
+          const Side side = s == 0 ? Side::start : Side::end;
+          points[point_key(a, side)] = range(h[o][a][s]);
+          open_ends[point_key(a, side)] = open(h[o][a][s]);
+        }
+      }
+      ranges[p.names[o]] = std::move(points);
+      opens[p.names[o]] = std::move(open_ends);
+    }
+    append_key(out, "hull", ranges);
+    append_key(out, "hull_open", opens);
+    return;
+  }
+  out += "Range of every point over all scenarios (--hull):\n";
+  std::size_t width = 6;
+  for (const auto& n : p.names) width = std::max(width, n.size());
+  for (std::size_t o = 0; o < p.names.size(); ++o) {
+    std::string line = fmt::format("  {:<{}}", p.names[o], width);
+    for (int a = 0; a < p.dimensions; ++a) {
+      for (int s = 0; s < 2; ++s) {
+        line += fmt::format("  {} {:<14}", point_key(a, s == 0 ? Side::start : Side::end),
+                            text(h[o][a][s]));
+      }
+    }
+    line.erase(line.find_last_not_of(' ') + 1);
+    out += line + "\n";
+  }
+}
+
+}  // namespace
+
 int disjunctive_check(const Problem& p, const Input& in, std::string& out) {
   const Decided d = decide(p);
   if (!d.result.consistent) {
@@ -97,16 +152,19 @@ int disjunctive_check(const Problem& p, const Input& in, std::string& out) {
     }
     return 1;
   }
-  const int status = check_answer(*d.scenario, in, out);
+  Input plain = in;
+  plain.hull = false;
+  const int status = check_answer(*d.scenario, plain, out);
   if (in.json) {
     append_key(out, "scenario", scenario_json(p, d.result));
     append_key(out, "search", search_json(d.result.stats));
-    return status;
+  } else {
+    const std::string ranges = "Admissible range of every point:\n";
+    const std::size_t at = out.find(ranges);
+    out = out.substr(0, at) + scenario_text(p, d.result) +
+          "Admissible range of every point in this scenario:\n" + out.substr(at + ranges.size());
   }
-  const std::string ranges = "Admissible range of every point:\n";
-  const std::size_t at = out.find(ranges);
-  out = out.substr(0, at) + scenario_text(p, d.result) +
-        "Admissible range of every point in this scenario:\n" + out.substr(at + ranges.size());
+  if (in.hull) add_hull(p, in, out);
   return status;
 }
 
@@ -156,6 +214,7 @@ int check_answer(const Problem& p, const Input& in, std::string& out) {
                 {"objects", std::move(objects)},
                 {"objects_open", std::move(opens)}}) +
           "\n";
+    if (in.hull) add_hull(p, in, out);
     return 0;
   }
   out = fmt::format("{}: consistent ({}, {}, {}-D).\nAdmissible range of every point:\n", in.file,
@@ -173,6 +232,7 @@ int check_answer(const Problem& p, const Input& in, std::string& out) {
     line.erase(line.find_last_not_of(' ') + 1);  // no trailing blanks
     out += line + "\n";
   }
+  if (in.hull) add_hull(p, in, out);
   return 0;
 }
 

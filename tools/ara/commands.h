@@ -18,6 +18,7 @@ struct Input {
   bool json = false;
   bool strict = false;      // --strict: warnings are errors
   std::string conflicts{};  // check --conflicts K: at most K conflicts (empty: all)
+  bool hull = false;        // check --hull: the range of every point over all scenarios
 };
 
 /// Reads the problem of `file` (`-`: standard input), printing the reader's

@@ -23,7 +23,7 @@ constexpr const char* kExitStatus =
 
 constexpr const char* kSynopsis =
     "Each command takes only its own options (ara COMMAND --help):\n"
-    "  ara check FILE [--conflicts K] [--json]\n"
+    "  ara check FILE [--conflicts K] [--hull] [--json]\n"
     "  ara solve FILE [--method centered|lower|upper] [--json]\n"
     "  ara describe FILE [--json]\n"
     "  ara recover FILE [--rigidity pairwise|reference] [--grid G] [--place nearest|centred] "
@@ -135,6 +135,9 @@ Commands define(CLI::App& app, Request& q) {
       ->add_option("--conflicts", q.check.conflicts,
                    "list at most K disjoint conflicts of an inconsistent network (default all)")
       ->option_text("K");
+  check->add_flag("--hull", q.check.hull,
+                  "with disjunctions: the range of every point over all scenarios, not only the "
+                  "one found");
 
   CLI::App* solve =
       app.add_subcommand("solve", "one placement of every object that satisfies every constraint");

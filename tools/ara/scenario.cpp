@@ -62,8 +62,8 @@ Json scenario_json(const Problem& p, const SearchResult& r) {
 }
 
 Json search_json(const SearchStats& s) {
-  return {
-      {"nodes", s.nodes}, {"backtracks", s.backtracks}, {"pruned", s.pruned}, {"forced", s.forced}};
+  return {{"nodes", s.nodes},     {"backtracks", s.backtracks}, {"backjumps", s.backjumps},
+          {"nogoods", s.nogoods}, {"pruned", s.pruned},         {"forced", s.forced}};
 }
 
 std::string scenario_text(const Problem& p, const SearchResult& r) {

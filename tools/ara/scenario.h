@@ -26,7 +26,7 @@ std::string disjunct_text(const araplus::Disjunct& d, int dimensions);
 /// `[{"line", "column", "text", "disjunct", "relation"}, ...]`: the disjunct
 /// chosen for each disjunctive constraint, in input order.
 Json scenario_json(const araplus::Problem& p, const araplus::SearchResult& r);
-/// `{"nodes", "backtracks", "pruned", "forced"}`.
+/// `{"nodes", "backtracks", "backjumps", "nogoods", "pruned", "forced"}`.
 Json search_json(const araplus::SearchStats& s);
 /// "Scenario found (...):" and a line per disjunctive constraint.
 std::string scenario_text(const araplus::Problem& p, const araplus::SearchResult& r);
