@@ -457,7 +457,7 @@ class Options(Case):
         code, out, err = run("--help")
         self.assertEqual((code, err), (0, ""))
         self.assertIn("Usage: ara [OPTIONS] SUBCOMMAND", out)
-        for command, options in [("check", ["--json", "--strict", "--conflicts"]),
+        for command, options in [("check", ["--json", "--strict", "--conflicts", "--hull"]),
                                  ("solve", ["--json", "--method", "--strict"]),
                                  ("describe", ["--json", "--strict"]),
                                  ("recover", ["--json", "--rigidity", "--grid", "--strict", "--place"]),
