@@ -31,3 +31,12 @@ add_executable(solve-bench solve-bench.cpp)
 target_link_libraries(solve-bench PRIVATE araplus::araplus benchmark::benchmark)
 target_compile_options(solve-bench PRIVATE -Wall -Wextra -Wpedantic)
 add_dependencies(bench solve-bench)
+
+# The disjunction search against z3 and chronological backtracking (issue 10).
+find_path(Z3_INCLUDE_DIR z3++.h REQUIRED)
+find_library(Z3_LIBRARY z3 REQUIRED)
+add_executable(disjunction-bench disjunction-bench.cpp)
+target_include_directories(disjunction-bench SYSTEM PRIVATE ${Z3_INCLUDE_DIR})
+target_link_libraries(disjunction-bench PRIVATE araplus::araplus ${Z3_LIBRARY})
+target_compile_options(disjunction-bench PRIVATE -Wall -Wextra -Wpedantic)
+add_dependencies(bench disjunction-bench)

@@ -107,6 +107,7 @@ class Engine {
       r.consistent = true;
       for (const Var& v : vars_) r.scenario.push_back(v.chosen);
     }
+    r.decided = !stopped_;
     r.stats = stats_;
     return r;
   }
@@ -136,32 +137,38 @@ class Engine {
   static constexpr std::size_t kMaxNogoods = 2048;
   static constexpr std::size_t kMaxNogoodSize = 12;
 
-  // The constraints on the negative cycle that `e` closes with the matrix: the
-  // tags of a shortest path from e.to back to e.from, found edge by edge (an
-  // edge (x, y) is on one when its weight and d(y, from) make d(x, from)). All
-  // assigned constraints when the walk does not get through (zero cycles).
-  VarSet explain(int a, const Edge& e) {
-    VarSet out;
+  // The constraints on a shortest path from `from` to `to` on axis `a`, added
+  // to `out`, found edge by edge (an edge (x, y) is on one when its weight and
+  // d(y, to) make d(x, to)). False when the walk does not get through (around
+  // a cycle of weight zero).
+  bool path(int a, PointId from, PointId to, VarSet& out) {
     const Stn& stn = stn_[a];
-    const std::uint32_t target = e.from.index();
-    std::uint32_t x = e.to.index();
+    std::uint32_t x = from.index();
     ++stamp_now_;
-    while (x != target) {
+    while (x != to.index()) {
       stamp_[x] = stamp_now_;
-      const std::int64_t dx = stn.distance(PointId::at(x), e.from).raw();
+      const std::int64_t dx = stn.distance(PointId::at(x), to).raw();
       bool stepped = false;
       for (const Edge& f : out_[a][x]) {
         const std::uint32_t y = f.to.index();
         if (stamp_[y] == stamp_now_ || !f.bound.is_finite()) continue;
-        const std::int64_t dy = stn.distance(f.to, e.from).raw();
+        const std::int64_t dy = stn.distance(f.to, to).raw();
         if (dy == kRawInf || add_raw(f.bound.raw(), dy) != dx) continue;
         if (f.tag != kInternal && f.tag >= first_tag_) out.push_back(f.tag - first_tag_);
         x = y;
         stepped = true;
         break;
       }
-      if (!stepped) return assigned();
+      if (!stepped) return false;
     }
+    return true;
+  }
+
+  // The constraints on the negative cycle that `e` closes with the matrix (the
+  // path back from e.to to e.from); all assigned ones when it is not found.
+  VarSet explain(int a, const Edge& e) {
+    VarSet out;
+    if (!path(a, e.to, e.from, out)) return assigned();
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
@@ -199,17 +206,93 @@ class Engine {
     return out;
   }
 
-  // The first edge of a disjunct the network refutes, or none.
-  const Edge* refuting(const AxisEdges& edges, int& axis) const {
+  // Whether the closed network refutes a disjunct: one of its edges alone, or
+  // its edges of one axis together (a negative cycle through the few points
+  // they touch, each hop an edge or a distance of the matrix: since the matrix
+  // is closed, a cycle through other points has a shortcut). With `why`, the
+  // constraints on the cycle's paths.
+  bool refuted(const AxisEdges& edges, VarSet* why) {
     for (int a = 0; a < dims_; ++a) {
       for (const Edge& e : edges[a]) {
         if (refutes(stn_[a], e)) {
-          axis = a;
-          return &e;
+          if (why) *why = explain(a, e);
+          return true;
         }
       }
     }
-    return nullptr;
+    for (int a = 0; a < dims_; ++a) {
+      if (edges[a].size() >= 2 && jointly_refuted(a, edges[a], why)) return true;
+    }
+    return false;
+  }
+
+  bool jointly_refuted(int a, const std::vector<Edge>& edges, VarSet* why) {
+    constexpr int kMax = 6;
+    std::array<PointId, kMax> pts{PointId::at(0), PointId::at(0), PointId::at(0),
+                                  PointId::at(0), PointId::at(0), PointId::at(0)};
+    int k = 0;
+    auto index = [&](PointId p) {
+      for (int i = 0; i < k; ++i) {
+        if (pts[i] == p) return i;
+      }
+      if (k == kMax) return -1;
+      pts[k] = p;
+      return k++;
+    };
+    for (const Edge& e : edges) {
+      if (index(e.from) < 0 || index(e.to) < 0) return false;  // not a box relation's edges
+    }
+    const Stn& stn = stn_[a];
+    std::array<std::array<std::int64_t, kMax>, kMax> w{};
+    std::array<std::array<bool, kMax>, kMax> by_edge{};
+    for (int i = 0; i < k; ++i) {
+      for (int j = 0; j < k; ++j) w[i][j] = stn.distance(pts[i], pts[j]).raw();
+    }
+    for (const Edge& e : edges) {
+      const int i = index(e.from), j = index(e.to);
+      if (e.bound.raw() < w[i][j]) w[i][j] = e.bound.raw(), by_edge[i][j] = true;
+    }
+    // Every simple cycle, from its least point: a depth-first walk.
+    std::array<int, kMax> cycle{};
+    std::array<bool, kMax> on{};
+    int found = 0;  // the length of the negative cycle in `cycle`
+    auto walk = [&](auto& self, int depth, std::int64_t sum) -> void {
+      const int here = cycle[depth - 1];
+      if (depth >= 2 && w[here][cycle[0]] != kRawInf &&
+          add_raw(sum, w[here][cycle[0]]) < kRawZero) {
+        found = depth;
+        return;
+      }
+      for (int next = cycle[0] + 1; next < k && !found; ++next) {
+        if (on[next] || w[here][next] == kRawInf) continue;
+        on[next] = true;
+        cycle[depth] = next;
+        self(self, depth + 1, depth == 1 ? w[here][next] : add_raw(sum, w[here][next]));
+        on[next] = false;
+      }
+    };
+    for (int first = 0; first < k && !found; ++first) {
+      cycle[0] = first;
+      on.fill(false);
+      on[first] = true;
+      walk(walk, 1, 0);
+    }
+    if (!found) return false;
+    if (why) {
+      VarSet out;
+      for (int h = 0; h < found; ++h) {
+        const int i = cycle[h], j = cycle[(h + 1) % found];
+        if (by_edge[i][j]) continue;
+        if (!path(a, pts[i], pts[j], out)) {
+          *why = assigned();
+          return true;
+        }
+      }
+      std::sort(out.begin(), out.end());
+      out.erase(std::unique(out.begin(), out.end()), out.end());
+      *why = std::move(out);
+    }
+    return true;
   }
 
   // Adds disjunct k of var j, edge by edge, each first tested against the
@@ -294,9 +377,8 @@ class Engine {
         if (v.assigned) continue;
         for (std::size_t k = 0; k < v.live.size(); ++k) {
           if (!v.live[k]) continue;
-          int axis = 0;
-          const Edge* e = refuting(v.edges[k], axis);
-          if (e) drop(j, k, learning_ ? explain(axis, *e) : VarSet{});
+          VarSet why;
+          if (refuted(v.edges[k], learning_ ? &why : nullptr)) drop(j, k, std::move(why));
         }
         if (v.left == 0) {
           if (learning_) {
@@ -379,6 +461,8 @@ class Engine {
     }
     for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
       if (!vars_[j].live[k]) continue;
+      if (options_.node_limit != 0 && stats_.nodes >= options_.node_limit) stopped_ = true;
+      if (stopped_) return false;
       ++stats_.nodes;
       const Mark mark = push();
       VarSet c;
@@ -388,6 +472,7 @@ class Engine {
       }
       pop(mark);
       ++stats_.backtracks;
+      if (stopped_) return false;
       if (!learning_) continue;
       if (!contains(c, jv)) {
         ++stats_.backjumps;
@@ -417,6 +502,7 @@ class Engine {
   std::vector<std::uint64_t> seen_;  // variables met by the current resolution
   std::uint64_t seen_now_ = 0;
   bool consistent_ = true;
+  bool stopped_ = false;  // the node limit was reached
   SearchStats stats_;
 };
 

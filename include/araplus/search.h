@@ -40,11 +40,16 @@ struct SearchOptions {
   /// decision it involves, and keep each dead end as a nogood (needs
   /// forward_checking; off: chronological backtracking).
   bool learning = true;
+  /// Give up after this many nodes (0: never); the result is then not decided.
+  std::uint64_t node_limit = 0;
 };
 
 /// The outcome of a search: consistent or not, and the scenario found.
 struct SearchResult {
   bool consistent = false;
+  /// False only when `SearchOptions::node_limit` stopped the search first
+  /// (then `consistent` is false and says nothing).
+  bool decided = true;
   /// For each of `Problem::disjunctions`, in order, the index of the disjunct
   /// chosen (empty when inconsistent).
   std::vector<std::size_t> scenario;
