@@ -189,7 +189,7 @@ void run(const std::string& family, const std::string& label, int instances, dou
   for (int i = 0; i < instances; ++i) {
     const Problem p = read_problem(make(rng), family + ".ara");
     auto t = std::chrono::steady_clock::now();
-    const SearchResult r = search(p, SearchOptions{.node_limit = 1000000});
+    const SearchResult r = search(p, SearchOptions{.node_limit = 200000});
     row.ours.push_back(r.decided ? seconds_since(t) : timeout);
     if (!r.decided) ++row.ours_gave_up;
     row.nodes += r.stats.nodes;
