@@ -18,6 +18,7 @@ struct Input {
   bool json = false;
   bool strict = false;      // --strict: warnings are errors
   std::string conflicts{};  // check --conflicts K: at most K conflicts (empty: all)
+  bool hull = false;        // check --hull: the range of every point over all scenarios
 };
 
 /// Reads the problem of `file` (`-`: standard input), printing the reader's
@@ -31,6 +32,11 @@ int check(const Input& in, std::string& out);
 /// The same answer for a problem already read (`in.file` names it in the text;
 /// `in.strict` is not used). Also what the Python bindings' `to_dict` runs.
 int check_answer(const araplus::Problem& p, const Input& in, std::string& out);
+
+/// `check` on a problem with disjunctions: decided by search (search.h); the
+/// scenario found, by line, and the ranges within it; or a conflict among
+/// constraints of both kinds.
+int disjunctive_check(const araplus::Problem& p, const Input& in, std::string& out);
 
 /// `ara solve FILE [--method centered|lower|upper] [--json]` (tools/ara/solve.cpp).
 struct SolveOptions {

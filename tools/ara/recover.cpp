@@ -11,6 +11,7 @@
 
 #include "araplus/explain.h"
 #include "araplus/reader.h"
+#include "araplus/search.h"
 #include "commands.h"
 #include "report.h"
 
@@ -334,8 +335,13 @@ int recover(const RecoverCommand& o, std::string& out) {
 }
 
 int recover_answer(const Problem& p, const RecoverCommand& o, std::string& out) {
-  const RecoverOptions options = recover_options(o.search);
   require_dense(p, o.in.file, "recover");
+  if (!p.disjunctions.empty()) {
+    // Each consistency test is a search: the recovery of the scenario found
+    // for the first culprit set that restores one (search.h).
+    return recover_answer(recovery_scenario(p), o, out);
+  }
+  const RecoverOptions options = recover_options(o.search);
   const Recovery r = recommend_recovery(p, options);
   out = o.in.json ? json_answer(p, r) : text_answer(o.in.file, p, r, options);
   return r.search.outcome == Culprits::Outcome::impossible ? 1 : 0;

@@ -14,6 +14,7 @@
 
 #include "araplus/reader.h"
 #include "araplus/recover.h"
+#include "araplus/search.h"
 #include "araplus/solve.h"
 #include "commands.h"
 #include "output.h"
@@ -133,11 +134,16 @@ int render(const RenderOptions& o, std::string& out) {
 }
 
 int render_answer(const Problem& p, const RenderOptions& o, std::string& out) {
+  require_dense(p, o.file, "render");
+  if (!p.disjunctions.empty()) {
+    // The picture of the scenario found; of an inconsistent problem, of the
+    // scenario its recovery is taken on (search.h).
+    return render_answer(recovery_scenario(p), o, out);
+  }
   if (o.output.empty()) throw Error("render needs -o OUT.svg");
   if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
   const bool to_stdout = o.output == "-";
   if (to_stdout && o.png) throw Error("render --png needs -o OUT.svg, a file, not -");
-  require_dense(p, o.file, "render");
   Drawing d;
   d.problem = &p;
   choose_view(o, p, d);

@@ -1,0 +1,694 @@
+// SPDX-License-Identifier: MIT
+#include "araplus/search.h"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <iterator>
+#include <utility>
+#include <variant>
+
+#include "araplus/edges.h"
+#include "araplus/network.h"
+#include "araplus/stn.h"
+
+namespace araplus {
+
+SearchStats& SearchStats::operator+=(const SearchStats& o) {
+  nodes += o.nodes;
+  backtracks += o.backtracks;
+  backjumps += o.backjumps;
+  nogoods += o.nogoods;
+  pruned += o.pruned;
+  forced += o.forced;
+  return *this;
+}
+
+namespace {
+
+using AxisEdges = std::array<std::vector<Edge>, kMaxDimensions>;
+
+// Whether the closed network refutes `e` on its own: the path back from e.to
+// to e.from closes a negative cycle with it (the test Stn::add makes first).
+bool refutes(const Stn& stn, const Edge& e) {
+  const Bound back = stn.distance(e.to, e.from);
+  return back.is_finite() && e.bound.is_finite() && add_raw(e.bound.raw(), back.raw()) < kRawZero;
+}
+
+// Variables (indices of Problem::disjunctions) as a sorted set without repeats.
+using VarSet = std::vector<std::uint32_t>;
+
+void unite(VarSet& into, const VarSet& more) {
+  VarSet out;
+  out.reserve(into.size() + more.size());
+  std::set_union(into.begin(), into.end(), more.begin(), more.end(), std::back_inserter(out));
+  into = std::move(out);
+}
+
+bool contains(const VarSet& s, std::uint32_t v) {
+  return std::binary_search(s.begin(), s.end(), v);
+}
+
+// The search over one problem: the convex constraints closed once in one Stn
+// per axis, then one decision level per chosen disjunct. With learning, each
+// refuted disjunct keeps why (the constraints whose chosen disjuncts close the
+// negative cycle, read off the shortest path that refutes it), so a dead end
+// jumps back to the latest decision it involves and is kept as a nogood.
+class Engine {
+ public:
+  Engine(const Problem& p, const SearchOptions& options)
+      : dims_(p.dimensions),
+        options_(options),
+        learning_(options.forward_checking && options.learning),
+        first_tag_(static_cast<std::uint32_t>(p.constraints.size())) {
+    check_network_shape(dims_, Fixed());
+    const std::size_t points = point_count(p.names.size());
+    AxisEdges base;
+    for (std::size_t o = 0; o < p.names.size(); ++o) {
+      for (int a = 0; a < dims_; ++a) base[a].push_back(positive_length(p.id(o), Fixed()));
+    }
+    for (std::size_t i = 0; i < p.constraints.size(); ++i) {
+      check_constraint(p.constraints[i], dims_, p.names.size(), p.family);
+      translate(p.constraints[i], dims_, Fixed(), static_cast<std::uint32_t>(i), base);
+    }
+    vars_.resize(p.disjunctions.size());
+    for (std::size_t j = 0; j < p.disjunctions.size(); ++j) {
+      const Disjunction& d = p.disjunctions[j];
+      Var& v = vars_[j];
+      for (std::size_t k = 0; k < d.disjuncts.size(); ++k) {
+        const Constraint c = d.choose(k);
+        check_constraint(c, dims_, p.names.size(), p.family);
+        AxisEdges edges;
+        translate(c, dims_, Fixed(), first_tag_ + static_cast<std::uint32_t>(j), edges);
+        v.edges.push_back(std::move(edges));
+      }
+      v.live.assign(d.disjuncts.size(), true);
+      v.why.resize(d.disjuncts.size());
+      v.left = d.disjuncts.size();
+    }
+    for (int a = 0; a < dims_; ++a) {
+      stn_[a].reserve(points);
+      while (stn_[a].size() < points) stn_[a].add_point();
+      consistent_ = consistent_ && static_cast<bool>(stn_[a].add_batch(base[a]));
+      if (learning_) {
+        out_[a].resize(points);
+        for (const Edge& e : base[a]) out_[a][e.from.index()].push_back(e);
+      }
+    }
+    stamp_.assign(points, 0);
+    seen_.assign(vars_.size(), 0);
+  }
+
+  SearchResult run() {
+    SearchResult r;
+    VarSet conflict;
+    if (consistent_ && (!options_.forward_checking || forward_check(conflict)) &&
+        descend(conflict)) {
+      r.consistent = true;
+      for (const Var& v : vars_) r.scenario.push_back(v.chosen);
+    }
+    r.decided = !stopped_;
+    r.stats = stats_;
+    return r;
+  }
+
+ private:
+  struct Var {
+    std::vector<AxisEdges> edges;  // per disjunct, per axis
+    std::vector<bool> live;        // not refuted yet
+    std::vector<VarSet> why;       // per refuted disjunct: the constraints that refute it
+    std::size_t left = 0;          // live disjuncts
+    bool assigned = false;
+    bool forced = false;  // assigned because one disjunct was left
+    std::size_t chosen = 0;
+  };
+  // A change to undo on backtracking: a disjunct dropped, or a variable assigned.
+  struct Undo {
+    std::size_t var;
+    std::size_t disjunct;  // kAssigned: the variable was assigned
+  };
+  static constexpr std::size_t kAssigned = static_cast<std::size_t>(-1);
+  struct Mark {
+    std::size_t undo;
+    std::size_t added;
+  };
+  // A learned nogood: these choices cannot all hold.
+  using Nogood = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // (var, disjunct)
+  static constexpr std::size_t kMaxNogoods = 2048;
+  static constexpr std::size_t kMaxNogoodSize = 12;
+
+  // The constraints on a shortest path from `from` to `to` on axis `a`, added
+  // to `out`, found edge by edge (an edge (x, y) is on one when its weight and
+  // d(y, to) make d(x, to)). False when the walk does not get through (around
+  // a cycle of weight zero).
+  bool path(int a, PointId from, PointId to, VarSet& out) {
+    const Stn& stn = stn_[a];
+    std::uint32_t x = from.index();
+    ++stamp_now_;
+    while (x != to.index()) {
+      stamp_[x] = stamp_now_;
+      const std::int64_t dx = stn.distance(PointId::at(x), to).raw();
+      bool stepped = false;
+      for (const Edge& f : out_[a][x]) {
+        const std::uint32_t y = f.to.index();
+        if (stamp_[y] == stamp_now_ || !f.bound.is_finite()) continue;
+        const std::int64_t dy = stn.distance(f.to, to).raw();
+        if (dy == kRawInf || add_raw(f.bound.raw(), dy) != dx) continue;
+        if (f.tag != kInternal && f.tag >= first_tag_) out.push_back(f.tag - first_tag_);
+        x = y;
+        stepped = true;
+        break;
+      }
+      if (!stepped) return false;
+    }
+    return true;
+  }
+
+  // The constraints on the negative cycle that `e` closes with the matrix (the
+  // path back from e.to to e.from); all assigned ones when it is not found.
+  VarSet explain(int a, const Edge& e) {
+    VarSet out;
+    if (!path(a, e.to, e.from, out)) return assigned();
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  VarSet assigned() const {
+    VarSet out;
+    for (std::uint32_t j = 0; j < vars_.size(); ++j) {
+      if (vars_[j].assigned) out.push_back(j);
+    }
+    return out;
+  }
+
+  // `s` with every forced constraint replaced by the constraints that forced
+  // it, until only decisions are left.
+  VarSet resolved(const VarSet& s) {
+    VarSet out;
+    std::vector<std::uint32_t> work(s.begin(), s.end());
+    ++seen_now_;
+    while (!work.empty()) {
+      const std::uint32_t v = work.back();
+      work.pop_back();
+      if (seen_[v] == seen_now_) continue;
+      seen_[v] = seen_now_;
+      const Var& var = vars_[v];
+      if (var.assigned && var.forced) {
+        for (std::size_t k = 0; k < var.live.size(); ++k) {
+          if (!var.live[k]) work.insert(work.end(), var.why[k].begin(), var.why[k].end());
+        }
+      } else {
+        out.push_back(v);
+      }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  // Whether the closed network refutes a disjunct: one of its edges alone, or
+  // its edges of one axis together (a negative cycle through the few points
+  // they touch, each hop an edge or a distance of the matrix: since the matrix
+  // is closed, a cycle through other points has a shortcut). With `why`, the
+  // constraints on the cycle's paths.
+  bool refuted(const AxisEdges& edges, VarSet* why) {
+    for (int a = 0; a < dims_; ++a) {
+      for (const Edge& e : edges[a]) {
+        if (refutes(stn_[a], e)) {
+          if (why) *why = explain(a, e);
+          return true;
+        }
+      }
+    }
+    for (int a = 0; a < dims_; ++a) {
+      if (edges[a].size() >= 2 && jointly_refuted(a, edges[a], why)) return true;
+    }
+    return false;
+  }
+
+  bool jointly_refuted(int a, const std::vector<Edge>& edges, VarSet* why) {
+    constexpr int kMax = 6;
+    std::array<PointId, kMax> pts{PointId::at(0), PointId::at(0), PointId::at(0),
+                                  PointId::at(0), PointId::at(0), PointId::at(0)};
+    int k = 0;
+    auto index = [&](PointId p) {
+      for (int i = 0; i < k; ++i) {
+        if (pts[i] == p) return i;
+      }
+      if (k == kMax) return -1;
+      pts[k] = p;
+      return k++;
+    };
+    for (const Edge& e : edges) {
+      if (index(e.from) < 0 || index(e.to) < 0) return false;  // not a box relation's edges
+    }
+    const Stn& stn = stn_[a];
+    std::array<std::array<std::int64_t, kMax>, kMax> w{};
+    std::array<std::array<bool, kMax>, kMax> by_edge{};
+    for (int i = 0; i < k; ++i) {
+      for (int j = 0; j < k; ++j) w[i][j] = stn.distance(pts[i], pts[j]).raw();
+    }
+    for (const Edge& e : edges) {
+      const int i = index(e.from), j = index(e.to);
+      if (e.bound.raw() < w[i][j]) w[i][j] = e.bound.raw(), by_edge[i][j] = true;
+    }
+    // Every simple cycle, from its least point: a depth-first walk.
+    std::array<int, kMax> cycle{};
+    std::array<bool, kMax> on{};
+    int found = 0;  // the length of the negative cycle in `cycle`
+    auto walk = [&](auto& self, int depth, std::int64_t sum) -> void {
+      const int here = cycle[depth - 1];
+      if (depth >= 2 && w[here][cycle[0]] != kRawInf &&
+          add_raw(sum, w[here][cycle[0]]) < kRawZero) {
+        found = depth;
+        return;
+      }
+      for (int next = cycle[0] + 1; next < k && !found; ++next) {
+        if (on[next] || w[here][next] == kRawInf) continue;
+        on[next] = true;
+        cycle[depth] = next;
+        self(self, depth + 1, depth == 1 ? w[here][next] : add_raw(sum, w[here][next]));
+        on[next] = false;
+      }
+    };
+    for (int first = 0; first < k && !found; ++first) {
+      cycle[0] = first;
+      on.fill(false);
+      on[first] = true;
+      walk(walk, 1, 0);
+    }
+    if (!found) return false;
+    if (why) {
+      VarSet out;
+      for (int h = 0; h < found; ++h) {
+        const int i = cycle[h], j = cycle[(h + 1) % found];
+        if (by_edge[i][j]) continue;
+        if (!path(a, pts[i], pts[j], out)) {
+          *why = assigned();
+          return true;
+        }
+      }
+      std::sort(out.begin(), out.end());
+      out.erase(std::unique(out.begin(), out.end()), out.end());
+      *why = std::move(out);
+    }
+    return true;
+  }
+
+  // Adds disjunct k of var j, edge by edge, each first tested against the
+  // matrix (so that no addition fails, and none runs Bellman-Ford for its
+  // cycle). False when the network refutes it, with why in `conflict`; the
+  // caller's level undoes the edges added so far.
+  bool assign(std::size_t j, std::size_t k, bool forced, VarSet& conflict) {
+    Var& v = vars_[j];
+    v.assigned = true;
+    v.forced = forced;
+    v.chosen = k;
+    undo_.push_back({j, kAssigned});
+    for (int a = 0; a < dims_; ++a) {
+      for (const Edge& e : v.edges[k][a]) {
+        if (refutes(stn_[a], e)) {
+          if (learning_) {
+            conflict = explain(a, e);
+            unite(conflict, VarSet{static_cast<std::uint32_t>(j)});
+            conflict = resolved(conflict);
+          }
+          return false;
+        }
+        [[maybe_unused]] const Status s = stn_[a].add(std::span<const Edge>(&e, 1));
+        if (learning_) {
+          out_[a][e.from.index()].push_back(e);
+          added_.push_back({a, e.from.index()});
+        }
+      }
+    }
+    return true;
+  }
+
+  void drop(std::size_t j, std::size_t k, VarSet why) {
+    Var& v = vars_[j];
+    v.live[k] = false;
+    --v.left;
+    ++stats_.pruned;
+    v.why[k] = std::move(why);
+    undo_.push_back({j, k});
+  }
+
+  // The nogoods: a nogood with all its choices made but one drops that one.
+  // False (with why) when a nogood holds whole.
+  bool check_nogoods(bool& changed, VarSet& conflict) {
+    for (const Nogood& g : nogoods_) {
+      std::size_t open = g.size();
+      bool holds = true;
+      for (std::size_t i = 0; i < g.size() && holds; ++i) {
+        const Var& v = vars_[g[i].first];
+        if (!v.assigned) {
+          if (open != g.size() || !v.live[g[i].second]) holds = false;
+          open = i;
+        } else if (v.chosen != g[i].second) {
+          holds = false;
+        }
+      }
+      if (!holds) continue;
+      VarSet why;
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        if (i != open) why.push_back(g[i].first);
+      }
+      std::sort(why.begin(), why.end());
+      if (open == g.size()) {
+        conflict = resolved(why);
+        return false;
+      }
+      drop(g[open].first, g[open].second, std::move(why));
+      changed = true;
+    }
+    return true;
+  }
+
+  // Drops every disjunct the network (or a nogood) refutes; commits a
+  // constraint left with one; until nothing changes. False when a constraint
+  // has none left, with why in `conflict`.
+  bool forward_check(VarSet& conflict) {
+    for (bool changed = true; changed;) {
+      changed = false;
+      if (learning_ && !check_nogoods(changed, conflict)) return false;
+      for (std::size_t j = 0; j < vars_.size(); ++j) {
+        Var& v = vars_[j];
+        if (v.assigned) continue;
+        for (std::size_t k = 0; k < v.live.size(); ++k) {
+          if (!v.live[k]) continue;
+          VarSet why;
+          if (refuted(v.edges[k], learning_ ? &why : nullptr)) drop(j, k, std::move(why));
+        }
+        if (v.left == 0) {
+          if (learning_) {
+            VarSet all;
+            for (const VarSet& w : v.why) unite(all, w);
+            conflict = resolved(all);
+          }
+          return false;
+        }
+        if (v.left == 1) {
+          const std::size_t k = static_cast<std::size_t>(
+              std::find(v.live.begin(), v.live.end(), true) - v.live.begin());
+          ++stats_.forced;
+          if (!assign(j, k, true, conflict)) return false;
+          changed = true;
+        }
+      }
+    }
+    return true;
+  }
+
+  // The unassigned constraint with the fewest live disjuncts (the first of
+  // them), or none.
+  std::size_t choose() const {
+    std::size_t best = vars_.size();
+    for (std::size_t j = 0; j < vars_.size(); ++j) {
+      if (vars_[j].assigned) continue;
+      if (best == vars_.size() || vars_[j].left < vars_[best].left) best = j;
+      if (vars_[best].left <= 1) break;
+    }
+    return best;
+  }
+
+  Mark push() {
+    for (int a = 0; a < dims_; ++a) stn_[a].push_level();
+    return {undo_.size(), added_.size()};
+  }
+  void pop(const Mark& m) {
+    for (int a = 0; a < dims_; ++a) stn_[a].pop_level();
+    while (added_.size() > m.added) {
+      out_[added_.back().first][added_.back().second].pop_back();
+      added_.pop_back();
+    }
+    while (undo_.size() > m.undo) {
+      const Undo u = undo_.back();
+      undo_.pop_back();
+      Var& v = vars_[u.var];
+      if (u.disjunct == kAssigned) {
+        v.assigned = false;
+        v.forced = false;
+      } else {
+        v.live[u.disjunct] = true;
+        ++v.left;
+      }
+    }
+  }
+
+  void learn(const VarSet& conflict) {
+    if (conflict.empty() || conflict.size() > kMaxNogoodSize || nogoods_.size() >= kMaxNogoods) {
+      return;
+    }
+    Nogood g;
+    for (std::uint32_t v : conflict) g.push_back({v, static_cast<std::uint32_t>(vars_[v].chosen)});
+    nogoods_.push_back(std::move(g));
+    ++stats_.nogoods;
+  }
+
+  // Finds a consistent choice for every constraint left; false with the
+  // decisions that make it impossible (conflict-directed backjumping: a dead
+  // end that does not involve this level's decision goes straight back past it).
+  bool descend(VarSet& conflict) {
+    const std::size_t j = choose();
+    if (j == vars_.size()) return true;
+    const auto jv = static_cast<std::uint32_t>(j);
+    VarSet acc;
+    if (learning_) {
+      for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
+        if (!vars_[j].live[k]) unite(acc, resolved(vars_[j].why[k]));
+      }
+    }
+    for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
+      if (!vars_[j].live[k]) continue;
+      if (options_.node_limit != 0 && stats_.nodes >= options_.node_limit) stopped_ = true;
+      if (stopped_) return false;
+      ++stats_.nodes;
+      const Mark mark = push();
+      VarSet c;
+      if (assign(j, k, false, c) && (!options_.forward_checking || forward_check(c)) &&
+          descend(c)) {
+        return true;
+      }
+      pop(mark);
+      ++stats_.backtracks;
+      if (stopped_) return false;
+      if (!learning_) continue;
+      if (!contains(c, jv)) {
+        ++stats_.backjumps;
+        conflict = std::move(c);
+        return false;
+      }
+      c.erase(std::lower_bound(c.begin(), c.end(), jv));
+      unite(acc, c);
+    }
+    if (learning_) learn(acc);
+    conflict = std::move(acc);
+    return false;
+  }
+
+  int dims_;
+  SearchOptions options_;
+  bool learning_;
+  std::uint32_t first_tag_;
+  std::array<Stn, kMaxDimensions> stn_;
+  std::array<std::vector<std::vector<Edge>>, kMaxDimensions> out_;  // edges by their from point
+  std::vector<std::pair<int, std::uint32_t>> added_;  // (axis, from) of each decision edge
+  std::vector<Var> vars_;
+  std::vector<Undo> undo_;
+  std::vector<Nogood> nogoods_;
+  std::vector<std::uint64_t> stamp_;  // points visited by the current explanation
+  std::uint64_t stamp_now_ = 0;
+  std::vector<std::uint64_t> seen_;  // variables met by the current resolution
+  std::uint64_t seen_now_ = 0;
+  bool consistent_ = true;
+  bool stopped_ = false;  // the node limit was reached
+  SearchStats stats_;
+};
+
+}  // namespace
+
+SearchResult search(const Problem& p, const SearchOptions& options) {
+  return Engine(p, options).run();
+}
+
+Problem scenario_problem(const Problem& p, std::span<const std::size_t> scenario) {
+  Problem out = p;
+  out.disjunctions.clear();
+  for (std::size_t j = 0; j < p.disjunctions.size(); ++j) {
+    out.constraints.push_back(p.disjunctions[j].choose(scenario[j]));
+  }
+  return out;
+}
+
+namespace {
+
+// The next combination of `k` of `n` (indices ascending), false after the last.
+bool next_combination(std::vector<std::size_t>& c, std::size_t n) {
+  const std::size_t k = c.size();
+  for (std::size_t i = k; i-- > 0;) {
+    if (c[i] < n - k + i) {
+      ++c[i];
+      for (std::size_t j = i + 1; j < k; ++j) c[j] = c[j - 1] + 1;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Problem recovery_scenario(const Problem& p, std::size_t max_searches) {
+  const SearchResult whole = search(p);
+  if (whole.consistent) return scenario_problem(p, whole.scenario);
+  std::vector<std::size_t> movable;  // object indices
+  for (std::size_t o = 0; o < p.names.size(); ++o) {
+    const bool has_at =
+        std::any_of(p.constraints.begin(), p.constraints.end(), [&](const Constraint& c) {
+          const auto* at = std::get_if<AtConstraint>(&c.what);
+          return at && at->object.index() == o;
+        });
+    if (has_at && !(o < p.fixed.size() && p.fixed[o])) movable.push_back(o);
+  }
+  std::size_t searches = 1;
+  for (std::size_t k = 1; k <= movable.size(); ++k) {
+    std::vector<std::size_t> pick(k);
+    for (std::size_t i = 0; i < k; ++i) pick[i] = i;
+    do {
+      if (searches++ >= max_searches) break;
+      Problem without = p;
+      std::erase_if(without.constraints, [&](const Constraint& c) {
+        const auto* at = std::get_if<AtConstraint>(&c.what);
+        return at && std::any_of(pick.begin(), pick.end(),
+                                 [&](std::size_t i) { return at->object.index() == movable[i]; });
+      });
+      const SearchResult r = search(without);
+      if (r.consistent) return scenario_problem(p, r.scenario);
+    } while (next_combination(pick, movable.size()));
+  }
+  return scenario_problem(p, std::vector<std::size_t>(p.disjunctions.size(), 0));
+}
+
+namespace {
+
+// `r` widened to hold `more`, each end keeping its strictness.
+Range widen(const Range& r, const Range& more) {
+  Range out = r;
+  if (!out.lo.infinite && (more.lo.infinite || more.lo.value < out.lo.value ||
+                           (more.lo.value == out.lo.value && !more.lo.open))) {
+    out.lo = more.lo;
+  }
+  if (!out.hi.infinite && (more.hi.infinite || more.hi.value > out.hi.value ||
+                           (more.hi.value == out.hi.value && !more.hi.open))) {
+    out.hi = more.hi;
+  }
+  return out;
+}
+
+// Every point's range in scenario `scenario` of `p`, widening `into`.
+void widen_by(const Problem& p, std::span<const std::size_t> scenario, std::vector<BoxRanges>& into,
+              bool first) {
+  const Problem s = scenario_problem(p, scenario);
+  Network net = s.network();
+  [[maybe_unused]] const bool ok = static_cast<bool>(net.add_all(s.constraints));
+  assert(ok);
+  for (std::size_t o = 0; o < p.names.size(); ++o) {
+    for (int a = 0; a < p.dimensions; ++a) {
+      for (int side = 0; side < 2; ++side) {
+        const Range r = net.range(p.id(o), a, side == 0 ? Side::start : Side::end);
+        into[o][a][side] = first ? r : widen(into[o][a][side], r);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<BoxRanges> hull(const Problem& p, SearchStats* stats) {
+  std::vector<BoxRanges> out(p.names.size());
+  const SearchResult first = search(p);
+  if (stats) *stats += first.stats;
+  if (!first.consistent) return out;
+  widen_by(p, first.scenario, out, true);
+  for (std::size_t o = 0; o < p.names.size(); ++o) {
+    for (int a = 0; a < p.dimensions; ++a) {
+      for (int side = 0; side < 2; ++side) {
+        for (int up = 0; up < 2; ++up) {
+          for (;;) {
+            const Range best = out[o][a][side];
+            const Limit end = up ? best.hi : best.lo;
+            if (end.infinite) break;
+            // Beyond the best: past a closed end, or at an open one.
+            const Limit beyond{end.value, !end.open, false};
+            AtConstraint at{p.id(o), {}, {}};
+            (side == 0 ? at.start : at.end)[a] =
+                up ? Range{beyond, Limit::unbounded()} : Range{Limit::unbounded(), beyond};
+            Problem more = p;
+            more.constraints.push_back({at, std::nullopt});
+            const SearchResult r = search(more);
+            if (stats) *stats += r.stats;
+            if (!r.consistent) break;
+            widen_by(p, r.scenario, out, false);
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::int64_t line_of(const Problem& p, ConstraintRef c) {
+  const auto& source =
+      c.disjunctive ? p.disjunctions[c.index].source : p.constraints[c.index].source;
+  return source ? source->line : 0;
+}
+
+Problem subproblem(const Problem& p, std::span<const ConstraintRef> keep) {
+  Problem out;
+  out.dimensions = p.dimensions;
+  out.axis_names = p.axis_names;
+  out.names = p.names;
+  out.fixed = p.fixed;
+  out.family = p.family;
+  for (const ConstraintRef& c : keep) {
+    if (c.disjunctive) {
+      out.disjunctions.push_back(p.disjunctions[c.index]);
+    } else {
+      out.constraints.push_back(p.constraints[c.index]);
+    }
+  }
+  return out;
+}
+
+std::vector<ConstraintRef> irreducible_conflict(const Problem& p, SearchStats* stats) {
+  std::vector<ConstraintRef> set;
+  for (std::size_t i = 0; i < p.constraints.size(); ++i) set.push_back({false, i});
+  for (std::size_t j = 0; j < p.disjunctions.size(); ++j) set.push_back({true, j});
+  std::stable_sort(set.begin(), set.end(), [&](const ConstraintRef& x, const ConstraintRef& y) {
+    return line_of(p, x) < line_of(p, y);
+  });
+  auto inconsistent = [&](const std::vector<ConstraintRef>& trial) {
+    const SearchResult r = search(subproblem(p, trial));
+    if (stats) *stats += r.stats;
+    return !r.consistent;
+  };
+  // Deletion by blocks: a block whose removal keeps the set inconsistent goes
+  // at once; the last pass, one at a time, makes the set irreducible (each
+  // constraint kept was needed by a superset of the final set).
+  for (std::size_t block = std::max<std::size_t>(set.size() / 2, 1);; block /= 2) {
+    for (std::size_t i = 0; i < set.size();) {
+      std::vector<ConstraintRef> trial(set.begin(), set.begin() + static_cast<std::ptrdiff_t>(i));
+      const std::size_t end = std::min(set.size(), i + block);
+      trial.insert(trial.end(), set.begin() + static_cast<std::ptrdiff_t>(end), set.end());
+      if (inconsistent(trial)) {
+        set = std::move(trial);
+      } else {
+        i = end;
+      }
+    }
+    if (block == 1) break;
+  }
+  return set;
+}
+
+}  // namespace araplus
