@@ -163,6 +163,14 @@ class Dense(Scene):
             self.assertLess(r.max_kb, 500 * MB, r)
         r = run(["check", path], timeout=60)
         self.assertEqual(r.status, 0, r)
+        # With a disjunction, the search closes each axis: refused up front too.
+        with open(path, "a") as f:
+            f.write("O0 apart O2\n")
+        r = run(["check", path], timeout=60)
+        self.assertEqual((r.status, r.out), (2, ""), r)
+        self.assertEqual(r.err, f"ara: {path}: check with disjunctions needs 12.8 GB of distance matrices for "
+                                "10000 objects (at most 1 GiB, 2895 objects in 2-D); without disjunctions, ara check "
+                                "answers scenes of any size\n")
 
 
 if __name__ == "__main__":

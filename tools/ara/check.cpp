@@ -175,7 +175,10 @@ int check(const Input& in, std::string& out) {
 
 int check_answer(const Problem& p, const Input& in, std::string& out) {
   conflict_limit(in.conflicts);
-  if (!p.disjunctions.empty()) return disjunctive_check(p, in, out);
+  if (!p.disjunctions.empty()) {
+    require_dense(p, in.file, "check with disjunctions");  // the search closes each axis
+    return disjunctive_check(p, in, out);
+  }
   // Large scenes take the sparse path (sparse.h): only consistency, conflicts
   // and bounds against the origin are asked, and those need no N^2 matrix.
   std::optional<Network> net;

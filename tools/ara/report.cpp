@@ -167,8 +167,9 @@ void require_dense(const Problem& p, const std::string& file, std::string_view c
   }
   throw Error(fmt::format(
       "{}: {} needs {:.1f} GB of distance matrices for {} (at most 1 GiB, {} objects in {}-D); "
-      "ara check answers scenes of any size",
-      file, command, need / 1e9, count(p.names.size(), "object", "objects"), most, dims));
+      "{}ara check answers scenes of any size",
+      file, command, need / 1e9, count(p.names.size(), "object", "objects"), most, dims,
+      command.starts_with("check") ? "without disjunctions, " : ""));
 }
 
 }  // namespace ara
