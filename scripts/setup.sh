@@ -12,6 +12,7 @@ packages=(
   pybind11-dev python3-pybind11 python3-dev   # the Python bindings
   python3-pytest python3-jsonschema  # Python tests; the JSON Schema of the results
   clang                              # the second compiler that CI builds with
+  libclang-rt-14-dev                 # clang's sanitizer runtimes and libFuzzer (fuzz/)
   libbenchmark-dev                   # bench/ (Google Benchmark)
   libz3-dev                          # the independent oracle of the property tests
   clang-format                       # layout check
