@@ -135,7 +135,7 @@ void networks(fuzz::Bytes& in) {
 
 // --- Stns ----------------------------------------------------------------------------
 
-using Wide = __int128;
+__extension__ typedef __int128 Wide;  // no -Wpedantic warning: a GCC and clang type
 constexpr Wide kInf = (Wide{1} << 120);
 
 // `Bound` raw words, added as Bound does, without any limit.

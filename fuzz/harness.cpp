@@ -3,6 +3,9 @@
 
 #include <array>
 #include <string>
+#include <variant>
+
+#include "araplus/relation.h"
 
 namespace fuzz {
 
@@ -95,6 +98,44 @@ araplus::Problem problem(Bytes& in, std::size_t max_objects, std::size_t max_con
     p.constraints.push_back(constraint(in, ids, p.dimensions));
   }
   return p;
+}
+
+std::string to_ara(const araplus::Problem& p) {
+  std::string out = "dimensions " + std::to_string(p.dimensions) + "\nobjects ";
+  for (std::size_t i = 0; i < p.names.size(); ++i) out += (i ? ", " : "") + p.names[i];
+  out += "\n";
+  const auto name = [&](araplus::ObjectId o) { return p.names[o.index()]; };
+  for (const Constraint& c : p.constraints) {
+    if (const auto* r = std::get_if<araplus::BoxRelation>(&c.what)) {
+      out += name(r->a) + " <";
+      for (int a = 0; a < p.dimensions; ++a) {
+        const AxisRelation& x = r->axes[a];
+        out += a ? ", " : "";
+        if (!x.bounded) {
+          out += x.relation.to_string();
+          continue;
+        }
+        out += std::string(araplus::to_string(x.relation.atom()));
+        for (int k = 0; k < araplus::info(x.relation.atom()).slot_count; ++k) {
+          out += x.slots[k].to_string();
+        }
+      }
+      out += "> " + name(r->b) + "\n";
+    } else if (const auto* s = std::get_if<araplus::SizeConstraint>(&c.what)) {
+      out += name(s->object) + " Size";
+      for (int a = 0; a < p.dimensions; ++a) out += s->length[a].to_string();
+      out += "\n";
+    } else if (const auto* at = std::get_if<araplus::AtConstraint>(&c.what)) {
+      out += name(at->object) + " At";
+      for (int a = 0; a < p.dimensions; ++a) out += at->start[a].to_string();
+      for (int a = 0; a < p.dimensions; ++a) out += at->end[a].to_string();
+      out += "\n";
+    }
+  }
+  for (std::size_t i = 0; i < p.names.size(); ++i) {
+    if (p.fixed[i]) out += p.names[i] + " fixed\n";
+  }
+  return out;
 }
 
 // --- The evaluator ----------------------------------------------------------------

@@ -65,6 +65,10 @@ araplus::Constraint constraint(Bytes& in, const std::vector<araplus::ObjectId>& 
 /// `max_constraints` constraints.
 araplus::Problem problem(Bytes& in, std::size_t max_objects, std::size_t max_constraints);
 
+/// `p` as `.ara` text (dimensions, objects, constraints, fixed), so that a
+/// decoded problem that breaks an invariant can be replayed with `ara`.
+std::string to_ara(const araplus::Problem& p);
+
 // --- The independent evaluator ------------------------------------------------
 
 /// True when `x` is in `r`, from the ends' own meaning.

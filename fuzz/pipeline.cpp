@@ -14,6 +14,8 @@
 // - the commands' exit codes and JSON agree with the library.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -148,6 +150,19 @@ void check_incremental(const Problem& p, const Network& whole, bool consistent) 
   if (consistent) {
     FUZZ_CHECK(fuzz::bounds(net) == fuzz::bounds(whole), "add one by one and add_all differ");
   }
+  // In two batches: a refused second batch changes nothing either.
+  Network halves = p.network();
+  const auto middle = p.constraints.begin() + static_cast<std::ptrdiff_t>(p.constraints.size() / 2);
+  if (!halves.add_all({p.constraints.begin(), middle})) return;
+  const std::vector<Range> before = fuzz::bounds(halves);
+  const AddResult second = halves.add_all({middle, p.constraints.end()});
+  FUZZ_CHECK(static_cast<bool>(second) == consistent, "add_all in two batches: consistency");
+  if (!second) {
+    FUZZ_CHECK(fuzz::bounds(halves) == before, "add_all: a refused second batch changed bounds");
+    std::vector<Constraint> conflict;
+    for (const araplus::ConstraintEntry& e : second.conflicting()) conflict.push_back(e.constraint);
+    fuzz::check_irreducible(p, conflict, "add_all second batch");
+  }
 }
 
 void check_recovery(const Problem& p, bool consistent) {
@@ -205,43 +220,57 @@ void check_conflicts(const Problem& p, const std::vector<std::size_t>& first) {
   }
 }
 
-// The commands answer as the library does: exit codes, and JSON that parses.
-void check_commands(const Problem& p, bool consistent) {
-  std::string out;
-  for (bool json : {false, true}) {
-    const ara::Input in{kFile, json};
-    FUZZ_CHECK(ara::check_answer(p, in, out) == (consistent ? 0 : 1), "check: exit code");
-    if (json) {
-      FUZZ_CHECK(nlohmann::json::parse(out).at("consistent") == consistent, "check --json");
-    }
-    for (const char* method : {"centered", "lower", "upper"}) {
-      FUZZ_CHECK(ara::solve_answer(p, {in, method}, out) == (consistent ? 0 : 1),
-                 "solve: exit code");
-      if (json) (void)nlohmann::json::parse(out);
-    }
-    FUZZ_CHECK(ara::describe_answer(p, in, out) == (consistent ? 0 : 1), "describe: exit code");
-    if (json) (void)nlohmann::json::parse(out);
-    for (const char* place : {"nearest", "centred"}) {
-      ara::RecoverCommand rc{in, {}};
-      rc.search.place = place;
-      const int status = ara::recover_answer(p, rc, out);
-      FUZZ_CHECK(status == 0 || status == 1, "recover: exit code");
-      if (json) (void)nlohmann::json::parse(out);
-    }
-  }
-  for (int mode = 0; mode < 3; ++mode) {
-    ara::RenderOptions ro;
-    ro.file = kFile;
-    ro.output = "-";
-    ro.solve = mode == 1;
-    ro.recover = mode == 2;
-    const int status = ara::render_answer(p, ro, out);
-    FUZZ_CHECK(status == 0 || status == 1, "render: exit code");
-    FUZZ_CHECK(out.starts_with("<svg") || out.starts_with("<?xml"), "render: not an SVG");
-  }
+// A finding reported and not fixed yet (fuzz/findings/), skipped only when the
+// environment says so (FUZZ_KNOWN=NAME,NAME), so that a long run can look for
+// others: `e` says `words`.
+bool known(const char* name, const araplus::Error& e, const char* words) {
+  const char* skip = std::getenv("FUZZ_KNOWN");
+  return skip && std::string_view(skip).find(name) != std::string_view::npos &&
+         std::string_view(e.what()).find(words) != std::string_view::npos;
 }
 
-void run(const Problem& p) {
+// The commands answer as the library does: exit codes, and JSON that parses.
+// `variant` picks text or JSON and the recovery's placement and picture, so
+// that each input runs each command once.
+void check_commands(const Problem& p, bool consistent, unsigned variant) {
+  std::string out;
+  const bool json = variant & 1;
+  const ara::Input in{kFile, json};
+  const auto parses = [&] {
+    if (json) (void)nlohmann::json::parse(out);
+  };
+  FUZZ_CHECK(ara::check_answer(p, in, out) == (consistent ? 0 : 1), "check: exit code");
+  if (json) {
+    FUZZ_CHECK(nlohmann::json::parse(out).at("consistent") == consistent, "check --json");
+  }
+  for (const char* method : {"centered", "lower", "upper"}) {
+    FUZZ_CHECK(ara::solve_answer(p, {in, method}, out) == (consistent ? 0 : 1), "solve: exit code");
+    parses();
+  }
+  FUZZ_CHECK(ara::describe_answer(p, in, out) == (consistent ? 0 : 1), "describe: exit code");
+  parses();
+  ara::RecoverCommand rc{in, {}};
+  rc.search.place = variant & 2 ? "centred" : "nearest";
+  int recovered = 0;
+  try {
+    recovered = ara::recover_answer(p, rc, out);
+  } catch (const araplus::InvalidConstraint& e) {
+    if (!known("recover-placement-beyond-1e9", e, "is out of range: at most 1e9")) throw;
+    return;
+  }
+  FUZZ_CHECK(recovered == 0 || recovered == 1, "recover: exit code");
+  parses();
+  ara::RenderOptions ro;
+  ro.file = kFile;
+  ro.output = "-";
+  ro.solve = (variant >> 2) % 3 == 1;
+  ro.recover = (variant >> 2) % 3 == 2;
+  const int drawn = ara::render_answer(p, ro, out);
+  FUZZ_CHECK(drawn == 0 || drawn == 1, "render: exit code");
+  FUZZ_CHECK(out.starts_with("<svg") || out.starts_with("<?xml"), "render: not an SVG");
+}
+
+void run(const Problem& p, unsigned variant) {
   Network net = p.network();
   const std::vector<Range> fresh = fuzz::bounds(net);
   AddResult r;
@@ -284,7 +313,7 @@ void run(const Problem& p) {
     d.problem = &p;
     d.network = consistent ? &net : nullptr;
     FUZZ_CHECK(!araplus::render_svg(d).empty(), "render_svg: nothing");
-    check_commands(p, consistent);
+    check_commands(p, consistent, variant);
   } catch (const araplus::RangeError&) {
     // Placements and recovery may pass the exact range near the number limit
     // (documented); any other exception is a finding.
@@ -304,6 +333,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // Keep each run short: recovery enumerates subsets of the movable objects.
   if (p.names.size() > 8 || p.constraints.size() > 24) return 0;
-  run(p);
+  // FUZZ_PRINT=1: the problem as `.ara` text on standard error, to replay with `ara`.
+  if (std::getenv("FUZZ_PRINT")) std::fprintf(stderr, "%s", fuzz::to_ara(p).c_str());
+  unsigned variant = 0;  // a hash of the input
+  for (std::size_t k = 0; k < size; ++k) variant = variant * 31 + data[k];
+  run(p, variant);
   return 0;
 }

@@ -9,7 +9,9 @@
 # Each target starts from its seed corpus and regressions, copied to a scratch
 # directory so that the repository's corpus is left as it is. An input that
 # breaks an invariant, crashes, leaks, times out (30 s) or takes more than 2 GB
-# is saved to BUILD_DIR/fuzz-findings/NAME/ and the script exits 1.
+# is saved to BUILD_DIR/fuzz-findings/NAME/ and the script exits 1. FUZZ_FLAGS
+# adds libFuzzer options (for example -jobs, -dict); FUZZ_KNOWN names reported
+# findings not fixed yet that the targets skip (docs/fuzzing.md).
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds="${1:-60}"
@@ -33,7 +35,7 @@ for name in "${targets[@]}"; do
     ! -name '.*' -exec cp -t "$work/corpus" {} + 2>/dev/null
   ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}" UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}" \
     "$bin" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="$work/artifacts/" "$work/corpus" >"$work/log" 2>&1
+    -artifact_prefix="$work/artifacts/" ${FUZZ_FLAGS:-} "$work/corpus" >"$work/log" 2>&1
   rc=$?
   # libFuzzer's last status line: executions, coverage (cov), features (ft).
   last="$(grep -E '^#[0-9]+' "$work/log" | tail -n 1)"

@@ -52,7 +52,7 @@ add_test(NAME include-graph
 # Layout: every C++ file follows .clang-format.
 find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME format
-  COMMAND bash -c "cd '${PROJECT_SOURCE_DIR}' && find include src tools tests bench python -name '*.cpp' -o -name '*.h' 2>/dev/null | xargs '${CLANG_FORMAT}' --dry-run --Werror"
+  COMMAND bash -c "cd '${PROJECT_SOURCE_DIR}' && find include src tools tests bench python fuzz -name '*.cpp' -o -name '*.h' 2>/dev/null | xargs '${CLANG_FORMAT}' --dry-run --Werror"
 )
 araplus_test(closure ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
 araplus_test(johnson ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
