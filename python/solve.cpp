@@ -125,8 +125,9 @@ void bind_solve(py::module_& m) {
       .def("__repr__", [](const DimRegion& r) {
         std::string lo, hi;
         for (int a = 0; a < r.dims; ++a) {
-          lo += (a ? ", " : "") + r.region.lower[a].to_string();
-          hi += (a ? ", " : "") + r.region.upper[a].to_string();
+          if (a) lo += ", ", hi += ", ";  // appended apart: GCC 12 warns on `", " + string`
+          lo += r.region.lower[a].to_string();
+          hi += r.region.upper[a].to_string();
         }
         return "Region(lower=(" + lo + "), upper=(" + hi + "))";
       });
