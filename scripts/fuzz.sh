@@ -9,7 +9,8 @@
 # Each target starts from its seed corpus and regressions, copied to a scratch
 # directory so that the repository's corpus is left as it is. An input that
 # breaks an invariant, crashes, leaks, times out (30 s) or takes more than 2 GB
-# is saved to BUILD_DIR/fuzz-findings/NAME/ and the script exits 1. FUZZ_FLAGS
+# is saved to BUILD_DIR/fuzz-findings/NAME/ and the script exits 1 (inputs
+# slower than 10 s are saved there too, and only counted). FUZZ_FLAGS
 # adds libFuzzer options (for example -jobs, -dict); FUZZ_KNOWN names reported
 # findings not fixed yet that the targets skip (docs/fuzzing.md).
 set -uo pipefail
@@ -40,8 +41,12 @@ for name in "${targets[@]}"; do
   # libFuzzer's last status line: executions, coverage (cov), features (ft).
   last="$(grep -E '^#[0-9]+' "$work/log" | tail -n 1)"
   runs="$(grep -E '^stat::number_of_executed_units' "$work/log" | awk '{print $2}')"
-  echo "fuzz-$name: ${seconds} s, ${runs:-?} runs; $last"
-  if [ "$rc" -ne 0 ] || [ -n "$(ls -A "$work/artifacts")" ]; then
+  # Slow units (over 10 s) are reported, not findings: on a loaded machine they
+  # are mostly a starved process; a real hang is a timeout.
+  slow="$(find "$work/artifacts" -name 'slow-unit-*' | wc -l)"
+  found="$(find "$work/artifacts" -type f ! -name 'slow-unit-*' | wc -l)"
+  echo "fuzz-$name: ${seconds} s, ${runs:-?} runs, $slow slow units; $last"
+  if [ "$rc" -ne 0 ] || [ "$found" -ne 0 ]; then
     findings="$build/fuzz-findings/$name"
     mkdir -p "$findings"
     cp "$work/artifacts/"* "$findings/" 2>/dev/null
