@@ -9,8 +9,8 @@
 # Each target starts from its seed corpus and regressions, copied to a scratch
 # directory so that the repository's corpus is left as it is. An input that
 # breaks an invariant, crashes, leaks, times out (30 s) or takes more than 2 GB
-# is saved to BUILD_DIR/fuzz-findings/NAME/ and the script exits 1 (inputs
-# slower than 10 s are saved there too, and only counted). FUZZ_FLAGS
+# is saved to BUILD_DIR/fuzz-findings/NAME/ and the script exits 1 (an input
+# slower than 10 s is only counted). FUZZ_FLAGS
 # adds libFuzzer options (for example -jobs, -dict); FUZZ_KNOWN names reported
 # findings not fixed yet that the targets skip (docs/fuzzing.md).
 set -uo pipefail
