@@ -90,7 +90,9 @@ araplus::Problem problem(Bytes& in, std::size_t max_objects, std::size_t max_con
   const std::size_t n = 1 + in.below(static_cast<unsigned>(max_objects));
   std::vector<araplus::ObjectId> ids;
   for (std::size_t i = 0; i < n; ++i) {
-    ids.push_back(p.object("O" + std::to_string(i)));
+    std::string name = "O";  // appended, not `"O" + ...`: GCC 12 warns -Wrestrict there
+    name += std::to_string(i);
+    ids.push_back(p.object(name));
     p.fixed[i] = (in.byte() & 7) == 0;
   }
   const std::size_t m = in.below(static_cast<unsigned>(max_constraints) + 1);

@@ -220,15 +220,6 @@ void check_conflicts(const Problem& p, const std::vector<std::size_t>& first) {
   }
 }
 
-// A finding reported and not fixed yet (fuzz/findings/), skipped only when the
-// environment says so (FUZZ_KNOWN=NAME,NAME), so that a long run can look for
-// others: `e` says `words`.
-bool known(const char* name, const araplus::Error& e, const char* words) {
-  const char* skip = std::getenv("FUZZ_KNOWN");
-  return skip && std::string_view(skip).find(name) != std::string_view::npos &&
-         std::string_view(e.what()).find(words) != std::string_view::npos;
-}
-
 // The commands answer as the library does: exit codes, and JSON that parses.
 // `variant` picks text or JSON and the recovery's placement and picture, so
 // that each input runs each command once.
@@ -237,7 +228,7 @@ void check_commands(const Problem& p, bool consistent, unsigned variant) {
   const bool json = variant & 1;
   const ara::Input in{kFile, json};
   const auto parses = [&] {
-    if (json) (void)nlohmann::json::parse(out);
+    if (json) FUZZ_CHECK(nlohmann::json::accept(out), "an answer that is not JSON");
   };
   FUZZ_CHECK(ara::check_answer(p, in, out) == (consistent ? 0 : 1), "check: exit code");
   if (json) {
@@ -251,13 +242,7 @@ void check_commands(const Problem& p, bool consistent, unsigned variant) {
   parses();
   ara::RecoverCommand rc{in, {}};
   rc.search.place = variant & 2 ? "centred" : "nearest";
-  int recovered = 0;
-  try {
-    recovered = ara::recover_answer(p, rc, out);
-  } catch (const araplus::InvalidConstraint& e) {
-    if (!known("recover-placement-beyond-1e9", e, "is out of range: at most 1e9")) throw;
-    return;
-  }
+  const int recovered = ara::recover_answer(p, rc, out);
   FUZZ_CHECK(recovered == 0 || recovered == 1, "recover: exit code");
   parses();
   ara::RenderOptions ro;
@@ -331,6 +316,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::Bytes in(data, size);
     p = fuzz::problem(in, 5, 8);
   }
+  // Disjunctions take the search (search.h), checked against z3 by the oracle
+  // test; this target's invariants are those of the convex path.
+  if (!p.disjunctions.empty()) return 0;
   // Keep each run short: recovery enumerates subsets of the movable objects.
   if (p.names.size() > 8 || p.constraints.size() > 24) return 0;
   // FUZZ_PRINT=1: the problem as `.ara` text on standard error, to replay with `ara`.

@@ -91,16 +91,7 @@ void read(std::string_view text, const araplus::ReadOptions& options) {
     check_problem(lines, araplus::read_problem(text, kFile, options), options);
   } catch (const araplus::ParseError& e) {
     FUZZ_CHECK(!e.diagnostics().empty(), "a ParseError without a diagnostic");
-    // FUZZ_KNOWN=strict-errors-past-limit skips a reported finding
-    // (fuzz/findings/README.md): a strict read adds the name warnings past the limit.
-    const char* known = std::getenv("FUZZ_KNOWN");
-    const std::size_t past =
-        options.strict && known &&
-                std::string_view(known).find("strict-errors-past-limit") != std::string_view::npos
-            ? options.limits.warnings + 1
-            : 0;
-    FUZZ_CHECK(e.diagnostics().size() <= options.limits.errors + 1 + past,
-               "more errors than the limit");
+    FUZZ_CHECK(e.diagnostics().size() <= options.limits.errors + 1, "more errors than the limit");
     for (const araplus::Diagnostic& d : e.diagnostics()) check_diagnostic(lines, d);
   }
   // Anything else thrown (another Error, bad_alloc) escapes and is a finding.

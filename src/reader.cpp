@@ -698,6 +698,14 @@ class Reader {
                  std::back_inserter(all), [](const Diagnostic& a, const Diagnostic& b) {
                    return std::pair(a.line, a.column) < std::pair(b.line, b.column);
                  });
+      // The error limit holds for the warnings made errors too.
+      if (all.size() > options_.limits.errors) {
+        const Diagnostic past = all[options_.limits.errors];
+        all.resize(options_.limits.errors);
+        all.push_back({file_, past.line, past.column,
+                       "more than " + counted(options_.limits.errors, "error") +
+                           "; the rest of the input is not read"});
+      }
       errors_ = std::move(all);
     }
     if (!errors_.empty()) throw ParseError(std::move(errors_));
