@@ -260,19 +260,10 @@ class Solver {
   // parents lead into one (every cycle of the parent graph is negative), or,
   // should they reach a root first, Bellman-Ford finds one.
   bool cycle_from(std::uint32_t c, std::uint32_t v, std::span<const std::uint32_t> nodes) {
-    std::vector<std::uint32_t> seen_at;
     const std::uint32_t mark = ++stamp_;
     std::uint32_t x = v;
     for (std::size_t step = 0; step <= nodes.size(); ++step) {
-      if (scanned_[x] == mark) {  // revisited: x is on a cycle of parents
-        cycle_arcs.clear();
-        std::uint32_t y = x;
-        do {
-          cycle_arcs.push_back(parent_[y]);
-          y = tail_[parent_[y]];
-        } while (y != x);
-        return false;
-      }
+      if (scanned_[x] == mark) return parents_cycle(x);  // revisited: on a cycle of parents
       scanned_[x] = mark;
       const std::uint32_t k = parent_[x];
       if (k == kNone || comps_.of[tail_[k]] != c) break;
@@ -304,6 +295,11 @@ class Solver {
     }
     std::uint32_t x = last;
     for (std::size_t i = 0; i < m; ++i) x = tail_[parent_[x]];
+    return parents_cycle(x);
+  }
+
+  // The cycle of parents through `x` into `cycle_arcs`, backwards; false.
+  bool parents_cycle(std::uint32_t x) {
     cycle_arcs.clear();
     std::uint32_t y = x;
     do {
