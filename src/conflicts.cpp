@@ -175,23 +175,6 @@ Circulation least_circulation(const Compact& c) {
   throw Error("internal error: the least relaxation did not converge");
 }
 
-// Whether every point of `c` has one edge in and one out, all on one cycle.
-bool simple_cycle(const Compact& c) {
-  if (c.edges.size() != c.points || c.points == 0) return false;
-  std::vector<std::uint32_t> next(c.points, kNone), in(c.points, 0);
-  for (const Edge& e : c.edges) {
-    if (next[e.from.index()] != kNone || ++in[e.to.index()] > 1) return false;
-    next[e.from.index()] = e.to.index();
-  }
-  std::size_t length = 0;
-  std::uint32_t x = 0;
-  do {
-    x = next[x];
-    ++length;
-  } while (x != 0 && length <= c.points);
-  return length == c.points;
-}
-
 // --- Words ---------------------------------------------------------------------------
 
 std::string point_name(const Problem& p, int axis, PointId x) {
@@ -299,13 +282,6 @@ ConflictAmount measure(const Problem& p, const Edges& all, std::vector<std::uint
     return total > *best_total;
   };
   const Compact& es = axes[axis];
-  // On a conflict that is one simple cycle of weight W, the rest of the cycle
-  // implies W - w against each edge: no search per edge.
-  const bool one_cycle = simple_cycle(es);
-  PathWeight whole;
-  if (one_cycle) {
-    for (const Edge& e : es.edges) whole = whole + PathWeight::of(e.bound);
-  }
   auto consider = [&](std::size_t i, const std::optional<PathWeight>& d) {
     const Edge& e = es.edges[i];
     if (!d) return;
@@ -339,7 +315,7 @@ ConflictAmount measure(const Problem& p, const Edges& all, std::vector<std::uint
   // bound falls short by exactly the least relaxation. So the candidates are
   // the bounds of the one negative cycle of the least circulation (none when it
   // has two), and the first that absorbs it, in that order, is the answer.
-  std::vector<char> on_cycle(es.edges.size(), one_cycle ? 1 : 0);
+  std::vector<char> on_cycle(es.edges.size(), 0);
   if (flowing.negative_cycles == 1) {
     for (const std::uint32_t i : flowing.cycle) on_cycle[i] = 1;
   }
@@ -355,10 +331,7 @@ ConflictAmount measure(const Problem& p, const Edges& all, std::vector<std::uint
       const std::uint32_t i = bounds[j];
       const Edge& e = es.edges[i];
       if (!on_cycle[i]) continue;
-      if (one_cycle) {
-        consider(i, whole - PathWeight::of(e.bound));
-      } else if (all_but.make(std::span(&i, 1)) &&
-                 potentials.distance(e.to.index(), e.from.index(), d)) {
+      if (all_but.make(std::span(&i, 1)) && potentials.distance(e.to.index(), e.from.index(), d)) {
         consider(i, PathWeight::from_packed(d));
       }
     }

@@ -129,7 +129,6 @@ class Budget {
                            " culprit sets of the least size (" + std::to_string(size) +
                            (size == 1 ? " object" : " objects") + " each)");
   }
-  std::size_t max() const { return max_; }
 
  private:
   std::size_t max_;
