@@ -37,7 +37,6 @@ add_library(araplus
   src/anchored.cpp
   src/closure.cpp
   src/johnson.cpp
-  src/scene.cpp
   src/network.cpp
   src/problem.cpp
   src/reader.cpp

@@ -14,7 +14,6 @@
 #include "araplus/reader.h"
 #include "araplus/recover.h"
 #include "araplus/rigidity.h"
-#include "araplus/scene.h"
 #include "araplus/solve.h"
 #include "generator.h"
 #include "scene.h"
@@ -49,33 +48,63 @@ void objects_args(benchmark::internal::Benchmark* b) {
 
 // --- The reference table's workloads ------------------------------------------
 
-// Build the network, add every constraint as one batch, check it.
+// Every endpoint's range on every axis (what `ara check` prints).
+Fixed every_range(const Network& net) {
+  Fixed sum;
+  for (std::size_t i = 0; i < net.object_count(); ++i) {
+    for (int a = 0; a < net.dimensions(); ++a) {
+      for (Side s : {Side::start, Side::end}) {
+        const Range r = net.range(net.object(i), a, s);
+        if (!r.lo.infinite) sum += r.lo.value;
+      }
+    }
+  }
+  return sum;
+}
+
+// A network whose matrices are closed before the constraints come (and kept
+// closed): the dense baseline of the lazy network, in the same binary.
+Network network_of(const Problem& p, bool closed) {
+  Network net = p.network();
+  for (int a = 0; closed && a < net.dimensions(); ++a) (void)net.axis(a);
+  return net;
+}
+
+// Build the network, add every constraint as one batch, check it and read every
+// range. Arg 1: 1 for the dense baseline.
 void BM_Batch(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Problem& p = scene(n).problem;
   for (auto _ : state) {
-    Network net = p.network();
+    Network net = network_of(p, state.range(1) != 0);
     const AddResult r = net.add_all(p.constraints);
     if (!r) state.SkipWithError("inconsistent");
-    benchmark::DoNotOptimize(net.axis(0).distance(net.axis(0).origin(), net.axis(0).point(1)));
+    benchmark::DoNotOptimize(every_range(net));
   }
   state.counters["constraints"] = static_cast<double>(p.constraints.size());
 }
-BENCHMARK(BM_Batch)->Apply(objects_args);
 
 // The same, each constraint added alone and propagated incrementally.
 void BM_OneByOne(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Problem& p = scene(n).problem;
   for (auto _ : state) {
-    Network net = p.network();
+    Network net = network_of(p, state.range(1) != 0);
     for (const Constraint& c : p.constraints) {
       if (!net.add(c)) state.SkipWithError("inconsistent");
     }
-    benchmark::DoNotOptimize(net.axis(0).distance(net.axis(0).origin(), net.axis(0).point(1)));
+    benchmark::DoNotOptimize(every_range(net));
   }
 }
-BENCHMARK(BM_OneByOne)->Apply(objects_args);
+
+void lazy_and_dense_args(benchmark::internal::Benchmark* b) {
+  for (int n : {10, 50, 100, 200, 400, 1000}) {
+    for (int dense : {0, 1}) b->Args({n, dense});
+  }
+  b->ArgNames({"n", "dense"})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+BENCHMARK(BM_Batch)->Apply(lazy_and_dense_args);
+BENCHMARK(BM_OneByOne)->Apply(lazy_and_dense_args);
 
 // The centring loop: the centred solution of the closed network (each object
 // placed in turn, with propagation).
@@ -168,10 +197,10 @@ void BM_ClosureSparse(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosureSparse)->Apply([](auto* b) { closure_args(b, true); });
 
-// The sparse path (SparseScene): consistency and every endpoint's bounds of a
-// large scene from its edges alone, in-process (the problem already read). Arg 1:
-// the constraints kept, 0 for all (3n pairs, n sizes, n / 10 ats).
-void BM_SparseScene(benchmark::State& state) {
+// A large scene checked with every endpoint's bounds, in-process (the problem
+// already read): no matrix is built. Arg 1: the constraints kept, 0 for all
+// (3n pairs, n sizes, n / 10 ats).
+void BM_LargeCheck(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   Problem p = scene(n).problem;
   const auto kept = static_cast<std::size_t>(state.range(1));
@@ -180,16 +209,17 @@ void BM_SparseScene(benchmark::State& state) {
                         p.constraints.end());
   }
   for (auto _ : state) {
-    const SparseScene sparse(p);
-    if (!sparse) state.SkipWithError("inconsistent");
-    benchmark::DoNotOptimize(sparse.range(p.id(0), 0, Side::start));
+    Network net = p.network();
+    if (!net.add_all(p.constraints)) state.SkipWithError("inconsistent");
+    benchmark::DoNotOptimize(every_range(net));
   }
   state.counters["constraints"] = static_cast<double>(p.constraints.size());
 }
-BENCHMARK(BM_SparseScene)
+BENCHMARK(BM_LargeCheck)
     ->Args({1000, 0})
     ->Args({10000, 30000})
     ->Args({10000, 0})
+    ->Args({100000, 0})
     ->ArgNames({"n", "kept"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

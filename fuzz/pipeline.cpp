@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Fuzz target: the whole pipeline on small scenes. The input is read as `.ara`
 // text; when it is not a problem, its bytes are decoded into a small random one.
-// Then: check (dense and sparse), ranges, every placement method, describe,
+// Then: check (lazy and on closed matrices), ranges, every placement method, describe,
 // conflicts, recovery (against the reference enumeration), pictures, and every
 // command's answer in text and JSON, with these invariants:
 // - every placement the library calls exact satisfies every constraint, by the
 //   independent evaluator of harness.h (exact Fixed arithmetic, strict kept
 //   strict), and lies within the ranges of the network;
-// - the sparse path gives the Network's answer: consistency, conflict, ranges;
+// - the closed matrices give the lazy answer: consistency, conflict, ranges;
 // - a rejected addition leaves the network as it was (bounds before and after);
 // - every conflict reported is inconsistent and irreducible;
 // - every recovery's repaired problem is consistent and its placement satisfies it;
@@ -27,7 +27,6 @@
 #include "araplus/reader.h"
 #include "araplus/recover.h"
 #include "araplus/render.h"
-#include "araplus/scene.h"
 #include "araplus/solve.h"
 #include "commands.h"
 #include "harness.h"
@@ -269,15 +268,18 @@ void run(const Problem& p, unsigned variant) {
   }
   const bool consistent = static_cast<bool>(r);
   FUZZ_CHECK(r.ids().size() == p.constraints.size(), "add_all: an id per constraint");
-  const araplus::SparseScene sparse(p);
-  FUZZ_CHECK(static_cast<bool>(sparse) == consistent, "the sparse path differs on consistency");
+  // The same batch on matrices closed from the start: the lazy answers must agree.
+  Network closed = p.network();
+  for (int a = 0; a < p.dimensions; ++a) (void)closed.axis(a);
+  const AddResult rc = closed.add_all(p.constraints);
+  FUZZ_CHECK(static_cast<bool>(rc) == consistent, "the closed matrices differ on consistency");
   try {
     if (consistent) {
       for (std::size_t i = 0; i < p.names.size(); ++i) {
         for (int a = 0; a < p.dimensions; ++a) {
           for (Side s : {Side::start, Side::end}) {
-            FUZZ_CHECK(sparse.range(p.id(i), a, s) == net.range(p.id(i), a, s),
-                       "the sparse path differs on a range");
+            FUZZ_CHECK(closed.range(p.id(i), a, s) == net.range(p.id(i), a, s),
+                       "the closed matrices differ on a range");
           }
         }
       }
@@ -286,9 +288,8 @@ void run(const Problem& p, unsigned variant) {
     } else {
       FUZZ_CHECK(fuzz::bounds(net) == fresh && net.constraints().empty(),
                  "add_all: a refused batch changed the network");
-      FUZZ_CHECK(sparse.result().conflict() == r.conflict() &&
-                     sparse.result().conflict_axis() == r.conflict_axis(),
-                 "the sparse path differs on the conflict");
+      FUZZ_CHECK(rc.conflict() == r.conflict() && rc.conflict_axis() == r.conflict_axis(),
+                 "the closed matrices differ on the conflict");
       fuzz::check_irreducible(p, pick(p, indices_of(r)), "add_all");
       check_conflicts(p, indices_of(r));
     }

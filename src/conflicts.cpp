@@ -9,8 +9,8 @@
 #include <variant>
 
 #include "araplus/edges.h"
-#include "araplus/scene.h"
-#include "potentials.h"
+#include "araplus/network.h"
+#include "araplus/potentials.h"
 
 namespace araplus {
 namespace {
@@ -367,8 +367,8 @@ ConflictAmount measure(const Problem& p, const Edges& all, std::vector<std::uint
 }  // namespace
 
 std::vector<ConflictAmount> find_conflicts(const Problem& problem, const ConflictOptions& options) {
-  const SparseScene scene(problem, options.grid);  // checks every constraint
-  const AddResult& first = scene.result();
+  Network net = problem.network(options.grid);
+  const AddResult first = net.add_all(problem.constraints);  // checks every constraint
   if (first) return {};
   std::vector<std::size_t> tags;
   for (ConstraintId id : first.conflict()) tags.push_back(id.value());

@@ -6,7 +6,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "potentials.h"
+#include "araplus/potentials.h"
 
 namespace araplus {
 
@@ -69,11 +69,10 @@ class ConflictEdges {
                 std::size_t points)
       : tags_(tags), in_(tags.size(), 1), edges_of_(tags.size()) {
     std::vector<std::uint32_t> slot(points, kFree), used;
-    lists_.reserve(axes.size());  // the potentials keep spans of the lists
-    potentials_.reserve(axes.size());
+    potentials_.reserve(axes.size());  // the subsets keep references to the potentials
     subsets_.reserve(axes.size());
     for (std::size_t b = 0; b < axes.size(); ++b) {
-      std::vector<Edge>& list = lists_.emplace_back();
+      std::vector<Edge> list;
       std::uint32_t count = 0;
       auto at = [&](PointId p) {
         std::uint32_t& s = slot[p.index()];
@@ -106,15 +105,15 @@ class ConflictEdges {
   // each once, in the cycle's order, and `axis` to its axis.
   static constexpr std::uint32_t kNoTag = 0xfffffffeu;
   bool consistent_without(std::uint32_t tag, std::vector<std::uint32_t>& cycle, int& axis) {
-    std::vector<std::vector<std::uint32_t>> out(lists_.size());
+    std::vector<std::vector<std::uint32_t>> out(potentials_.size());
     if (tag != kNoTag) {
       for (const auto& [b, i] : edges_of_[index(tag)]) out[b].push_back(i);
     }
-    for (std::size_t b = 0; b < lists_.size(); ++b) {
+    for (std::size_t b = 0; b < potentials_.size(); ++b) {
       if (subsets_[b].make(out[b])) continue;
       cycle.clear();
       for (const std::uint32_t k : potentials_[b].cycle()) {
-        const std::uint32_t t = lists_[b][k].tag;
+        const std::uint32_t t = potentials_[b].edges()[k].tag;
         if (t != kInternal && std::find(cycle.begin(), cycle.end(), t) == cycle.end()) {
           cycle.push_back(t);
         }
@@ -144,7 +143,6 @@ class ConflictEdges {
   std::vector<std::uint32_t> tags_;  // the first conflict, sorted
   std::vector<char> in_;             // per tag: still in the conflict
   std::vector<std::vector<std::pair<std::size_t, std::uint32_t>>> edges_of_;  // (axis, edge)
-  std::vector<std::vector<Edge>> lists_;
   std::vector<detail::IncrementalPotentials> potentials_;
   std::vector<detail::AllBut> subsets_;
 };

@@ -8,7 +8,7 @@
 #include <limits>
 #include <thread>
 
-#include "potentials.h"
+#include "araplus/potentials.h"
 
 namespace araplus {
 namespace {
@@ -234,17 +234,24 @@ bool prefer_sparse_closure(std::size_t n, std::size_t e) {
 }
 
 OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n) {
-  OriginBounds b;
   const std::span<const Edge> parts[1] = {edges};
   std::vector<Key> h;
+  if (!detail::potentials(Graph(parts, n, false), h)) {
+    OriginBounds b;
+    b.consistent = false;
+    return b;
+  }
+  return origin_bounds(edges, n, h);
+}
+
+OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n, std::span<const Wide> h) {
+  OriginBounds b;
+  const std::span<const Edge> parts[1] = {edges};
+  const std::vector<Key> forward_h(h.begin(), h.end());
   {
     const Graph forward(parts, n, false);
-    if (!detail::potentials(forward, h)) {
-      b.consistent = false;
-      return b;
-    }
     b.up.assign(n, Bound::infinity());
-    with_dijkstra(forward, h, Reduced(forward, h), [&](auto& d) {
+    with_dijkstra(forward, forward_h, Reduced(forward, forward_h), [&](auto& d) {
       d.run(0);
       for (const std::uint32_t t : d.reached()) b.up[t] = Bound::from_raw(d.bound(0, t));
     });

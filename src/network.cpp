@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 
 namespace araplus {
 
@@ -29,22 +30,46 @@ Network::Network(int dimensions, Fixed grid, IdFamily family)
 }
 
 void Network::reserve(std::size_t objects) {
-  for (int a = 0; a < dimensions_; ++a) axes_[a].reserve(2 * objects + 1);
+  names_.reserve(objects);
+  fixed_.reserve(objects);
+  for (int a = 0; a < dimensions_; ++a) {
+    if (axes_[a].closed) axes_[a].closed->reserve(point_count(objects));
+  }
 }
 
 ObjectId Network::add_object(std::string name) {
   if (find(name)) throw InvalidConstraint("object " + name + " exists already");
   const ObjectId o(static_cast<std::uint32_t>(names_.size()), family_);
+  // Every interval has positive length: x- - x+ < 0. Counted on every axis
+  // first, so that a refusal changes nothing.
+  const Edge positive = positive_length(o, grid_);
+  std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions> counted;
+  for (int a = 0; a < dimensions_; ++a) {
+    try {
+      axes_[a].guard.count(positive, counted[a]);
+    } catch (...) {
+      for (int b = a - 1; b >= 0; --b) {
+        for (auto it = counted[b].rbegin(); it != counted[b].rend(); ++it)
+          axes_[b].guard.revert(*it);
+      }
+      throw;
+    }
+  }
   index_.emplace(name, o.index());
   names_.push_back(std::move(name));
   fixed_.push_back(false);
   for (int a = 0; a < dimensions_; ++a) {
+    Axis& ax = axes_[a];
     // The two points land where `endpoint` says: 2 o + 1 and 2 o + 2.
-    axes_[a].add_point();
-    axes_[a].add_point();
-    // Every interval has positive length: x- - x+ < 0.
-    const Edge positive = positive_length(o, grid_);
-    axes_[a].add(std::span(&positive, 1));
+    ax.potentials.add_point();
+    ax.potentials.add_point();
+    ax.potentials.add(ax.potentials.append(positive));  // two fresh points: no cycle
+    ax.bounds.reset();
+    if (ax.closed) {
+      ax.closed->add_point();
+      ax.closed->add_point();
+      ax.closed->add(std::span(&positive, 1));
+    }
   }
   return o;
 }
@@ -71,10 +96,32 @@ void Network::check_axis(int axis) const {
   }
 }
 
+const Stn& Network::axis(int a) const {
+  check_axis(a);
+  const Axis& ax = axes_[a];
+  if (!ax.closed) {
+    Stn stn;
+    const std::size_t points = ax.potentials.points();
+    stn.reserve(points);
+    for (std::size_t p = 1; p < points; ++p) stn.add_point();
+    [[maybe_unused]] const Status s = stn.add_batch(ax.potentials.edges());
+    assert(s);  // the potentials say the edges are consistent
+    ax.closed = std::move(stn);
+  }
+  return *ax.closed;
+}
+
 Range Network::range(ObjectId o, int axis, Side s) const {
   check(o);
   check_axis(axis);
-  return axes_[axis].range(point(o, axis, s));
+  const Axis& ax = axes_[axis];
+  const PointId p = endpoint(o, s);
+  if (ax.closed) return ax.closed->range(p);
+  if (!ax.bounds) {
+    ax.bounds =
+        origin_bounds(ax.potentials.edges(), ax.potentials.points(), ax.potentials.potentials());
+  }
+  return ax.bounds->range(p.index());
 }
 
 std::array<std::vector<Edge>, kMaxDimensions> Network::metric(const Constraint& c) const {
@@ -101,39 +148,78 @@ AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
     ids.push_back(ConstraintId::from_tag(next_id_++));
     translate(c, dimensions_, grid_, ids.back().value(), edges);
   }
-  // One level per axis makes the addition atomic across the axes.
-  for (int a = 0; a < dimensions_; ++a) axes_[a].push_level();
-  auto abandon = [&] {
-    for (int a = 0; a < dimensions_; ++a) axes_[a].pop_level();
-  };
+  const std::size_t points = point_count(names_.size());
+  // Axis by axis, as one Stn per axis would: the magnitude guard, then
+  // consistency; the first axis that refuses undoes the ones before it.
+  std::array<std::size_t, kMaxDimensions> kept{};
+  std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions> counted;
   for (int a = 0; a < dimensions_; ++a) {
-    Status s;
+    Axis& ax = axes_[a];
+    kept[a] = ax.potentials.edges().size();
+    bool ok = true;
+    std::size_t used = edges[a].size();  // the new edges the refusal's cycle is sought among
     try {
-      s = batch && Stn::batch_pays(edges[a].size(), axes_[a].size()) ? axes_[a].add_batch(edges[a])
-                                                                     : axes_[a].add(edges[a]);
+      for (const Edge& e : edges[a]) ax.guard.count(e, counted[a]);
+      std::vector<std::uint32_t> added;
+      added.reserve(edges[a].size());
+      for (const Edge& e : edges[a]) added.push_back(ax.potentials.append(e));
+      if (batch && Stn::batch_pays(edges[a].size(), points)) {
+        ok = ax.potentials.add_all(added);
+      } else {
+        for (std::size_t k = 0; k < added.size() && ok; ++k) {
+          ok = ax.potentials.add(added[k]);
+          used = k + 1;
+        }
+      }
     } catch (const ExactRangeError& e) {
-      abandon();
+      abandon(a, kept, counted);
       throw_located(e, cs, first);
     } catch (...) {
-      abandon();
+      abandon(a, kept, counted);
       throw;
     }
-    if (!s) {
-      abandon();
+    if (!ok) {
+      abandon(a, kept, counted);
+      // The cycle a Stn would report: among the kept edges and the new ones
+      // up to the first refused (all of a batch).
+      std::vector<Edge> searched(ax.potentials.edges().begin(), ax.potentials.edges().end());
+      searched.insert(searched.end(), edges[a].begin(), edges[a].begin() + used);
       int axis = a;  // the shrunk conflict's cycle may lie on another axis
       std::vector<ConstraintId> conflict;
-      for (std::uint32_t tag : irreducible(axis, s.conflict(), edges)) {
+      for (std::uint32_t tag : irreducible(axis, negative_cycle(searched, points), edges)) {
         conflict.push_back(ConstraintId::from_tag(tag));
       }
       std::vector<ConstraintEntry> entries = conflicting(cs, first, conflict);
       return AddResult(std::move(ids), std::move(conflict), axis, std::move(entries));
     }
   }
-  for (int a = 0; a < dimensions_; ++a) axes_[a].commit_level();
+  for (int a = 0; a < dimensions_; ++a) {
+    Axis& ax = axes_[a];
+    ax.bounds.reset();
+    if (!ax.closed) continue;
+    [[maybe_unused]] const Status s = batch && Stn::batch_pays(edges[a].size(), points)
+                                          ? ax.closed->add_batch(edges[a])
+                                          : ax.closed->add(edges[a]);
+    assert(s);  // the potentials accepted the same edges
+  }
   for (std::size_t i = 0; i < cs.size(); ++i) {
     entries_.push_back(Entry{ids[i], std::move(cs[i])});
   }
   return AddResult(std::move(ids));
+}
+
+void Network::abandon(
+    int last, const std::array<std::size_t, kMaxDimensions>& kept,
+    const std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions>& counted) {
+  for (int a = last; a >= 0; --a) {
+    Axis& ax = axes_[a];
+    // Removing edges keeps the potentials feasible: nothing else to undo.
+    while (ax.potentials.edges().size() > kept[a]) {
+      ax.potentials.remove(ax.potentials.edges().size() - 1);
+      ax.potentials.pop_back();
+    }
+    for (auto it = counted[a].rbegin(); it != counted[a].rend(); ++it) ax.guard.revert(*it);
+  }
 }
 
 std::vector<ConstraintEntry> Network::conflicting(const std::vector<Constraint>& added,
@@ -152,10 +238,10 @@ std::vector<std::uint32_t> Network::irreducible(
     const std::array<std::vector<Edge>, kMaxDimensions>& added) const {
   std::vector<std::vector<Edge>> pools(static_cast<std::size_t>(dimensions_));
   for (int b = 0; b < dimensions_; ++b) {
-    pools[b].assign(axes_[b].edges().begin(), axes_[b].edges().end());
+    pools[b].assign(edges(b).begin(), edges(b).end());
     pools[b].insert(pools[b].end(), added[b].begin(), added[b].end());
   }
-  return araplus::irreducible(std::move(conflict), pools, axes_[0].size(), axis);
+  return araplus::irreducible(std::move(conflict), pools, point_count(names_.size()), axis);
 }
 
 void Network::remove(ConstraintId id) {
@@ -165,7 +251,25 @@ void Network::remove(ConstraintId id) {
     throw InvalidConstraint("no constraint " + std::to_string(id.value()) + " in the network");
   }
   entries_.erase(it);
-  for (int a = 0; a < dimensions_; ++a) axes_[a].remove(id.value());
+  for (int a = 0; a < dimensions_; ++a) {
+    Axis& ax = axes_[a];
+    std::vector<Edge> rest;
+    for (const Edge& e : ax.potentials.edges()) {
+      if (e.tag != id.value()) rest.push_back(e);
+    }
+    // A subset of consistent edges is consistent, and passes the guard.
+    detail::IncrementalPotentials potentials(rest, ax.potentials.points());
+    std::vector<std::uint32_t> all(rest.size());
+    for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    [[maybe_unused]] const bool ok = potentials.add_all(all);
+    assert(ok);
+    ax.potentials = std::move(potentials);
+    ax.guard.clear();
+    std::vector<MagnitudeGuard::Change> changes;
+    for (const Edge& e : rest) ax.guard.count(e, changes);
+    ax.bounds.reset();
+    ax.closed.reset();
+  }
 }
 
 const Constraint* Network::find(ConstraintId id) const {
@@ -177,9 +281,15 @@ const Constraint* Network::find(ConstraintId id) const {
 Range Network::length(ObjectId o, int axis) const {
   check(o);
   check_axis(axis);
-  const Stn& stn = axes_[axis];
-  const PointId s = point(o, axis, Side::start), e = point(o, axis, Side::end);
-  return Range::from_bounds(stn.distance(e, s), stn.distance(s, e));
+  const Axis& ax = axes_[axis];
+  const PointId s = endpoint(o, Side::start), e = endpoint(o, Side::end);
+  if (ax.closed) return Range::from_bounds(ax.closed->distance(e, s), ax.closed->distance(s, e));
+  auto distance = [&](PointId from, PointId to) {
+    Wide w;
+    if (!ax.potentials.distance(from.index(), to.index(), w)) return Bound::infinity();
+    return Bound::from_raw(PathWeight::from_packed(w).raw());
+  };
+  return Range::from_bounds(distance(e, s), distance(s, e));
 }
 
 bool Network::is_exact(ObjectId o) const {

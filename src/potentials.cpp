@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "potentials.h"
+#include "araplus/potentials.h"
 
 #include <algorithm>
 #include <functional>
@@ -341,23 +341,39 @@ bool potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_
 
 namespace araplus::detail {
 
+IncrementalPotentials::IncrementalPotentials(std::size_t points)
+    : out_(points), h_(points, 0), best_(points, 0), parent_(points, kNone), done_(points, 0) {}
+
 IncrementalPotentials::IncrementalPotentials(std::span<const Edge> edges, std::size_t points)
-    : edges_(edges),
-      first_(points + 1, 0),
-      order_(edges.size()),
-      weight_(edges.size()),
-      h_(points, 0),
-      best_(points, 0),
-      parent_(points, kNone),
-      active_(edges.size(), 0),
-      done_(points, 0) {
-  for (const Edge& e : edges) ++first_[e.from.index() + 1];
-  for (std::size_t i = 0; i < points; ++i) first_[i + 1] += first_[i];
-  std::vector<std::uint32_t> next(first_.begin(), first_.end() - 1);
-  for (std::uint32_t i = 0; i < edges.size(); ++i) {
-    order_[next[edges[i].from.index()]++] = i;
-    weight_[i] = edges[i].bound.is_infinite() ? Wide(0) : PathWeight::of(edges[i].bound).packed();
-  }
+    : IncrementalPotentials(points) {
+  edges_.reserve(edges.size());
+  weight_.reserve(edges.size());
+  active_.reserve(edges.size());
+  for (const Edge& e : edges) append(e);
+}
+
+void IncrementalPotentials::add_point() {
+  out_.emplace_back();
+  h_.push_back(0);
+  best_.push_back(0);
+  parent_.push_back(kNone);
+  done_.push_back(0);
+}
+
+std::uint32_t IncrementalPotentials::append(const Edge& e) {
+  const auto i = static_cast<std::uint32_t>(edges_.size());
+  edges_.push_back(e);
+  weight_.push_back(e.bound.is_infinite() ? Wide(0) : PathWeight::of(e.bound).packed());
+  active_.push_back(0);
+  out_[e.from.index()].push_back(i);
+  return i;
+}
+
+void IncrementalPotentials::pop_back() {
+  out_[edges_.back().from.index()].pop_back();
+  edges_.pop_back();
+  weight_.pop_back();
+  active_.pop_back();
 }
 
 bool IncrementalPotentials::add(std::size_t i) {
@@ -402,8 +418,7 @@ bool IncrementalPotentials::add(std::size_t i) {
     done_[x] = 1;
     log.push_back({x, h_[x]});
     h_[x] += g;
-    for (std::uint32_t k = first_[x]; k < first_[x + 1]; ++k) {
-      const std::uint32_t j = order_[k];
+    for (const std::uint32_t j : out_[x]) {
       if (!active_[j] || edges_[j].bound.is_infinite()) continue;
       const std::uint32_t y = edges_[j].to.index();
       if (done_[y]) continue;
@@ -451,7 +466,7 @@ bool IncrementalPotentials::add_all(std::span<const std::uint32_t> which) {
   const Digraph g(parts, h_.size());
   std::vector<Wide> h;
   std::vector<std::uint32_t> cycle;
-  if (!potentials(g, h, &cycle)) {
+  if (!detail::potentials(g, h, &cycle)) {
     cycle_.clear();
     for (const std::uint32_t k : cycle) cycle_.push_back(index[k]);
     return false;
@@ -480,8 +495,7 @@ bool IncrementalPotentials::distance(std::uint32_t s, std::uint32_t t, Wide& out
       out = d - h_[s] + h_[t];
       break;
     }
-    for (std::uint32_t k = first_[x]; k < first_[x + 1]; ++k) {
-      const std::uint32_t j = order_[k];
+    for (const std::uint32_t j : out_[x]) {
       if (!active_[j] || edges_[j].bound.is_infinite()) continue;
       const std::uint32_t y = edges_[j].to.index();
       const Wide c = d + weight_[j] + h_[x] - h_[y];

@@ -59,7 +59,7 @@ add_test(NAME format
 )
 araplus_test(closure ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
 araplus_test(johnson ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
-araplus_test(scene ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
+araplus_test(lazy ${PROJECT_SOURCE_DIR}/bench/generator.cpp)
 
 # Recovery: rigidity (checked against z3 optimisation), culprit search, `ara recover`.
 araplus_test(recover)

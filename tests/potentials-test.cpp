@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Tests of the label-correcting pass and the incremental potentials (the
-// library's internal src/potentials.h) against Floyd-Warshall on PathWeight,
+// araplus/potentials.h) against Floyd-Warshall on PathWeight,
 // on seeded random graphs with strict zero cycles, parallel edges, self-loops
 // and negative cycles; and the worst shapes the pass is ordered for.
-#include "../src/potentials.h"
+#include "araplus/potentials.h"
 
 #include <gtest/gtest.h>
 

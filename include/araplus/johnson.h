@@ -66,5 +66,9 @@ struct OriginBounds {
 /// `Stn::distance(p, origin)` and `Stn::distance(origin, p)` of a Stn holding the
 /// same edges. Memory O(n + E).
 OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n);
+/// The same with potentials `h` of `edges` already known (`h[v] <= h[u] + w` for
+/// every edge, packed PathWeights, as IncrementalPotentials keeps them): the two
+/// Dijkstras alone. Precondition: `h` has `n` entries and is feasible.
+OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n, std::span<const Wide> h);
 
 }  // namespace araplus

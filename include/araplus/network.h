@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // An ARA+ network: objects as D-dimensional boxes and constraints between them,
-// kept consistent and closed as one Stn per axis (the metric translation).
+// kept consistent per axis (the metric translation) by potentials, and closed
+// into a Stn per axis when a question needs all pairs.
 #pragma once
 
 #include <array>
@@ -12,6 +13,8 @@
 #include <vector>
 
 #include "araplus/constraint.h"
+#include "araplus/johnson.h"
+#include "araplus/potentials.h"
 #include "araplus/stn.h"
 
 namespace araplus {
@@ -65,16 +68,29 @@ class AddResult {
 /// A consistent ARA+ network of boxes in 1, 2 or 3 dimensions.
 ///
 /// A box network is D independent interval networks that share object names:
-/// each axis has its own Stn over the origin and the two endpoints of every
-/// object's interval on that axis (`2n + 1` points). Every constraint is
-/// translated to difference edges per axis exactly as the format contract's
-/// table says (convex disjunctions through Ligozat's lattice), tagged with the
-/// constraint's id.
+/// each axis is a network of difference constraints over the origin and the
+/// two endpoints of every object's interval on that axis (`2n + 1` points).
+/// Every constraint is translated to difference edges per axis exactly as the
+/// format contract's table says (convex disjunctions through Ligozat's
+/// lattice), tagged with the constraint's id.
 ///
-/// Invariants: the network is always consistent and every axis closed; a
-/// constraint that would make it inconsistent is rejected and leaves the network
-/// exactly as it was. Objects have intervals of positive length on every axis.
-/// Copies are deep (O(D N^2)) and independent.
+/// Each question is answered by the cheapest exact method. An axis keeps its
+/// edges and their potentials, up to date as constraints come (Cotton and
+/// Maler's propagation touches only the points an edge lowers, a large batch
+/// takes one label-correcting pass): that decides consistency. The ranges
+/// against the origin come from two Dijkstras on reduced weights, once per
+/// change; one pairwise distance (`length`) from one. The closed all-pairs
+/// matrix of an axis (`axis`, a Stn) is built only when a question needs all
+/// pairs (rigidity, placement, recovery), by the kernel Stn::add_batch finds
+/// cheaper for its size and density, and from then on kept closed as
+/// constraints come. So checking a scene of any size costs memory linear in
+/// its constraints.
+///
+/// Invariants: the network is always consistent; a constraint that would make
+/// it inconsistent is rejected and leaves the network exactly as it was.
+/// Objects have intervals of positive length on every axis. Copies are deep and
+/// independent. Const questions fill those caches, so a Network shared between
+/// threads needs a lock even when only read.
 ///
 /// Grid semantics (`grid > 0`): every strict `x < y` is read as `x + grid <= y`,
 /// as an implementation on integer coordinates does. The default 0 is exact.
@@ -92,10 +108,11 @@ class Network {
   IdFamily family() const { return family_; }
 
   // --- Objects -------------------------------------------------------------
-  /// Makes room for `objects` objects in all, so that adding them does not regrow
-  /// the axes' matrices (see Stn::reserve). Changes nothing else.
+  /// Makes room for `objects` objects in all (and in the closed matrices, once
+  /// built: see Stn::reserve). Changes nothing else.
   void reserve(std::size_t objects);
-  /// A new object. Throws InvalidConstraint when the name is taken. O(D N) amortised.
+  /// A new object. Throws InvalidConstraint when the name is taken. O(D) amortised
+  /// (O(D N) once a closed matrix is built).
   ObjectId add_object(std::string name);
   std::optional<ObjectId> find(std::string_view name) const;
   std::size_t object_count() const { return names_.size(); }
@@ -119,16 +136,19 @@ class Network {
   }
 
   // --- Constraints ---------------------------------------------------------
-  /// Adds one constraint, propagated incrementally (O(D N^2)). Throws
+  /// Adds one constraint, its edges' potentials propagated incrementally (about
+  /// the points they lower; O(D N^2) more per axis whose matrix is built). Throws
   /// InvalidConstraint for a malformed one, changing nothing: an empty or
   /// non-convex relation, bounds on a disjunction, an empty range, a relation,
   /// `Size` or `At` bound on an axis the network does not have (a `y` relation in
   /// a 1-D network), or an object of another network.
   AddResult add(Constraint c);
   /// Adds all the constraints or none. Chooses per axis between incremental
-  /// propagation (fewer edges than points) and one full closure (O(N^3)).
+  /// propagation (fewer edges than points) and one label-correcting pass over
+  /// the axis (and one reclosure of a built matrix).
   AddResult add_all(std::vector<Constraint> cs);
-  /// Removes a kept constraint and recloses (O(D N^3)). Throws InvalidConstraint
+  /// Removes a kept constraint: one label-correcting pass per axis, and the
+  /// closed matrices dropped (built again when asked). Throws InvalidConstraint
   /// when `id` is not kept.
   void remove(ConstraintId id);
   /// The constraint kept under `id` (its `source` says where it was written), or
@@ -144,14 +164,25 @@ class Network {
   std::array<std::vector<Edge>, kMaxDimensions> metric(const Constraint& c) const;
 
   // --- Bounds --------------------------------------------------------------
-  const Stn& axis(int a) const { return axes_[a]; }
-  PointId point(ObjectId o, int axis, Side s) const {
-    return axes_[axis].point(endpoint(o, s).index());
-  }
-  /// The admissible values of one endpoint. Throws InvalidConstraint for an
-  /// object of another network or an axis the network does not have.
+  /// The closed all-pairs matrix of an axis, built at the first call after a
+  /// removal or since the network was made (O(N^3) by the dense kernel, or
+  /// Johnson's method on sparse axes), then kept closed. Throws
+  /// InvalidConstraint for an axis the network does not have.
+  const Stn& axis(int a) const;
+  /// True when the closed matrix of axis `a` is built (a question of cost only).
+  bool is_closed(int a) const { return axes_[a].closed.has_value(); }
+  /// The point of an endpoint on every axis (the layout of edges.h).
+  PointId point(ObjectId o, int /*axis*/, Side s) const { return endpoint(o, s); }
+  /// The edges of an axis, in the order added: every object's positive length
+  /// (tagged kInternal) when it was added, and each kept constraint's.
+  std::span<const Edge> edges(int a) const { return axes_[a].potentials.edges(); }
+  /// The admissible values of one endpoint: the matrix's entry when built, else
+  /// from the axis's bounds against the origin (two Dijkstras after a change,
+  /// then O(1)). Throws InvalidConstraint for an object of another network or
+  /// an axis the network does not have.
   Range range(ObjectId o, int axis, Side s) const;
-  /// The admissible lengths of an object's interval on an axis.
+  /// The admissible lengths of an object's interval on an axis (two Dijkstras,
+  /// or the matrix's entries when built).
   Range length(ObjectId o, int axis) const;
   /// True when all endpoints of `o` are fixed to single values.
   bool is_exact(ObjectId o) const;
@@ -174,7 +205,22 @@ class Network {
   int dimensions_;
   Fixed grid_;
   IdFamily family_;
-  std::array<Stn, kMaxDimensions> axes_;
+  // One axis: its edges in the order added (as one Stn would hold them) with
+  // their potentials and the magnitude guard, and two answers built when asked:
+  // the bounds against the origin (dropped on every change) and the closed
+  // matrix (kept closed once built, dropped on removal).
+  struct Axis {
+    mutable detail::IncrementalPotentials potentials{1};  // mutable: its Dijkstra's scratch
+    MagnitudeGuard guard;
+    mutable std::optional<OriginBounds> bounds;
+    mutable std::optional<Stn> closed;
+  };
+  // Undoes an addition to axes 0..last: the edges past `kept[a]`, and the
+  // guard's changes.
+  void abandon(int last, const std::array<std::size_t, kMaxDimensions>& kept,
+               const std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions>& counted);
+
+  std::array<Axis, kMaxDimensions> axes_;
   std::vector<std::string> names_;
   std::unordered_map<std::string, std::uint32_t> index_;
   std::vector<bool> fixed_;

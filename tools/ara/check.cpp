@@ -8,7 +8,6 @@
 
 #include "araplus/conflicts.h"
 #include "araplus/reader.h"
-#include "araplus/scene.h"
 #include "araplus/search.h"
 #include "commands.h"
 #include "report.h"
@@ -179,25 +178,15 @@ int check_answer(const Problem& p, const Input& in, std::string& out) {
     require_dense(p, in.file, "check with disjunctions");  // the search closes each axis
     return disjunctive_check(p, in, out);
   }
-  // Large scenes take the sparse path (sparse.h): only consistency, conflicts
-  // and bounds against the origin are asked, and those need no N^2 matrix.
-  std::optional<Network> net;
-  std::optional<SparseScene> sparse;
-  AddResult r;
-  if (use_sparse_check(p.names.size())) {
-    sparse.emplace(p);
-    r = sparse->result();
-  } else {
-    net.emplace(p.network());
-    r = net->add_all(p.constraints);
-  }
+  // Consistency, conflicts and bounds against the origin: the network answers
+  // them from potentials, without closing any matrix.
+  Network net = p.network();
+  const AddResult r = net.add_all(p.constraints);
   if (!r) {
     out = inconsistent_check(in, p, conflict_of(p, r));
     return 1;
   }
-  auto range_of = [&](std::size_t i, int a, Side s) {
-    return sparse ? sparse->range(p.id(i), a, s) : net->range(p.id(i), a, s);
-  };
+  auto range_of = [&](std::size_t i, int a, Side s) { return net.range(p.id(i), a, s); };
   if (in.json) {
     Json objects = Json::object(), opens = Json::object();
     for (std::size_t i = 0; i < p.names.size(); ++i) {

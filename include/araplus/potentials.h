@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Internal to the library: the one label-correcting shortest-path pass under
-// every sparse consistency test (edges.h's negative cycles, johnson.h's
-// potentials). Worst case O(V E), as Bellman-Ford; near-linear where the graph
+// Potentials of difference graphs (a kernel beside closure.h and johnson.h):
+// the one label-correcting shortest-path pass under every sparse consistency
+// test (edges.h's negative cycles, johnson.h's potentials), and potentials kept
+// up to date as edges come and go (the Network's, and the deletion filter's).
+// The pass: worst case O(V E), as Bellman-Ford; near-linear where the graph
 // allows: strongly connected components are solved one at a time in
 // topological order (a chain or tree of constraints is one pass), and inside a
 // component each pass scans the points in the topological order of the arcs
@@ -57,16 +59,32 @@ bool potentials(const Digraph& g, std::vector<Wide>& h,
 
 namespace araplus::detail {
 
-/// Potentials of a changing subset of a fixed list of edges: an edge leaves in
-/// O(1) (potentials stay valid), and joins by Cotton and Maler's propagation,
-/// which visits only the points whose potential it lowers, in the order of
-/// how much, and finds the negative cycle the edge would close (then nothing
-/// changes). The deletion filter and the blame of a conflict test hundreds of
-/// neighbouring subsets this way, each at the cost of what changes.
+/// Potentials of a changing subset of a growing list of edges: an edge leaves
+/// in O(1) (potentials stay valid), and joins by Cotton and Maler's
+/// propagation, which visits only the points whose potential it lowers, in the
+/// order of how much, and finds the negative cycle the edge would close (then
+/// nothing changes). The Network keeps its axes' consistency this way, and the
+/// deletion filter and the blame of a conflict test hundreds of neighbouring
+/// subsets, each at the cost of what changes.
 class IncrementalPotentials {
  public:
-  /// Every edge inactive, every potential 0. Edges over points below `points`.
+  /// `points` points, no edge, every potential 0.
+  explicit IncrementalPotentials(std::size_t points = 0);
+  /// The same with `edges` (over points below `points`) appended, all inactive.
   IncrementalPotentials(std::span<const Edge> edges, std::size_t points);
+
+  std::size_t points() const { return h_.size(); }
+  /// A new point, with no edge. Amortised O(1).
+  void add_point();
+  /// Appends `e` (inactive) and returns its index. Precondition: its points exist.
+  std::uint32_t append(const Edge& e);
+  /// Removes the last edge appended. Precondition: it is inactive.
+  void pop_back();
+  /// Every edge appended, active or not, in order.
+  std::span<const Edge> edges() const { return edges_; }
+  /// The potentials, packed PathWeights: `h[v] <= h[u] + w` for every active
+  /// edge `u -> v` of weight `w`.
+  std::span<const Wide> potentials() const { return h_; }
 
   bool active(std::size_t i) const { return active_[i] != 0; }
   void remove(std::size_t i) { active_[i] = 0; }
@@ -84,8 +102,8 @@ class IncrementalPotentials {
   bool distance(std::uint32_t s, std::uint32_t t, Wide& out);
 
  private:
-  std::span<const Edge> edges_;
-  std::vector<std::uint32_t> first_, order_;  // out-edges of each point, by index
+  std::vector<Edge> edges_;
+  std::vector<std::vector<std::uint32_t>> out_;  // out-edges of each point, by index
   std::vector<Wide> weight_, h_, best_;
   std::vector<std::uint32_t> parent_, touched_, cycle_;
   std::vector<char> active_, done_;
