@@ -152,9 +152,9 @@ void check_incremental(const Problem& p, const Network& whole, bool consistent) 
   // In two batches: a refused second batch changes nothing either.
   Network halves = p.network();
   const auto middle = p.constraints.begin() + static_cast<std::ptrdiff_t>(p.constraints.size() / 2);
-  if (!halves.add_all({p.constraints.begin(), middle})) return;
+  if (!halves.add_all(std::span<const Constraint>(p.constraints.begin(), middle))) return;
   const std::vector<Range> before = fuzz::bounds(halves);
-  const AddResult second = halves.add_all({middle, p.constraints.end()});
+  const AddResult second = halves.add_all(std::span<const Constraint>(middle, p.constraints.end()));
   FUZZ_CHECK(static_cast<bool>(second) == consistent, "add_all in two batches: consistency");
   if (!second) {
     FUZZ_CHECK(fuzz::bounds(halves) == before, "add_all: a refused second batch changed bounds");

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cassert>
+#include <type_traits>
 
 namespace araplus {
 
@@ -131,15 +132,42 @@ std::array<std::vector<Edge>, kMaxDimensions> Network::metric(const Constraint& 
   return out;
 }
 
-AddResult Network::add(Constraint c) {
-  std::vector<Constraint> one;
-  one.push_back(std::move(c));
-  return commit(std::move(one), false);
+template <class C>
+void Network::keep(const AddResult& r, std::span<C> cs) {
+  if (!r) return;
+  // Grown once for a batch, geometrically as always (an exact reserve per
+  // single addition would copy every entry each time).
+  if (const std::size_t need = entries_.size() + cs.size(); need > entries_.capacity()) {
+    entries_.reserve(std::max(need, 2 * entries_.capacity()));
+  }
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    if constexpr (std::is_const_v<C>) {
+      entries_.push_back(Entry{r.ids()[i], cs[i]});
+    } else {
+      entries_.push_back(Entry{r.ids()[i], std::move(cs[i])});
+    }
+  }
 }
 
-AddResult Network::add_all(std::vector<Constraint> cs) { return commit(std::move(cs), true); }
+AddResult Network::add(Constraint c) {
+  AddResult r = commit(std::span(&c, 1), false);
+  keep(r, std::span(&c, 1));
+  return r;
+}
 
-AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
+AddResult Network::add_all(std::vector<Constraint>&& cs) {
+  AddResult r = commit(cs, true);
+  keep(r, std::span(cs));
+  return r;
+}
+
+AddResult Network::add_all(std::span<const Constraint> cs) {
+  AddResult r = commit(cs, true);
+  keep(r, cs);
+  return r;
+}
+
+AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
   for (const Constraint& c : cs) check_constraint(c, dimensions_, names_.size(), family_);
   const std::uint32_t first = next_id_;
   std::vector<ConstraintId> ids;
@@ -202,9 +230,6 @@ AddResult Network::commit(std::vector<Constraint> cs, bool batch) {
                                           : ax.closed->add(edges[a]);
     assert(s);  // the potentials accepted the same edges
   }
-  for (std::size_t i = 0; i < cs.size(); ++i) {
-    entries_.push_back(Entry{ids[i], std::move(cs[i])});
-  }
   return AddResult(std::move(ids));
 }
 
@@ -222,7 +247,7 @@ void Network::abandon(
   }
 }
 
-std::vector<ConstraintEntry> Network::conflicting(const std::vector<Constraint>& added,
+std::vector<ConstraintEntry> Network::conflicting(std::span<const Constraint> added,
                                                   std::uint32_t first,
                                                   const std::vector<ConstraintId>& conflict) const {
   std::vector<ConstraintEntry> out;

@@ -342,18 +342,26 @@ bool potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_
 namespace araplus::detail {
 
 IncrementalPotentials::IncrementalPotentials(std::size_t points)
-    : out_(points), h_(points, 0), best_(points, 0), parent_(points, kNone), done_(points, 0) {}
+    : first_(points, kNone),
+      last_(points, kNone),
+      h_(points, 0),
+      best_(points, 0),
+      parent_(points, kNone),
+      done_(points, 0) {}
 
 IncrementalPotentials::IncrementalPotentials(std::span<const Edge> edges, std::size_t points)
     : IncrementalPotentials(points) {
   edges_.reserve(edges.size());
   weight_.reserve(edges.size());
   active_.reserve(edges.size());
+  next_.reserve(edges.size());
+  prev_.reserve(edges.size());
   for (const Edge& e : edges) append(e);
 }
 
 void IncrementalPotentials::add_point() {
-  out_.emplace_back();
+  first_.push_back(kNone);
+  last_.push_back(kNone);
   h_.push_back(0);
   best_.push_back(0);
   parent_.push_back(kNone);
@@ -365,12 +373,22 @@ std::uint32_t IncrementalPotentials::append(const Edge& e) {
   edges_.push_back(e);
   weight_.push_back(e.bound.is_infinite() ? Wide(0) : PathWeight::of(e.bound).packed());
   active_.push_back(0);
-  out_[e.from.index()].push_back(i);
+  // Linked behind the point's last out-edge: the lists keep the order of
+  // addition, and a copy of the whole is a few flat arrays.
+  const std::uint32_t u = e.from.index();
+  next_.push_back(kNone);
+  prev_.push_back(last_[u]);
+  (last_[u] == kNone ? first_[u] : next_[last_[u]]) = i;
+  last_[u] = i;
   return i;
 }
 
 void IncrementalPotentials::pop_back() {
-  out_[edges_.back().from.index()].pop_back();
+  const std::uint32_t u = edges_.back().from.index(), p = prev_.back();
+  (p == kNone ? first_[u] : next_[p]) = kNone;
+  last_[u] = p;
+  next_.pop_back();
+  prev_.pop_back();
   edges_.pop_back();
   weight_.pop_back();
   active_.pop_back();
@@ -418,7 +436,7 @@ bool IncrementalPotentials::add(std::size_t i) {
     done_[x] = 1;
     log.push_back({x, h_[x]});
     h_[x] += g;
-    for (const std::uint32_t j : out_[x]) {
+    for (std::uint32_t j = first_[x]; j != kNone; j = next_[j]) {
       if (!active_[j] || edges_[j].bound.is_infinite()) continue;
       const std::uint32_t y = edges_[j].to.index();
       if (done_[y]) continue;
@@ -450,25 +468,34 @@ bool IncrementalPotentials::add(std::size_t i) {
 }
 
 bool IncrementalPotentials::add_all(std::span<const std::uint32_t> which) {
+  // The pass runs on the active edges in order, then `which`. When those are
+  // every edge in order (a batch just appended to active edges, the Network's
+  // case), the list itself serves, uncopied.
+  const std::size_t first = edges_.size() - std::min(which.size(), edges_.size());
+  bool whole = which.size() <= edges_.size();
+  for (std::size_t k = 0; whole && k < which.size(); ++k) whole = which[k] == first + k;
+  for (std::size_t i = 0; whole && i < first; ++i) whole = active_[i] != 0;
   std::vector<Edge> edges;
   std::vector<std::uint32_t> index;
-  for (std::uint32_t i = 0; i < edges_.size(); ++i) {
-    if (active_[i]) {
+  if (!whole) {
+    for (std::uint32_t i = 0; i < edges_.size(); ++i) {
+      if (active_[i]) {
+        edges.push_back(edges_[i]);
+        index.push_back(i);
+      }
+    }
+    for (const std::uint32_t i : which) {
       edges.push_back(edges_[i]);
       index.push_back(i);
     }
   }
-  for (const std::uint32_t i : which) {
-    edges.push_back(edges_[i]);
-    index.push_back(i);
-  }
-  const std::span<const Edge> parts[1] = {edges};
+  const std::span<const Edge> parts[1] = {whole ? std::span<const Edge>(edges_) : edges};
   const Digraph g(parts, h_.size());
   std::vector<Wide> h;
   std::vector<std::uint32_t> cycle;
   if (!detail::potentials(g, h, &cycle)) {
     cycle_.clear();
-    for (const std::uint32_t k : cycle) cycle_.push_back(index[k]);
+    for (const std::uint32_t k : cycle) cycle_.push_back(whole ? k : index[k]);
     return false;
   }
   h_ = std::move(h);
@@ -495,7 +522,7 @@ bool IncrementalPotentials::distance(std::uint32_t s, std::uint32_t t, Wide& out
       out = d - h_[s] + h_[t];
       break;
     }
-    for (const std::uint32_t j : out_[x]) {
+    for (std::uint32_t j = first_[x]; j != kNone; j = next_[j]) {
       if (!active_[j] || edges_[j].bound.is_infinite()) continue;
       const std::uint32_t y = edges_[j].to.index();
       const Wide c = d + weight_[j] + h_[x] - h_[y];

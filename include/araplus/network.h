@@ -146,7 +146,9 @@ class Network {
   /// Adds all the constraints or none. Chooses per axis between incremental
   /// propagation (fewer edges than points) and one label-correcting pass over
   /// the axis (and one reclosure of a built matrix).
-  AddResult add_all(std::vector<Constraint> cs);
+  AddResult add_all(std::vector<Constraint>&& cs);
+  /// The same, copying each constraint kept (none when refused).
+  AddResult add_all(std::span<const Constraint> cs);
   /// Removes a kept constraint: one label-correcting pass per axis, and the
   /// closed matrices dropped (built again when asked). Throws InvalidConstraint
   /// when `id` is not kept.
@@ -189,11 +191,14 @@ class Network {
 
  private:
   void check_axis(int axis) const;
-  AddResult commit(std::vector<Constraint> cs, bool batch);
+  // Checks, numbers and adds the edges of `cs`; the caller keeps the
+  // constraints when accepted (`keep`, copied or moved).
+  AddResult commit(std::span<const Constraint> cs, bool batch);
+  template <class C>
+  void keep(const AddResult& r, std::span<C> cs);
   // The constraints named by `conflict`: kept ones, and those of `added`, whose
   // ids start at `first`.
-  std::vector<ConstraintEntry> conflicting(const std::vector<Constraint>& added,
-                                           std::uint32_t first,
+  std::vector<ConstraintEntry> conflicting(std::span<const Constraint> added, std::uint32_t first,
                                            const std::vector<ConstraintId>& conflict) const;
   // Shrinks the tags of a negative cycle on `axis` (among the kept edges and
   // `added`) to an irreducible inconsistent set: without any one, the rest holds

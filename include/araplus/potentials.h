@@ -103,7 +103,9 @@ class IncrementalPotentials {
 
  private:
   std::vector<Edge> edges_;
-  std::vector<std::vector<std::uint32_t>> out_;  // out-edges of each point, by index
+  // The out-edges of each point as a list through the edges, in order: per
+  // point its first and last, per edge the next and previous of its point.
+  std::vector<std::uint32_t> first_, last_, next_, prev_;
   std::vector<Wide> weight_, h_, best_;
   std::vector<std::uint32_t> parent_, touched_, cycle_;
   std::vector<char> active_, done_;
