@@ -4,7 +4,7 @@
 # PYTHONPATH=build/python imports it (docs/python.md).
 pybind11_add_module(_araplus MODULE NO_EXTRAS
   module.cpp error.cpp bound.cpp relation.cpp constraint.cpp network.cpp problem.cpp
-  reader.cpp explain.cpp solve.cpp match.cpp describe.cpp rigidity.cpp recover.cpp
+  search.cpp reader.cpp explain.cpp solve.cpp match.cpp describe.cpp rigidity.cpp recover.cpp
   render.cpp cli.cpp)
 target_link_libraries(_araplus PRIVATE ara-commands)
 target_compile_options(_araplus PRIVATE -Wall -Wextra -Wpedantic)

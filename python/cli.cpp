@@ -4,6 +4,7 @@
 // the JSON and the SVG are written once, by the command line's code.
 #include "commands.h"
 #include "common.h"
+#include "scenario.h"
 
 namespace araplus::python {
 
@@ -64,6 +65,15 @@ void bind_cli(py::module_& m) {
       },
       py::arg("problem"), py::arg("file") = "<input>", py::arg("json") = true,
       py::arg("rigidity") = "pairwise", py::arg("grid") = py::none());
+  m.def(
+      "_chosen_disjuncts",
+      [](const Problem& p, const Problem& scenario) {
+        if (scenario.constraints.size() != p.constraints.size() + p.disjunctions.size()) {
+          throw InvalidConstraint("not a scenario of the problem");
+        }
+        return ara::chosen_disjuncts(p, scenario);
+      },
+      py::arg("problem"), py::arg("scenario"));
   m.def(
       "_render",
       [](const Problem& p, const std::string& file, const std::string& output, bool solve,

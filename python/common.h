@@ -62,6 +62,7 @@ void bind_relation(py::module_& m);
 void bind_constraint(py::module_& m);
 void bind_network(py::module_& m);
 void bind_problem(py::module_& m);
+void bind_search(py::module_& m);
 void bind_reader(py::module_& m);
 void bind_explain(py::module_& m);
 void bind_solve(py::module_& m);

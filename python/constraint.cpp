@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Python bindings of araplus/constraint.h: object and constraint ids, and the
-// constraints as values (a relation per axis with bounds, Size, At), each with
-// the place it was written when it came from text.
+// constraints as values (a relation per axis with bounds, Size, At, and the
+// disjunctions of convex box relations), each with the place it was written
+// when it came from text.
 #include "araplus/constraint.h"
 
 #include <pybind11/operators.h>
@@ -49,6 +50,33 @@ std::array<Range, kMaxDimensions> ranges(const T& seq) {
 
 py::tuple ranges_out(const std::array<Range, kMaxDimensions>& rs) {
   return py::make_tuple(rs[0], rs[1], rs[2]);
+}
+
+// One disjunct from Python: a sequence of one convex axis relation per axis.
+Disjunct to_disjunct(py::handle h) {
+  if (py::isinstance<py::str>(h))
+    throw py::type_error("a disjunct is a sequence of axis relations");
+  const py::sequence axes = py::reinterpret_borrow<py::sequence>(h);
+  if (axes.size() > kMaxDimensions) throw InvalidConstraint("more than 3 axes");
+  Disjunct d{};
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    d[i] = to_axis_relation(axes[i]);
+    if (!d[i].relation.is_convex()) {
+      throw InvalidConstraint("a disjunct is convex on every axis, " + d[i].relation.to_string() +
+                              " is not (Relation.convex_cover gives its convex parts)");
+    }
+  }
+  return d;
+}
+
+std::string disjunct_text(const Disjunct& d) {
+  std::string s(1, '<');
+  return s.append(text(d[0]))
+      .append(", ")
+      .append(text(d[1]))
+      .append(", ")
+      .append(text(d[2]))
+      .append(">");
 }
 
 std::string id_text(ObjectId o) {
@@ -194,6 +222,48 @@ void bind_constraint(py::module_& m) {
         if (c.source) s += ", line " + std::to_string(c.source->line);
         return s + ")";
       });
+  py::class_<Disjunction>(m, "Disjunction",
+                          "`a r b` where r is not convex: it holds when one of its disjuncts "
+                          "holds, each a convex relation per axis (`Disjunction(a, b, [('b', "
+                          "'*'), ('bi', '*')])` is `A <{b,bi}, *> B`).")
+      .def(py::init([](ObjectId a, ObjectId b, py::iterable disjuncts) {
+             Disjunction d{a, b, {}, std::nullopt};
+             for (py::handle h : disjuncts) d.disjuncts.push_back(to_disjunct(h));
+             if (d.disjuncts.empty()) throw InvalidConstraint("a disjunction has a disjunct");
+             return d;
+           }),
+           py::arg("a"), py::arg("b"), py::arg("disjuncts"))
+      .def_readonly("a", &Disjunction::a)
+      .def_readonly("b", &Disjunction::b)
+      .def_property_readonly("disjuncts",
+                             [](const Disjunction& d) {
+                               py::list l;
+                               for (const Disjunct& x : d.disjuncts)
+                                 l.append(py::make_tuple(x[0], x[1], x[2]));
+                               return l;
+                             })
+      .def_readonly("source", &Disjunction::source)
+      .def(
+          "choose",
+          [](const Disjunction& d, std::size_t k) {
+            if (k >= d.disjuncts.size()) throw py::index_error("no disjunct " + std::to_string(k));
+            return d.choose(k);
+          },
+          py::arg("k"), "The disjunct `k` as a convex constraint, with the disjunction's source.")
+      .def("__len__", [](const Disjunction& d) { return d.disjuncts.size(); })
+      .def("__repr__", [](const Disjunction& d) {
+        // Appended piece by piece: GCC 12 warns falsely on chains of `+` here.
+        std::string s("Disjunction(");
+        s.append(id_text(d.a)).append(" {");
+        for (std::size_t k = 0; k < d.disjuncts.size(); ++k) {
+          if (k) s.append(", ");
+          s.append(disjunct_text(d.disjuncts[k]));
+        }
+        s.append("} ").append(id_text(d.b));
+        if (d.source) s.append(", line ").append(std::to_string(d.source->line));
+        return s.append(")");
+      });
+
   py::implicitly_convertible<BoxRelation, Constraint>();
   py::implicitly_convertible<SizeConstraint, Constraint>();
   py::implicitly_convertible<AtConstraint, Constraint>();

@@ -12,6 +12,7 @@ PYBIND11_MODULE(_araplus, m) {
   bind_constraint(m);
   bind_network(m);
   bind_problem(m);
+  bind_search(m);
   bind_reader(m);
   bind_explain(m);
   bind_solve(m);

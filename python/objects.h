@@ -19,5 +19,6 @@ ObjectId to_object(const Problem& p, py::handle o);
 std::vector<Constraint> to_constraints(py::handle cs);
 /// Throws InvalidConstraint unless every object `c` names is one of `p`'s.
 void check_objects(const Problem& p, const Constraint& c);
+void check_objects(const Problem& p, const Disjunction& d);
 
 }  // namespace araplus::python

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Python bindings of araplus/problem.h: a problem as written (objects, fixed
-// flags, constraints in order), built in code or read, and a network from it.
+// flags, constraints and disjunctions in order), built in code or read, and a
+// network from it.
 #include "araplus/problem.h"
 
 #include "common.h"
@@ -38,6 +39,68 @@ void check_objects(const Problem& p, const Constraint& c) {
       c.what);
 }
 
+void check_objects(const Problem& p, const Disjunction& d) {
+  to_object(p, py::cast(d.a));
+  to_object(p, py::cast(d.b));
+}
+
+namespace {
+
+// A box relation with a set that is not convex on some axis, as the format reads
+// it (`A <{b,bi}, *> B`): the disjunction of every choice of one relation of each
+// axis's convex cover, the first axis slowest. Nothing for a convex one.
+std::optional<Disjunction> as_disjunction(const Constraint& c) {
+  const auto* r = std::get_if<BoxRelation>(&c.what);
+  if (!r) return std::nullopt;
+  bool convex = true;
+  for (const AxisRelation& a : r->axes) {
+    if (a.relation.empty()) return std::nullopt;  // refused by the network, in its words
+    convex = convex && a.relation.is_convex();
+  }
+  if (convex) return std::nullopt;
+  std::vector<Disjunct> out{Disjunct{}};
+  for (int axis = 0; axis < kMaxDimensions; ++axis) {
+    const AxisRelation& a = r->axes[axis];
+    const std::vector<Relation> cover =
+        a.relation.is_convex() ? std::vector<Relation>{a.relation} : a.relation.convex_cover();
+    std::vector<Disjunct> next;
+    for (const Disjunct& d : out) {
+      for (Relation part : cover) {
+        Disjunct more = d;
+        more[axis] = a.relation.is_convex() ? a : AxisRelation::of(part);
+        next.push_back(more);
+      }
+    }
+    out = std::move(next);
+  }
+  return Disjunction{r->a, r->b, std::move(out), c.source};
+}
+
+// A constraint or a disjunction from Python, checked against `p`, appended.
+void add_any(Problem& p, py::handle c) {
+  if (py::isinstance<Disjunction>(c)) {
+    const Disjunction d = c.cast<Disjunction>();
+    check_objects(p, d);
+    p.disjunctions.push_back(d);
+    return;
+  }
+  std::optional<Constraint> one;
+  try {
+    one = c.cast<Constraint>();
+  } catch (const py::cast_error&) {
+    throw py::type_error(
+        "a constraint is a BoxRelation, SizeConstraint, AtConstraint or Disjunction");
+  }
+  check_objects(p, *one);
+  if (auto d = as_disjunction(*one)) {
+    p.disjunctions.push_back(std::move(*d));
+  } else {
+    p.constraints.push_back(std::move(*one));
+  }
+}
+
+}  // namespace
+
 void bind_problem(py::module_& m) {
   py::class_<Problem>(m, "Problem",
                       "A problem as written: objects by name, the fixed ones, and the "
@@ -66,6 +129,18 @@ void bind_problem(py::module_& m) {
                                return f;
                              })
       .def_property_readonly("constraints", [](const Problem& p) { return p.constraints; })
+      .def_property(
+          "disjunctions", [](const Problem& p) { return p.disjunctions; },
+          [](Problem& p, py::iterable ds) {
+            std::vector<Disjunction> all;
+            for (py::handle h : ds) {
+              if (!py::isinstance<Disjunction>(h)) throw py::type_error("expected a Disjunction");
+              all.push_back(h.cast<Disjunction>());
+              check_objects(p, all.back());
+            }
+            p.disjunctions = std::move(all);
+          },
+          "The constraints that are not convex, in order (each decided by search).")
       .def_property_readonly("warnings", [](const Problem& p) { return p.warnings; })
       .def(
           "object", [](Problem& p, const std::string& name) { return p.object(name); },
@@ -100,18 +175,17 @@ void bind_problem(py::module_& m) {
           [](const Problem& p, py::handle o) { return bool(p.fixed[to_object(p, o).index()]); },
           py::arg("object"))
       .def(
-          "add",
-          [](Problem& p, const Constraint& c) {
-            check_objects(p, c);
-            p.constraints.push_back(c);
-          },
-          py::arg("constraint"), "Appends a constraint (checked when a network is built).")
+          "add", [](Problem& p, py::handle c) { add_any(p, c); }, py::arg("constraint"),
+          "Appends a constraint (checked when a network is built); a Disjunction, or a "
+          "BoxRelation with a set that is not convex (as the format reads `A <{b,bi}, *> B`), "
+          "to `disjunctions`.")
       .def(
           "extend",
           [](Problem& p, py::iterable cs) {
-            const std::vector<Constraint> all = to_constraints(cs);
-            for (const Constraint& c : all) check_objects(p, c);
-            p.constraints.insert(p.constraints.end(), all.begin(), all.end());
+            Problem next = p;  // all or none
+            for (py::handle c : cs) add_any(next, c);
+            p.constraints = std::move(next.constraints);
+            p.disjunctions = std::move(next.disjunctions);
           },
           py::arg("constraints"))
       .def(
@@ -122,7 +196,11 @@ void bind_problem(py::module_& m) {
       .def("__deepcopy__", [](const Problem& p, py::dict) { return Problem(p); })
       .def("__repr__", [](const Problem& p) {
         return "Problem(" + std::to_string(p.dimensions) + "-D, " + std::to_string(p.names.size()) +
-               " objects, " + std::to_string(p.constraints.size()) + " constraints)";
+               " objects, " + std::to_string(p.constraints.size()) + " constraints" +
+               (p.disjunctions.empty()
+                    ? std::string()
+                    : ", " + std::to_string(p.disjunctions.size()) + " disjunctions") +
+               ")";
       });
 
   m.def(

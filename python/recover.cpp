@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Python bindings of araplus/recover.h: the culprit search and the recovery
 // recommendation, with every option of `ara recover` (rigidity, grid), on a
-// problem or on a network and the constraints it refused.
+// problem or on a network and the constraints it refused. A problem with
+// disjunctions is answered on its recovery scenario, as `ara recover` does.
 #include "araplus/recover.h"
 
 #include <chrono>
 
+#include "araplus/search.h"
 #include "common.h"
 #include "objects.h"
 #include "solution.h"
@@ -40,6 +42,10 @@ struct NamedRecovery {
 };
 
 NamedRecovery named(Recovery r, const Problem& p) { return {std::move(r), p.names, p.dimensions}; }
+
+// The problem the culprit search runs on: `p` itself, or with disjunctions the
+// scenario recovery is taken on (search.h), whose consistency tests are searches.
+Problem convex(const Problem& p) { return p.disjunctions.empty() ? p : recovery_scenario(p); }
 
 NamedRecovery named(Recovery r, const Network& net) {
   std::vector<std::string> names;
@@ -141,7 +147,7 @@ void bind_recover(py::module_& m) {
          double timeout) {
         const RecoverOptions o = options(rigidity, grid, max_candidates, timeout);
         py::gil_scoped_release unlocked;
-        return find_culprits(p, o);
+        return find_culprits(convex(p), o);
       },
       py::arg("problem"), py::arg("rigidity") = "pairwise", py::arg("grid") = 0,
       py::arg("max_candidates") = 1000, py::arg("timeout") = 0.0);
@@ -164,7 +170,7 @@ void bind_recover(py::module_& m) {
         Recovery r;
         {
           py::gil_scoped_release unlocked;
-          r = recommend_recovery(p, o);
+          r = recommend_recovery(convex(p), o);
         }
         return named(std::move(r), p);
       },

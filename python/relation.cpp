@@ -85,6 +85,9 @@ void bind_relation(py::module_& m) {
       .def("is_atomic", &Relation::is_atomic)
       .def("inverse", &Relation::inverse)
       .def("convex_closure", &Relation::convex_closure)
+      .def("convex_cover", &Relation::convex_cover,
+           "The fewest convex relations whose union is this one (`b`, `bi` for `{b,bi}`), "
+           "by their least atom: the disjuncts a non-convex relation stands for.")
       .def("__contains__", &Relation::contains)
       .def("__len__", &Relation::size)
       .def(py::self | py::self)

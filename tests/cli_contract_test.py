@@ -239,6 +239,41 @@ class Disjunctions(Case):
         code, j = self.answer("recover", ["recover", "--json", tight])
         self.assertEqual((code, j["culprits"]), (0, ["Tray"]))
 
+    SHELF = os.path.join(HERE, "data", "shelf-apart.ara")
+
+    def test_recover_names_the_scenario_it_is_taken_on(self):
+        path = self.SHELF
+        code, j = self.answer("recover", ["recover", "--json", path])
+        # Without B's observation (the first culprit set) A goes before B, and C
+        # after A: the second disjunct of line 8. B then moves past A by the gap.
+        self.assertEqual(j["scenario"], [
+            {"line": 8, "column": 1, "text": "A apart[1] B", "disjunct": 0, "relation": "<b[1,inf)>"},
+            {"line": 9, "column": 1, "text": "C apart A", "disjunct": 1, "relation": "<{mi,bi}>"}])
+        self.assertEqual((code, j["culprits"], j["placement"]), (0, ["B"], {"B": {"x-": 7, "x+": 9}}))
+        self.assertEqual(list(j)[-1], "scenario")
+        _, out, _ = run("recover", path)
+        self.assertEqual(out.splitlines()[:6], [
+            f"{path}: inconsistent.",
+            "Recovery taken on this scenario (2 disjunctive constraints; the disjunct chosen for each):",
+            "  line 8: A apart[1] B", "      chosen 1 of 2: <b[1,inf)>",
+            "  line 9: C apart A", "      chosen 2 of 2: <{mi,bi}>"])
+        # The scenario is check's layout, and when consistent check's own.
+        cups = os.path.join(ROOT, "examples", "cups-apart.ara")
+        _, rec = self.answer("recover", ["recover", "--json", cups])
+        _, check = self.answer("check", ["check", "--json", cups])
+        self.assertEqual((rec["consistent"], rec["scenario"]), (True, check["scenario"]))
+        _, out, _ = run("recover", cups)
+        self.assertEqual(out.splitlines()[1],
+                         "Scenario found (3 disjunctive constraints; the disjunct chosen for each):")
+        # No recovery: still the scenario, in the schema's "impossible" answer.
+        with open(self.SHELF, encoding="utf-8") as f:
+            path = self.write("fixed.ara", f.read() + "B fixed\nC fixed\n")
+        code, j = self.answer("recover", ["recover", "--json", path])
+        self.assertEqual((code, j["culprits"], len(j["scenario"])), (1, [], 2))
+        # Without disjunctions, no scenario.
+        _, j = self.answer("recover", ["recover", "--json", EXAMPLE])
+        self.assertNotIn("scenario", j)
+
     def test_convex_conflicts_are_answered_as_before(self):
         path = self.write("c.ara", "A At[0,0][0,0][1,1][1,1]\nA Size[2,2][1,1]\nA apart B\n")
         code, j = self.answer("check", ["check", "--json", path])

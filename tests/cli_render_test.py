@@ -249,6 +249,61 @@ class Render(unittest.TestCase):
         highlighted = {r.get("data-object") for r in rects(root, "conflict")}
         self.assertEqual(highlighted, {"fork", "knife"})
 
+    def legend(self, root):
+        return [t.text for t in root.iter(SVG + "text") if t.get("class") == "legend-line"]
+
+    def test_inconsistent_through_disjunctions_draws_the_recovery_scenario_and_the_conflict(self):
+        tight = os.path.join(HERE, "data", "cups-apart-tight.ara")
+        _, root = self.render(source=tight, expect=1)
+        legend = self.legend(root)
+        _, out, _ = ara("recover", "--json", tight)
+        scenario = json.loads(out)["scenario"]
+        first = legend.index("Scenario drawn, the one recovery is taken on (the disjunct chosen "
+                             "for each disjunctive constraint):")
+        self.assertEqual(legend[first + 1:first + 4],
+                         [f"  line {s['line']}: {s['text']}: {s['disjunct'] + 1} of 4, {s['relation']}"
+                          for s in scenario])
+        # The conflict is check's, through the disjunctions: lines 2 to 11.
+        _, out, _ = ara("check", "--json", tight)
+        conflict = json.loads(out)["conflict"]
+        at = legend.index("These constraints cannot all hold at once:")
+        self.assertEqual(legend[at + 1:at + 1 + len(conflict)],
+                         [f"  line {c['line']}: {c['text']}" for c in conflict])
+        self.assertEqual([c["line"] for c in conflict], list(range(2, 12)))
+        # The exactly known object of the conflict is marked as in the convex case.
+        self.assertEqual({r.get("data-object") for r in rects(root, "conflict")}, {"Tray"})
+        self.assertEqual({r.get("data-object") for r in rects(root, "conflict-outline")}, {"Tray"})
+        # The placement drawn by --recover keeps that scenario: the cups left to right.
+        _, root = self.render("--recover", source=tight)
+        self.assertIn(legend[first], self.legend(root))
+        self.assertNotIn("These constraints cannot all hold at once:", self.legend(root))
+
+    def test_a_disjunctive_picture_names_its_scenario_and_the_convex_conflict_stays(self):
+        cups = os.path.join(HERE, "..", "examples", "cups-apart.ara")
+        _, root = self.render("--solve", source=cups)
+        legend = self.legend(root)
+        self.assertEqual(legend[:4], [
+            "Scenario drawn, the one found (the disjunct chosen for each disjunctive constraint):",
+            "  line 9: Cup1 apart[2] Cup2: 1 of 4, <b[2,inf), *>",
+            "  line 10: Cup2 apart[2] Cup3: 1 of 4, <b[2,inf), *>",
+            "  line 11: Cup1 apart[2] Cup3: 1 of 4, <b[2,inf), *>"])
+        # The convex constraints alone in conflict: that conflict, as check names it.
+        path = self.scene("A At[0,0][0,0][1,1][1,1]\nA Size[2,2][1,1]\nB At[5,5][0,0][6,6][1,1]\n"
+                          "A apart B\n", "convex.ara")
+        _, root = self.render(source=path, expect=1)
+        legend = self.legend(root)
+        at = legend.index("These constraints cannot all hold at once:")
+        self.assertEqual(legend[at + 1:], ["  line 1: A At[0,0][0,0][1,1][1,1]",
+                                           "  line 2: A Size[2,2][1,1]"])
+        self.assertEqual({r.get("data-object") for r in rects(root, "conflict")}, {"A"})
+        # Many disjunctions: the first 12 in the legend, then how many more.
+        lines = ["dimensions 1"] + [f"O{i} At[{3 * i},{3 * i}][{3 * i + 1},{3 * i + 1}]" for i in range(6)]
+        lines += [f"O{i} apart O{j}" for i in range(6) for j in range(i + 1, 6)]
+        _, root = self.render(source=self.scene("\n".join(lines) + "\n", "many.ara"))
+        legend = self.legend(root)
+        self.assertEqual(len([l for l in legend if l.startswith("  line ")]), 12)
+        self.assertIn("  and 3 more (ara check --json lists them)", legend)
+
     def test_three_dimensions_give_three_views(self):
         _, root = self.render(source=os.path.join(HERE, "data", "shelf-3d.ara"))
         views = [g.get("data-axes") for g in root.findall("svg:g[@class='view']", NS)]

@@ -88,10 +88,22 @@ class _Answer:
 class _Checked(_Answer):
     """The consistency of the problem's network: `consistent`, and when not,
     `conflict` (the constraints themselves, with their source lines) on axis
-    `conflict_axis`."""
+    `conflict_axis`.
+
+    With disjunctions the problem is decided by `search` (a SearchResult):
+    `scenario` is the disjunct chosen for each disjunction and `network` that
+    scenario's; when inconsistent, `conflict` is the one ``ara check`` names
+    (the convex constraints' own when they alone conflict, else an irreducible
+    set of Constraints and Disjunctions, with `conflict_axis` and `result`
+    None)."""
 
     def __init__(self, problem, file, options):
         super().__init__(problem, file, options)
+        self.search = None
+        self.scenario = None
+        if problem.disjunctions:
+            self._decide(problem)
+            return
         self.network = problem.network()
         self.result: AddResult = self.network.add_all(problem.constraints)
         self.consistent = bool(self.result)
@@ -100,6 +112,31 @@ class _Checked(_Answer):
             problem.axis_names[self.result.conflict_axis] if not self.consistent else None
         )
 
+    def _decide(self, problem):
+        self.search = _araplus.search(problem)
+        self.consistent = self.search.consistent
+        if self.consistent:
+            self.scenario = list(self.search.scenario)
+            taken = _araplus.scenario_problem(problem, self.scenario)
+            self.network = taken.network()
+            self.result = self.network.add_all(taken.constraints)
+            self.conflict, self.conflict_axis = [], None
+            return
+        convex = problem.copy()
+        convex.disjunctions = []
+        self.network = convex.network()
+        self.result = self.network.add_all(convex.constraints)
+        if not self.result:
+            self.conflict = [e.constraint for e in self.result.conflicting]
+            self.conflict_axis = problem.axis_names[self.result.conflict_axis]
+            return
+        self.network, self.result = problem.network(), None
+        self.conflict = [
+            problem.disjunctions[c.index] if c.disjunctive else problem.constraints[c.index]
+            for c in _araplus.irreducible_conflict(problem)
+        ]
+        self.conflict_axis = None
+
     def __bool__(self):
         return self.consistent
 
@@ -107,6 +144,8 @@ class _Checked(_Answer):
         lines = ", ".join(
             f"line {c.source.line}" if c.source else repr(c) for c in self.conflict
         )
+        if self.conflict_axis is None:
+            return f"inconsistent in every scenario: {lines}"
         return f"inconsistent on {self.conflict_axis}: {lines}"
 
 
@@ -219,15 +258,20 @@ class DescribeResult(_Checked):
 class RecoverResult(_Answer):
     """``ara recover``: the culprits to move, every candidate set with its
     rigidity, and where to put each culprit (`moves`); `recovery` is the
-    library's Recovery (repaired network, centred solution)."""
+    library's Recovery (repaired network, centred solution). With disjunctions
+    the recovery is taken on one scenario (`recovery_scenario`): `scenario` is
+    the disjunct chosen for each disjunction (None without)."""
 
     _command = "recover"
 
     def __init__(self, problem, rigidity="pairwise", grid=None, file="<input>"):
         super().__init__(problem, file, {"rigidity": rigidity, "grid": grid})
-        self.recovery = _araplus.recommend_recovery(
-            problem, rigidity, 0 if grid is None else grid
-        )
+        self.scenario = None
+        taken = problem
+        if problem.disjunctions:
+            taken = _araplus.recovery_scenario(problem)
+            self.scenario = _araplus._chosen_disjuncts(problem, taken)
+        self.recovery = _araplus.recommend_recovery(taken, rigidity, 0 if grid is None else grid)
 
     outcome = property(lambda self: self.recovery.outcome)
     culprits = property(lambda self: self.recovery.culprits)

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: MIT
 # The library through Python: values in user units and exact values out, the
 # paper's scene built in code (matching, the transactional add, recovery on a
-# network, instantiation, describe, rigidity, pictures), and bad values that
-# raise the documented errors and never crash the interpreter.
+# network, instantiation, describe, rigidity, pictures), disjunctions built in
+# code and decided by search (scenarios, hulls and conflicts worked out by hand),
+# and bad values that raise the documented errors and never crash the interpreter.
 import decimal
 import math
 import random
@@ -238,3 +239,178 @@ def test_independent_culprit_groups_and_search_limits():
     assert issubclass(araplus.SearchLimitError, araplus.Error)
     with pytest.raises(araplus.InvalidConstraint):
         araplus.find_culprits(p, timeout=-1)
+
+
+# --- Disjunctions (search.h) ---------------------------------------------------
+
+def shelf_with_apart(a_size=3):
+    """1-D: a shelf [0,12], B observed at [4,6], A of `a_size` on the shelf and at
+    least 1 apart from B: A = [0,3] before B, or A- in [7, 12 - a_size] after it."""
+    p = araplus.Problem(1)
+    shelf, a, b = (p.object(n) for n in ("Shelf", "A", "B"))
+    p.set_fixed(shelf)
+    p.add(AtConstraint.box(shelf, [(0, 12)]))
+    p.add(SizeConstraint(a, a_size))
+    p.add(AtConstraint.box(b, [(4, 6)]))
+    p.add(BoxRelation(a, shelf, AxisRelation("d", "[0,inf)", "[0,inf)")))
+    p.add(araplus.Disjunction(a, b, [[AxisRelation("b", "[1,inf)")],
+                                     [AxisRelation("bi", "[1,inf)")]]))
+    return p
+
+
+def test_disjunctions_in_code_are_the_formats():
+    p = shelf_with_apart()
+    assert len(p.constraints) == 4 and len(p.disjunctions) == 1
+    assert repr(p) == "Problem(1-D, 3 objects, 4 constraints, 1 disjunctions)"
+    d = p.disjunctions[0]
+    assert (p.name(d.a), p.name(d.b), len(d), d.source) == ("A", "B", 2, None)
+    assert [str(x[0]) for x in d.disjuncts] == ["b[1,inf)", "bi[1,inf)"]
+    assert [str(x[1]) for x in d.disjuncts] == ["*", "*"]
+    assert str(d.choose(1).what.axes[0]) == "bi[1,inf)"
+    with pytest.raises(IndexError):
+        d.choose(2)
+    # `A apart[1] B` reads as the same two disjuncts, with its source.
+    text = araplus.read("dimensions 1\nA apart[1] B\n", "t.ara")
+    read = text.disjunctions[0]
+    assert [str(x[0]) for x in read.disjuncts] == ["b[1,inf)", "bi[1,inf)"]
+    assert (read.source.line, read.source.text) == (2, "A apart[1] B")
+    # A box relation with a set that is not convex is a disjunction, as in the format.
+    q = araplus.Problem(2)
+    a, b = q.object("A"), q.object("B")
+    q.add(BoxRelation(a, b, "{b,m,bi}", "{b,bi}"))
+    assert q.constraints == [] and len(q.disjunctions) == 1
+    assert [(str(x[0]), str(x[1])) for x in q.disjunctions[0].disjuncts] == \
+        [("{b,m}", "b"), ("{b,m}", "bi"), ("bi", "b"), ("bi", "bi")]
+    same = araplus.read("A <{b,m,bi}, {b,bi}> B\n").disjunctions[0]
+    assert [tuple(map(str, x)) for x in same.disjuncts] == \
+        [tuple(map(str, x)) for x in q.disjunctions[0].disjuncts]
+    assert [str(r) for r in araplus.Relation("{b,m,bi}").convex_cover()] == ["{b,m}", "bi"]
+    assert araplus.Relation("{o,s,d}").convex_cover() == [araplus.Relation("{o,s,d}")]
+    assert araplus.Relation.none().convex_cover() == []
+    # Written back: all or nothing, objects checked.
+    q.disjunctions = []
+    assert len(q.disjunctions) == 0
+    with pytest.raises(araplus.InvalidConstraint):
+        q.disjunctions = [araplus.Disjunction(Network().add_object("X"), b, [["b"]])]
+    with pytest.raises(TypeError):
+        q.disjunctions = [BoxRelation(a, b, "b")]
+    with pytest.raises(araplus.InvalidConstraint):
+        q.extend([araplus.Disjunction(a, b, [["b"]]), SizeConstraint(Network().add_object("X"), 1)])
+    assert len(q.disjunctions) == 0 and q.constraints == []
+    with pytest.raises(araplus.InvalidConstraint, match="convex on every axis"):
+        araplus.Disjunction(a, b, [["{b,bi}"]])
+    with pytest.raises(araplus.InvalidConstraint):
+        araplus.Disjunction(a, b, [])
+    with pytest.raises(TypeError):
+        araplus.Disjunction(a, b, ["b"])
+
+
+def test_search_a_scenario_worked_by_hand():
+    p = shelf_with_apart()
+    r = araplus.search(p)
+    # The disjuncts are tried in the order written: A before B holds, A = [0,3].
+    assert r and r.consistent and r.decided and r.scenario == [0]
+    assert repr(r).startswith("SearchResult(consistent, scenario [0], ")
+    s = r.stats
+    assert s.nodes >= 1 and s.backtracks == 0
+    assert set(s.to_dict()) == {"nodes", "backtracks", "backjumps", "nogoods", "pruned", "forced"}
+    scenario = araplus.scenario_problem(p, r.scenario)
+    assert scenario.disjunctions == [] and len(scenario.constraints) == 5
+    net = scenario.network()
+    assert net.add_all(scenario.constraints)
+    assert net.range("A", "x", "start") == Range(0, 0) and net.range("A", "x", "end") == Range(3, 3)
+    # Over both scenarios A starts anywhere in [0,0] or [7,9]: the hull is [0,9].
+    stats = araplus.SearchStats()
+    h = araplus.hull(p, stats=stats)
+    assert list(h) == ["Shelf", "A", "B"]
+    assert h["A"] == {"x-": Range(0, 9), "x+": Range(3, 12)}
+    assert h["B"] == {"x-": Range(4, 4), "x+": Range(6, 6)}
+    assert stats.to_dict() != araplus.SearchStats().to_dict()  # the searches it ran
+    # The other scenario, asked for: A after B, A- in [7,9].
+    after = araplus.scenario_problem(p, [1]).network()
+    assert after.add_all(araplus.scenario_problem(p, [1]).constraints)
+    assert after.range("A", 0, "start") == Range(7, 9)
+    # A of 5 fits only after B: the search is forced there.
+    five = araplus.search(shelf_with_apart(5))
+    assert five.scenario == [1]
+    assert araplus.hull(shelf_with_apart(5))["A"]["x-"] == Range(7, 7)
+    # Chronological backtracking decides the same.
+    plain = araplus.search(shelf_with_apart(5), forward_checking=False, learning=False)
+    assert plain.scenario == [1] and plain.stats.backjumps == 0 and plain.stats.nogoods == 0
+    with pytest.raises(araplus.InvalidConstraint):
+        araplus.scenario_problem(p, [2])
+    with pytest.raises(araplus.InvalidConstraint):
+        araplus.scenario_problem(p, [])
+    with pytest.raises(TypeError):
+        araplus.search(p, True)  # the options are keywords
+
+
+TIGHT = """dimensions 1
+Shelf At[0,0][12,12]
+A Size[6,6]
+B At[4,4][6,6]
+A <d[0,inf)[0,inf)> Shelf
+A apart[1] B
+Shelf fixed
+"""
+
+
+def test_a_conflict_through_a_disjunction_and_its_recovery():
+    # A of 6 fits neither before B (A+ <= 3) nor after it (A- >= 7, A+ <= 12).
+    p = araplus.read(TIGHT, "tight.ara")
+    r = araplus.search(p)
+    assert not r and r.decided and r.scenario == []
+    with pytest.raises(araplus.Error, match="no consistent scenario"):
+        araplus.hull(p)
+    stats = araplus.SearchStats()
+    conflict = araplus.irreducible_conflict(p, stats=stats)
+    assert [araplus.line_of(p, c) for c in conflict] == [2, 3, 4, 5, 6]
+    assert conflict[-1] == araplus.ConstraintRef(True, 0) and not conflict[0].disjunctive
+    assert stats.nodes > 0
+    # Irreducible: without any one of them the rest has a scenario.
+    assert not araplus.search(araplus.subproblem(p, conflict))
+    for k in range(len(conflict)):
+        assert araplus.search(araplus.subproblem(p, conflict[:k] + conflict[k + 1:]))
+    with pytest.raises(araplus.Error, match="is consistent"):
+        araplus.irreducible_conflict(araplus.subproblem(p, conflict[1:]))
+    with pytest.raises(araplus.InvalidConstraint):
+        araplus.line_of(p, araplus.ConstraintRef(True, 1))
+    check = araplus.check(p)
+    assert not check and check.conflict_axis is None and check.result is None
+    assert [c.source.line for c in check.conflict] == [2, 3, 4, 5, 6]
+    assert isinstance(check.conflict[-1], araplus.Disjunction)
+    assert repr(check) == "CheckResult(inconsistent in every scenario: line 2, line 3, line 4, line 5, line 6)"
+    # Recovery is taken on the scenario found without B's observation: A before
+    # B, so B moves past A = [0,6] by the gap, to [7,9].
+    taken = araplus.recovery_scenario(p)
+    assert taken.disjunctions == [] and str(taken.constraints[-1].what.axes[0]) == "b[1,inf)"
+    rec = araplus.recover(p)
+    assert rec.scenario == [0] and rec.culprits == ["B"]
+    assert rec.moves[0]["to"].start == (7,) and rec.moves[0]["to"].end == (9,)
+    assert araplus.recommend_recovery(p).culprits == ["B"]
+    assert [p.names[o.index] for o in araplus.find_culprits(p).culprits] == ["B"]
+    d = rec.to_dict()
+    assert d["scenario"] == [{"line": 6, "column": 1, "text": "A apart[1] B", "disjunct": 0,
+                              "relation": "<b[1,inf)>"}]
+    assert d["placement"]["B"] == {"x-": 7, "x+": 9}
+
+
+def test_check_and_solve_answer_on_the_scenario_found(source):
+    p = araplus.read_file(str(source / "examples/cups-apart.ara"))
+    c = araplus.check(p)
+    assert c and c.scenario == [0, 0, 0] and c.search.consistent
+    assert c["Cup1"]["x-"] == Range(0, 2) and c["Cup3"]["x-"] == Range(20, 22)
+    assert c.to_dict()["scenario"][0]["disjunct"] == 0
+    s = araplus.solve(p)
+    box = {n: s[n] for n in ("Cup1", "Cup2", "Cup3")}
+    for x, y in [("Cup1", "Cup2"), ("Cup2", "Cup3"), ("Cup1", "Cup3")]:
+        gaps = [box[y].start[k] - box[x].end[k] for k in range(2)] + \
+               [box[x].start[k] - box[y].end[k] for k in range(2)]
+        assert max(gaps) >= 2
+    tight = araplus.read_file(str(source / "tests/data/cups-apart-tight.ara"))
+    t = araplus.check(tight)
+    assert not t and [c.source.line for c in t.conflict] == list(range(2, 12))
+    # The convex constraints alone in conflict: answered as without disjunctions.
+    convex = araplus.read("A At[0,0][0,0][1,1][1,1]\nA Size[2,2][1,1]\nA apart B\n")
+    cc = araplus.check(convex)
+    assert not cc and cc.conflict_axis == "x" and [c.source.line for c in cc.conflict] == [1, 2]

@@ -3,11 +3,19 @@
 # scenes of the benchmark generator, for check, solve (three methods), describe
 # and recover (both rigidities, with and without a grid). Also the text answers,
 # the pictures, and the malformed inputs of the reader's tests (same messages).
+# And the search's bindings (search, hull, irreducible_conflict,
+# recovery_scenario) against `ara check --hull` and `ara recover --json` on 100
+# random variants of examples/cups-apart.ara.
 import ast
+import collections
+import decimal
 import json
+import math
 import pathlib
+import random
 import re
 import subprocess
+from fractions import Fraction
 
 import pytest
 
@@ -139,3 +147,83 @@ def test_the_malformed_example_files(ara, source, name):
     with pytest.raises(araplus.ParseError) as e:
         araplus.read_file(path)
     assert [str(d) for d in e.value.diagnostics] == r.stderr.splitlines()
+
+
+def cups_variant(rng, source):
+    """examples/cups-apart.ara with a random tray, cup sizes and gaps, and
+    sometimes Cup2 observed (of its size, or not): some fit, some do not."""
+    lines = (source / "examples/cups-apart.ara").read_text().splitlines()
+    w, h = rng.randint(16, 34), rng.randint(6, 20)
+    out, size = [], {}
+    for line in lines:
+        if line.startswith("#"):
+            pass
+        elif line.startswith("Tray At"):
+            line = f"Tray At[0,0][0,0][{w},{w}][{h},{h}]"
+        elif " Size" in line:
+            name, sx, sy = line.split(" ")[0], rng.randint(3, 9), rng.randint(3, 9)
+            size[name] = (sx, sy)
+            line = f"{name} Size[{sx},{sx}][{sy},{sy}]"
+        elif " apart" in line:
+            a, _, b = line.split(" ")
+            line = f"{a} apart{rng.choice(['', '[0]', '[1]', '[2]', '[3]'])} {b}"
+        out.append(line)
+    if rng.random() < 0.5:
+        sx, sy = size["Cup2"] if rng.random() < 0.8 else (2, 2)
+        x, y = rng.randint(0, w - sx), rng.randint(0, max(0, h - sy))
+        out.append(f"Cup2 At[{x},{x}][{y},{y}][{x + sx},{x + sx}][{y + sy},{y + sy}]")
+    out.append("Tray fixed")
+    return "\n".join(out) + "\n"
+
+
+def json_range(r):
+    lo = None if r.lo == -math.inf else r.lo
+    hi = None if r.hi == math.inf else r.hi
+    return [lo, hi], [r.lo_open, r.hi_open]
+
+
+def exact_json(ara, *args):
+    r = run(ara, *args, "--json")
+    assert r.returncode in (0, 1), r.stderr
+    return json.loads(r.stdout, parse_float=lambda s: Fraction(decimal.Decimal(s)))
+
+
+def test_search_hull_conflict_and_recovery_scenario_give_the_cli_json(ara, source, tmp_path):
+    rng = random.Random(10)
+    kinds = collections.Counter()
+    for i in range(100):
+        path = tmp_path / f"cups-{i}.ara"
+        path.write_text(cups_variant(rng, source))
+        p = araplus.read_file(str(path))
+        r = araplus.search(p)
+        j = exact_json(ara, "check", "--hull", str(path)) if r else exact_json(ara, "check", str(path))
+        assert r.consistent == j["consistent"], path.read_text()
+        if r:
+            kinds["consistent"] += 1
+            assert r.scenario == [s["disjunct"] for s in j["scenario"]]
+            assert r.stats.to_dict() == j["search"]
+            check = araplus.check(p)
+            for name, points in check.items():
+                for key, rng_ in points.items():
+                    assert json_range(rng_) == (j["objects"][name][key], j["objects_open"][name][key])
+            for name, points in araplus.hull(p).items():
+                for key, rng_ in points.items():
+                    assert json_range(rng_) == (j["hull"][name][key], j["hull_open"][name][key])
+        elif "conflicts" in j:
+            kinds["convex conflict"] += 1
+            assert [c.source.line for c in araplus.check(p).conflict] == [c["line"] for c in j["conflict"]]
+        else:
+            kinds["disjunctive conflict"] += 1
+            stats = araplus.SearchStats()
+            lines = [araplus.line_of(p, c) for c in araplus.irreducible_conflict(p, stats)]
+            assert lines == [c["line"] for c in j["conflict"]]
+            assert stats.to_dict() == j["search"]
+        rec = exact_json(ara, "recover", str(path))
+        taken = araplus.recovery_scenario(p)
+        chosen = [taken.constraints[len(p.constraints) + k].what.axes for k in range(len(p.disjunctions))]
+        assert [tuple(map(str, c)) for c in chosen] == \
+            [tuple(map(str, p.disjunctions[k].disjuncts[s["disjunct"]]))
+             for k, s in enumerate(rec["scenario"])]
+        assert araplus.recover(p).scenario == [s["disjunct"] for s in rec["scenario"]]
+        assert araplus.recover(p).culprits == rec["culprits"]
+    assert min(kinds.values()) >= 5 and len(kinds) == 3, kinds

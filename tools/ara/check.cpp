@@ -78,18 +78,6 @@ std::string inconsistent_check(const Input& in, const Problem& p, const Conflict
 
 namespace {
 
-// The convex constraints of `p` alone, when they are inconsistent already: the
-// answer is then today's, whatever the disjunctions.
-std::optional<std::pair<Problem, Conflict>> convex_conflict(const Problem& p) {
-  Problem convex = p;
-  convex.disjunctions.clear();
-  Network net = convex.network();
-  const AddResult r = net.add_all(convex.constraints);
-  if (r) return std::nullopt;
-  Conflict c = conflict_of(convex, r);
-  return std::pair{std::move(convex), std::move(c)};
-}
-
 // `--hull`: every point's range over all scenarios, as JSON `hull` and
 // `hull_open` or as a table after the answer.
 void add_hull(const Problem& p, const Input& in, std::string& out) {
@@ -156,7 +144,7 @@ int disjunctive_check(const Problem& p, const Input& in, std::string& out) {
   plain.hull = false;
   const int status = check_answer(*d.scenario, plain, out);
   if (in.json) {
-    append_key(out, "scenario", scenario_json(p, d.result));
+    append_key(out, "scenario", scenario_json(p, d.result.scenario));
     append_key(out, "search", search_json(d.result.stats));
   } else {
     const std::string ranges = "Admissible range of every point:\n";

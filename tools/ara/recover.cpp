@@ -14,6 +14,7 @@
 #include "araplus/search.h"
 #include "commands.h"
 #include "report.h"
+#include "scenario.h"
 
 namespace ara {
 
@@ -338,8 +339,24 @@ int recover_answer(const Problem& p, const RecoverCommand& o, std::string& out) 
   require_dense(p, o.in.file, "recover");
   if (!p.disjunctions.empty()) {
     // Each consistency test is a search: the recovery of the scenario found
-    // for the first culprit set that restores one (search.h).
-    return recover_answer(recovery_scenario(p), o, out);
+    // for the first culprit set that restores one (search.h), said by line.
+    const Problem taken = recovery_scenario(p);
+    const int status = recover_answer(taken, o, out);
+    const std::vector<std::size_t> chosen = chosen_disjuncts(p, taken);
+    if (o.in.json) {
+      append_key(out, "scenario", scenario_json(p, chosen));
+    } else {
+      Network net = taken.network();
+      const bool consistent = bool(net.add_all(taken.constraints));
+      const std::size_t first = out.find('\n') + 1;
+      out = out.substr(0, first) +
+            fmt::format(
+                "{} ({}; the disjunct chosen for each):\n",
+                consistent ? "Scenario found" : "Recovery taken on this scenario",
+                count(p.disjunctions.size(), "disjunctive constraint", "disjunctive constraints")) +
+            scenario_lines(p, chosen) + out.substr(first);
+    }
+    return status;
   }
   const RecoverOptions options = recover_options(o.search);
   const Recovery r = recommend_recovery(p, options);

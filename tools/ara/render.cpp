@@ -7,6 +7,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "commands.h"
 #include "output.h"
 #include "report.h"
+#include "scenario.h"
 
 extern char** environ;
 
@@ -123,6 +125,42 @@ void choose_view(const RenderOptions& o, const Problem& p, Drawing& d) {
   }
 }
 
+// What a picture of a problem with disjunctions adds to its scenario's: which
+// scenario it is, by line, and, inconsistent, the problem's own conflict (the
+// one `check` names, constraints of both kinds) in place of the scenario's.
+struct ScenarioDrawn {
+  std::vector<std::string> legend;
+  std::vector<std::size_t> conflict;
+};
+
+// The legend of the scenario drawn: a line per disjunctive constraint, at most
+// kMaxScenarioLines of them (`check --json` lists them all).
+constexpr std::size_t kMaxScenarioLines = 12;
+
+ScenarioDrawn scenario_drawn(const Problem& p, const Problem& taken, bool consistent) {
+  ScenarioDrawn s;
+  const std::vector<std::size_t> chosen = chosen_disjuncts(p, taken);
+  s.legend.push_back(consistent ? "Scenario drawn, the one found (the disjunct chosen for each "
+                                  "disjunctive constraint):"
+                                : "Scenario drawn, the one recovery is taken on (the disjunct "
+                                  "chosen for each disjunctive constraint):");
+  const std::size_t n = p.disjunctions.size();
+  for (std::size_t j = 0; j < std::min(n, kMaxScenarioLines); ++j) {
+    const Disjunction& d = p.disjunctions[j];
+    s.legend.push_back(fmt::format("  line {}: {}: {} of {}, {}", d.source ? d.source->line : 0,
+                                   d.source ? d.source->text : std::string("(built in code)"),
+                                   chosen[j] + 1, d.disjuncts.size(),
+                                   disjunct_text(d.disjuncts[chosen[j]], p.dimensions)));
+  }
+  if (n > kMaxScenarioLines) {
+    s.legend.push_back(
+        fmt::format("  and {} more (ara check --json lists them)", n - kMaxScenarioLines));
+  }
+  return s;
+}
+
+int draw(const Problem& p, const RenderOptions& o, const ScenarioDrawn* scenario, std::string& out);
+
 }  // namespace
 
 int render(const RenderOptions& o, std::string& out) {
@@ -135,11 +173,21 @@ int render(const RenderOptions& o, std::string& out) {
 
 int render_answer(const Problem& p, const RenderOptions& o, std::string& out) {
   require_dense(p, o.file, "render");
-  if (!p.disjunctions.empty()) {
-    // The picture of the scenario found; of an inconsistent problem, of the
-    // scenario its recovery is taken on (search.h).
-    return render_answer(recovery_scenario(p), o, out);
-  }
+  if (p.disjunctions.empty()) return draw(p, o, nullptr, out);
+  // The picture of the scenario found; of an inconsistent problem, of the
+  // scenario its recovery is taken on (search.h), with the problem's conflict.
+  const Problem taken = recovery_scenario(p);
+  Network net = taken.network();
+  const bool consistent = bool(net.add_all(taken.constraints));
+  ScenarioDrawn s = scenario_drawn(p, taken, consistent);
+  if (!consistent && !o.recover) s.conflict = scenario_conflict(p);
+  return draw(taken, o, &s, out);
+}
+
+namespace {
+
+int draw(const Problem& p, const RenderOptions& o, const ScenarioDrawn* scenario,
+         std::string& out) {
   if (o.output.empty()) throw Error("render needs -o OUT.svg");
   if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
   const bool to_stdout = o.output == "-";
@@ -194,8 +242,9 @@ int render_answer(const Problem& p, const RenderOptions& o, std::string& out) {
   } else {
     status = 1;
     d.title = o.file + ": inconsistent";
-    d.conflict = conflict_of(p, r).constraints;
+    d.conflict = scenario ? scenario->conflict : conflict_of(p, r).constraints;
   }
+  if (scenario) d.legend.insert(d.legend.end(), scenario->legend.begin(), scenario->legend.end());
   if (to_stdout) {
     out = render_svg(d);
     return status;
@@ -205,5 +254,7 @@ int render_answer(const Problem& p, const RenderOptions& o, std::string& out) {
   if (o.png) out += "wrote " + write_png(o.output) + "\n";
   return status;
 }
+
+}  // namespace
 
 }  // namespace ara

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <variant>
+
 #include "araplus/explain.h"
 #include "report.h"
 
@@ -45,9 +47,18 @@ const SourceLocation& where(const std::optional<SourceLocation>& s) {
   return s ? *s : none;
 }
 
+// The same axis relations, bounds included (a chosen disjunct is a copy of one).
+bool same(const Disjunct& x, const Disjunct& y) {
+  for (int a = 0; a < kMaxDimensions; ++a) {
+    if (x[a].relation != y[a].relation || x[a].bounded != y[a].bounded || x[a].slots != y[a].slots)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
-Json scenario_json(const Problem& p, const SearchResult& r) {
+Json scenario_json(const Problem& p, std::span<const std::size_t> scenario) {
   Json list = Json::array();
   for (std::size_t j = 0; j < p.disjunctions.size(); ++j) {
     const Disjunction& d = p.disjunctions[j];
@@ -55,10 +66,41 @@ Json scenario_json(const Problem& p, const SearchResult& r) {
     list.push_back({{"line", at.line},
                     {"column", at.column},
                     {"text", at.text},
-                    {"disjunct", r.scenario[j]},
-                    {"relation", disjunct_text(d.disjuncts[r.scenario[j]], p.dimensions)}});
+                    {"disjunct", scenario[j]},
+                    {"relation", disjunct_text(d.disjuncts[scenario[j]], p.dimensions)}});
   }
   return list;
+}
+
+std::vector<std::size_t> chosen_disjuncts(const Problem& p, const Problem& scenario) {
+  std::vector<std::size_t> out;
+  for (std::size_t j = 0; j < p.disjunctions.size(); ++j) {
+    const Disjunction& d = p.disjunctions[j];
+    const auto& chosen = std::get<BoxRelation>(scenario.constraints[p.constraints.size() + j].what);
+    std::size_t k = 0;
+    while (k + 1 < d.disjuncts.size() && !same(d.disjuncts[k], chosen.axes)) ++k;
+    out.push_back(k);
+  }
+  return out;
+}
+
+std::optional<std::pair<Problem, Conflict>> convex_conflict(const Problem& p) {
+  Problem convex = p;
+  convex.disjunctions.clear();
+  Network net = convex.network();
+  const AddResult r = net.add_all(convex.constraints);
+  if (r) return std::nullopt;
+  Conflict c = conflict_of(convex, r);
+  return std::pair{std::move(convex), std::move(c)};
+}
+
+std::vector<std::size_t> scenario_conflict(const Problem& p) {
+  if (auto c = convex_conflict(p)) return c->second.constraints;
+  std::vector<std::size_t> out;
+  for (const ConstraintRef& c : irreducible_conflict(p)) {
+    out.push_back(c.disjunctive ? p.constraints.size() + c.index : c.index);
+  }
+  return out;
 }
 
 Json search_json(const SearchStats& s) {
@@ -67,16 +109,21 @@ Json search_json(const SearchStats& s) {
 }
 
 std::string scenario_text(const Problem& p, const SearchResult& r) {
-  std::string out =
-      fmt::format("Scenario found ({}; the disjunct chosen for each; {} by search):\n",
-                  count(p.disjunctions.size(), "disjunctive constraint", "disjunctive constraints"),
-                  count(r.stats.nodes, "decision", "decisions"));
+  return fmt::format(
+             "Scenario found ({}; the disjunct chosen for each; {} by search):\n",
+             count(p.disjunctions.size(), "disjunctive constraint", "disjunctive constraints"),
+             count(r.stats.nodes, "decision", "decisions")) +
+         scenario_lines(p, r.scenario);
+}
+
+std::string scenario_lines(const Problem& p, std::span<const std::size_t> scenario) {
+  std::string out;
   for (std::size_t j = 0; j < p.disjunctions.size(); ++j) {
     const Disjunction& d = p.disjunctions[j];
     const SourceLocation& at = where(d.source);
-    out += fmt::format("  line {}: {}\n      chosen {} of {}: {}\n", at.line, at.text,
-                       r.scenario[j] + 1, d.disjuncts.size(),
-                       disjunct_text(d.disjuncts[r.scenario[j]], p.dimensions));
+    out +=
+        fmt::format("  line {}: {}\n      chosen {} of {}: {}\n", at.line, at.text, scenario[j] + 1,
+                    d.disjuncts.size(), disjunct_text(d.disjuncts[scenario[j]], p.dimensions));
   }
   return out;
 }

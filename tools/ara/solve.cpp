@@ -75,7 +75,7 @@ int solve_answer(const Problem& p, const SolveOptions& o, std::string& out) {
     if (!d) return 1;
     const int status = solve_answer(*d->scenario, o, out);
     if (o.in.json) {
-      append_key(out, "scenario", scenario_json(p, d->result));
+      append_key(out, "scenario", scenario_json(p, d->result.scenario));
       append_key(out, "search", search_json(d->result.stats));
     } else {
       const std::size_t first = out.find('\n') + 1;
