@@ -427,6 +427,18 @@ class TextAndJson(Case):
         code, j = self.answer("recover", ["recover", "--json", path])
         if code == 2:
             return
+        if "scenario" in j:  # after the first line, the scenario the recovery is taken on
+            first, rest = out.split("\n", 1)
+            block = rest.split("\n", 1 + 2 * len(j["scenario"]))
+            self.assertEqual(block[0], ("Scenario found" if j["consistent"] else
+                                        "Recovery taken on this scenario") +
+                             f" ({len(j['scenario'])} disjunctive constraint{'' if len(j['scenario']) == 1 else 's'};"
+                             " the disjunct chosen for each):")
+            chosen = re.findall(r"^  line (\d+): (.*)\n      chosen (\d+) of \d+: (.*)$",
+                                "\n".join(block[1:-1]) + "\n", re.M)
+            self.assertEqual(chosen, [(str(s["line"]), s["text"], str(s["disjunct"] + 1), s["relation"])
+                                      for s in j["scenario"]])
+            out = first + "\n" + block[-1]
         if j["consistent"]:
             self.assertEqual(out, f"{path}: consistent as observed; nothing needs to move.\n")
             return

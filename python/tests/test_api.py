@@ -407,6 +407,10 @@ def test_check_and_solve_answer_on_the_scenario_found(source):
         gaps = [box[y].start[k] - box[x].end[k] for k in range(2)] + \
                [box[x].start[k] - box[y].end[k] for k in range(2)]
         assert max(gaps) >= 2
+    placement = s.to_dict()["placement"]  # the command line's own, on the same scenario
+    assert {n: {f"{'xy'[k]}{e}": float((b.start if e == '-' else b.end)[k])
+                for k in range(2) for e in "-+"} for n, b in s.items()} == placement
+    assert s.scenario == c.scenario and araplus.describe(p).scenario == c.scenario
     tight = araplus.read_file(str(source / "tests/data/cups-apart-tight.ara"))
     t = araplus.check(tight)
     assert not t and [c.source.line for c in t.conflict] == list(range(2, 12))
@@ -414,3 +418,40 @@ def test_check_and_solve_answer_on_the_scenario_found(source):
     convex = araplus.read("A At[0,0][0,0][1,1][1,1]\nA Size[2,2][1,1]\nA apart B\n")
     cc = araplus.check(convex)
     assert not cc and cc.conflict_axis == "x" and [c.source.line for c in cc.conflict] == [1, 2]
+
+
+def test_random_bad_arguments_to_the_search_raise_and_never_crash():
+    rng = random.Random(7)
+    p = shelf_with_apart()
+    other = Network().add_object("Other")
+    ok_errors = (araplus.Error, TypeError, ValueError, KeyError, IndexError, OverflowError)
+    raised = 0
+    for _ in range(2000):
+        q = p.copy()
+        v = lambda: rng.choice(BAD)  # noqa: E731
+        obj = lambda: rng.choice([p.id(1), p.id(2), other, "A", None, 3])  # noqa: E731
+        ref = lambda: araplus.ConstraintRef(rng.random() < 0.5, v())  # noqa: E731
+        calls = [
+            lambda: q.add(araplus.Disjunction(
+                obj(), obj(), [[AxisRelation(rng.choice(["b", "bi", "{b,bi}", "d"]), v())]])),
+            lambda: q.add(araplus.Disjunction(obj(), obj(), v())),
+            lambda: q.extend([araplus.Disjunction(p.id(1), p.id(2), [["b"]]), v()]),
+            lambda: q.add(BoxRelation(obj(), obj(), rng.choice(["{b,bi}", "{}", "{o,d}"]))),
+            lambda: araplus.scenario_problem(q, [v()]),
+            lambda: araplus.scenario_problem(q, v()),
+            lambda: araplus.search(q, node_limit=v()),
+            lambda: araplus.search(q, forward_checking=v()),
+            lambda: araplus.line_of(q, ref()),
+            lambda: araplus.subproblem(q, [ref(), ref()]),
+            lambda: araplus.hull(q, stats=v()),
+            lambda: araplus.irreducible_conflict(q),
+            lambda: setattr(q, "disjunctions", v()),
+            lambda: araplus.recovery_scenario(q, v()),
+        ]
+        before = (len(q.constraints), len(q.disjunctions))
+        try:
+            rng.choice(calls)()
+        except ok_errors:
+            raised += 1
+            assert (len(q.constraints), len(q.disjunctions)) == before
+    assert raised > 800, raised

@@ -125,6 +125,13 @@ void choose_view(const RenderOptions& o, const Problem& p, Drawing& d) {
   }
 }
 
+// The options that go together, refused before the file is read.
+void check_options(const RenderOptions& o) {
+  if (o.output.empty()) throw Error("render needs -o OUT.svg");
+  if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
+  if (o.output == "-" && o.png) throw Error("render --png needs -o OUT.svg, a file, not -");
+}
+
 // What a picture of a problem with disjunctions adds to its scenario's: which
 // scenario it is, by line, and, inconsistent, the problem's own conflict (the
 // one `check` names, constraints of both kinds) in place of the scenario's.
@@ -164,14 +171,12 @@ int draw(const Problem& p, const RenderOptions& o, const ScenarioDrawn* scenario
 }  // namespace
 
 int render(const RenderOptions& o, std::string& out) {
-  if (o.output.empty()) throw Error("render needs -o OUT.svg");
-  if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
-  const bool to_stdout = o.output == "-";
-  if (to_stdout && o.png) throw Error("render --png needs -o OUT.svg, a file, not -");
+  check_options(o);
   return render_answer(read_input(o.file, o.strict), o, out);
 }
 
 int render_answer(const Problem& p, const RenderOptions& o, std::string& out) {
+  check_options(o);  // before any search
   require_dense(p, o.file, "render");
   if (p.disjunctions.empty()) return draw(p, o, nullptr, out);
   // The picture of the scenario found; of an inconsistent problem, of the
@@ -188,10 +193,7 @@ namespace {
 
 int draw(const Problem& p, const RenderOptions& o, const ScenarioDrawn* scenario,
          std::string& out) {
-  if (o.output.empty()) throw Error("render needs -o OUT.svg");
-  if (o.solve && o.recover) throw Error("render takes --solve or --recover, not both");
   const bool to_stdout = o.output == "-";
-  if (to_stdout && o.png) throw Error("render --png needs -o OUT.svg, a file, not -");
   Drawing d;
   d.problem = &p;
   choose_view(o, p, d);
