@@ -23,13 +23,16 @@ std::string rigidity_text(py::handle r) { return std::string(to_string(to_rigidi
 void bind_cli(py::module_& m) {
   m.def(
       "_check",
-      [](const Problem& p, const std::string& file, bool json) {
+      [](const Problem& p, const std::string& file, bool json, bool hull) {
         Answer a;
+        ara::Input in{file, json};
+        in.hull = hull;
         py::gil_scoped_release unlocked;
-        a.first = ara::check_answer(p, ara::Input{file, json}, a.second);
+        a.first = ara::check_answer(p, in, a.second);
         return a;
       },
-      py::arg("problem"), py::arg("file") = "<input>", py::arg("json") = true);
+      py::arg("problem"), py::arg("file") = "<input>", py::arg("json") = true,
+      py::arg("hull") = false);
   m.def(
       "_solve",
       [](const Problem& p, const std::string& file, bool json, const std::string& method) {

@@ -152,13 +152,16 @@ class _Checked(_Answer):
 class CheckResult(_Checked):
     """``ara check``: consistency and the admissible range of every point.
 
-    A mapping from object names to ``{"x-": Range, "x+": Range, ...}``."""
+    A mapping from object names to ``{"x-": Range, "x+": Range, ...}`` (with
+    disjunctions, in the scenario found). With `hull` (``ara check --hull``),
+    `hull` has the same shape: every point's range over all scenarios."""
 
     _command = "check"
 
-    def __init__(self, problem, file="<input>"):
-        super().__init__(problem, file, {})
+    def __init__(self, problem, file="<input>", hull=False):
+        super().__init__(problem, file, {"hull": hull})
         self.ranges: dict[str, dict[str, Range]] = {}
+        self.hull: dict[str, dict[str, Range]] | None = None
         if self.consistent:
             for o in problem:
                 self.ranges[problem.name(o)] = {
@@ -166,6 +169,8 @@ class CheckResult(_Checked):
                     for a in range(problem.dimensions)
                     for s, side in enumerate(("start", "end"))
                 }
+            if hull:
+                self.hull = _araplus.hull(problem) if problem.disjunctions else self.ranges
 
     def __iter__(self):
         return iter(self.ranges)
@@ -290,9 +295,10 @@ class RecoverResult(_Answer):
         return f"RecoverResult({self.recovery!r})"
 
 
-def check(what, more=(), *, file="<input>") -> CheckResult:
-    """``ara check`` on a Problem (or a Network and constraints to add)."""
-    return CheckResult(_problem(what, more), file)
+def check(what, more=(), *, file="<input>", hull=False) -> CheckResult:
+    """``ara check`` on a Problem (or a Network and constraints to add); with
+    `hull`, ``ara check --hull``."""
+    return CheckResult(_problem(what, more), file, hull)
 
 
 def solve(what, method="centered", *, more=(), file="<input>"):

@@ -47,6 +47,7 @@ MALFORMED = ("malformed.ara",)
 
 COMMANDS = [
     ("check", [], lambda p, f: araplus.check(p, file=f)),
+    ("check", ["--hull"], lambda p, f: araplus.check(p, file=f, hull=True)),
     ("solve", [], lambda p, f: araplus.solve(p, file=f)),
     ("solve", ["--method", "lower"], lambda p, f: araplus.solve(p, "lower", file=f)),
     ("solve", ["--method", "upper"], lambda p, f: araplus.solve(p, "upper", file=f)),
@@ -206,6 +207,7 @@ def test_search_hull_conflict_and_recovery_scenario_give_the_cli_json(ara, sourc
             for name, points in check.items():
                 for key, rng_ in points.items():
                     assert json_range(rng_) == (j["objects"][name][key], j["objects_open"][name][key])
+            assert araplus.check(p, hull=True).hull == araplus.hull(p)
             for name, points in araplus.hull(p).items():
                 for key, rng_ in points.items():
                     assert json_range(rng_) == (j["hull"][name][key], j["hull_open"][name][key])
