@@ -70,12 +70,7 @@ void bind_cli(py::module_& m) {
       py::arg("rigidity") = "pairwise", py::arg("grid") = py::none());
   m.def(
       "_chosen_disjuncts",
-      [](const Problem& p, const Problem& scenario) {
-        if (scenario.constraints.size() != p.constraints.size() + p.disjunctions.size()) {
-          throw InvalidConstraint("not a scenario of the problem");
-        }
-        return ara::chosen_disjuncts(p, scenario);
-      },
+      [](const Problem& p, const Problem& scenario) { return ara::chosen_disjuncts(p, scenario); },
       py::arg("problem"), py::arg("scenario"));
   m.def(
       "_render",

@@ -447,6 +447,7 @@ def test_random_bad_arguments_to_the_search_raise_and_never_crash():
             lambda: araplus.irreducible_conflict(q),
             lambda: setattr(q, "disjunctions", v()),
             lambda: araplus.recovery_scenario(q, v()),
+            lambda: araplus._araplus._chosen_disjuncts(q, rng.choice([q, p.copy(), Network().copy()])),
         ]
         before = (len(q.constraints), len(q.disjunctions))
         try:
@@ -455,3 +456,4 @@ def test_random_bad_arguments_to_the_search_raise_and_never_crash():
             raised += 1
             assert (len(q.constraints), len(q.disjunctions)) == before
     assert raised > 800, raised
+    assert araplus._araplus._chosen_disjuncts(p, araplus.scenario_problem(p, [1])) == [1]

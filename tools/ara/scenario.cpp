@@ -73,12 +73,21 @@ Json scenario_json(const Problem& p, std::span<const std::size_t> scenario) {
 }
 
 std::vector<std::size_t> chosen_disjuncts(const Problem& p, const Problem& scenario) {
+  const std::size_t first = p.constraints.size();
+  if (scenario.constraints.size() != first + p.disjunctions.size()) {
+    throw Error("not a scenario of the problem: expected " +
+                std::to_string(first + p.disjunctions.size()) + " constraints");
+  }
   std::vector<std::size_t> out;
   for (std::size_t j = 0; j < p.disjunctions.size(); ++j) {
     const Disjunction& d = p.disjunctions[j];
-    const auto& chosen = std::get<BoxRelation>(scenario.constraints[p.constraints.size() + j].what);
+    const auto* chosen = std::get_if<BoxRelation>(&scenario.constraints[first + j].what);
     std::size_t k = 0;
-    while (k + 1 < d.disjuncts.size() && !same(d.disjuncts[k], chosen.axes)) ++k;
+    while (chosen && k < d.disjuncts.size() && !same(d.disjuncts[k], chosen->axes)) ++k;
+    if (!chosen || k == d.disjuncts.size()) {
+      throw Error("not a scenario of the problem: constraint " + std::to_string(first + j) +
+                  " is no disjunct of disjunction " + std::to_string(j));
+    }
     out.push_back(k);
   }
   return out;

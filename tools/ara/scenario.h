@@ -35,7 +35,8 @@ Json scenario_json(const araplus::Problem& p, std::span<const std::size_t> scena
 
 /// The disjunct chosen for each of `p.disjunctions` in `scenario`, a problem
 /// made by `scenario_problem(p, ...)` or `recovery_scenario(p)` (its constraints
-/// past `p.constraints` are the chosen disjuncts, in order).
+/// past `p.constraints` are the chosen disjuncts, in order). Throws Error for
+/// a problem of another layout.
 std::vector<std::size_t> chosen_disjuncts(const araplus::Problem& p,
                                           const araplus::Problem& scenario);
 /// The convex constraints of `p` alone (no disjunctions) and their first
