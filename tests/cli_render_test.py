@@ -261,7 +261,7 @@ class Render(unittest.TestCase):
         first = legend.index("Scenario drawn, the one recovery is taken on (the disjunct chosen "
                              "for each disjunctive constraint):")
         self.assertEqual(legend[first + 1:first + 4],
-                         [f"  line {s['line']}: {s['text']}: {s['disjunct'] + 1} of 4, {s['relation']}"
+                         [f"  line {s['line']}: {s['text']}, chosen {s['disjunct'] + 1} of 4: {s['relation']}"
                           for s in scenario])
         # The conflict is check's, through the disjunctions: lines 2 to 11.
         _, out, _ = ara("check", "--json", tight)
@@ -284,9 +284,9 @@ class Render(unittest.TestCase):
         legend = self.legend(root)
         self.assertEqual(legend[:4], [
             "Scenario drawn, the one found (the disjunct chosen for each disjunctive constraint):",
-            "  line 9: Cup1 apart[2] Cup2: 1 of 4, <b[2,inf), *>",
-            "  line 10: Cup2 apart[2] Cup3: 1 of 4, <b[2,inf), *>",
-            "  line 11: Cup1 apart[2] Cup3: 1 of 4, <b[2,inf), *>"])
+            "  line 9: Cup1 apart[2] Cup2, chosen 1 of 4: <b[2,inf), *>",
+            "  line 10: Cup2 apart[2] Cup3, chosen 1 of 4: <b[2,inf), *>",
+            "  line 11: Cup1 apart[2] Cup3, chosen 1 of 4: <b[2,inf), *>"])
         # The convex constraints alone in conflict: that conflict, as check names it.
         path = self.scene("A At[0,0][0,0][1,1][1,1]\nA Size[2,2][1,1]\nB At[5,5][0,0][6,6][1,1]\n"
                           "A apart B\n", "convex.ara")

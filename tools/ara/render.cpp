@@ -154,10 +154,10 @@ ScenarioDrawn scenario_drawn(const Problem& p, const Problem& taken, bool consis
   const std::size_t n = p.disjunctions.size();
   for (std::size_t j = 0; j < std::min(n, kMaxScenarioLines); ++j) {
     const Disjunction& d = p.disjunctions[j];
-    s.legend.push_back(fmt::format("  line {}: {}: {} of {}, {}", d.source ? d.source->line : 0,
-                                   d.source ? d.source->text : std::string("(built in code)"),
-                                   chosen[j] + 1, d.disjuncts.size(),
-                                   disjunct_text(d.disjuncts[chosen[j]], p.dimensions)));
+    s.legend.push_back(
+        fmt::format("  line {}: {}, chosen {} of {}: {}", d.source ? d.source->line : 0,
+                    d.source ? d.source->text : std::string("(built in code)"), chosen[j] + 1,
+                    d.disjuncts.size(), disjunct_text(d.disjuncts[chosen[j]], p.dimensions)));
   }
   if (n > kMaxScenarioLines) {
     s.legend.push_back(
