@@ -28,6 +28,9 @@ Network::Network(int dimensions, Fixed grid) : Network(dimensions, grid, IdFamil
 Network::Network(int dimensions, Fixed grid, IdFamily family)
     : dimensions_(dimensions), grid_(grid), family_(family) {
   check_network_shape(dimensions, grid);
+  // Each axis starts with its origin; the axes beyond `dimensions` hold nothing
+  // (no allocation, so nothing to copy with the network).
+  for (int a = 0; a < dimensions_; ++a) axes_[a].potentials = detail::IncrementalPotentials(1);
 }
 
 void Network::reserve(std::size_t objects) {

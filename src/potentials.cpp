@@ -349,6 +349,27 @@ IncrementalPotentials::IncrementalPotentials(std::size_t points)
       parent_(points, kNone),
       done_(points, 0) {}
 
+IncrementalPotentials::IncrementalPotentials(const IncrementalPotentials& o)
+    : edges_(o.edges_),
+      first_(o.first_),
+      last_(o.last_),
+      next_(o.next_),
+      prev_(o.prev_),
+      weight_(o.weight_),
+      h_(o.h_),
+      active_(o.active_) {}
+
+IncrementalPotentials& IncrementalPotentials::operator=(const IncrementalPotentials& o) {
+  if (this != &o) *this = IncrementalPotentials(o);
+  return *this;
+}
+
+void IncrementalPotentials::size_scratch() {
+  best_.resize(h_.size(), 0);
+  parent_.resize(h_.size(), kNone);
+  done_.resize(h_.size(), 0);
+}
+
 IncrementalPotentials::IncrementalPotentials(std::span<const Edge> edges, std::size_t points)
     : IncrementalPotentials(points) {
   edges_.reserve(edges.size());
@@ -363,9 +384,6 @@ void IncrementalPotentials::add_point() {
   first_.push_back(kNone);
   last_.push_back(kNone);
   h_.push_back(0);
-  best_.push_back(0);
-  parent_.push_back(kNone);
-  done_.push_back(0);
 }
 
 std::uint32_t IncrementalPotentials::append(const Edge& e) {
@@ -424,6 +442,7 @@ bool IncrementalPotentials::add(std::size_t i) {
     }
     touched_.clear();
   };
+  size_scratch();
   best_[v] = start;
   parent_[v] = static_cast<std::uint32_t>(i);
   touched_.push_back(v);
@@ -507,6 +526,7 @@ bool IncrementalPotentials::distance(std::uint32_t s, std::uint32_t t, Wide& out
   using Item = std::pair<Wide, std::uint32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
   // best_ holds reduced distances here, parent_ marks the points reached.
+  size_scratch();
   best_[s] = 0;
   parent_[s] = s;
   touched_.push_back(s);

@@ -215,7 +215,7 @@ class Network {
   // the bounds against the origin (dropped on every change) and the closed
   // matrix (kept closed once built, dropped on removal).
   struct Axis {
-    mutable detail::IncrementalPotentials potentials{1};  // mutable: its Dijkstra's scratch
+    mutable detail::IncrementalPotentials potentials;  // mutable: its Dijkstra's scratch
     MagnitudeGuard guard;
     mutable std::optional<OriginBounds> bounds;
     mutable std::optional<Stn> closed;

@@ -72,6 +72,11 @@ class IncrementalPotentials {
   explicit IncrementalPotentials(std::size_t points = 0);
   /// The same with `edges` (over points below `points`) appended, all inactive.
   IncrementalPotentials(std::span<const Edge> edges, std::size_t points);
+  /// Copies the edges and potentials, not the scratch space (sized on use).
+  IncrementalPotentials(const IncrementalPotentials& other);
+  IncrementalPotentials& operator=(const IncrementalPotentials& other);
+  IncrementalPotentials(IncrementalPotentials&&) noexcept = default;
+  IncrementalPotentials& operator=(IncrementalPotentials&&) noexcept = default;
 
   std::size_t points() const { return h_.size(); }
   /// A new point, with no edge. Amortised O(1).
@@ -106,9 +111,13 @@ class IncrementalPotentials {
   // The out-edges of each point as a list through the edges, in order: per
   // point its first and last, per edge the next and previous of its point.
   std::vector<std::uint32_t> first_, last_, next_, prev_;
-  std::vector<Wide> weight_, h_, best_;
+  std::vector<Wide> weight_, h_;
+  std::vector<char> active_;
+  // Scratch of one propagation or Dijkstra, per point; sized on use.
+  void size_scratch();
+  std::vector<Wide> best_;
   std::vector<std::uint32_t> parent_, touched_, cycle_;
-  std::vector<char> active_, done_;
+  std::vector<char> done_;
 };
 
 }  // namespace araplus::detail
