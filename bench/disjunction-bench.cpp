@@ -11,7 +11,8 @@
 // `ara check` sees. z3 gets the same metric translation (the difference edges
 // of each disjunct, strict kept strict) as a disjunction of conjunctions.
 //
-//   disjunction-bench [FAMILY [SIZE...]] [--instances N] [--timeout S]
+//   disjunction-bench [FAMILY [SIZE...]] [--instances N] [--timeout S] [--ours-only]
+// (--ours-only: the search alone, for profiling; the other columns stay 0).
 #include <z3++.h>
 
 #include <algorithm>
@@ -183,7 +184,7 @@ struct Row {
 };
 
 void run(const std::string& family, const std::string& label, int instances, double timeout,
-         const std::function<std::string(Rng&)>& make) {
+         bool ours_only, const std::function<std::string(Rng&)>& make) {
   Row row;
   Rng rng(0xbe11c4u + std::hash<std::string>()(label));
   for (int i = 0; i < instances; ++i) {
@@ -196,6 +197,14 @@ void run(const std::string& family, const std::string& label, int instances, dou
     row.backjumps += r.stats.backjumps;
     row.nogoods += r.stats.nogoods;
     if (r.decided) (r.consistent ? row.sat : row.unsat)++;
+    if (ours_only) {
+      // Per instance, for profiling.
+      std::fprintf(stderr, "%s %s #%d: %s %.4f s, %llu nodes, %llu path-pruned\n", family.c_str(),
+                   label.c_str(), i, !r.decided ? "gave up" : r.consistent ? "sat" : "unsat",
+                   row.ours.back(), static_cast<unsigned long long>(r.stats.nodes),
+                   static_cast<unsigned long long>(r.stats.path_pruned));
+      continue;
+    }
     t = std::chrono::steady_clock::now();
     // Chronological: no forward checking, no learning, at most 2e5 nodes
     // (counted as the time limit when it gives up).
@@ -233,12 +242,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> words;
   int instances = 20;
   double timeout = 30;
+  bool ours_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--instances" && i + 1 < argc) {
       instances = std::atoi(argv[++i]);
     } else if (a == "--timeout" && i + 1 < argc) {
       timeout = std::atof(argv[++i]);
+    } else if (a == "--ours-only") {
+      ours_only = true;
     } else {
       words.push_back(a);
     }
@@ -256,13 +268,13 @@ int main(int argc, char** argv) {
     for (int n : sizes_or({20, 50, 100})) {
       for (double d : {8.0, 10.0}) {
         run("qual", "n=" + std::to_string(n) + " d=" + std::to_string(static_cast<int>(d)),
-            instances, timeout, [n, d](Rng& r) { return qualitative(r, n, d); });
+            instances, timeout, ours_only, [n, d](Rng& r) { return qualitative(r, n, d); });
       }
     }
   }
   if (family == "all" || family == "pack") {
     for (int k : sizes_or({5, 10, 20, 30, 40})) {
-      run("pack", "k=" + std::to_string(k), instances, timeout,
+      run("pack", "k=" + std::to_string(k), instances, timeout, ours_only,
           [k](Rng& r) { return packing(r, k); });
     }
   }
@@ -270,7 +282,7 @@ int main(int argc, char** argv) {
     for (int n : sizes_or({10, 20, 40})) {
       for (int ratio : {2, 6, 10}) {
         run("tcsp", "n=" + std::to_string(n) + " r=" + std::to_string(ratio), instances, timeout,
-            [n, ratio](Rng& r) { return tcsp(r, n, ratio); });
+            ours_only, [n, ratio](Rng& r) { return tcsp(r, n, ratio); });
       }
     }
   }

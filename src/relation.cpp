@@ -143,11 +143,13 @@ Atom Relation::atom() const {
 }
 
 Relation Relation::inverse() const {
-  Relation r;
-  for (int i = 0; i < kAtomCount; ++i) {
-    if (contains(static_cast<Atom>(i))) r = r | Relation(kAtoms[i].inverse);
-  }
-  return r;
+  // Atom i's inverse is atom 12 - i (checked above): the 13 bits reversed.
+  std::uint32_t x = bits_;
+  x = ((x >> 1) & 0x5555u) | ((x & 0x5555u) << 1);
+  x = ((x >> 2) & 0x3333u) | ((x & 0x3333u) << 2);
+  x = ((x >> 4) & 0x0f0fu) | ((x & 0x0f0fu) << 4);
+  x = ((x >> 8) & 0x00ffu) | ((x & 0x00ffu) << 8);
+  return from_bits(static_cast<std::uint16_t>(x >> 3));
 }
 
 Relation Relation::convex_closure() const {
@@ -218,6 +220,67 @@ std::vector<Relation> Relation::convex_cover() const {
            (std::countr_zero(x.bits()) == std::countr_zero(y.bits()) && x.bits() < y.bits());
   });
   return out;
+}
+
+namespace {
+
+// Where a point of rank x lies against an interval of ranks [lo, hi], as a
+// place of Ligozat's lattice.
+constexpr int place_of(int x, int lo, int hi) {
+  return x < lo ? 0 : x == lo ? 1 : x < hi ? 2 : x == hi ? 3 : 4;
+}
+
+// The composition of sets, by halves of the second operand: `low[a][s & 127] |
+// high[a][s >> 7]` is atom a composed with the set s.
+struct CompositionTable {
+  std::array<std::array<std::uint16_t, 128>, kAtomCount> low{};
+  std::array<std::array<std::uint16_t, 64>, kAtomCount> high{};
+
+  CompositionTable() {
+    // Atom by atom, from every placement of the six endpoints of A, B and C on
+    // ranks 0..5 (which reaches every order of them, ties included).
+    std::array<std::array<std::uint16_t, kAtomCount>, kAtomCount> atoms{};
+    std::array<int, 6> r{};
+    for (int code = 0; code < 6 * 6 * 6 * 6 * 6 * 6; ++code) {
+      for (int i = 0, c = code; i < 6; ++i, c /= 6) r[i] = c % 6;
+      if (r[0] >= r[1] || r[2] >= r[3] || r[4] >= r[5]) continue;
+      auto atom = [&](int x, int y) {
+        return atom_at(place_of(r[x], r[y], r[y + 1]), place_of(r[x + 1], r[y], r[y + 1]));
+      };
+      const int ab = atom(0, 2), bc = atom(2, 4), ac = atom(0, 4);
+      assert(ab >= 0 && bc >= 0 && ac >= 0);
+      atoms[ab][bc] = static_cast<std::uint16_t>(atoms[ab][bc] | (1u << ac));
+    }
+    for (int a = 0; a < kAtomCount; ++a) {
+      for (int s = 0; s < 128; ++s) {
+        for (int b = 0; b < 7; ++b) {
+          if (s >> b & 1) low[a][s] = static_cast<std::uint16_t>(low[a][s] | atoms[a][b]);
+        }
+      }
+      for (int s = 0; s < 64; ++s) {
+        for (int b = 0; b < 6; ++b) {
+          if (s >> b & 1) high[a][s] = static_cast<std::uint16_t>(high[a][s] | atoms[a][b + 7]);
+        }
+      }
+    }
+  }
+};
+
+}  // namespace
+
+Relation compose(Relation r, Relation s) {
+  static const CompositionTable table;  // immutable once built (thread-safe static)
+  // One table row per atom of the left operand: by (r ; s) = (s^-1 ; r^-1)^-1,
+  // loop over the smaller one.
+  if (s.size() < r.size()) return compose(s.inverse(), r.inverse()).inverse();
+  const unsigned lo = s.bits() & 127u, hi = s.bits() >> 7;
+  std::uint16_t out = 0;
+  for (std::uint16_t left = r.bits(); left != 0;
+       left = static_cast<std::uint16_t>(left & (left - 1))) {
+    const int a = std::countr_zero(left);
+    out = static_cast<std::uint16_t>(out | table.low[a][lo] | table.high[a][hi]);
+  }
+  return Relation::from_bits(out);
 }
 
 std::string Relation::to_string() const {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cassert>
 #include <iterator>
 #include <utility>
@@ -21,6 +22,7 @@ SearchStats& SearchStats::operator+=(const SearchStats& o) {
   nogoods += o.nogoods;
   pruned += o.pruned;
   forced += o.forced;
+  path_pruned += o.path_pruned;
   return *this;
 }
 
@@ -33,6 +35,20 @@ using AxisEdges = std::array<std::vector<Edge>, kMaxDimensions>;
 bool refutes(const Stn& stn, const Edge& e) {
   const Bound back = stn.distance(e.to, e.from);
   return back.is_finite() && e.bound.is_finite() && add_raw(e.bound.raw(), back.raw()) < kRawZero;
+}
+
+// The atoms an axis relation allows, as a label: its set, unless bounds let a
+// slot reach 0 or below (`b[0,1]` allows meeting), then any.
+std::uint16_t label_bits(const AxisRelation& r) {
+  if (!r.bounded) return r.relation.bits();
+  const int slots = r.relation.is_atomic() ? info(r.relation.atom()).slot_count : 3;
+  for (int k = 0; k < slots; ++k) {
+    const Limit& lo = r.slots[static_cast<std::size_t>(k)].lo;
+    if (lo.infinite || lo.value < Fixed() || (lo.value == Fixed() && !lo.open)) {
+      return Relation::all().bits();
+    }
+  }
+  return r.relation.bits();
 }
 
 // Variables (indices of Problem::disjunctions) as a sorted set without repeats.
@@ -60,6 +76,8 @@ class Engine {
       : dims_(p.dimensions),
         options_(options),
         learning_(options.forward_checking && options.learning),
+        labels_on_(options.forward_checking && options.path_consistency && !p.disjunctions.empty()),
+        objects_(p.names.size()),
         first_tag_(static_cast<std::uint32_t>(p.constraints.size())) {
     check_network_shape(dims_, Fixed());
     const std::size_t points = point_count(p.names.size());
@@ -84,7 +102,28 @@ class Engine {
       }
       v.live.assign(d.disjuncts.size(), true);
       v.why.resize(d.disjuncts.size());
+      v.prefix.assign(d.disjuncts.size(), 0);
       v.left = d.disjuncts.size();
+      v.oa = d.a.index();
+      v.ob = d.b.index();
+      v.paired = v.oa != v.ob;
+      for (const Disjunct& dj : d.disjuncts) {
+        std::array<std::uint16_t, kMaxDimensions> rel{};
+        int open_axes = 0;
+        bool bounded = false;
+        for (int a = 0; a < dims_; ++a) {
+          rel[a] = label_bits(dj[a]);
+          open_axes += dj[a].relation.is_universal() ? 0 : 1;
+          bounded = bounded || dj[a].bounded;
+        }
+        v.rel.push_back(rel);
+        v.plain.push_back(!bounded && open_axes == 1);
+      }
+    }
+    if (labels_on_) init_labels(p);
+    degree_.assign(p.names.size(), 0);
+    for (const Var& v : vars_) {
+      if (v.paired) ++degree_[v.oa], ++degree_[v.ob];
     }
     for (int a = 0; a < dims_; ++a) {
       stn_[a].reserve(points);
@@ -97,6 +136,29 @@ class Engine {
     }
     stamp_.assign(points, 0);
     seen_.assign(vars_.size(), 0);
+  }
+
+  // The labels of every pair on every axis: the convex constraints' relations
+  // and each disjunction's union of disjuncts, queued for path consistency.
+  void init_labels(const Problem& p) {
+    const std::size_t n = objects_;
+    for (int a = 0; a < dims_; ++a) {
+      label_[a].assign(n * n, Relation::all().bits());
+      queued_[a].assign(n * n, 0);
+      for (std::size_t i = 0; i < n; ++i) label_[a][i * n + i] = Relation(Atom::eq).bits();
+    }
+    for (const Constraint& c : p.constraints) {
+      const auto* box = std::get_if<BoxRelation>(&c.what);
+      if (!box || box->a == box->b) continue;
+      for (int a = 0; a < dims_; ++a) {
+        consistent_ =
+            tighten(a, box->a.index(), box->b.index(), label_bits(box->axes[a])) && consistent_;
+      }
+    }
+    for (std::size_t j = 0; j < vars_.size(); ++j) {
+      consistent_ = tighten_var(j) && consistent_;
+    }
+    if (!consistent_) clear_queue();
   }
 
   SearchResult run() {
@@ -114,10 +176,17 @@ class Engine {
 
  private:
   struct Var {
-    std::vector<AxisEdges> edges;  // per disjunct, per axis
-    std::vector<bool> live;        // not refuted yet
-    std::vector<VarSet> why;       // per refuted disjunct: the constraints that refute it
-    std::size_t left = 0;          // live disjuncts
+    std::vector<AxisEdges> edges;       // per disjunct, per axis
+    std::vector<bool> live;             // not refuted yet
+    std::vector<VarSet> why;            // per refuted disjunct: the constraints that refute it
+    std::vector<std::uint32_t> prefix;  // per refuted disjunct: and the first this many decisions
+    std::size_t left = 0;               // live disjuncts
+    std::uint32_t oa = 0, ob = 0;       // the objects' indices
+    bool paired = false;                // two objects (a label of its own)
+    std::vector<std::array<std::uint16_t, kMaxDimensions>> rel;  // per disjunct, per axis
+    // Per disjunct: unbounded, one axis not universal, so that its failure takes
+    // exactly its atoms of that axis out of the pair's label.
+    std::vector<bool> plain;
     bool assigned = false;
     bool forced = false;  // assigned because one disjunct was left
     std::size_t chosen = 0;
@@ -131,11 +200,110 @@ class Engine {
   struct Mark {
     std::size_t undo;
     std::size_t added;
+    std::size_t labels;
+    std::size_t decisions;
+  };
+  // A label changed: its old value, restored (with its inverse) on backtracking.
+  struct LabelUndo {
+    int axis;
+    std::uint32_t at;  // i * objects + j
+    std::uint16_t old;
   };
   // A learned nogood: these choices cannot all hold.
   using Nogood = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // (var, disjunct)
   static constexpr std::size_t kMaxNogoods = 2048;
   static constexpr std::size_t kMaxNogoodSize = 12;
+  static constexpr std::uint16_t kAll = Relation::all().bits();
+
+  // The label of (i, j) on axis a intersected with `bits` (its inverse kept at
+  // (j, i)), queued for path consistency when it changed. False when empty.
+  bool tighten(int a, std::uint32_t i, std::uint32_t j, std::uint16_t bits) {
+    std::vector<std::uint16_t>& l = label_[a];
+    const std::uint32_t at = i * static_cast<std::uint32_t>(objects_) + j;
+    const auto now = static_cast<std::uint16_t>(l[at] & bits);
+    if (now == l[at]) return true;
+    labels_trail_.push_back({a, at, l[at]});
+    l[at] = now;
+    l[j * objects_ + i] = Relation::from_bits(now).inverse().bits();
+    if (now == 0) return false;
+    if (!queued_[a][at]) {
+      queued_[a][at] = 1;
+      queue_.push_back({a, at});
+    }
+    return true;
+  }
+
+  // The label of var j's pair tightened to the union of its live disjuncts.
+  bool tighten_var(std::size_t j) {
+    const Var& v = vars_[j];
+    if (!v.paired) return true;
+    for (int a = 0; a < dims_; ++a) {
+      std::uint16_t any = 0;
+      for (std::size_t k = 0; k < v.live.size(); ++k) {
+        if (v.live[k]) any = static_cast<std::uint16_t>(any | v.rel[k][a]);
+      }
+      if (!tighten(a, v.oa, v.ob, any)) return false;
+    }
+    return true;
+  }
+
+  // Whether disjunct k of v lies outside its pair's label on some axis.
+  bool label_refuted(const Var& v, std::size_t k) const {
+    if (!v.paired) return false;
+    for (int a = 0; a < dims_; ++a) {
+      if ((v.rel[k][a] & label_[a][v.oa * objects_ + v.ob]) == 0) return true;
+    }
+    return false;
+  }
+
+  // Path consistency over the queued labels: for each changed (i, j) and every
+  // k, (i, k) within (i, j) ; (j, k) and (k, j) within (k, i) ; (i, j). False
+  // when a label becomes empty.
+  bool propagate_labels() {
+    const auto n = static_cast<std::uint32_t>(objects_);
+    while (!queue_.empty()) {
+      const auto [a, at] = queue_.back();
+      queue_.pop_back();
+      queued_[a][at] = 0;
+      const std::vector<std::uint16_t>& l = label_[a];
+      const std::uint32_t i = at / n, j = at % n;
+      const Relation rij = Relation::from_bits(l[at]);
+      for (std::uint32_t k = 0; k < n; ++k) {
+        if (k == i || k == j) continue;
+        const std::uint16_t rjk = l[j * n + k];
+        if (rjk != kAll && !tighten(a, i, k, compose(rij, Relation::from_bits(rjk)).bits())) {
+          clear_queue();
+          return false;
+        }
+        const std::uint16_t rki = l[k * n + i];
+        if (rki != kAll && !tighten(a, k, j, compose(Relation::from_bits(rki), rij).bits())) {
+          clear_queue();
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  void clear_queue() {
+    for (const auto& [a, at] : queue_) queued_[a][at] = 0;
+    queue_.clear();
+  }
+
+  // Every decision so far: the explanation of what the labels refute.
+  VarSet decisions(std::size_t count) const {
+    VarSet out(decisions_.begin(), decisions_.begin() + static_cast<std::ptrdiff_t>(count));
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  // Why disjunct k of v is refuted: its constraints and its prefix of decisions.
+  VarSet reason(const Var& v, std::size_t k) const {
+    if (v.prefix[k] == 0) return v.why[k];
+    VarSet out = decisions(v.prefix[k]);
+    unite(out, v.why[k]);
+    return out;
+  }
 
   // The constraints on a shortest path from `from` to `to` on axis `a`, added
   // to `out`, found edge by edge (an edge (x, y) is on one when its weight and
@@ -196,7 +364,10 @@ class Engine {
       const Var& var = vars_[v];
       if (var.assigned && var.forced) {
         for (std::size_t k = 0; k < var.live.size(); ++k) {
-          if (!var.live[k]) work.insert(work.end(), var.why[k].begin(), var.why[k].end());
+          if (var.live[k]) continue;
+          work.insert(work.end(), var.why[k].begin(), var.why[k].end());
+          work.insert(work.end(), decisions_.begin(),
+                      decisions_.begin() + static_cast<std::ptrdiff_t>(var.prefix[k]));
         }
       } else {
         out.push_back(v);
@@ -305,6 +476,14 @@ class Engine {
     v.forced = forced;
     v.chosen = k;
     undo_.push_back({j, kAssigned});
+    if (labels_on_ && v.paired) {
+      for (int a = 0; a < dims_; ++a) {
+        if (!tighten(a, v.oa, v.ob, v.rel[k][a])) {
+          if (learning_) conflict = label_conflict();
+          return false;
+        }
+      }
+    }
     for (int a = 0; a < dims_; ++a) {
       for (const Edge& e : v.edges[k][a]) {
         if (refutes(stn_[a], e)) {
@@ -325,14 +504,19 @@ class Engine {
     return true;
   }
 
-  void drop(std::size_t j, std::size_t k, VarSet why) {
+  void drop(std::size_t j, std::size_t k, VarSet why, std::size_t prefix = 0) {
     Var& v = vars_[j];
     v.live[k] = false;
     --v.left;
     ++stats_.pruned;
     v.why[k] = std::move(why);
+    v.prefix[k] = static_cast<std::uint32_t>(prefix);
     undo_.push_back({j, k});
   }
+
+  // A label emptied: every decision so far (resolved, so with the forced
+  // constraints' reasons, which are decisions too).
+  VarSet label_conflict() { return resolved(decisions(decisions_.size())); }
 
   // The nogoods: a nogood with all its choices made but one drops that one.
   // False (with why) when a nogood holds whole.
@@ -372,21 +556,42 @@ class Engine {
     for (bool changed = true; changed;) {
       changed = false;
       if (learning_ && !check_nogoods(changed, conflict)) return false;
+      if (labels_on_ && !propagate_labels()) {
+        if (learning_) conflict = label_conflict();
+        return false;
+      }
       for (std::size_t j = 0; j < vars_.size(); ++j) {
         Var& v = vars_[j];
         if (v.assigned) continue;
+        bool dropped = false;
         for (std::size_t k = 0; k < v.live.size(); ++k) {
           if (!v.live[k]) continue;
+          if (labels_on_ && label_refuted(v, k)) {
+            drop(j, k, {}, decisions_.size());
+            ++stats_.path_pruned;
+            dropped = true;
+            continue;
+          }
           VarSet why;
-          if (refuted(v.edges[k], learning_ ? &why : nullptr)) drop(j, k, std::move(why));
+          if (refuted(v.edges[k], learning_ ? &why : nullptr)) {
+            drop(j, k, std::move(why));
+            dropped = true;
+          }
         }
         if (v.left == 0) {
           if (learning_) {
             VarSet all;
-            for (const VarSet& w : v.why) unite(all, w);
+            for (std::size_t k = 0; k < v.live.size(); ++k) unite(all, reason(v, k));
             conflict = resolved(all);
           }
           return false;
+        }
+        if (labels_on_ && dropped) {
+          if (!tighten_var(j)) {
+            if (learning_) conflict = label_conflict();
+            return false;
+          }
+          changed = changed || !queue_.empty();
         }
         if (v.left == 1) {
           const std::size_t k = static_cast<std::size_t>(
@@ -400,24 +605,45 @@ class Engine {
     return true;
   }
 
-  // The unassigned constraint with the fewest live disjuncts (the first of
-  // them), or none.
+  // The unassigned constraint with the fewest live disjuncts; among those, the
+  // one whose objects take part in the most disjunctions (as qualitative
+  // solvers weigh by degree), then the one with the smallest label; the first
+  // of them. Without labels, the first with the fewest live disjuncts.
   std::size_t choose() const {
     std::size_t best = vars_.size();
+    std::uint64_t best_key = 0;
     for (std::size_t j = 0; j < vars_.size(); ++j) {
-      if (vars_[j].assigned) continue;
-      if (best == vars_.size() || vars_[j].left < vars_[best].left) best = j;
-      if (vars_[best].left <= 1) break;
+      const Var& v = vars_[j];
+      if (v.assigned) continue;
+      std::uint64_t key = static_cast<std::uint64_t>(v.left) << 32;
+      if (labels_on_ && v.paired) {
+        int atoms = 0;
+        for (int a = 0; a < dims_; ++a) atoms += std::popcount(label_[a][v.oa * objects_ + v.ob]);
+        const std::uint64_t most = 2 * vars_.size();
+        key += ((most - degree_[v.oa] - degree_[v.ob]) << 6) + static_cast<std::uint64_t>(atoms);
+      }
+      if (best == vars_.size() || key < best_key) best = j, best_key = key;
+      if (v.left <= 1) break;
     }
     return best;
   }
 
   Mark push() {
     for (int a = 0; a < dims_; ++a) stn_[a].push_level();
-    return {undo_.size(), added_.size()};
+    return {undo_.size(), added_.size(), labels_trail_.size(), decisions_.size()};
   }
   void pop(const Mark& m) {
     for (int a = 0; a < dims_; ++a) stn_[a].pop_level();
+    clear_queue();
+    while (labels_trail_.size() > m.labels) {
+      const LabelUndo& u = labels_trail_.back();
+      const std::uint32_t i = u.at / static_cast<std::uint32_t>(objects_);
+      const std::uint32_t j = u.at % static_cast<std::uint32_t>(objects_);
+      label_[u.axis][u.at] = u.old;
+      label_[u.axis][j * objects_ + i] = Relation::from_bits(u.old).inverse().bits();
+      labels_trail_.pop_back();
+    }
+    decisions_.resize(m.decisions);
     while (added_.size() > m.added) {
       out_[added_.back().first][added_.back().second].pop_back();
       added_.pop_back();
@@ -446,6 +672,21 @@ class Engine {
     ++stats_.nogoods;
   }
 
+  // Takes the atoms `failed` out of var j's label (they failed as disjuncts of
+  // j under the decisions before it). False when the label is left empty.
+  bool excluded(std::size_t j, const std::array<std::uint16_t, kMaxDimensions>& failed,
+                VarSet& conflict) {
+    const Var& v = vars_[j];
+    if (!labels_on_ || !v.paired) return true;
+    for (int a = 0; a < dims_; ++a) {
+      if (failed[a] != 0 && !tighten(a, v.oa, v.ob, static_cast<std::uint16_t>(~failed[a]))) {
+        if (learning_) conflict = label_conflict();
+        return false;
+      }
+    }
+    return true;
+  }
+
   // Finds a consistent choice for every constraint left; false with the
   // decisions that make it impossible (conflict-directed backjumping: a dead
   // end that does not involve this level's decision goes straight back past it).
@@ -456,21 +697,31 @@ class Engine {
     VarSet acc;
     if (learning_) {
       for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
-        if (!vars_[j].live[k]) unite(acc, resolved(vars_[j].why[k]));
+        if (!vars_[j].live[k]) unite(acc, resolved(reason(vars_[j], k)));
       }
     }
+    // The atoms of the disjuncts tried here and failed, by axis: out of the
+    // pair's label for the next ones, so that no atom is searched twice.
+    std::array<std::uint16_t, kMaxDimensions> failed{};
     for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
       if (!vars_[j].live[k]) continue;
       if (options_.node_limit != 0 && stats_.nodes >= options_.node_limit) stopped_ = true;
       if (stopped_) return false;
       ++stats_.nodes;
       const Mark mark = push();
+      decisions_.push_back(jv);
       VarSet c;
-      if (assign(j, k, false, c) && (!options_.forward_checking || forward_check(c)) &&
-          descend(c)) {
+      if (excluded(j, failed, c) && assign(j, k, false, c) &&
+          (!options_.forward_checking || forward_check(c)) && descend(c)) {
         return true;
       }
       pop(mark);
+      if (labels_on_ && vars_[j].plain[k]) {
+        for (int a = 0; a < dims_; ++a) {
+          if (vars_[j].rel[k][a] != kAll)
+            failed[a] = static_cast<std::uint16_t>(failed[a] | vars_[j].rel[k][a]);
+        }
+      }
       ++stats_.backtracks;
       if (stopped_) return false;
       if (!learning_) continue;
@@ -490,7 +741,17 @@ class Engine {
   int dims_;
   SearchOptions options_;
   bool learning_;
+  bool labels_on_;
+  std::size_t objects_;
   std::uint32_t first_tag_;
+  // The labels by axis, [i * objects + j] the atoms left between objects i and
+  // j; changed ones queued for path consistency; changes kept to undo them.
+  std::array<std::vector<std::uint16_t>, kMaxDimensions> label_;
+  std::array<std::vector<std::uint8_t>, kMaxDimensions> queued_;
+  std::vector<std::pair<int, std::uint32_t>> queue_;
+  std::vector<LabelUndo> labels_trail_;
+  std::vector<std::uint32_t> decisions_;  // the variables decided, in order
+  std::vector<std::uint64_t> degree_;     // by object: the disjunctions it takes part in
   std::array<Stn, kMaxDimensions> stn_;
   std::array<std::vector<std::vector<Edge>>, kMaxDimensions> out_;  // edges by their from point
   std::vector<std::pair<int, std::uint32_t>> added_;  // (axis, from) of each decision edge

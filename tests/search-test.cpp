@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The disjunction search (search.h): verdicts and scenarios on problems small
 // enough to check by hand, irreducible conflicts, and the same verdict with
-// and without forward checking.
+// and without forward checking; path consistency over the labels against the
+// search without it on random networks.
 #include "araplus/search.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -125,6 +127,152 @@ TEST(Search, ASubproblemKeepsTheObjects) {
   EXPECT_EQ(q.disjunctions.size(), 1u);
   EXPECT_TRUE(q.constraints.empty());
   EXPECT_EQ(q.family, p.family);
+}
+
+TEST(Search, PathConsistencyRefutesBeforeAnyDecision) {
+  // A m B, B m C gives A b C; A m B, B mi C gives {eq,f,fi}; and so on: no
+  // composition of {m,mi} with itself meets {m,mi}.
+  const Problem p = read(
+      "dimensions 1\n"
+      "A <{m,mi}> B\n"
+      "B <{m,mi}> C\n"
+      "A <{m,mi}> C\n");
+  const SearchResult with = search(p);
+  EXPECT_FALSE(with.consistent);
+  EXPECT_EQ(with.stats.nodes, 0u);
+  const SearchResult without = search(p, SearchOptions{.path_consistency = false});
+  EXPECT_FALSE(without.consistent);
+  EXPECT_GT(without.stats.nodes, 0u);
+  // The same in a pair's own labels: two disjunctions that share no atom.
+  const SearchResult two = search(read("dimensions 1\nA <{b,bi}> B\nB <{d,di}> A\n"));
+  EXPECT_FALSE(two.consistent);
+  EXPECT_EQ(two.stats.nodes, 0u);
+}
+
+TEST(Search, ADisjunctTriedAndFailedIsNotSearchedAgainInItsSibling) {
+  // {b,m,o,s,d,f,eq} is covered by overlapping convex pieces; once the first
+  // fails, its atoms are out of the label of the next ones. The search stays
+  // exact: the same scenario as without labels.
+  const Problem p = read(
+      "dimensions 1\n"
+      "A At[0,0][1,1]\n"
+      "B At[3,3][4,4]\n"
+      "A <{b,m,o,s,d,f,eq,bi}> B\n"
+      "B <{b,bi}> C\n"
+      "A <{m,mi}> C\n");
+  const SearchResult with = search(p);
+  const SearchResult without = search(p, SearchOptions{.path_consistency = false});
+  ASSERT_TRUE(with.consistent);
+  ASSERT_TRUE(without.consistent);
+  const Problem s = scenario_problem(p, with.scenario);
+  Network net = s.network();
+  EXPECT_TRUE(net.add_all(s.constraints));
+}
+
+// splitmix64, so the networks are the same on every run.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : state_(seed) {}
+  int below(int n) {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return static_cast<int>((z ^ (z >> 31)) % static_cast<std::uint64_t>(n));
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+std::string random_label(Rng& rng) {
+  static const char* kAtoms[] = {"b",  "m", "o", "fi", "di", "s", "eq",
+                                 "si", "d", "f", "oi", "mi", "bi"};
+  std::string label;
+  int count = 0;
+  while (count == 0) {
+    label.clear();
+    for (const char* a : kAtoms) {
+      if (rng.below(2)) {
+        label += (count++ ? "," : "");
+        label += a;
+      }
+    }
+  }
+  return "{" + label + "}";
+}
+
+// A random network of `n` objects in 1 or 2 dimensions: non-convex labels on
+// one axis, some `apart`, and with `metric` sizes, an At and bounded disjuncts.
+std::string random_network(Rng& rng, int dims, int n, bool metric) {
+  std::string out = "dimensions " + std::to_string(dims) + "\n";
+  auto name = [](int i) { return "v" + std::to_string(i); };
+  const int constraints = n + rng.below(2 * n);
+  for (int c = 0; c < constraints; ++c) {
+    const int a = rng.below(n);
+    int b = rng.below(n - 1);
+    if (b >= a) ++b;
+    const int kind = rng.below(metric ? 5 : 4);
+    std::string rel;
+    if (kind <= 2 || dims == 1) {
+      const std::string label = random_label(rng);
+      rel = dims == 1      ? "<" + label + ">"
+            : rng.below(2) ? "<" + label + ", *>"
+                           : "<*, " + label + ">";
+    }
+    if (kind == 3 && dims == 2) rel = "apart";
+    if (kind == 4) {
+      const int lo = rng.below(4), hi = lo + rng.below(4);
+      const std::string gap = "[" + std::to_string(lo) + "," + std::to_string(hi) + "]";
+      rel = "<{b" + gap + ", bi" + gap + "}" + (dims == 2 ? ", *>" : ">");
+    }
+    if (rel.empty()) rel = "apart";
+    out += name(a) + " " + rel + " " + name(b) + "\n";
+  }
+  if (metric) {
+    for (int i = 0; i < n; ++i) {
+      if (rng.below(2)) out += name(i) + " Size[1,3]" + (dims == 2 ? "[1,3]\n" : "\n");
+    }
+    out += name(0) + " At[0,0][1,1]" + (dims == 2 ? "[0,0][1,1]\n" : "\n");
+  }
+  return out;
+}
+
+TEST(Search, PathConsistencyKeepsTheVerdictOnRandomNetworks) {
+  Rng rng(20261217);
+  int consistent = 0, inconsistent = 0;
+  std::uint64_t nodes_with = 0, nodes_without = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const int dims = 1 + trial % 2;
+    const bool metric = trial % 3 == 2;
+    const int n = 3 + rng.below(5);
+    const std::string text = random_network(rng, dims, n, metric);
+    const Problem p = read(text);
+    const SearchResult with = search(p);
+    const SearchResult without = search(p, SearchOptions{.path_consistency = false});
+    const SearchResult plain =
+        search(p, SearchOptions{.forward_checking = false, .learning = false});
+    ASSERT_TRUE(with.decided && without.decided && plain.decided);
+    ASSERT_EQ(with.consistent, without.consistent) << text;
+    ASSERT_EQ(with.consistent, plain.consistent) << text;
+    // Without learning, the labels alone.
+    ASSERT_EQ(search(p, SearchOptions{.learning = false}).consistent, with.consistent) << text;
+    nodes_with += with.stats.nodes;
+    nodes_without += without.stats.nodes;
+    if (!with.consistent) {
+      ++inconsistent;
+      continue;
+    }
+    ++consistent;
+    // The scenario found is a consistent network of the convex kind.
+    ASSERT_EQ(with.scenario.size(), p.disjunctions.size());
+    const Problem s = scenario_problem(p, with.scenario);
+    Network net = s.network();
+    ASSERT_TRUE(net.add_all(s.constraints)) << text;
+  }
+  // Both verdicts are well represented, and the labels do prune.
+  EXPECT_GT(consistent, 100);
+  EXPECT_GT(inconsistent, 100);
+  EXPECT_LT(nodes_with, nodes_without);
 }
 
 }  // namespace

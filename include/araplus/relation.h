@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Allen's interval algebra as data: the 13 atoms, relations as 13-bit sets,
-// names, inverses, convexity (Ligozat's lattice) and the bound slots of each atom.
+// names, inverses, convexity (Ligozat's lattice), composition and the bound
+// slots of each atom.
 #pragma once
 
 #include <array>
@@ -109,5 +110,10 @@ class Relation {
   static constexpr std::uint16_t kAllBits = (1u << kAtomCount) - 1;
   std::uint16_t bits_ = 0;
 };
+
+/// The composition `r ; s`: the atoms `t` for which some intervals have `A r B`,
+/// `B s C` and `A t C` (empty when either is empty). Computed once from the
+/// atoms' places among the endpoints (every order of six endpoints), not typed in.
+Relation compose(Relation r, Relation s);
 
 }  // namespace araplus

@@ -18,8 +18,9 @@ namespace araplus {
 /// constraint); `backtracks`: decisions undone; `backjumps`: dead ends that
 /// jumped back over a decision they do not involve (conflict-directed
 /// backjumping); `nogoods`: sets of choices learned not to hold together;
-/// `pruned`: disjuncts dropped by forward checking (by the network or a
-/// nogood); `forced`: constraints committed because one disjunct was left.
+/// `pruned`: disjuncts dropped by forward checking (by the network, a nogood or
+/// the labels); `forced`: constraints committed because one disjunct was left;
+/// `path_pruned`: those of `pruned` that path consistency over the labels dropped.
 struct SearchStats {
   std::uint64_t nodes = 0;
   std::uint64_t backtracks = 0;
@@ -27,6 +28,7 @@ struct SearchStats {
   std::uint64_t nogoods = 0;
   std::uint64_t pruned = 0;
   std::uint64_t forced = 0;
+  std::uint64_t path_pruned = 0;
   SearchStats& operator+=(const SearchStats& o);
 };
 
@@ -40,6 +42,14 @@ struct SearchOptions {
   /// decision it involves, and keep each dead end as a nogood (needs
   /// forward_checking; off: chronological backtracking).
   bool learning = true;
+  /// Keep a label (a set of atoms) per pair of objects per axis, the
+  /// intersection of what the constraints on the pair allow (a disjunction: the
+  /// union of its live disjuncts), closed under path consistency (composition,
+  /// relation.h) after each decision; drop the disjuncts outside a label, and
+  /// take the atoms of a disjunct tried and failed out of the pair's label for
+  /// its siblings (needs forward_checking). Such a drop is explained by every
+  /// decision made so far. Problems without disjunctions never use it.
+  bool path_consistency = true;
   /// Give up after this many nodes (0: never); the result is then not decided.
   std::uint64_t node_limit = 0;
 };
