@@ -135,21 +135,9 @@ std::optional<Atom> atom_named(std::string_view name) {
   return std::nullopt;
 }
 
-int Relation::size() const { return std::popcount(bits_); }
-
 Atom Relation::atom() const {
   assert(is_atomic());
   return static_cast<Atom>(std::countr_zero(bits_));
-}
-
-Relation Relation::inverse() const {
-  // Atom i's inverse is atom 12 - i (checked above): the 13 bits reversed.
-  std::uint32_t x = bits_;
-  x = ((x >> 1) & 0x5555u) | ((x & 0x5555u) << 1);
-  x = ((x >> 2) & 0x3333u) | ((x & 0x3333u) << 2);
-  x = ((x >> 4) & 0x0f0fu) | ((x & 0x0f0fu) << 4);
-  x = ((x >> 8) & 0x00ffu) | ((x & 0x00ffu) << 8);
-  return from_bits(static_cast<std::uint16_t>(x >> 3));
 }
 
 Relation Relation::convex_closure() const {

@@ -142,6 +142,14 @@ class Engine {
   // and each disjunction's union of disjuncts, queued for path consistency.
   void init_labels(const Problem& p) {
     const std::size_t n = objects_;
+    for (int x = 0; x < kAtomCount; ++x) {
+      for (int y = 0; y < kAtomCount; ++y) {
+        if (compose(static_cast<Atom>(x), static_cast<Atom>(y)).is_universal()) {
+          universal_after_[x] = static_cast<std::uint16_t>(universal_after_[x] | (1u << y));
+          universal_before_[y] = static_cast<std::uint16_t>(universal_before_[y] | (1u << x));
+        }
+      }
+    }
     for (int a = 0; a < dims_; ++a) {
       label_[a].assign(n * n, Relation::all().bits());
       queued_[a].assign(n * n, 0);
@@ -261,27 +269,37 @@ class Engine {
   // when a label becomes empty.
   bool propagate_labels() {
     const auto n = static_cast<std::uint32_t>(objects_);
-    while (!queue_.empty()) {
-      const auto [a, at] = queue_.back();
-      queue_.pop_back();
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const auto [a, at] = queue_[head];
       queued_[a][at] = 0;
       const std::vector<std::uint16_t>& l = label_[a];
       const std::uint32_t i = at / n, j = at % n;
       const Relation rij = Relation::from_bits(l[at]);
+      // The atoms that, after (i, j) or before it, compose with one of its
+      // atoms to the universal relation: a label that has one leaves the
+      // composition universal (most do), so it is not computed.
+      std::uint16_t after = 0, before = 0;
+      for (std::uint16_t x = rij.bits(); x != 0; x = static_cast<std::uint16_t>(x & (x - 1))) {
+        after = static_cast<std::uint16_t>(after | universal_after_[std::countr_zero(x)]);
+        before = static_cast<std::uint16_t>(before | universal_before_[std::countr_zero(x)]);
+      }
       for (std::uint32_t k = 0; k < n; ++k) {
         if (k == i || k == j) continue;
         const std::uint16_t rjk = l[j * n + k];
-        if (rjk != kAll && !tighten(a, i, k, compose(rij, Relation::from_bits(rjk)).bits())) {
+        if ((rjk & after) == 0 &&
+            !tighten(a, i, k, compose(rij, Relation::from_bits(rjk)).bits())) {
           clear_queue();
           return false;
         }
         const std::uint16_t rki = l[k * n + i];
-        if (rki != kAll && !tighten(a, k, j, compose(Relation::from_bits(rki), rij).bits())) {
+        if ((rki & before) == 0 &&
+            !tighten(a, k, j, compose(Relation::from_bits(rki), rij).bits())) {
           clear_queue();
           return false;
         }
       }
     }
+    queue_.clear();
     return true;
   }
 
@@ -618,7 +636,8 @@ class Engine {
       std::uint64_t key = static_cast<std::uint64_t>(v.left) << 32;
       if (labels_on_ && v.paired) {
         int atoms = 0;
-        for (int a = 0; a < dims_; ++a) atoms += std::popcount(label_[a][v.oa * objects_ + v.ob]);
+        for (int a = 0; a < dims_; ++a)
+          atoms += Relation::from_bits(label_[a][v.oa * objects_ + v.ob]).size();
         const std::uint64_t most = 2 * vars_.size();
         key += ((most - degree_[v.oa] - degree_[v.ob]) << 6) + static_cast<std::uint64_t>(atoms);
       }
@@ -750,6 +769,9 @@ class Engine {
   std::array<std::vector<std::uint8_t>, kMaxDimensions> queued_;
   std::vector<std::pair<int, std::uint32_t>> queue_;
   std::vector<LabelUndo> labels_trail_;
+  // By atom x: the atoms y with x ; y universal, and those with y ; x universal.
+  std::array<std::uint16_t, kAtomCount> universal_after_{};
+  std::array<std::uint16_t, kAtomCount> universal_before_{};
   std::vector<std::uint32_t> decisions_;  // the variables decided, in order
   std::vector<std::uint64_t> degree_;     // by object: the disjunctions it takes part in
   std::array<Stn, kMaxDimensions> stn_;

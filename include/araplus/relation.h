@@ -77,12 +77,27 @@ class Relation {
   constexpr bool contains(Atom a) const { return (bits_ >> static_cast<int>(a)) & 1u; }
   constexpr bool is_atomic() const { return bits_ != 0 && (bits_ & (bits_ - 1)) == 0; }
   constexpr bool is_universal() const { return bits_ == kAllBits; }
-  int size() const;
+  constexpr int size() const {
+    // A popcount of 13 bits without the library call (the build targets plain x86-64).
+    std::uint32_t x = bits_;
+    x = x - ((x >> 1) & 0x5555u);
+    x = (x & 0x3333u) + ((x >> 2) & 0x3333u);
+    x = (x + (x >> 4)) & 0x0f0fu;
+    return static_cast<int>((x + (x >> 8)) & 0x1fu);
+  }
   /// The single atom of an atomic relation. Precondition: `is_atomic()`.
   Atom atom() const;
 
   /// `B r' A` for `A r B`: the set of inverses.
-  Relation inverse() const;
+  constexpr Relation inverse() const {
+    // Atom i's inverse is atom 12 - i: the 13 bits reversed.
+    std::uint32_t x = bits_;
+    x = ((x >> 1) & 0x5555u) | ((x & 0x5555u) << 1);
+    x = ((x >> 2) & 0x3333u) | ((x & 0x3333u) << 2);
+    x = ((x >> 4) & 0x0f0fu) | ((x & 0x0f0fu) << 4);
+    x = ((x >> 8) & 0x00ffu) | ((x & 0x00ffu) << 8);
+    return from_bits(static_cast<std::uint16_t>(x >> 3));
+  }
   /// True when the set is an interval of Ligozat's lattice, so that its metric
   /// translation is a conjunction of point inequalities. The empty set is not convex.
   bool is_convex() const;
