@@ -12,7 +12,9 @@
 // of each disjunct, strict kept strict) as a disjunction of conjunctions.
 //
 //   disjunction-bench [FAMILY [SIZE...]] [--instances N] [--timeout S] [--ours-only]
-// (--ours-only: the search alone, for profiling; the other columns stay 0).
+//                     [--node-limit N]
+// (--ours-only: the search alone, for profiling; the other columns stay 0;
+// --node-limit: where the search gives up, 2e5 by default).
 #include <z3++.h>
 
 #include <algorithm>
@@ -184,13 +186,13 @@ struct Row {
 };
 
 void run(const std::string& family, const std::string& label, int instances, double timeout,
-         bool ours_only, const std::function<std::string(Rng&)>& make) {
+         bool ours_only, std::uint64_t node_limit, const std::function<std::string(Rng&)>& make) {
   Row row;
   Rng rng(0xbe11c4u + std::hash<std::string>()(label));
   for (int i = 0; i < instances; ++i) {
     const Problem p = read_problem(make(rng), family + ".ara");
     auto t = std::chrono::steady_clock::now();
-    const SearchResult r = search(p, SearchOptions{.node_limit = 200000});
+    const SearchResult r = search(p, SearchOptions{.node_limit = node_limit});
     row.ours.push_back(r.decided ? seconds_since(t) : timeout);
     if (!r.decided) ++row.ours_gave_up;
     row.nodes += r.stats.nodes;
@@ -200,7 +202,10 @@ void run(const std::string& family, const std::string& label, int instances, dou
     if (ours_only) {
       // Per instance, for profiling.
       std::fprintf(stderr, "%s %s #%d: %s %.4f s, %llu nodes, %llu path-pruned\n", family.c_str(),
-                   label.c_str(), i, !r.decided ? "gave up" : r.consistent ? "sat" : "unsat",
+                   label.c_str(), i,
+                   !r.decided     ? "gave up"
+                   : r.consistent ? "sat"
+                                  : "unsat",
                    row.ours.back(), static_cast<unsigned long long>(r.stats.nodes),
                    static_cast<unsigned long long>(r.stats.path_pruned));
       continue;
@@ -243,12 +248,15 @@ int main(int argc, char** argv) {
   int instances = 20;
   double timeout = 30;
   bool ours_only = false;
+  std::uint64_t node_limit = 200000;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--instances" && i + 1 < argc) {
       instances = std::atoi(argv[++i]);
     } else if (a == "--timeout" && i + 1 < argc) {
       timeout = std::atof(argv[++i]);
+    } else if (a == "--node-limit" && i + 1 < argc) {
+      node_limit = std::strtoull(argv[++i], nullptr, 10);
     } else if (a == "--ours-only") {
       ours_only = true;
     } else {
@@ -268,13 +276,14 @@ int main(int argc, char** argv) {
     for (int n : sizes_or({20, 50, 100})) {
       for (double d : {8.0, 10.0}) {
         run("qual", "n=" + std::to_string(n) + " d=" + std::to_string(static_cast<int>(d)),
-            instances, timeout, ours_only, [n, d](Rng& r) { return qualitative(r, n, d); });
+            instances, timeout, ours_only, node_limit,
+            [n, d](Rng& r) { return qualitative(r, n, d); });
       }
     }
   }
   if (family == "all" || family == "pack") {
     for (int k : sizes_or({5, 10, 20, 30, 40})) {
-      run("pack", "k=" + std::to_string(k), instances, timeout, ours_only,
+      run("pack", "k=" + std::to_string(k), instances, timeout, ours_only, node_limit,
           [k](Rng& r) { return packing(r, k); });
     }
   }
@@ -282,7 +291,7 @@ int main(int argc, char** argv) {
     for (int n : sizes_or({10, 20, 40})) {
       for (int ratio : {2, 6, 10}) {
         run("tcsp", "n=" + std::to_string(n) + " r=" + std::to_string(ratio), instances, timeout,
-            ours_only, [n, ratio](Rng& r) { return tcsp(r, n, ratio); });
+            ours_only, node_limit, [n, ratio](Rng& r) { return tcsp(r, n, ratio); });
       }
     }
   }

@@ -722,8 +722,25 @@ class Engine {
     // The atoms of the disjuncts tried here and failed, by axis: out of the
     // pair's label for the next ones, so that no atom is searched twice.
     std::array<std::uint16_t, kMaxDimensions> failed{};
+    // The narrowest disjunct (fewest atoms left in the label) first: the ones
+    // after it lose its atoms when it fails.
+    std::vector<std::size_t> order;
     for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
-      if (!vars_[j].live[k]) continue;
+      if (vars_[j].live[k]) order.push_back(k);
+    }
+    if (labels_on_ && vars_[j].paired) {
+      const Var& v = vars_[j];
+      auto width = [&](std::size_t k) {
+        int w = 0;
+        for (int a = 0; a < dims_; ++a) {
+          w += Relation::from_bits(v.rel[k][a] & label_[a][v.oa * objects_ + v.ob]).size();
+        }
+        return w;
+      };
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t x, std::size_t y) { return width(x) < width(y); });
+    }
+    for (const std::size_t k : order) {
       if (options_.node_limit != 0 && stats_.nodes >= options_.node_limit) stopped_ = true;
       if (stopped_) return false;
       ++stats_.nodes;

@@ -69,8 +69,11 @@ struct SearchResult {
 /// Decides `p`, disjunctions included, exactly: complete backtracking over the
 /// disjunctions on one Stn per axis (the convex constraints closed first),
 /// backtracking through the Stn's trail levels (no copy of a matrix per node);
-/// the constraint with the fewest disjuncts left is chosen first, its disjuncts
-/// in the order written. Without disjunctions it is one closure. Throws
+/// the constraint with the fewest disjuncts left is chosen first (then, with
+/// path consistency, the one whose objects are in the most disjunctions, then
+/// the smallest label), its disjuncts in the order written (with path
+/// consistency, the narrowest in its label first). Without disjunctions it is
+/// one closure. Throws
 /// InvalidConstraint for a malformed constraint, RangeError past the exact range.
 SearchResult search(const Problem& p, const SearchOptions& options = {});
 
