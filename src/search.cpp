@@ -120,6 +120,18 @@ class Engine {
         v.plain.push_back(!bounded && open_axes == 1);
       }
     }
+    // Labels start from what the disjunctions say on one axis; when none says
+    // anything there (`apart` is `*` on each axis), they would only blur the
+    // explanations, so the search is the one without them.
+    labels_on_ = labels_on_ && std::any_of(vars_.begin(), vars_.end(), [&](const Var& v) {
+                   if (!v.paired) return false;
+                   for (int a = 0; a < dims_; ++a) {
+                     std::uint16_t any = 0;
+                     for (const auto& rel : v.rel) any = static_cast<std::uint16_t>(any | rel[a]);
+                     if (any != kAll) return true;
+                   }
+                   return false;
+                 });
     if (labels_on_) init_labels(p);
     degree_.assign(p.names.size(), 0);
     for (const Var& v : vars_) {

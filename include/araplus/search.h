@@ -48,7 +48,8 @@ struct SearchOptions {
   /// relation.h) after each decision; drop the disjuncts outside a label, and
   /// take the atoms of a disjunct tried and failed out of the pair's label for
   /// its siblings (needs forward_checking). Such a drop is explained by every
-  /// decision made so far. Problems without disjunctions never use it.
+  /// decision made so far. Problems without disjunctions never use it, nor
+  /// those whose disjunctions allow every atom on each axis (`apart`).
   bool path_consistency = true;
   /// Give up after this many nodes (0: never); the result is then not decided.
   std::uint64_t node_limit = 0;
