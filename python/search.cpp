@@ -15,7 +15,8 @@ namespace {
 std::string stats_text(const SearchStats& s) {
   return "nodes=" + std::to_string(s.nodes) + ", backtracks=" + std::to_string(s.backtracks) +
          ", backjumps=" + std::to_string(s.backjumps) + ", nogoods=" + std::to_string(s.nogoods) +
-         ", pruned=" + std::to_string(s.pruned) + ", forced=" + std::to_string(s.forced);
+         ", pruned=" + std::to_string(s.pruned) + ", path_pruned=" + std::to_string(s.path_pruned) +
+         ", forced=" + std::to_string(s.forced);
 }
 
 // The preconditions of hull and irreducible_conflict, as errors rather than
@@ -35,17 +36,20 @@ std::string point_key(int axis, int side) {
 }  // namespace
 
 void bind_search(py::module_& m) {
-  py::class_<SearchStats>(m, "SearchStats",
-                          "What a search did: `nodes` (decisions tried), `backtracks`, "
-                          "`backjumps`, `nogoods` (dead ends learned), `pruned` (disjuncts "
-                          "dropped by forward checking), `forced` (constraints left with one "
-                          "disjunct).")
+  py::class_<SearchStats>(
+      m, "SearchStats",
+      "What a search did: `nodes` (decisions tried), `backtracks`, "
+      "`backjumps`, `nogoods` (dead ends learned), `pruned` (disjuncts "
+      "dropped by forward checking), `path_pruned` (of those, by path consistency over "
+      "the labels), `forced` (constraints left with one "
+      "disjunct).")
       .def(py::init<>())
       .def_readonly("nodes", &SearchStats::nodes)
       .def_readonly("backtracks", &SearchStats::backtracks)
       .def_readonly("backjumps", &SearchStats::backjumps)
       .def_readonly("nogoods", &SearchStats::nogoods)
       .def_readonly("pruned", &SearchStats::pruned)
+      .def_readonly("path_pruned", &SearchStats::path_pruned)
       .def_readonly("forced", &SearchStats::forced)
       .def("to_dict",
            [](const SearchStats& s) {
@@ -55,6 +59,7 @@ void bind_search(py::module_& m) {
              d["backjumps"] = s.backjumps;
              d["nogoods"] = s.nogoods;
              d["pruned"] = s.pruned;
+             d["path_pruned"] = s.path_pruned;
              d["forced"] = s.forced;
              return d;
            })
@@ -102,18 +107,21 @@ void bind_search(py::module_& m) {
 
   m.def(
       "search",
-      [](const Problem& p, bool forward_checking, bool learning, std::uint64_t node_limit) {
+      [](const Problem& p, bool forward_checking, bool learning, bool path_consistency,
+         std::uint64_t node_limit) {
         SearchOptions o;
         o.forward_checking = forward_checking;
         o.learning = learning;
+        o.path_consistency = path_consistency;
         o.node_limit = node_limit;
         py::gil_scoped_release unlocked;
         return search(p, o);
       },
       py::arg("problem"), py::kw_only(), py::arg("forward_checking") = true,
-      py::arg("learning") = true, py::arg("node_limit") = 0,
+      py::arg("learning") = true, py::arg("path_consistency") = true, py::arg("node_limit") = 0,
       "Decides the problem, disjunctions included, exactly: complete backtracking with "
-      "forward checking, conflict-directed backjumping and nogoods (`learning`); "
+      "forward checking, conflict-directed backjumping and nogoods (`learning`), path "
+      "consistency over the qualitative labels (`path_consistency`); "
       "`node_limit` nodes at most (0: no limit; past it the result is not decided).");
 
   auto check_refs = [](const Problem& p, const std::vector<ConstraintRef>& refs) {

@@ -142,7 +142,8 @@ class Solver {
         dfs_(g.n, 0),
         scanned_(g.n, 0),
         queued_(g.n, 0),
-        on_path_(g.n, 0) {
+        on_path_(g.n, 0),
+        walk_(g.n, kNone) {
     for (std::uint32_t u = 0; u < g.n; ++u) {
       for (std::uint32_t k = g.first[u]; k < g.first[u + 1]; ++k) tail_[k] = u;
     }
@@ -252,8 +253,33 @@ class Solver {
           }
         }
       }
+      if (parents_close(c)) return false;
     }
     return true;
+  }
+
+  // Whether the parents inside component `c` close a cycle (always a negative
+  // one), walked from every point that has a parent: O(points) per pass. A
+  // strongly negative cycle closes its parents on its first lap, where the
+  // walk-length test would wait for as many passes as the component has
+  // points divided by the cycle's length.
+  bool parents_close(std::uint32_t c) {
+    const std::uint32_t base = walk_counter_;
+    const std::span<const std::uint32_t> nodes(comps_.members.data() + comps_.begin[c],
+                                               comps_.begin[c + 1] - comps_.begin[c]);
+    for (const std::uint32_t s : nodes) {
+      if (walk_[s] > base && walk_[s] != kNone) continue;
+      const std::uint32_t id = ++walk_counter_;
+      for (std::uint32_t x = s;;) {
+        if (walk_[x] == id) return !parents_cycle(x);
+        if (walk_[x] > base && walk_[x] != kNone) break;  // walked before: no cycle from there
+        walk_[x] = id;
+        const std::uint32_t k = parent_[x];
+        if (k == kNone || comps_.of[tail_[k]] != c) break;
+        x = tail_[k];
+      }
+    }
+    return false;
   }
 
   // A label set through `m` arcs of the component closes a negative cycle; the
@@ -317,6 +343,8 @@ class Solver {
   std::vector<std::uint32_t> dfs_, scanned_, queued_;
   std::vector<char> on_path_;
   std::uint32_t stamp_ = 0;
+  std::vector<std::uint32_t> walk_;  // parents_close: the walk that reached each point
+  std::uint32_t walk_counter_ = 0;
 };
 
 }  // namespace

@@ -313,7 +313,11 @@ def test_search_a_scenario_worked_by_hand():
     assert repr(r).startswith("SearchResult(consistent, scenario [0], ")
     s = r.stats
     assert s.nodes >= 1 and s.backtracks == 0
-    assert set(s.to_dict()) == {"nodes", "backtracks", "backjumps", "nogoods", "pruned", "forced"}
+    assert set(s.to_dict()) == {"nodes", "backtracks", "backjumps", "nogoods", "pruned",
+                                "path_pruned", "forced"}
+    # Without path consistency the verdict and scenario are the same.
+    plain = araplus.search(p, path_consistency=False)
+    assert plain.scenario == r.scenario and plain.stats.path_pruned == 0
     scenario = araplus.scenario_problem(p, r.scenario)
     assert scenario.disjunctions == [] and len(scenario.constraints) == 5
     net = scenario.network()

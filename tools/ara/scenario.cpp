@@ -114,7 +114,8 @@ std::vector<std::size_t> scenario_conflict(const Problem& p) {
 
 Json search_json(const SearchStats& s) {
   return {{"nodes", s.nodes},     {"backtracks", s.backtracks}, {"backjumps", s.backjumps},
-          {"nogoods", s.nogoods}, {"pruned", s.pruned},         {"forced", s.forced}};
+          {"nogoods", s.nogoods}, {"pruned", s.pruned},         {"path_pruned", s.path_pruned},
+          {"forced", s.forced}};
 }
 
 std::string scenario_text(const Problem& p, const SearchResult& r) {
