@@ -464,6 +464,7 @@ class Engine {
         found = depth;
         return;
       }
+      if (depth >= kMax) return;  // every point is on the path (and the compiler sees the bound)
       for (int next = cycle[0] + 1; next < k && !found; ++next) {
         if (on[next] || w[here][next] == kRawInf) continue;
         on[next] = true;
