@@ -194,7 +194,7 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       std::vector<std::uint32_t> added;
       added.reserve(edges[a].size());
       for (const Edge& e : edges[a]) added.push_back(ax.potentials.append(e));
-      if (batch && Stn::batch_pays(edges[a].size(), points)) {
+      if (one_pass(batch, edges[a].size(), ax.potentials.edges().size())) {
         ok = ax.potentials.add_all(added);
       } else {
         for (std::size_t k = 0; k < added.size() && ok; ++k) {
@@ -210,11 +210,24 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       throw;
     }
     if (!ok) {
+      const bool passed = one_pass(batch, edges[a].size(), ax.potentials.edges().size());
       abandon(a, kept, counted);
       // The cycle a Stn would report: among the kept edges and the new ones
-      // up to the first refused (all of a batch).
+      // up to the first refused (all of a batch that a Stn would close). After
+      // one pass, the first refused is the shortest inconsistent prefix.
       std::vector<Edge> searched(ax.potentials.edges().begin(), ax.potentials.edges().end());
-      searched.insert(searched.end(), edges[a].begin(), edges[a].begin() + used);
+      searched.insert(searched.end(), edges[a].begin(), edges[a].end());
+      if (passed && !(batch && Stn::batch_pays(edges[a].size(), points))) {
+        std::size_t lo = 0, hi = edges[a].size();  // prefixes: of lo consistent, of hi not
+        while (hi - lo > 1) {
+          const std::size_t mid = lo + (hi - lo) / 2;
+          const auto prefix = std::span<const Edge>(searched).first(kept[a] + mid);
+          (edges_consistent(prefix, points) ? lo : hi) = mid;
+        }
+        used = hi;
+      }
+      searched.erase(searched.begin() + static_cast<std::ptrdiff_t>(kept[a] + used),
+                     searched.end());
       int axis = a;  // the shrunk conflict's cycle may lie on another axis
       std::vector<ConstraintId> conflict;
       for (std::uint32_t tag : irreducible(axis, negative_cycle(searched, points), edges)) {
@@ -234,6 +247,10 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
     assert(s);  // the potentials accepted the same edges
   }
   return AddResult(std::move(ids));
+}
+
+bool Network::one_pass(bool batch, std::size_t added, std::size_t edges) {
+  return batch && 4 * added >= edges;
 }
 
 void Network::abandon(

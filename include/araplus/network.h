@@ -220,6 +220,12 @@ class Network {
     mutable std::optional<OriginBounds> bounds;
     mutable std::optional<Stn> closed;
   };
+  // Whether a batch of `added` new edges on an axis of `edges` edges in all
+  // (new ones included) is checked by one label-correcting pass rather than
+  // edge by edge: from a quarter of the axis on. One edge at a time can lower
+  // every earlier point (a chain written from its end), which makes it
+  // quadratic; the pass costs about the axis's edges.
+  static bool one_pass(bool batch, std::size_t added, std::size_t edges);
   // Undoes an addition to axes 0..last: the edges past `kept[a]`, and the
   // guard's changes.
   void abandon(int last, const std::array<std::size_t, kMaxDimensions>& kept,
