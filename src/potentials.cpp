@@ -143,7 +143,7 @@ class Solver {
         scanned_(g.n, 0),
         queued_(g.n, 0),
         on_path_(g.n, 0),
-        walk_(g.n, kNone) {
+        walk_(g.n, 0) {
     for (std::uint32_t u = 0; u < g.n; ++u) {
       for (std::uint32_t k = g.first[u]; k < g.first[u + 1]; ++k) tail_[k] = u;
     }
@@ -264,15 +264,15 @@ class Solver {
   // walk-length test would wait for as many passes as the component has
   // points divided by the cycle's length.
   bool parents_close(std::uint32_t c) {
-    const std::uint32_t base = walk_counter_;
+    const std::uint64_t base = walk_counter_;
     const std::span<const std::uint32_t> nodes(comps_.members.data() + comps_.begin[c],
                                                comps_.begin[c + 1] - comps_.begin[c]);
     for (const std::uint32_t s : nodes) {
-      if (walk_[s] > base && walk_[s] != kNone) continue;
-      const std::uint32_t id = ++walk_counter_;
+      if (walk_[s] > base) continue;
+      const std::uint64_t id = ++walk_counter_;
       for (std::uint32_t x = s;;) {
         if (walk_[x] == id) return !parents_cycle(x);
-        if (walk_[x] > base && walk_[x] != kNone) break;  // walked before: no cycle from there
+        if (walk_[x] > base) break;  // walked before: no cycle from there
         walk_[x] = id;
         const std::uint32_t k = parent_[x];
         if (k == kNone || comps_.of[tail_[k]] != c) break;
@@ -343,8 +343,10 @@ class Solver {
   std::vector<std::uint32_t> dfs_, scanned_, queued_;
   std::vector<char> on_path_;
   std::uint32_t stamp_ = 0;
-  std::vector<std::uint32_t> walk_;  // parents_close: the walk that reached each point
-  std::uint32_t walk_counter_ = 0;
+  // parents_close: the walk that last reached each point (0: none), counted in
+  // 64 bits, which no number of passes exhausts.
+  std::vector<std::uint64_t> walk_;
+  std::uint64_t walk_counter_ = 0;
 };
 
 }  // namespace
