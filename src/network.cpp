@@ -187,6 +187,7 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
   for (int a = 0; a < dimensions_; ++a) {
     Axis& ax = axes_[a];
     kept[a] = ax.potentials.edges().size();
+    const bool pass = one_pass(batch, edges[a].size(), kept[a] + edges[a].size());
     bool ok = true;
     std::size_t used = edges[a].size();  // the new edges the refusal's cycle is sought among
     try {
@@ -194,7 +195,7 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       std::vector<std::uint32_t> added;
       added.reserve(edges[a].size());
       for (const Edge& e : edges[a]) added.push_back(ax.potentials.append(e));
-      if (one_pass(batch, edges[a].size(), ax.potentials.edges().size())) {
+      if (pass) {
         ok = ax.potentials.add_all(added);
       } else {
         for (std::size_t k = 0; k < added.size() && ok; ++k) {
@@ -210,14 +211,13 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       throw;
     }
     if (!ok) {
-      const bool passed = one_pass(batch, edges[a].size(), ax.potentials.edges().size());
       abandon(a, kept, counted);
       // The cycle a Stn would report: among the kept edges and the new ones
       // up to the first refused (all of a batch that a Stn would close). After
       // one pass, the first refused is the shortest inconsistent prefix.
       std::vector<Edge> searched(ax.potentials.edges().begin(), ax.potentials.edges().end());
       searched.insert(searched.end(), edges[a].begin(), edges[a].end());
-      if (passed && !(batch && Stn::batch_pays(edges[a].size(), points))) {
+      if (pass && !(batch && Stn::batch_pays(edges[a].size(), points))) {
         std::size_t lo = 0, hi = edges[a].size();  // prefixes: of lo consistent, of hi not
         while (hi - lo > 1) {
           const std::size_t mid = lo + (hi - lo) / 2;

@@ -372,12 +372,7 @@ bool potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_
 namespace araplus::detail {
 
 IncrementalPotentials::IncrementalPotentials(std::size_t points)
-    : first_(points, kNone),
-      last_(points, kNone),
-      h_(points, 0),
-      best_(points, 0),
-      parent_(points, kNone),
-      done_(points, 0) {}
+    : first_(points, kNone), last_(points, kNone), h_(points, 0) {}
 
 IncrementalPotentials::IncrementalPotentials(const IncrementalPotentials& o)
     : edges_(o.edges_),
