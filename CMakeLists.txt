@@ -73,7 +73,7 @@ add_library(ara-commands STATIC tools/ara/values.cpp tools/ara/output.cpp
 target_include_directories(ara-commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/ara)
 target_compile_options(ara-commands PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(ara-commands PUBLIC araplus::araplus nlohmann_json::nlohmann_json fmt::fmt)
-add_executable(ara tools/ara/main.cpp)
+add_executable(ara tools/ara/main.cpp tools/ara/heap.cpp)
 target_compile_options(ara PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(ara PRIVATE ara-commands CLI11::CLI11)
 

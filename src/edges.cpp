@@ -2,6 +2,7 @@
 #include "araplus/edges.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstdlib>
 #include <string>
 #include <unordered_map>
@@ -18,27 +19,62 @@ ExactRangeError::ExactRangeError(std::uint32_t tag) : RangeError(kExactRangeMess
 void MagnitudeGuard::count(const Edge& e, std::vector<Change>& trail) {
   if (e.bound.is_infinite()) return;
   const std::uint64_t pair = (std::uint64_t{e.from.index()} << 32) | e.to.index();
-  auto [it, fresh] = tightest_.try_emplace(pair, kRawInf);
-  const std::int64_t old = it->second;
+  if (4 * (used_ + 1) > 3 * slots_.size()) grow();
+  const std::size_t i = slot(pair);
+  const bool fresh = slots_[i].pair == kEmpty;
+  const std::int64_t old = fresh ? kRawInf : slots_[i].raw;
   if (e.bound.raw() >= old) return;
   const std::uint64_t total = total_ - magnitude(Bound::from_raw(old)) + magnitude(e.bound);
-  if (total > kMaxMagnitudeSum) {
-    if (fresh) tightest_.erase(it);
-    throw ExactRangeError(e.tag);
+  if (total > kMaxMagnitudeSum) throw ExactRangeError(e.tag);
+  if (fresh) {
+    slots_[i].pair = pair;
+    ++used_;
   }
-  it->second = e.bound.raw();
+  slots_[i].raw = e.bound.raw();
   total_ = total;
   trail.push_back(Change{pair, old});
 }
 
 void MagnitudeGuard::revert(const Change& c) {
-  auto it = tightest_.find(c.pair);
-  total_ = total_ - magnitude(Bound::from_raw(it->second)) + magnitude(Bound::from_raw(c.old));
+  const std::size_t i = slot(c.pair);
+  total_ = total_ - magnitude(Bound::from_raw(slots_[i].raw)) + magnitude(Bound::from_raw(c.old));
   if (c.old == kRawInf) {
-    tightest_.erase(it);
+    erase(i);
   } else {
-    it->second = c.old;
+    slots_[i].raw = c.old;
   }
+}
+
+std::size_t MagnitudeGuard::slot(std::uint64_t pair) const {
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t i = home(pair);
+  while (slots_[i].pair != pair && slots_[i].pair != kEmpty) i = (i + 1) & mask;
+  return i;
+}
+
+void MagnitudeGuard::grow() {
+  std::vector<Slot> old = std::move(slots_);
+  const std::size_t size = old.empty() ? 16 : 2 * old.size();
+  slots_.assign(size, Slot{kEmpty, 0});
+  shift_ = 64 - std::countr_zero(size);
+  for (const Slot& s : old) {
+    if (s.pair != kEmpty) slots_[slot(s.pair)] = s;
+  }
+}
+
+void MagnitudeGuard::erase(std::size_t i) {
+  // Entries after i in its run move back when their home is not in (i, j].
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t j = (i + 1) & mask; slots_[j].pair != kEmpty; j = (j + 1) & mask) {
+    const std::size_t k = home(slots_[j].pair);
+    const bool stays = i <= j ? (i < k && k <= j) : (i < k || k <= j);
+    if (!stays) {
+      slots_[i] = slots_[j];
+      i = j;
+    }
+  }
+  slots_[i].pair = kEmpty;
+  --used_;
 }
 
 std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size_t points) {

@@ -290,8 +290,7 @@ std::vector<std::uint32_t> Network::irreducible(
 }
 
 void Network::remove(ConstraintId id) {
-  auto it =
-      std::find_if(entries_.begin(), entries_.end(), [id](const Entry& e) { return e.id == id; });
+  const auto it = entry(id);
   if (it == entries_.end()) {
     throw InvalidConstraint("no constraint " + std::to_string(id.value()) + " in the network");
   }
@@ -317,9 +316,15 @@ void Network::remove(ConstraintId id) {
   }
 }
 
+std::vector<ConstraintEntry>::const_iterator Network::entry(ConstraintId id) const {
+  // Ids are given in increasing order and kept in the order given.
+  const auto it = std::lower_bound(entries_.begin(), entries_.end(), id,
+                                   [](const Entry& e, ConstraintId x) { return e.id < x; });
+  return it != entries_.end() && it->id == id ? it : entries_.end();
+}
+
 const Constraint* Network::find(ConstraintId id) const {
-  auto it =
-      std::find_if(entries_.begin(), entries_.end(), [id](const Entry& e) { return e.id == id; });
+  const auto it = entry(id);
   return it == entries_.end() ? nullptr : &it->constraint;
 }
 

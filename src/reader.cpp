@@ -1069,11 +1069,14 @@ class LineCutter {
 
 // Reads `in` to its end in chunks. Throws Error when reading fails.
 void feed_stream(std::FILE* in, const std::string& what, LineCutter& lines) {
-  std::vector<char> buffer(std::size_t{1} << 20);
+  // Not zeroed, and small enough to stay in cache: touching a megabyte of fresh
+  // pages cost more than reading a small file.
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  const auto buffer = std::make_unique_for_overwrite<char[]>(kChunk);
   for (;;) {
-    const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), in);
-    if (n > 0) lines.feed(std::string_view(buffer.data(), n));
-    if (n == buffer.size()) continue;
+    const std::size_t n = std::fread(buffer.get(), 1, kChunk, in);
+    if (n > 0) lines.feed(std::string_view(buffer.get(), n));
+    if (n == kChunk) continue;
     if (std::ferror(in)) {
       const int why = errno;
       if (why == EINTR) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <random>
 #include <vector>
 
@@ -178,6 +179,49 @@ TEST(Edges, MagnitudeGuardCountsEachPairOnce) {
     trail.pop_back();
   }
   EXPECT_EQ(g.total(), 0u);
+}
+
+// The guard's table grows and deletes by shifting entries back; on random
+// counts and reverts its total stays that of a map of each pair's tightest.
+TEST(Edges, MagnitudeGuardAgreesWithAMapOfPairs) {
+  std::mt19937_64 rng(11);
+  for (int round = 0; round < 20; ++round) {
+    MagnitudeGuard g;
+    std::vector<MagnitudeGuard::Change> trail;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::int64_t>> oracle;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> counted;  // the pair of each trail entry
+    const std::uint32_t points = 2 + static_cast<std::uint32_t>(rng() % 60);
+    auto total = [&] {
+      std::uint64_t t = 0;
+      for (const auto& [pair, raws] : oracle) {
+        if (!raws.empty()) t += magnitude(Bound::from_raw(raws.back()));
+      }
+      return t;
+    };
+    for (int step = 0; step < 3000; ++step) {
+      if (!trail.empty() && rng() % 3 == 0) {
+        g.revert(trail.back());
+        trail.pop_back();
+        oracle[counted.back()].pop_back();
+        counted.pop_back();
+      } else {
+        const auto from = static_cast<std::uint32_t>(rng() % points);
+        const auto to = static_cast<std::uint32_t>(rng() % points);
+        const Bound b = Bound::of(M(static_cast<std::int64_t>(rng() % 2001) - 1000), rng() % 2);
+        const std::size_t before = trail.size();
+        g.count(edge(from, to, b, 1), trail);
+        auto& raws = oracle[{from, to}];
+        if (raws.empty() || b.raw() < raws.back()) {
+          ASSERT_EQ(trail.size(), before + 1);
+          raws.push_back(b.raw());
+          counted.emplace_back(from, to);
+        } else {
+          ASSERT_EQ(trail.size(), before);
+        }
+      }
+      ASSERT_EQ(g.total(), total()) << "round " << round << " step " << step;
+    }
+  }
 }
 
 TEST(Edges, OnGrid) {

@@ -8,7 +8,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "araplus/bound.h"
@@ -106,12 +105,32 @@ class MagnitudeGuard {
   void revert(const Change& c);
   std::uint64_t total() const { return total_; }
   void clear() {
-    tightest_.clear();
+    slots_.clear();
+    used_ = 0;
     total_ = 0;
   }
 
  private:
-  std::unordered_map<std::uint64_t, std::int64_t> tightest_;  // finite raw per pair
+  // The tightest finite raw word per pair, in a flat table (open addressing,
+  // linear probing, at most three quarters full): the guard sees every edge added, and a
+  // node per pair cost more than the rest of an addition and of a copy.
+  struct Slot {
+    std::uint64_t pair;  // kEmpty: no pair
+    std::int64_t raw;
+  };
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // no point has index 2^32 - 1
+  // The slot of `pair`, or the empty slot where it would go. Precondition: a
+  // table with an empty slot.
+  std::size_t slot(std::uint64_t pair) const;
+  std::size_t home(std::uint64_t pair) const {
+    return static_cast<std::size_t>((pair * 0x9e3779b97f4a7c15ull) >> shift_);
+  }
+  void grow();
+  void erase(std::size_t i);  // backward-shift deletion: no tombstones
+
+  std::vector<Slot> slots_;  // a power of two in size, or empty
+  std::size_t used_ = 0;
+  int shift_ = 64;
   std::uint64_t total_ = 0;
 };
 

@@ -191,6 +191,8 @@ class Network {
 
  private:
   void check_axis(int axis) const;
+  // The kept entry of `id`, or the end.
+  std::vector<ConstraintEntry>::const_iterator entry(ConstraintId id) const;
   // Checks, numbers and adds the edges of `cs`; the caller keeps the
   // constraints when accepted (`keep`, copied or moved).
   AddResult commit(std::span<const Constraint> cs, bool batch);

@@ -12,6 +12,7 @@
 
 #include "araplus/error.h"
 #include "commands.h"
+#include "heap.h"
 #include "output.h"
 #include "values.h"
 
@@ -204,6 +205,15 @@ Commands define(CLI::App& app, Request& q) {
   return {check, solve, describe, recover, render};
 }
 
+// The FILE of the parsed command.
+const std::string& input_file(const Commands& c, const Request& q) {
+  if (c.check->parsed()) return q.check.file;
+  if (c.solve->parsed()) return q.solve.in.file;
+  if (c.describe->parsed()) return q.describe.file;
+  if (c.recover->parsed()) return q.recover.in.file;
+  return q.render.file;
+}
+
 // Runs the parsed command; its answer in `out`, its status returned. `in` gets
 // the command's input (render: the file, never JSON) for error reports.
 int answer(const Commands& c, const Request& q, std::string& out, ara::Input& in) {
@@ -265,6 +275,7 @@ int main(int argc, char** argv) {
   std::string out;
   ara::Input in;
   try {
+    ara::prepare_heap(input_file(commands, q));
     const int status = answer(commands, q, out, in);
     ara::write_stdout(out);
     return status;
