@@ -180,6 +180,8 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
     translate(c, dimensions_, grid_, ids.back().value(), edges);
   }
   const std::size_t points = point_count(names_.size());
+  // Whether a Stn would take axis a's new edges as one batch (one reclosure).
+  auto stn_batch = [&](int a) { return batch && Stn::batch_pays(edges[a].size(), points); };
   // Axis by axis, as one Stn per axis would: the magnitude guard, then
   // consistency; the first axis that refuses undoes the ones before it.
   std::array<std::size_t, kMaxDimensions> kept{};
@@ -217,7 +219,7 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       // one pass, the first refused is the shortest inconsistent prefix.
       std::vector<Edge> searched(ax.potentials.edges().begin(), ax.potentials.edges().end());
       searched.insert(searched.end(), edges[a].begin(), edges[a].end());
-      if (pass && !(batch && Stn::batch_pays(edges[a].size(), points))) {
+      if (pass && !stn_batch(a)) {
         std::size_t lo = 0, hi = edges[a].size();  // prefixes: of lo consistent, of hi not
         while (hi - lo > 1) {
           const std::size_t mid = lo + (hi - lo) / 2;
@@ -241,9 +243,8 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
     Axis& ax = axes_[a];
     ax.bounds.reset();
     if (!ax.closed) continue;
-    [[maybe_unused]] const Status s = batch && Stn::batch_pays(edges[a].size(), points)
-                                          ? ax.closed->add_batch(edges[a])
-                                          : ax.closed->add(edges[a]);
+    [[maybe_unused]] const Status s =
+        stn_batch(a) ? ax.closed->add_batch(edges[a]) : ax.closed->add(edges[a]);
     assert(s);  // the potentials accepted the same edges
   }
   return AddResult(std::move(ids));

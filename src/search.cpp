@@ -11,6 +11,7 @@
 
 #include "araplus/edges.h"
 #include "araplus/network.h"
+#include "araplus/potentials.h"
 #include "araplus/stn.h"
 
 namespace araplus {
@@ -210,6 +211,7 @@ class Engine {
     bool assigned = false;
     bool forced = false;  // assigned because one disjunct was left
     std::size_t chosen = 0;
+    bool witnessed = false;  // the witness satisfies one of its disjuncts
   };
   // A change to undo on backtracking: a disjunct dropped, or a variable assigned.
   struct Undo {
@@ -636,23 +638,75 @@ class Engine {
     return true;
   }
 
+  // A witness of the network as it stands: one placement per axis, each point
+  // as low as the others let it be (the negated potentials of the reversed
+  // edges: exact, strict edges held strictly, see PathWeight). When it
+  // satisfies a disjunct of every constraint left, those disjuncts are a
+  // scenario (the witness satisfies all of it), and the search is over; else
+  // each constraint is marked `witnessed` or not.
+  bool witness_holds() {
+    for (int a = 0; a < dims_; ++a) {
+      const std::span<const Edge> parts[1] = {stn_[a].edges()};
+      const detail::Digraph g(parts, stn_[a].size(), true);
+      [[maybe_unused]] const bool ok = detail::potentials(g, witness_[a]);
+      assert(ok);  // the network is consistent
+      for (Wide& h : witness_[a]) h = -h;
+    }
+    bool all = true;
+    for (Var& v : vars_) {
+      if (v.assigned) continue;
+      v.witnessed = false;
+      // Any disjunct will do, live or not: what the witness satisfies holds.
+      for (std::size_t k = 0; k < v.edges.size() && !v.witnessed; ++k) {
+        if (violation(v, k) == 0) {
+          v.witnessed = true;
+          v.chosen = k;
+        }
+      }
+      all = all && v.witnessed;
+    }
+    return all;
+  }
+
+  // How far the witness is from disjunct k of v: the sum of the amounts by
+  // which it misses its edges; 0 when it satisfies the disjunct.
+  Wide violation(const Var& v, std::size_t k) const {
+    Wide total = 0;
+    for (int a = 0; a < dims_; ++a) {
+      const std::vector<Wide>& h = witness_[a];
+      for (const Edge& e : v.edges[k][a]) {
+        if (e.bound.is_infinite()) continue;
+        const Wide slack = h[e.from.index()] + PathWeight::of(e.bound).packed() - h[e.to.index()];
+        if (slack < 0) total -= slack;
+      }
+    }
+    return total;
+  }
+
   // The unassigned constraint with the fewest live disjuncts; among those, the
   // one whose objects take part in the most disjunctions (as qualitative
-  // solvers weigh by degree), then the one with the smallest label; the first
-  // of them. Without labels, the first with the fewest live disjuncts.
+  // solvers weigh by degree), then the one with the smallest label, then one
+  // the witness does not satisfy; the first of them. Without labels, among
+  // those the witness does not satisfy, the first with the fewest live
+  // disjuncts.
   std::size_t choose() const {
     std::size_t best = vars_.size();
     std::uint64_t best_key = 0;
     for (std::size_t j = 0; j < vars_.size(); ++j) {
       const Var& v = vars_[j];
       if (v.assigned) continue;
-      std::uint64_t key = static_cast<std::uint64_t>(v.left) << 32;
+      // One the witness satisfies waits: behind all others without labels (the
+      // network's pruning says little there, the witness's conflicts more), as
+      // a last tie-break with them (where failing first decides sooner).
+      const std::uint64_t waits = !v.witnessed ? 0 : labels_on_ ? 1 : std::uint64_t{1} << 62;
+      std::uint64_t key = (static_cast<std::uint64_t>(v.left) << 40) + waits;
       if (labels_on_ && v.paired) {
         int atoms = 0;
         for (int a = 0; a < dims_; ++a)
           atoms += Relation::from_bits(label_[a][v.oa * objects_ + v.ob]).size();
         const std::uint64_t most = 2 * vars_.size();
-        key += ((most - degree_[v.oa] - degree_[v.ob]) << 6) + static_cast<std::uint64_t>(atoms);
+        key += ((most - degree_[v.oa] - degree_[v.ob]) << 7) +
+               (static_cast<std::uint64_t>(atoms) << 1);
       }
       if (best == vars_.size() || key < best_key) best = j, best_key = key;
       if (v.left <= 1) break;
@@ -723,6 +777,7 @@ class Engine {
   // decisions that make it impossible (conflict-directed backjumping: a dead
   // end that does not involve this level's decision goes straight back past it).
   bool descend(VarSet& conflict) {
+    if (options_.forward_checking && witness_holds()) return true;
     const std::size_t j = choose();
     if (j == vars_.size()) return true;
     const auto jv = static_cast<std::uint32_t>(j);
@@ -736,11 +791,17 @@ class Engine {
     // pair's label for the next ones, so that no atom is searched twice.
     std::array<std::uint16_t, kMaxDimensions> failed{};
     // The narrowest disjunct (fewest atoms left in the label) first: the ones
-    // after it lose its atoms when it fails.
+    // after it lose its atoms when it fails. Among equals (and without labels),
+    // the one the witness is nearest to: the least the placement must move.
     std::vector<std::size_t> order;
+    std::vector<Wide> away(vars_[j].live.size(), 0);
     for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
-      if (vars_[j].live[k]) order.push_back(k);
+      if (!vars_[j].live[k]) continue;
+      order.push_back(k);
+      if (options_.forward_checking) away[k] = violation(vars_[j], k);
     }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t x, std::size_t y) { return away[x] < away[y]; });
     if (labels_on_ && vars_[j].paired) {
       const Var& v = vars_[j];
       auto width = [&](std::size_t k) {
@@ -805,6 +866,7 @@ class Engine {
   std::vector<std::uint32_t> decisions_;  // the variables decided, in order
   std::vector<std::uint64_t> degree_;     // by object: the disjunctions it takes part in
   std::array<Stn, kMaxDimensions> stn_;
+  std::array<std::vector<Wide>, kMaxDimensions> witness_;           // by point, per axis
   std::array<std::vector<std::vector<Edge>>, kMaxDimensions> out_;  // edges by their from point
   std::vector<std::pair<int, std::uint32_t>> added_;  // (axis, from) of each decision edge
   std::vector<Var> vars_;

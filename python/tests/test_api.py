@@ -308,11 +308,12 @@ def test_disjunctions_in_code_are_the_formats():
 def test_search_a_scenario_worked_by_hand():
     p = shelf_with_apart()
     r = araplus.search(p)
-    # The disjuncts are tried in the order written: A before B holds, A = [0,3].
+    # The witness (every point as low as it can be: A = [0,3]) has A before B
+    # already, so the scenario is found without a decision.
     assert r and r.consistent and r.decided and r.scenario == [0]
     assert repr(r).startswith("SearchResult(consistent, scenario [0], ")
     s = r.stats
-    assert s.nodes >= 1 and s.backtracks == 0
+    assert s.nodes == 0 and s.backtracks == 0
     assert set(s.to_dict()) == {"nodes", "backtracks", "backjumps", "nogoods", "pruned",
                                 "path_pruned", "forced"}
     # Without path consistency the verdict and scenario are the same.
@@ -384,19 +385,21 @@ def test_a_conflict_through_a_disjunction_and_its_recovery():
     assert [c.source.line for c in check.conflict] == [2, 3, 4, 5, 6]
     assert isinstance(check.conflict[-1], araplus.Disjunction)
     assert repr(check) == "CheckResult(inconsistent in every scenario: line 2, line 3, line 4, line 5, line 6)"
-    # Recovery is taken on the scenario found without B's observation: A before
-    # B, so B moves past A = [0,6] by the gap, to [7,9].
+    # Recovery is taken on the scenario found without B's observation. The
+    # witness has A = [0,6] and B at 0: A after B misses by 1, A before B by 7,
+    # so the search takes A after B, and B moves below A's start by the gap,
+    # from [4,6] to [3,5] (A then fills [6,12]).
     taken = araplus.recovery_scenario(p)
-    assert taken.disjunctions == [] and str(taken.constraints[-1].what.axes[0]) == "b[1,inf)"
+    assert taken.disjunctions == [] and str(taken.constraints[-1].what.axes[0]) == "bi[1,inf)"
     rec = araplus.recover(p)
-    assert rec.scenario == [0] and rec.culprits == ["B"]
-    assert rec.moves[0]["to"].start == (7,) and rec.moves[0]["to"].end == (9,)
+    assert rec.scenario == [1] and rec.culprits == ["B"]
+    assert rec.moves[0]["to"].start == (3,) and rec.moves[0]["to"].end == (5,)
     assert araplus.recommend_recovery(p).culprits == ["B"]
     assert [p.names[o.index] for o in araplus.find_culprits(p).culprits] == ["B"]
     d = rec.to_dict()
-    assert d["scenario"] == [{"line": 6, "column": 1, "text": "A apart[1] B", "disjunct": 0,
-                              "relation": "<b[1,inf)>"}]
-    assert d["placement"]["B"] == {"x-": 7, "x+": 9}
+    assert d["scenario"] == [{"line": 6, "column": 1, "text": "A apart[1] B", "disjunct": 1,
+                              "relation": "<bi[1,inf)>"}]
+    assert d["placement"]["B"] == {"x-": 3, "x+": 5}
 
 
 def test_check_and_solve_answer_on_the_scenario_found(source):
