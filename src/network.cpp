@@ -138,17 +138,17 @@ std::array<std::vector<Edge>, kMaxDimensions> Network::metric(const Constraint& 
 template <class C>
 void Network::keep(const AddResult& r, std::span<C> cs) {
   if (!r) return;
+  kept_ids_.insert(kept_ids_.end(), r.ids().begin(), r.ids().end());
   // Grown once for a batch, geometrically as always (an exact reserve per
   // single addition would copy every entry each time).
-  if (const std::size_t need = entries_.size() + cs.size(); need > entries_.capacity()) {
-    entries_.reserve(std::max(need, 2 * entries_.capacity()));
+  if (const std::size_t need = kept_.size() + cs.size(); need > kept_.capacity()) {
+    kept_.reserve(std::max(need, 2 * kept_.capacity()));
   }
-  for (std::size_t i = 0; i < cs.size(); ++i) {
-    if constexpr (std::is_const_v<C>) {
-      entries_.push_back(Entry{r.ids()[i], cs[i]});
-    } else {
-      entries_.push_back(Entry{r.ids()[i], std::move(cs[i])});
-    }
+  if constexpr (std::is_const_v<C>) {
+    kept_.insert(kept_.end(), cs.begin(), cs.end());
+  } else {
+    kept_.insert(kept_.end(), std::make_move_iterator(cs.begin()),
+                 std::make_move_iterator(cs.end()));
   }
 }
 
@@ -160,6 +160,13 @@ AddResult Network::add(Constraint c) {
 
 AddResult Network::add_all(std::vector<Constraint>&& cs) {
   AddResult r = commit(cs, true);
+  if (r && kept_.empty()) {
+    // The caller's vector becomes the network's: a scene read from a file is
+    // held once, not twice.
+    kept_ = std::move(cs);
+    kept_ids_.assign(r.ids().begin(), r.ids().end());
+    return r;
+  }
   keep(r, std::span(cs));
   return r;
 }
@@ -291,11 +298,12 @@ std::vector<std::uint32_t> Network::irreducible(
 }
 
 void Network::remove(ConstraintId id) {
-  const auto it = entry(id);
-  if (it == entries_.end()) {
+  const std::size_t i = index_of(id);
+  if (i == kept_.size()) {
     throw InvalidConstraint("no constraint " + std::to_string(id.value()) + " in the network");
   }
-  entries_.erase(it);
+  kept_.erase(kept_.begin() + static_cast<std::ptrdiff_t>(i));
+  kept_ids_.erase(kept_ids_.begin() + static_cast<std::ptrdiff_t>(i));
   for (int a = 0; a < dimensions_; ++a) {
     Axis& ax = axes_[a];
     std::vector<Edge> rest;
@@ -317,16 +325,16 @@ void Network::remove(ConstraintId id) {
   }
 }
 
-std::vector<ConstraintEntry>::const_iterator Network::entry(ConstraintId id) const {
+std::size_t Network::index_of(ConstraintId id) const {
   // Ids are given in increasing order and kept in the order given.
-  const auto it = std::lower_bound(entries_.begin(), entries_.end(), id,
-                                   [](const Entry& e, ConstraintId x) { return e.id < x; });
-  return it != entries_.end() && it->id == id ? it : entries_.end();
+  const auto it = std::lower_bound(kept_ids_.begin(), kept_ids_.end(), id);
+  return it != kept_ids_.end() && *it == id ? static_cast<std::size_t>(it - kept_ids_.begin())
+                                            : kept_ids_.size();
 }
 
 const Constraint* Network::find(ConstraintId id) const {
-  const auto it = entry(id);
-  return it == entries_.end() ? nullptr : &it->constraint;
+  const std::size_t i = index_of(id);
+  return i == kept_.size() ? nullptr : &kept_[i];
 }
 
 Range Network::length(ObjectId o, int axis) const {

@@ -685,20 +685,19 @@ class Engine {
 
   // The unassigned constraint with the fewest live disjuncts; among those, the
   // one whose objects take part in the most disjunctions (as qualitative
-  // solvers weigh by degree), then the one with the smallest label, then one
-  // the witness does not satisfy; the first of them. Without labels, among
-  // those the witness does not satisfy, the first with the fewest live
-  // disjuncts.
+  // solvers weigh by degree), then the one with the smallest label; the first
+  // of them. Without labels, among those the witness does not satisfy, the
+  // first with the fewest live disjuncts.
   std::size_t choose() const {
     std::size_t best = vars_.size();
     std::uint64_t best_key = 0;
     for (std::size_t j = 0; j < vars_.size(); ++j) {
       const Var& v = vars_[j];
       if (v.assigned) continue;
-      // One the witness satisfies waits: behind all others without labels (the
-      // network's pruning says little there, the witness's conflicts more), as
-      // a last tie-break with them (where failing first decides sooner).
-      const std::uint64_t waits = !v.witnessed ? 0 : labels_on_ ? 1 : std::uint64_t{1} << 62;
+      // Without labels, one the witness satisfies waits behind all others: the
+      // network's pruning says little there, the witness's conflicts more.
+      // (With labels, failing first decides sooner: the order is theirs.)
+      const std::uint64_t waits = v.witnessed && !labels_on_ ? std::uint64_t{1} << 62 : 0;
       std::uint64_t key = (static_cast<std::uint64_t>(v.left) << 40) + waits;
       if (labels_on_ && v.paired) {
         int atoms = 0;
@@ -790,15 +789,15 @@ class Engine {
     // The atoms of the disjuncts tried here and failed, by axis: out of the
     // pair's label for the next ones, so that no atom is searched twice.
     std::array<std::uint16_t, kMaxDimensions> failed{};
-    // The narrowest disjunct (fewest atoms left in the label) first: the ones
-    // after it lose its atoms when it fails. Among equals (and without labels),
-    // the one the witness is nearest to: the least the placement must move.
+    // With labels, the narrowest disjunct (fewest atoms left in the label)
+    // first: the ones after it lose its atoms when it fails. Without, the one
+    // the witness is nearest to: the least the placement must move.
     std::vector<std::size_t> order;
     std::vector<Wide> away(vars_[j].live.size(), 0);
     for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
       if (!vars_[j].live[k]) continue;
       order.push_back(k);
-      if (options_.forward_checking) away[k] = violation(vars_[j], k);
+      if (options_.forward_checking && !labels_on_) away[k] = violation(vars_[j], k);
     }
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t x, std::size_t y) { return away[x] < away[y]; });

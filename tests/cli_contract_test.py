@@ -244,19 +244,18 @@ class Disjunctions(Case):
     def test_recover_names_the_scenario_it_is_taken_on(self):
         path = self.SHELF
         code, j = self.answer("recover", ["recover", "--json", path])
-        # Without B's observation (the first culprit set) the search's witness has
-        # A and B from 0: A after B misses by 1, A before B by more, so A goes
-        # after B, and C after A. B then moves down by 1, out of A's way.
+        # Without B's observation (the first culprit set) A goes before B, and C
+        # after A: the second disjunct of line 8. B then moves past A by the gap.
         self.assertEqual(j["scenario"], [
-            {"line": 8, "column": 1, "text": "A apart[1] B", "disjunct": 1, "relation": "<bi[1,inf)>"},
+            {"line": 8, "column": 1, "text": "A apart[1] B", "disjunct": 0, "relation": "<b[1,inf)>"},
             {"line": 9, "column": 1, "text": "C apart A", "disjunct": 1, "relation": "<{mi,bi}>"}])
-        self.assertEqual((code, j["culprits"], j["placement"]), (0, ["B"], {"B": {"x-": 0, "x+": 2}}))
+        self.assertEqual((code, j["culprits"], j["placement"]), (0, ["B"], {"B": {"x-": 7, "x+": 9}}))
         self.assertEqual(list(j)[-1], "scenario")
         _, out, _ = run("recover", path)
         self.assertEqual(out.splitlines()[:6], [
             f"{path}: inconsistent.",
             "Recovery taken on this scenario (2 disjunctive constraints; the disjunct chosen for each):",
-            "  line 8: A apart[1] B", "      chosen 2 of 2: <bi[1,inf)>",
+            "  line 8: A apart[1] B", "      chosen 1 of 2: <b[1,inf)>",
             "  line 9: C apart A", "      chosen 2 of 2: <{mi,bi}>"])
         # The scenario is check's layout, and when consistent check's own.
         cups = os.path.join(ROOT, "examples", "cups-apart.ara")

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <iterator>
 #include <optional>
 #include <span>
 #include <string>
@@ -26,6 +28,67 @@ std::string_view to_string(Side s);
 struct ConstraintEntry {
   ConstraintId id;
   Constraint constraint;
+};
+
+/// The constraints a network keeps, in the order added: a view of the network,
+/// valid until it changes. Each element pairs an id with its constraint
+/// (`e.id`, `e.constraint`), by reference; it converts to a ConstraintEntry
+/// (a copy).
+class KeptConstraints {
+ public:
+  struct Entry {
+    ConstraintId id;
+    const Constraint& constraint;
+    operator ConstraintEntry() const { return {id, constraint}; }
+  };
+  class iterator {
+   public:
+    using iterator_concept = std::random_access_iterator_tag;
+    using iterator_category = std::input_iterator_tag;  // its reference is a value
+    using value_type = Entry;
+    using reference = Entry;
+    using difference_type = std::ptrdiff_t;
+    iterator() = default;
+    Entry operator*() const { return {ids_[i_], constraints_[i_]}; }
+    Entry operator[](difference_type k) const { return *(*this + k); }
+    iterator& operator++() { return ++i_, *this; }
+    iterator operator++(int) { return {ids_, constraints_, i_++}; }
+    iterator& operator--() { return --i_, *this; }
+    iterator operator--(int) { return {ids_, constraints_, i_--}; }
+    iterator& operator+=(difference_type k) { return i_ += static_cast<std::size_t>(k), *this; }
+    iterator& operator-=(difference_type k) { return i_ -= static_cast<std::size_t>(k), *this; }
+    friend iterator operator+(iterator x, difference_type k) { return x += k; }
+    friend iterator operator+(difference_type k, iterator x) { return x += k; }
+    friend iterator operator-(iterator x, difference_type k) { return x -= k; }
+    friend difference_type operator-(iterator x, iterator y) {
+      return static_cast<difference_type>(x.i_) - static_cast<difference_type>(y.i_);
+    }
+    friend bool operator==(iterator x, iterator y) { return x.i_ == y.i_; }
+    friend auto operator<=>(iterator x, iterator y) { return x.i_ <=> y.i_; }
+
+   private:
+    friend class KeptConstraints;
+    // The network's own arrays: an iterator outlives the view it came from.
+    iterator(const ConstraintId* ids, const Constraint* constraints, std::size_t i)
+        : ids_(ids), constraints_(constraints), i_(i) {}
+    const ConstraintId* ids_ = nullptr;
+    const Constraint* constraints_ = nullptr;
+    std::size_t i_ = 0;
+  };
+
+  KeptConstraints(std::span<const ConstraintId> ids, std::span<const Constraint> constraints)
+      : ids_(ids), constraints_(constraints) {}
+  std::size_t size() const { return ids_.size(); }
+  bool empty() const { return ids_.empty(); }
+  Entry operator[](std::size_t i) const { return {ids_[i], constraints_[i]}; }
+  Entry front() const { return (*this)[0]; }
+  Entry back() const { return (*this)[size() - 1]; }
+  iterator begin() const { return {ids_.data(), constraints_.data(), 0}; }
+  iterator end() const { return {ids_.data(), constraints_.data(), size()}; }
+
+ private:
+  std::span<const ConstraintId> ids_;
+  std::span<const Constraint> constraints_;
 };
 
 /// The outcome of adding constraints: the ids the network gave them, in order
@@ -147,7 +210,8 @@ class Network {
   /// propagation (fewer edges than points) and one label-correcting pass over
   /// the axis (and one reclosure of a built matrix).
   AddResult add_all(std::vector<Constraint>&& cs);
-  /// The same, copying each constraint kept (none when refused).
+  /// The same, copying each constraint kept (none when refused). (The vector
+  /// overload keeps the vector itself when the network keeps none yet: no copy.)
   AddResult add_all(std::span<const Constraint> cs);
   /// Removes a kept constraint: one label-correcting pass per axis, and the
   /// closed matrices dropped (built again when asked). Throws InvalidConstraint
@@ -157,9 +221,9 @@ class Network {
   /// nullptr when the network does not keep it (refused constraints travel in
   /// their AddResult: `AddResult::find`).
   const Constraint* find(ConstraintId id) const;
-  using Entry = ConstraintEntry;
+  using Entry = KeptConstraints::Entry;
   /// The kept constraints, in the order they were added.
-  std::span<const Entry> constraints() const { return entries_; }
+  KeptConstraints constraints() const { return {kept_ids_, kept_}; }
 
   /// The difference edges of `c` on each axis, as `add` would impose them
   /// (tagged `Stn::kInternal`). Throws InvalidConstraint for a malformed one.
@@ -191,8 +255,8 @@ class Network {
 
  private:
   void check_axis(int axis) const;
-  // The kept entry of `id`, or the end.
-  std::vector<ConstraintEntry>::const_iterator entry(ConstraintId id) const;
+  // The index of `id` among the kept constraints, or their count.
+  std::size_t index_of(ConstraintId id) const;
   // Checks, numbers and adds the edges of `cs`; the caller keeps the
   // constraints when accepted (`keep`, copied or moved).
   AddResult commit(std::span<const Constraint> cs, bool batch);
@@ -237,7 +301,9 @@ class Network {
   std::vector<std::string> names_;
   std::unordered_map<std::string, std::uint32_t> index_;
   std::vector<bool> fixed_;
-  std::vector<Entry> entries_;
+  // The kept constraints and their ids, in the order added (ids increase).
+  std::vector<Constraint> kept_;
+  std::vector<ConstraintId> kept_ids_;
   std::uint32_t next_id_ = 0;
 };
 

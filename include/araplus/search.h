@@ -36,9 +36,10 @@ struct SearchOptions {
   /// Drop, after each decision, the disjuncts the closed network refutes, and
   /// commit a constraint left with one; and keep a witness, one placement of
   /// the network so far: the search ends as soon as it satisfies a disjunct of
-  /// every constraint left, branches only on the constraints it does not
-  /// satisfy, and tries first the disjunct it is nearest to (off: plain
-  /// chronological backtracking, every disjunct tried by adding it).
+  /// every constraint left, and (without labels) branches only on the
+  /// constraints it does not satisfy, trying first the disjunct it is nearest
+  /// to (off: plain chronological backtracking, every disjunct tried by adding
+  /// it).
   bool forward_checking = true;
   /// Explain each refuted disjunct by the negative cycle that refutes it (the
   /// constraints on its shortest path), jump back from a dead end to the latest
@@ -73,11 +74,11 @@ struct SearchResult {
 /// Decides `p`, disjunctions included, exactly: complete backtracking over the
 /// disjunctions on one Stn per axis (the convex constraints closed first),
 /// backtracking through the Stn's trail levels (no copy of a matrix per node);
-/// among the constraints the witness does not satisfy, the one with the fewest
-/// disjuncts left is chosen first (then, with path consistency, the one whose
-/// objects are in the most disjunctions, then the smallest label), its
-/// disjuncts nearest the witness first (with path consistency, the narrowest in
-/// its label first). Without disjunctions it is one closure. Throws
+/// the constraint with the fewest disjuncts left is chosen first (then, with
+/// path consistency, the one whose objects are in the most disjunctions, then
+/// the smallest label), its disjuncts the narrowest in its label first; without
+/// path consistency, among the constraints the witness does not satisfy, its
+/// disjuncts nearest the witness first. Without disjunctions it is one closure. Throws
 /// InvalidConstraint for a malformed constraint, RangeError past the exact range.
 SearchResult search(const Problem& p, const SearchOptions& options = {});
 

@@ -385,21 +385,19 @@ def test_a_conflict_through_a_disjunction_and_its_recovery():
     assert [c.source.line for c in check.conflict] == [2, 3, 4, 5, 6]
     assert isinstance(check.conflict[-1], araplus.Disjunction)
     assert repr(check) == "CheckResult(inconsistent in every scenario: line 2, line 3, line 4, line 5, line 6)"
-    # Recovery is taken on the scenario found without B's observation. The
-    # witness has A = [0,6] and B at 0: A after B misses by 1, A before B by 7,
-    # so the search takes A after B, and B moves below A's start by the gap,
-    # from [4,6] to [3,5] (A then fills [6,12]).
+    # Recovery is taken on the scenario found without B's observation: A before
+    # B, so B moves past A = [0,6] by the gap, to [7,9].
     taken = araplus.recovery_scenario(p)
-    assert taken.disjunctions == [] and str(taken.constraints[-1].what.axes[0]) == "bi[1,inf)"
+    assert taken.disjunctions == [] and str(taken.constraints[-1].what.axes[0]) == "b[1,inf)"
     rec = araplus.recover(p)
-    assert rec.scenario == [1] and rec.culprits == ["B"]
-    assert rec.moves[0]["to"].start == (3,) and rec.moves[0]["to"].end == (5,)
+    assert rec.scenario == [0] and rec.culprits == ["B"]
+    assert rec.moves[0]["to"].start == (7,) and rec.moves[0]["to"].end == (9,)
     assert araplus.recommend_recovery(p).culprits == ["B"]
     assert [p.names[o.index] for o in araplus.find_culprits(p).culprits] == ["B"]
     d = rec.to_dict()
-    assert d["scenario"] == [{"line": 6, "column": 1, "text": "A apart[1] B", "disjunct": 1,
-                              "relation": "<bi[1,inf)>"}]
-    assert d["placement"]["B"] == {"x-": 3, "x+": 5}
+    assert d["scenario"] == [{"line": 6, "column": 1, "text": "A apart[1] B", "disjunct": 0,
+                              "relation": "<b[1,inf)>"}]
+    assert d["placement"]["B"] == {"x-": 7, "x+": 9}
 
 
 def test_check_and_solve_answer_on_the_scenario_found(source):

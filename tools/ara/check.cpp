@@ -78,12 +78,13 @@ std::string inconsistent_check(const Input& in, const Problem& p, const Conflict
 namespace {
 
 // `--hull`: every point's range over all scenarios, as JSON `hull` and
-// `hull_open` or as a table after the answer.
-void add_hull(const Problem& p, const Input& in, std::string& out) {
+// `hull_open` or as a table after the answer. `convex`: the network of a
+// problem without disjunctions, whose ranges are the hull.
+void add_hull(const Problem& p, const Input& in, std::string& out,
+              const Network* convex = nullptr) {
   std::vector<BoxRanges> h;
-  if (p.disjunctions.empty()) {  // one scenario: the ranges themselves
-    Network net = p.network();
-    net.add_all(p.constraints);
+  if (convex) {  // one scenario: the ranges themselves
+    const Network& net = *convex;
     h.resize(p.names.size());
     for (std::size_t o = 0; o < p.names.size(); ++o) {
       for (int a = 0; a < p.dimensions; ++a) {
@@ -130,7 +131,7 @@ void add_hull(const Problem& p, const Input& in, std::string& out) {
 }  // namespace
 
 int disjunctive_check(const Problem& p, const Input& in, std::string& out) {
-  const Decided d = decide(p);
+  Decided d = decide(p);
   if (!d.result.consistent) {
     if (auto c = convex_conflict(p)) {
       out = inconsistent_check(in, c->first, c->second);
@@ -141,7 +142,7 @@ int disjunctive_check(const Problem& p, const Input& in, std::string& out) {
   }
   Input plain = in;
   plain.hull = false;
-  const int status = check_answer(*d.scenario, plain, out);
+  const int status = check_answer(std::move(*d.scenario), plain, out);
   if (in.json) {
     append_key(out, "scenario", scenario_json(p, d.result.scenario));
     append_key(out, "search", search_json(d.result.stats));
@@ -160,17 +161,21 @@ int check(const Input& in, std::string& out) {
   return check_answer(read_input(in.file, in.strict), in, out);
 }
 
-int check_answer(const Problem& p, const Input& in, std::string& out) {
+int check_answer(Problem p, const Input& in, std::string& out) {
   conflict_limit(in.conflicts);
   if (!p.disjunctions.empty()) {
     require_dense(p, in.file, "check with disjunctions");  // the search closes each axis
     return disjunctive_check(p, in, out);
   }
   // Consistency, conflicts and bounds against the origin: the network answers
-  // them from potentials, without closing any matrix.
+  // them from potentials, without closing any matrix. It takes the problem's
+  // constraints over (a refusal leaves them where they were).
   Network net = p.network();
-  const AddResult r = net.add_all(p.constraints);
+  const std::size_t constraints = p.constraints.size();
+  std::vector<Constraint> taken = std::move(p.constraints);
+  const AddResult r = net.add_all(std::move(taken));
   if (!r) {
+    p.constraints = std::move(taken);
     out = inconsistent_check(in, p, conflict_of(p, r));
     return 1;
   }
@@ -194,12 +199,12 @@ int check_answer(const Problem& p, const Input& in, std::string& out) {
                 {"objects", std::move(objects)},
                 {"objects_open", std::move(opens)}}) +
           "\n";
-    if (in.hull) add_hull(p, in, out);
+    if (in.hull) add_hull(p, in, out, &net);
     return 0;
   }
   out = fmt::format("{}: consistent ({}, {}, {}-D).\nAdmissible range of every point:\n", in.file,
                     count(p.names.size(), "object", "objects"),
-                    count(p.constraints.size(), "constraint", "constraints"), p.dimensions);
+                    count(constraints, "constraint", "constraints"), p.dimensions);
   std::size_t width = 6;
   for (const auto& n : p.names) width = std::max(width, n.size());
   for (std::size_t i = 0; i < p.names.size(); ++i) {
@@ -212,7 +217,7 @@ int check_answer(const Problem& p, const Input& in, std::string& out) {
     line.erase(line.find_last_not_of(' ') + 1);  // no trailing blanks
     out += line + "\n";
   }
-  if (in.hull) add_hull(p, in, out);
+  if (in.hull) add_hull(p, in, out, &net);
   return 0;
 }
 

@@ -31,7 +31,7 @@ araplus::Problem read_input(const std::string& file, bool strict);
 int check(const Input& in, std::string& out);
 /// The same answer for a problem already read (`in.file` names it in the text;
 /// `in.strict` is not used). Also what the Python bindings' `to_dict` runs.
-int check_answer(const araplus::Problem& p, const Input& in, std::string& out);
+int check_answer(araplus::Problem p, const Input& in, std::string& out);
 
 /// `check` on a problem with disjunctions: decided by search (search.h); the
 /// scenario found, by line, and the ranges within it; or a conflict among
