@@ -8,9 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "araplus/network.h"
 #include "araplus/reader.h"
 #include "araplus/solve.h"
 
@@ -61,6 +63,60 @@ TEST(Search, TwoBoxesFitApartOnlyOnALongEnoughShelf) {
   // apart, the boxes fit.
   EXPECT_EQ(lines(tight, irreducible_conflict(tight)),
             (std::vector<std::int64_t>{2, 3, 4, 5, 6, 7}));
+}
+
+// Twenty boxes pairwise `apart` in a square filled to about 65%: the witness
+// (the boxes as low as they can be) leads the search to a layout in about a
+// hundred decisions, where the search without it (each pair decided in line
+// order) ran past 5 s on this instance; the centred placement of the scenario
+// found keeps every pair apart.
+TEST(Search, TheWitnessPacksTwentyBoxes) {
+  std::uint64_t seed = 7;
+  auto side = [&] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return 1 + static_cast<int>((seed >> 33) % 10);
+  };
+  std::vector<std::pair<int, int>> sides;
+  int area = 0;
+  for (int i = 0; i < 20; ++i) {
+    sides.emplace_back(side(), side());
+    area += sides.back().first * sides.back().second;
+  }
+  int w = 1;
+  while (w * w * 65 < area * 100) ++w;  // filled to 65% or just below
+  std::ostringstream text;
+  text << "dimensions 2\nC At[0,0][0,0][" << w << ',' << w << "][" << w << ',' << w << "]\n";
+  for (int i = 0; i < 20; ++i) {
+    const auto [x, y] = sides[i];
+    text << 'o' << i << " Size[" << x << ',' << x << "][" << y << ',' << y << "]\n";
+    text << 'o' << i << " <d[0,inf)[0,inf), d[0,inf)[0,inf)> C\n";
+  }
+  for (int i = 0; i < 20; ++i) {
+    for (int j = i + 1; j < 20; ++j) text << 'o' << i << " apart o" << j << '\n';
+  }
+  const Problem p = read(text.str());
+  SearchOptions options;
+  options.node_limit = 5000;
+  const SearchResult r = search(p, options);
+  ASSERT_TRUE(r.decided);
+  ASSERT_TRUE(r.consistent);
+  EXPECT_LT(r.stats.nodes, 1000u);
+  const Problem scenario = scenario_problem(p, r.scenario);
+  Network net = scenario.network();
+  ASSERT_TRUE(net.add_all(scenario.constraints));
+  const Solution placed = solve(net, Method::centered);
+  ASSERT_TRUE(placed.exact);
+  for (std::size_t i = 1; i <= 20; ++i) {
+    const Box& a = placed.boxes[i];
+    EXPECT_GE(a.start[0], Fixed(0));
+    EXPECT_LE(a.end[0], Fixed(w));
+    for (std::size_t j = 1; j < i; ++j) {
+      const Box& b = placed.boxes[j];
+      const bool apart = a.end[0] <= b.start[0] || b.end[0] <= a.start[0] ||
+                         a.end[1] <= b.start[1] || b.end[1] <= a.start[1];
+      EXPECT_TRUE(apart) << "o" << i - 1 << " and o" << j - 1 << " overlap";
+    }
+  }
 }
 
 TEST(Search, TheSecondDisjunctIsFoundWhenTheFirstFails) {
