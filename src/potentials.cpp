@@ -175,7 +175,10 @@ class Solver {
   std::vector<std::uint32_t> cycle_arcs;
 
  private:
-  bool improves(std::uint32_t k) const { return h_[tail_[k]] + g_.weight[k] < h_[g_.head[k]]; }
+  // Whether arc k, out of u, lowers its head's label.
+  bool improves(std::uint32_t u, std::uint32_t k) const {
+    return h_[u] + g_.weight[k] < h_[g_.head[k]];
+  }
 
   // Goldberg-Radzik passes inside component `c`: each pass scans, in
   // topological order of the improving arcs, the points reachable by improving
@@ -194,7 +197,7 @@ class Solver {
       roots.clear();
       for (const std::uint32_t u : changed) {
         for (std::uint32_t k = g_.first[u]; k < g_.first[u + 1]; ++k) {
-          if (comps_.of[g_.head[k]] == c && improves(k)) {
+          if (comps_.of[g_.head[k]] == c && improves(u, k)) {
             roots.push_back(u);
             break;
           }
@@ -213,7 +216,7 @@ class Solver {
           if (call.back().k < g_.first[u + 1]) {
             const std::uint32_t k = call.back().k++;
             const std::uint32_t v = g_.head[k];
-            if (comps_.of[v] != c || !improves(k)) continue;
+            if (comps_.of[v] != c || !improves(u, k)) continue;
             if (on_path_[v]) {
               cycle_arcs.assign({k});
               for (std::size_t i = call.size(); call[i - 1].v != v; --i) {
