@@ -8,6 +8,8 @@
 
 namespace araplus {
 
+static_assert(std::random_access_iterator<KeptConstraints::iterator>);
+
 IdFamily IdFamily::fresh() {
   // Ids only need to differ between families; a counter is the cheapest way.
   static std::atomic<std::uint32_t> next{1};

@@ -15,7 +15,9 @@ namespace ara {
 void prepare_heap(const std::string& file) {
   constexpr std::size_t kHuge = std::size_t{2} << 20;
   constexpr std::size_t kLeast = std::size_t{64} << 20;
-  constexpr std::size_t kMost = std::size_t{16} << 30;
+  // At most 1 GiB: below the trim threshold (INT_MAX bytes, the most mallopt
+  // takes), so the block freed below stays in the heap with its advice.
+  constexpr std::size_t kMost = std::size_t{1} << 30;
   struct stat st {};
   std::size_t input = 0;
   if (file != "-" && ::stat(file.c_str(), &st) == 0 && S_ISREG(st.st_mode)) {

@@ -10,7 +10,7 @@ namespace ara {
 
 /// Prepares the heap for a run that reads `file` (- for standard input): every
 /// block from one heap that is not given back mid-run, the first part of it
-/// (about 64 bytes per byte of input, at least 64 MB, of address space only)
+/// (about 64 bytes per byte of input, from 64 MB to 1 GiB, of address space only)
 /// advised to the kernel for huge pages.
 ///
 /// Why: a check touches fresh memory as fast as it computes, and a page fault
