@@ -154,6 +154,7 @@ class Engine {
   // The labels of every pair on every axis: the convex constraints' relations
   // and each disjunction's union of disjuncts, queued for path consistency.
   void init_labels(const Problem& p) {
+    compositions_.assign(std::size_t{1} << kCompositionBits, 0);
     const std::size_t n = objects_;
     for (int x = 0; x < kAtomCount; ++x) {
       for (int y = 0; y < kAtomCount; ++y) {
@@ -300,14 +301,12 @@ class Engine {
       for (std::uint32_t k = 0; k < n; ++k) {
         if (k == i || k == j) continue;
         const std::uint16_t rjk = l[j * n + k];
-        if ((rjk & after) == 0 &&
-            !tighten(a, i, k, compose(rij, Relation::from_bits(rjk)).bits())) {
+        if ((rjk & after) == 0 && !tighten(a, i, k, composed(rij.bits(), rjk))) {
           clear_queue();
           return false;
         }
         const std::uint16_t rki = l[k * n + i];
-        if ((rki & before) == 0 &&
-            !tighten(a, k, j, compose(Relation::from_bits(rki), rij).bits())) {
+        if ((rki & before) == 0 && !tighten(a, k, j, composed(rki, rij.bits()))) {
           clear_queue();
           return false;
         }
@@ -315,6 +314,17 @@ class Engine {
     }
     queue_.clear();
     return true;
+  }
+
+  // `r ; s`, remembered: a search composes the same few labels again and again
+  // (a direct-mapped table of the last pair at each slot).
+  std::uint16_t composed(std::uint16_t r, std::uint16_t s) {
+    const std::uint32_t key = (std::uint32_t{r} << 13) | s;
+    std::uint64_t& slot = compositions_[(key * 2654435761u) >> (32 - kCompositionBits)];
+    if ((slot >> 16) == key + 1) return static_cast<std::uint16_t>(slot);
+    const std::uint16_t out = compose(Relation::from_bits(r), Relation::from_bits(s)).bits();
+    slot = (std::uint64_t{key + 1} << 16) | out;
+    return out;
   }
 
   void clear_queue() {
@@ -862,8 +872,10 @@ class Engine {
   // By atom x: the atoms y with x ; y universal, and those with y ; x universal.
   std::array<std::uint16_t, kAtomCount> universal_after_{};
   std::array<std::uint16_t, kAtomCount> universal_before_{};
-  std::vector<std::uint32_t> decisions_;  // the variables decided, in order
-  std::vector<std::uint64_t> degree_;     // by object: the disjunctions it takes part in
+  static constexpr int kCompositionBits = 12;
+  std::vector<std::uint64_t> compositions_;  // (key + 1) << 16 | r ; s; sized with the labels
+  std::vector<std::uint32_t> decisions_;     // the variables decided, in order
+  std::vector<std::uint64_t> degree_;        // by object: the disjunctions it takes part in
   std::array<Stn, kMaxDimensions> stn_;
   std::array<std::vector<Wide>, kMaxDimensions> witness_;           // by point, per axis
   std::array<std::vector<std::vector<Edge>>, kMaxDimensions> out_;  // edges by their from point
