@@ -49,15 +49,14 @@ ObjectId Network::add_object(std::string name) {
   // Every interval has positive length: x- - x+ < 0. Counted on every axis
   // first, so that a refusal changes nothing.
   const Edge positive = positive_length(o, grid_);
+  std::array<std::size_t, kMaxDimensions> kept{};
   std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions> counted;
   for (int a = 0; a < dimensions_; ++a) {
+    kept[a] = axes_[a].potentials.edges().size();
     try {
       axes_[a].guard.count(positive, counted[a]);
     } catch (...) {
-      for (int b = a - 1; b >= 0; --b) {
-        for (auto it = counted[b].rbegin(); it != counted[b].rend(); ++it)
-          axes_[b].guard.revert(*it);
-      }
+      abandon(a, kept, counted);
       throw;
     }
   }
@@ -141,11 +140,7 @@ template <class C>
 void Network::keep(const AddResult& r, std::span<C> cs) {
   if (!r) return;
   kept_ids_.insert(kept_ids_.end(), r.ids().begin(), r.ids().end());
-  // Grown once for a batch, geometrically as always (an exact reserve per
-  // single addition would copy every entry each time).
-  if (const std::size_t need = kept_.size() + cs.size(); need > kept_.capacity()) {
-    kept_.reserve(std::max(need, 2 * kept_.capacity()));
-  }
+  // A range insert grows the vector once for a batch, geometrically.
   if constexpr (std::is_const_v<C>) {
     kept_.insert(kept_.end(), cs.begin(), cs.end());
   } else {
@@ -315,7 +310,7 @@ void Network::remove(ConstraintId id) {
     // A subset of consistent edges is consistent, and passes the guard.
     detail::IncrementalPotentials potentials(rest, ax.potentials.points());
     std::vector<std::uint32_t> all(rest.size());
-    for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    for (std::uint32_t k = 0; k < all.size(); ++k) all[k] = k;
     [[maybe_unused]] const bool ok = potentials.add_all(all);
     assert(ok);
     ax.potentials = std::move(potentials);

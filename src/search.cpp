@@ -803,14 +803,15 @@ class Engine {
     // first: the ones after it lose its atoms when it fails. Without, the one
     // the witness is nearest to: the least the placement must move.
     std::vector<std::size_t> order;
-    std::vector<Wide> away(vars_[j].live.size(), 0);
     for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
-      if (!vars_[j].live[k]) continue;
-      order.push_back(k);
-      if (options_.forward_checking && !labels_on_) away[k] = violation(vars_[j], k);
+      if (vars_[j].live[k]) order.push_back(k);
     }
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t x, std::size_t y) { return away[x] < away[y]; });
+    if (options_.forward_checking && !labels_on_) {
+      std::vector<Wide> away(vars_[j].live.size(), 0);
+      for (const std::size_t k : order) away[k] = violation(vars_[j], k);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t x, std::size_t y) { return away[x] < away[y]; });
+    }
     if (labels_on_ && vars_[j].paired) {
       const Var& v = vars_[j];
       auto width = [&](std::size_t k) {

@@ -208,7 +208,8 @@ class Network {
   AddResult add(Constraint c);
   /// Adds all the constraints or none. Chooses per axis between incremental
   /// propagation (fewer edges than points) and one label-correcting pass over
-  /// the axis (and one reclosure of a built matrix).
+  /// the axis (and one reclosure of a built matrix). Refused, `cs` is left as
+  /// it was.
   AddResult add_all(std::vector<Constraint>&& cs);
   /// The same, copying each constraint kept (none when refused). (The vector
   /// overload keeps the vector itself when the network keeps none yet: no copy.)

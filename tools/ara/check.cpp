@@ -171,7 +171,6 @@ int check_answer(Problem p, const Input& in, std::string& out) {
   // them from potentials, without closing any matrix. It takes the problem's
   // constraints over (a refusal leaves them where they were).
   Network net = p.network();
-  const std::size_t constraints = p.constraints.size();
   std::vector<Constraint> taken = std::move(p.constraints);
   const AddResult r = net.add_all(std::move(taken));
   if (!r) {
@@ -204,7 +203,7 @@ int check_answer(Problem p, const Input& in, std::string& out) {
   }
   out = fmt::format("{}: consistent ({}, {}, {}-D).\nAdmissible range of every point:\n", in.file,
                     count(p.names.size(), "object", "objects"),
-                    count(constraints, "constraint", "constraints"), p.dimensions);
+                    count(net.constraints().size(), "constraint", "constraints"), p.dimensions);
   std::size_t width = 6;
   for (const auto& n : p.names) width = std::max(width, n.size());
   for (std::size_t i = 0; i < p.names.size(); ++i) {

@@ -346,13 +346,11 @@ int recover_answer(const Problem& p, const RecoverCommand& o, std::string& out) 
     if (o.in.json) {
       append_key(out, "scenario", scenario_json(p, chosen));
     } else {
-      Network net = taken.network();
-      const bool consistent = bool(net.add_all(taken.constraints));
       const std::size_t first = out.find('\n') + 1;
       out = out.substr(0, first) +
             fmt::format(
                 "{} ({}; the disjunct chosen for each):\n",
-                consistent ? "Scenario found" : "Recovery taken on this scenario",
+                consistent(taken) ? "Scenario found" : "Recovery taken on this scenario",
                 count(p.disjunctions.size(), "disjunctive constraint", "disjunctive constraints")) +
             scenario_lines(p, chosen) + out.substr(first);
     }

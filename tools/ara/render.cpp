@@ -182,10 +182,9 @@ int render_answer(const Problem& p, const RenderOptions& o, std::string& out) {
   // The picture of the scenario found; of an inconsistent problem, of the
   // scenario its recovery is taken on (search.h), with the problem's conflict.
   const Problem taken = recovery_scenario(p);
-  Network net = taken.network();
-  const bool consistent = bool(net.add_all(taken.constraints));
-  ScenarioDrawn s = scenario_drawn(p, taken, consistent);
-  if (!consistent && !o.recover) s.conflict = scenario_conflict(p);
+  const bool found = consistent(taken);
+  ScenarioDrawn s = scenario_drawn(p, taken, found);
+  if (!found && !o.recover) s.conflict = scenario_conflict(p);
   return draw(taken, o, &s, out);
 }
 

@@ -93,6 +93,11 @@ std::vector<std::size_t> chosen_disjuncts(const Problem& p, const Problem& scena
   return out;
 }
 
+bool consistent(const Problem& convex) {
+  Network net = convex.network();
+  return static_cast<bool>(net.add_all(convex.constraints));
+}
+
 std::optional<std::pair<Problem, Conflict>> convex_conflict(const Problem& p) {
   Problem convex = p;
   convex.disjunctions.clear();

@@ -39,6 +39,9 @@ Json scenario_json(const araplus::Problem& p, std::span<const std::size_t> scena
 /// a problem of another layout.
 std::vector<std::size_t> chosen_disjuncts(const araplus::Problem& p,
                                           const araplus::Problem& scenario);
+/// Whether a problem of the convex kind (a scenario: no disjunctions) is
+/// consistent.
+bool consistent(const araplus::Problem& convex);
 /// The convex constraints of `p` alone (no disjunctions) and their first
 /// conflict, when they are inconsistent already: the answer is then the one
 /// without disjunctions.
