@@ -146,6 +146,12 @@ void must_add(AnchoredStn& stn, std::span<const Edge> edges) {
 
 // --- Centring one axis -----------------------------------------------------
 
+// The edges that fix `s` at `sv` and `e` at `ev` against the origin `o`.
+std::array<Edge, 4> fix_edges(PointId o, PointId s, Fixed sv, PointId e, Fixed ev) {
+  return {Edge{o, s, Bound::le(sv), Stn::kInternal}, Edge{s, o, Bound::le(-sv), Stn::kInternal},
+          Edge{o, e, Bound::le(ev), Stn::kInternal}, Edge{e, o, Bound::le(-ev), Stn::kInternal}};
+}
+
 // The strict constraints of `net` on `axis` that `boxes` meets only with equality
 // (or violates), described for a note.
 std::string strict_ties(const Network& net, int axis, const std::vector<Box>& boxes) {
@@ -183,11 +189,44 @@ std::string strict_ties(const Network& net, int axis, const std::vector<Box>& bo
   return out;
 }
 
+// The placement of `centre_axis` without its grid copy: each rounded centroid
+// fixed on the network itself while the network accepts the fix (strict bounds
+// held strictly). Where this completes it is what `centre_axis` writes: the
+// values are a placement on the grid, so each fix kept the grid copy consistent,
+// and the grid copy's clamps leave a fix it admits as it is. O(N) per object
+// instead of a second closure of the axis. Returns false, having written
+// nothing that counts, at the first fix refused (a window thinner than the
+// grid, a strict chain the rounding broke), where the grid copy must decide.
+bool centre_on_network(const Network& net, int axis, std::span<const ObjectId> order,
+                       std::vector<Box>& boxes, std::vector<std::string>& notes) {
+  const Stn& original = net.axis(axis);
+  // The grid copy's extent fits the network's frame: its ranges lie inside the
+  // network's, its separations exceed them by less than N ticks, and the frame
+  // leaves one unit of room. Beyond 10^6 points that last step could fail.
+  if (original.size() >= 1'000'000) return false;
+  AnchoredStn shape(original);
+  std::vector<std::string> framed;
+  const Frame f = frame_of(extent_of(original));
+  if (f.needed) must_add(shape, frame_edges(net, axis, f, &framed));
+  for (ObjectId o : order) {
+    const PointId s = net.point(o, axis, Side::start), e = net.point(o, axis, Side::end);
+    const Centroid c = centroid(polygon(window_of(shape, s, e)));
+    const Fixed sv = Fixed::from_millionths(std::llroundl(c.start));
+    const Fixed ev = Fixed::from_millionths(std::llroundl(c.end));
+    if (!shape.add(fix_edges(original.origin(), s, sv, e, ev))) return false;
+    boxes[o.index()].start[axis] = sv;
+    boxes[o.index()].end[axis] = ev;
+  }
+  notes.insert(notes.end(), framed.begin(), framed.end());
+  return true;
+}
+
 // Fixes the objects of `order` on `axis` at their window centroids, one after the
 // other; writes their coordinates into `boxes`. Returns false when the axis has no
 // placement on the grid (then the closed network is used; see `solve`).
 bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
                  std::vector<Box>& boxes, std::vector<std::string>& notes) {
+  if (net.grid() == Fixed() && centre_on_network(net, axis, order, boxes, notes)) return true;
   const Stn& original = net.axis(axis);
   // `shape` gives the windows; `admit` the grid points that may be chosen. Both
   // are closed once; frames and fixes are bounds against the origin, added on top
@@ -234,12 +273,7 @@ bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
     const Fixed sv = std::clamp(Fixed::from_millionths(std::llroundl(c.start)), s_lo, s_hi);
     const Fixed e_lo = std::max(ge.lo, sv + gl.lo), e_hi = std::min(ge.hi, sv + gl.hi);
     const Fixed ev = std::clamp(Fixed::from_millionths(std::llroundl(c.end)), e_lo, e_hi);
-    const std::array<Edge, 4> fix{
-        Edge{original.origin(), s, Bound::le(sv), Stn::kInternal},
-        Edge{s, original.origin(), Bound::le(-sv), Stn::kInternal},
-        Edge{original.origin(), e, Bound::le(ev), Stn::kInternal},
-        Edge{e, original.origin(), Bound::le(-ev), Stn::kInternal},
-    };
+    const std::array<Edge, 4> fix = fix_edges(original.origin(), s, sv, e, ev);
     must_add(shape, fix);
     if (admit) must_add(*admit, fix);
     boxes[o.index()].start[axis] = sv;

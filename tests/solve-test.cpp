@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "araplus/reader.h"
@@ -520,6 +521,111 @@ TEST(Random, EveryMethodSatisfiesEveryConstraint) {
   // The family exercises both the open bounds and the frame.
   EXPECT_GT(inexact_bounds, 100);
   EXPECT_GT(framed, 100);
+}
+
+// The centred placement exactly as `solve` documents it, on plain Stn copies:
+// per axis the closed network and its grid copy (x < c read as x <= c - 1e-6),
+// each object's window centroid rounded, the start then the end clamped to what
+// the grid copy admits, and both copies fixed there. Nullopt for networks the
+// rule leaves to other paragraphs (a frame, a grid, no grid placement). Counts in
+// `clamped` the values the grid copy moved off the rounded centroid.
+std::optional<std::vector<Box>> centred_by_the_rule(const Network& net, int& clamped) {
+  if (net.grid() != Fixed()) return std::nullopt;
+  std::vector<Box> boxes(net.object_count());
+  for (int a = 0; a < net.dimensions(); ++a) {
+    Stn exact = net.axis(a);
+    Stn grid;
+    for (std::size_t i = 1; i < exact.size(); ++i) grid.add_point();
+    std::vector<Edge> edges;
+    for (const Edge& e : exact.edges())
+      edges.push_back(Edge{e.from, e.to, on_grid(e.bound, M(1)), e.tag});
+    if (!grid.add_batch(edges)) return std::nullopt;
+    for (std::size_t i = 1; i < exact.size(); ++i) {
+      const Range r = exact.range(exact.point(i));
+      if (r.lo.infinite || r.hi.infinite) return std::nullopt;
+    }
+    auto window_in = [](const Stn& stn, PointId s, PointId e) {
+      return Window{stn.range(s), stn.range(e),
+                    Range::from_bounds(stn.distance(e, s), stn.distance(s, e))};
+    };
+    for (ObjectId o : centering_order(net)) {
+      const PointId s = net.point(o, a, Side::start), e = net.point(o, a, Side::end);
+      const Centroid c = centroid(polygon(window_in(exact, s, e)));
+      const Window g = window_in(grid, s, e);  // closed bounds only, all finite
+      const Fixed s_lo = std::max(g.start.lo.value, g.end.lo.value - g.length.hi.value);
+      const Fixed s_hi = std::min(g.start.hi.value, g.end.hi.value - g.length.lo.value);
+      const Fixed sv = std::clamp(Fixed::from_millionths(std::llroundl(c.start)), s_lo, s_hi);
+      const Fixed e_lo = std::max(g.end.lo.value, sv + g.length.lo.value);
+      const Fixed e_hi = std::min(g.end.hi.value, sv + g.length.hi.value);
+      const Fixed ev = std::clamp(Fixed::from_millionths(std::llroundl(c.end)), e_lo, e_hi);
+      clamped += sv != Fixed::from_millionths(std::llroundl(c.start)) ||
+                 ev != Fixed::from_millionths(std::llroundl(c.end));
+      const PointId z = exact.origin();
+      const std::vector<Edge> fix{{z, s, Bound::le(sv), 0},
+                                  {s, z, Bound::le(-sv), 0},
+                                  {z, e, Bound::le(ev), 0},
+                                  {e, z, Bound::le(-ev), 0}};
+      EXPECT_TRUE(exact.add(fix) && grid.add(fix));
+      boxes[o.index()].start[a] = sv;
+      boxes[o.index()].end[a] = ev;
+    }
+  }
+  return boxes;
+}
+
+// Random networks with windows a few grid steps wide (strict chains, the grid
+// copy's clamp) besides the wide ones: `solve` places every object as the rule.
+TEST(Random, CentredExactlyAsTheRuleStates) {
+  Random g{std::mt19937_64(1306)};
+  int compared = 0, clamped = 0;
+  for (int round = 0; round < 1500; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    Network net = random_network(g);
+    const Fixed near = g.value(-5, 20);  // where the thin windows crowd
+    const bool chain = g.chance(30);     // see below
+    for (std::size_t i = 0; i < net.object_count(); ++i) {
+      // Every point bounded (no frame), some in a window of 1 to 6 steps.
+      AtConstraint at{net.object(i), {}, {}};
+      for (int a = 0; a < net.dimensions(); ++a) {
+        const bool thin = (chain && a == 0) || g.chance(40);
+        const auto n = static_cast<int>(net.object_count());
+        const Fixed lo = chain && a == 0 ? near
+                         : thin          ? near + M(g.uniform(0, 3))
+                                         : g.value(-5, 20);
+        const Fixed width = chain && a == 0 ? M(n + g.uniform(1, 3))
+                            : thin          ? M(g.uniform(1, 6))
+                                            : g.value(20, 40);
+        at.start[a] = Range{g.chance(50) ? Limit::opened(lo) : Limit::closed(lo),
+                            g.chance(50) ? Limit::opened(lo + width) : Limit::closed(lo + width)};
+        at.end[a] = Range{Limit::closed(lo - U), Limit::closed(lo + width + 40 * U)};
+      }
+      net.add(Constraint{at, {}});
+    }
+    if (chain) {
+      // A strict chain of starts through the crowded spot: each start before
+      // the next one's, by the relation of Grid.RoundingFollowsTheGridNetwork.
+      const Relation before = Relation(Atom::b) | Atom::m | Atom::o | Atom::fi | Atom::di;
+      for (std::size_t i = 0; i + 1 < net.object_count(); ++i) {
+        BoxRelation r{net.object(i), net.object(i + 1), {}};
+        r.axes[0] = AxisRelation::of(before);
+        net.add(Constraint{r, {}});
+      }
+    }
+    const std::optional<std::vector<Box>> expected = centred_by_the_rule(net, clamped);
+    if (!expected) continue;
+    const Solution sol = solve(net, Method::centered);
+    ASSERT_TRUE(sol.exact);
+    for (std::size_t i = 0; i < net.object_count(); ++i) {
+      for (int a = 0; a < net.dimensions(); ++a) {
+        ASSERT_EQ(sol.boxes[i].start[a], (*expected)[i].start[a])
+            << "object " << i << " axis " << a;
+        ASSERT_EQ(sol.boxes[i].end[a], (*expected)[i].end[a]) << "object " << i << " axis " << a;
+      }
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 700);
+  EXPECT_GT(clamped, 80);
 }
 
 TEST(Random, CentredPointsLieInsideTheirWindows) {

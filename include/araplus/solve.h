@@ -76,13 +76,17 @@ std::vector<ObjectId> centering_order(const Network& net);
 /// `[s_lo,s_hi] x [e_lo,e_hi]` by `l_lo <= e - s <= l_hi` (closure values, `range`
 /// and `length`); its centre of mass (a segment's midpoint, a point itself) is
 /// rounded to the 1e-6 grid and the interval fixed there by the `At` edges
-/// `x = value` added incrementally to a copy of the axis (O(N^2) each), then the
-/// next object: Theta(n^3) in all. Rounding: the grid point is chosen among those
-/// that the network read with grid semantics (`x < y` as `x + 1e-6 <= y`, kept in
-/// a second copy that receives the same fixes) still admits: first the start
-/// nearest the centroid's, then the end nearest the centroid's for that start.
-/// Such a point satisfies strict bounds strictly and can always be extended, so the
-/// placement satisfies every constraint. When even the first grid copy of an axis
+/// `x = value` (bounds against the origin, O(N) each on the closed axis), then
+/// the next object. Rounding: the grid point is chosen among those that the
+/// network read with grid semantics (`x < y` as `x + 1e-6 <= y`, kept in a second
+/// copy that receives the same fixes) still admits: first the start nearest the
+/// centroid's, then the end nearest the centroid's for that start. Such a point
+/// satisfies strict bounds strictly and can always be extended, so the placement
+/// satisfies every constraint. The second copy costs a closure of the axis, so
+/// it is made only when a rounded centroid is refused by the network itself (a
+/// placement completed without it is the same: it is a grid placement, so the
+/// copy would have admitted every fix unclamped). Theta(N^2) per axis after the
+/// closure, or one more closure. When even the first grid copy of an axis
 /// is inconsistent (the network needs a positive gap below 1e-6: the polygon is
 /// thinner than the grid), no placement in `Fixed` coordinates exists on that
 /// axis: it is centred on the closed network instead (strict read as non-strict),
