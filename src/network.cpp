@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cassert>
+#include <numeric>
 #include <type_traits>
 
 namespace araplus {
@@ -178,53 +179,76 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
   for (const Constraint& c : cs) check_constraint(c, dimensions_, names_.size(), family_);
   const std::uint32_t first = next_id_;
   std::vector<ConstraintId> ids;
-  std::array<std::vector<Edge>, kMaxDimensions> edges;
-  for (const Constraint& c : cs) {
-    ids.push_back(ConstraintId::from_tag(next_id_++));
-    translate(c, dimensions_, grid_, ids.back().value(), edges);
+  ids.reserve(cs.size());
+  for (std::size_t i = 0; i < cs.size(); ++i) ids.push_back(ConstraintId::from_tag(next_id_++));
+  // The new edges go straight into each axis's list, sized once for a batch (a
+  // first translation counts them): a scene's edges are held once.
+  std::array<std::size_t, kMaxDimensions> kept{};
+  for (int a = 0; a < dimensions_; ++a) kept[a] = axes_[a].potentials.edges().size();
+  std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions> counted;
+  try {
+    std::array<std::vector<Edge>, kMaxDimensions> one;  // one constraint's
+    auto translated = [&](std::size_t i) -> auto& {
+      for (std::vector<Edge>& edges : one) edges.clear();
+      translate(cs[i], dimensions_, grid_, ids[i].value(), one);
+      return one;
+    };
+    if (batch) {
+      std::array<std::size_t, kMaxDimensions> count = kept;
+      for (std::size_t i = 0; i < cs.size(); ++i) {
+        for (int a = 0; a < dimensions_; ++a) count[a] += translated(i)[a].size();
+      }
+      for (int a = 0; a < dimensions_; ++a) axes_[a].potentials.reserve(count[a]);
+    }
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      translated(i);
+      for (int a = 0; a < dimensions_; ++a) {
+        for (const Edge& e : one[a]) axes_[a].potentials.append(e);
+      }
+    }
+  } catch (...) {
+    abandon(dimensions_ - 1, kept, counted);
+    throw;
   }
   const std::size_t points = point_count(names_.size());
-  // Whether a Stn would take axis a's new edges as one batch (one reclosure).
-  auto stn_batch = [&](int a) { return batch && Stn::batch_pays(edges[a].size(), points); };
+  auto fresh = [&](int a) { return axes_[a].potentials.edges().subspan(kept[a]); };
+  // Whether a Stn would take `added` new edges as one batch (one reclosure).
+  auto stn_batch = [&](std::size_t added) { return batch && Stn::batch_pays(added, points); };
   // Axis by axis, as one Stn per axis would: the magnitude guard, then
-  // consistency; the first axis that refuses undoes the ones before it.
-  std::array<std::size_t, kMaxDimensions> kept{};
-  std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions> counted;
+  // consistency; the first axis that refuses undoes them all.
   for (int a = 0; a < dimensions_; ++a) {
     Axis& ax = axes_[a];
-    kept[a] = ax.potentials.edges().size();
-    const bool pass = one_pass(batch, edges[a].size(), kept[a] + edges[a].size());
+    const std::size_t added = fresh(a).size();
+    const bool pass = one_pass(batch, added, kept[a] + added);
     bool ok = true;
-    std::size_t used = edges[a].size();  // the new edges the refusal's cycle is sought among
+    std::size_t used = added;  // the new edges the refusal's cycle is sought among
     try {
-      for (const Edge& e : edges[a]) ax.guard.count(e, counted[a]);
-      std::vector<std::uint32_t> added;
-      added.reserve(edges[a].size());
-      for (const Edge& e : edges[a]) added.push_back(ax.potentials.append(e));
+      for (const Edge& e : fresh(a)) ax.guard.count(e, counted[a]);
       if (pass) {
-        ok = ax.potentials.add_all(added);
+        std::vector<std::uint32_t> which(added);
+        std::iota(which.begin(), which.end(), static_cast<std::uint32_t>(kept[a]));
+        ok = ax.potentials.add_all(which);
       } else {
-        for (std::size_t k = 0; k < added.size() && ok; ++k) {
-          ok = ax.potentials.add(added[k]);
+        for (std::size_t k = 0; k < added && ok; ++k) {
+          ok = ax.potentials.add(kept[a] + k);
           used = k + 1;
         }
       }
     } catch (const ExactRangeError& e) {
-      abandon(a, kept, counted);
+      abandon(dimensions_ - 1, kept, counted);
       throw_located(e, cs, first);
     } catch (...) {
-      abandon(a, kept, counted);
+      abandon(dimensions_ - 1, kept, counted);
       throw;
     }
     if (!ok) {
-      abandon(a, kept, counted);
       // The cycle a Stn would report: among the kept edges and the new ones
       // up to the first refused (all of a batch that a Stn would close). After
       // one pass, the first refused is the shortest inconsistent prefix.
       std::vector<Edge> searched(ax.potentials.edges().begin(), ax.potentials.edges().end());
-      searched.insert(searched.end(), edges[a].begin(), edges[a].end());
-      if (pass && !stn_batch(a)) {
-        std::size_t lo = 0, hi = edges[a].size();  // prefixes: of lo consistent, of hi not
+      abandon(dimensions_ - 1, kept, counted);
+      if (pass && !stn_batch(added)) {
+        std::size_t lo = 0, hi = added;  // prefixes: of lo consistent, of hi not
         while (hi - lo > 1) {
           const std::size_t mid = lo + (hi - lo) / 2;
           const auto prefix = std::span<const Edge>(searched).first(kept[a] + mid);
@@ -234,6 +258,11 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       }
       searched.erase(searched.begin() + static_cast<std::ptrdiff_t>(kept[a] + used),
                      searched.end());
+      // The new edges of every axis again, for the deletion filter.
+      std::array<std::vector<Edge>, kMaxDimensions> edges;
+      for (std::size_t i = 0; i < cs.size(); ++i) {
+        translate(cs[i], dimensions_, grid_, ids[i].value(), edges);
+      }
       int axis = a;  // the shrunk conflict's cycle may lie on another axis
       std::vector<ConstraintId> conflict;
       for (std::uint32_t tag : irreducible(axis, negative_cycle(searched, points), edges)) {
@@ -247,8 +276,9 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
     Axis& ax = axes_[a];
     ax.bounds.reset();
     if (!ax.closed) continue;
+    const std::span<const Edge> edges = fresh(a);
     [[maybe_unused]] const Status s =
-        stn_batch(a) ? ax.closed->add_batch(edges[a]) : ax.closed->add(edges[a]);
+        stn_batch(edges.size()) ? ax.closed->add_batch(edges) : ax.closed->add(edges);
     assert(s);  // the potentials accepted the same edges
   }
   return AddResult(std::move(ids));

@@ -400,12 +400,19 @@ void IncrementalPotentials::size_scratch() {
 
 IncrementalPotentials::IncrementalPotentials(std::span<const Edge> edges, std::size_t points)
     : IncrementalPotentials(points) {
-  edges_.reserve(edges.size());
-  weight_.reserve(edges.size());
-  active_.reserve(edges.size());
-  next_.reserve(edges.size());
-  prev_.reserve(edges.size());
+  reserve(edges.size());
   for (const Edge& e : edges) append(e);
+}
+
+void IncrementalPotentials::reserve(std::size_t edges) {
+  if (edges <= edges_.capacity()) return;
+  // Geometric, as appending would grow: batches one after another stay linear.
+  edges = std::max(edges, 2 * edges_.capacity());
+  edges_.reserve(edges);
+  weight_.reserve(edges);
+  active_.reserve(edges);
+  next_.reserve(edges);
+  prev_.reserve(edges);
 }
 
 void IncrementalPotentials::add_point() {

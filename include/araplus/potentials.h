@@ -81,6 +81,9 @@ class IncrementalPotentials {
   std::size_t points() const { return h_.size(); }
   /// A new point, with no edge. Amortised O(1).
   void add_point();
+  /// Makes room for `edges` edges in all, at least doubling the room when it
+  /// grows (so a batch is appended without regrowth, and batches stay linear).
+  void reserve(std::size_t edges);
   /// Appends `e` (inactive) and returns its index. Precondition: its points exist.
   std::uint32_t append(const Edge& e);
   /// Removes the last edge appended. Precondition: it is inactive.
