@@ -16,7 +16,7 @@ const char* const kExactRangeMessage =
 
 ExactRangeError::ExactRangeError(std::uint32_t tag) : RangeError(kExactRangeMessage), tag_(tag) {}
 
-void MagnitudeGuard::count(const Edge& e, std::vector<Change>& trail) {
+void MagnitudeGuard::count(const Edge& e, std::vector<Change>* trail) {
   if (e.bound.is_infinite()) return;
   const std::uint64_t pair = (std::uint64_t{e.from.index()} << 32) | e.to.index();
   if (4 * (used_ + 1) > 3 * slots_.size()) grow();
@@ -32,7 +32,7 @@ void MagnitudeGuard::count(const Edge& e, std::vector<Change>& trail) {
   }
   slots_[i].raw = e.bound.raw();
   total_ = total;
-  trail.push_back(Change{pair, old});
+  if (trail) trail->push_back(Change{pair, old});
 }
 
 void MagnitudeGuard::revert(const Change& c) {

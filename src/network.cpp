@@ -51,11 +51,11 @@ ObjectId Network::add_object(std::string name) {
   // first, so that a refusal changes nothing.
   const Edge positive = positive_length(o, grid_);
   std::array<std::size_t, kMaxDimensions> kept{};
-  std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions> counted;
+  Counted counted;
   for (int a = 0; a < dimensions_; ++a) {
     kept[a] = axes_[a].potentials.edges().size();
     try {
-      axes_[a].guard.count(positive, counted[a]);
+      axes_[a].guard.count(positive, counted.trail[a]);
     } catch (...) {
       abandon(a, kept, counted);
       throw;
@@ -185,7 +185,7 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
   // first translation counts them): a scene's edges are held once.
   std::array<std::size_t, kMaxDimensions> kept{};
   for (int a = 0; a < dimensions_; ++a) kept[a] = axes_[a].potentials.edges().size();
-  std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions> counted;
+  Counted counted;
   try {
     std::array<std::vector<Edge>, kMaxDimensions> one;  // one constraint's
     auto translated = [&](std::size_t i) -> auto& {
@@ -223,7 +223,8 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
     bool ok = true;
     std::size_t used = added;  // the new edges the refusal's cycle is sought among
     try {
-      for (const Edge& e : fresh(a)) ax.guard.count(e, counted[a]);
+      counted.recount[a] = pass;
+      for (const Edge& e : fresh(a)) ax.guard.count(e, pass ? nullptr : &counted.trail[a]);
       if (pass) {
         std::vector<std::uint32_t> which(added);
         std::iota(which.begin(), which.end(), static_cast<std::uint32_t>(kept[a]));
@@ -288,9 +289,8 @@ bool Network::one_pass(bool batch, std::size_t added, std::size_t edges) {
   return batch && 4 * added >= edges;
 }
 
-void Network::abandon(
-    int last, const std::array<std::size_t, kMaxDimensions>& kept,
-    const std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions>& counted) {
+void Network::abandon(int last, const std::array<std::size_t, kMaxDimensions>& kept,
+                      const Counted& counted) {
   for (int a = last; a >= 0; --a) {
     Axis& ax = axes_[a];
     // Removing edges keeps the potentials feasible: nothing else to undo.
@@ -298,7 +298,12 @@ void Network::abandon(
       ax.potentials.remove(ax.potentials.edges().size() - 1);
       ax.potentials.pop_back();
     }
-    for (auto it = counted[a].rbegin(); it != counted[a].rend(); ++it) ax.guard.revert(*it);
+    if (counted.recount[a]) {
+      ax.guard.clear();
+      for (const Edge& e : ax.potentials.edges()) ax.guard.count(e, nullptr);  // passed before
+    }
+    const auto& trail = counted.trail[a];
+    for (auto it = trail.rbegin(); it != trail.rend(); ++it) ax.guard.revert(*it);
   }
 }
 
@@ -345,8 +350,7 @@ void Network::remove(ConstraintId id) {
     assert(ok);
     ax.potentials = std::move(potentials);
     ax.guard.clear();
-    std::vector<MagnitudeGuard::Change> changes;
-    for (const Edge& e : rest) ax.guard.count(e, changes);
+    for (const Edge& e : rest) ax.guard.count(e, nullptr);
     ax.bounds.reset();
     ax.closed.reset();
   }

@@ -593,6 +593,48 @@ TEST(Network, RangeErrorIsTransactionalAcrossAxes) {
   EXPECT_TRUE(n.add(at(a, {closed(0, 1)}, {})));
 }
 
+// A batch of a quarter of an axis or more is counted without a trail; refused,
+// the guard is counted again from what the network keeps. Either way exactly
+// the batches that fit before still fit after.
+TEST(Network, RefusedBatchLeavesTheGuardAsItWas) {
+  const Range wide = closed(-1000000000, 1000000000);
+  auto network = [] {
+    Network n(2, Fixed(), kFamily);
+    for (int k = 0; k < 800; ++k) n.add_object(object_name(k));
+    return n;
+  };
+  // Small on x, huge on y, on objects from `first`: x takes every one, y runs
+  // out of exact range.
+  auto batch = [&](const Network& n, std::size_t count, std::size_t first) {
+    std::vector<Constraint> cs;
+    for (std::size_t k = first; k < first + count; ++k) {
+      cs.push_back(at(n.object(k), {point(0), wide}, {point(1), wide}));
+    }
+    return cs;
+  };
+  std::size_t fit = 0;  // the most the exact range takes, one by one
+  {
+    Network n = network();
+    try {
+      for (; fit < 400; ++fit) ASSERT_TRUE(n.add(batch(n, 1, fit).back()));
+    } catch (const RangeError&) {
+    }
+  }
+  ASSERT_GT(fit, 10u);
+  ASSERT_LT(fit, 400u);
+  Network n = network();
+  EXPECT_THROW((void)n.add_all(batch(n, fit + 1, 0)), RangeError);
+  EXPECT_EQ(n.constraints().size(), 0u);
+  // Refused as inconsistent: the last constraint contradicts the first.
+  std::vector<Constraint> contradicted = batch(n, fit, 0);
+  contradicted.push_back(at(n.object(0), {point(2)}, {}));
+  EXPECT_FALSE(n.add_all(contradicted));
+  // Other objects: what the refused batches counted is gone.
+  EXPECT_TRUE(n.add_all(batch(n, fit, 400)));
+  EXPECT_THROW((void)n.add(batch(n, 1, 0).back()), RangeError);
+  EXPECT_EQ(n.constraints().size(), fit);
+}
+
 // Issue 14: copies of one `At` line at the format's number limits are counted
 // once (each pair of points with its tightest edge), so they never pass the
 // exact range, and where a limit is hit the error names the constraint.

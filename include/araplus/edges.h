@@ -100,7 +100,9 @@ class MagnitudeGuard {
 
   /// Counts `e`. Throws ExactRangeError (with e's tag), changing nothing, when the
   /// total would pass kMaxMagnitudeSum. Appends to `trail` what it changed.
-  void count(const Edge& e, std::vector<Change>& trail);
+  void count(const Edge& e, std::vector<Change>& trail) { count(e, &trail); }
+  /// The same, remembering nothing when `trail` is null (to undo, count again).
+  void count(const Edge& e, std::vector<Change>* trail);
   /// Reverts one Change (the latest first).
   void revert(const Change& c);
   std::uint64_t total() const { return total_; }

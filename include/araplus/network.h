@@ -293,10 +293,17 @@ class Network {
   // every earlier point (a chain written from its end), which makes it
   // quadratic; the pass costs about the axis's edges.
   static bool one_pass(bool batch, std::size_t added, std::size_t edges);
+  // What an addition changed in the guards, per axis: the trail of changes, or,
+  // where a batch is a quarter of the axis or more (its trail would outweigh
+  // counting the rest again), a recount of the kept edges.
+  struct Counted {
+    std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions> trail;
+    std::array<bool, kMaxDimensions> recount{};
+  };
   // Undoes an addition to axes 0..last: the edges past `kept[a]`, and the
   // guard's changes.
   void abandon(int last, const std::array<std::size_t, kMaxDimensions>& kept,
-               const std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions>& counted);
+               const Counted& counted);
 
   std::array<Axis, kMaxDimensions> axes_;
   std::vector<std::string> names_;
