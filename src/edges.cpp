@@ -5,7 +5,6 @@
 #include <bit>
 #include <cstdlib>
 #include <string>
-#include <unordered_map>
 
 #include "araplus/potentials.h"
 
@@ -98,87 +97,99 @@ namespace {
 // points they touch (the intervals' positive lengths along where both ends are
 // touched: elsewhere they close no cycle), with incremental potentials: each
 // trial of the deletion filter costs what changes from the trial before, not
-// what the scene has.
+// what the scene has. Constraints are named by their position among the
+// conflict's tags (sorted), so that every step is a flat array's.
 class ConflictEdges {
  public:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+
   ConflictEdges(const std::vector<std::uint32_t>& tags, std::span<const std::vector<Edge>> axes,
                 std::size_t points)
-      : tags_(tags), in_(tags.size(), 1), edges_of_(tags.size()) {
-    std::vector<std::uint32_t> slot(points, kFree), used;
+      : tags_(tags), in_(tags.size(), 1), mark_(tags.size(), 0), edges_of_(tags.size()) {
+    std::vector<std::uint32_t> slot(points, kNone), used;
     potentials_.reserve(axes.size());  // the subsets keep references to the potentials
     subsets_.reserve(axes.size());
+    position_.resize(axes.size());
     for (std::size_t b = 0; b < axes.size(); ++b) {
       std::vector<Edge> list;
       std::uint32_t count = 0;
       auto at = [&](PointId p) {
         std::uint32_t& s = slot[p.index()];
-        if (s == kFree) {
+        if (s == kNone) {
           s = count++;
           used.push_back(p.index());
         }
         return PointId::at(s);
       };
       for (const Edge& e : axes[b]) {
-        const std::size_t t = index(e.tag);
-        if (t == kFree) continue;
-        edges_of_[t].push_back({b, static_cast<std::uint32_t>(list.size())});
+        const std::uint32_t x = position(e.tag);
+        if (x == kNone) continue;
+        edges_of_[x].push_back({b, static_cast<std::uint32_t>(list.size())});
+        position_[b].push_back(x);
         list.push_back(Edge{at(e.from), at(e.to), e.bound, e.tag});
       }
       for (const Edge& e : axes[b]) {
-        if (e.tag != kInternal || slot[e.from.index()] == kFree || slot[e.to.index()] == kFree) {
+        if (e.tag != kInternal || slot[e.from.index()] == kNone || slot[e.to.index()] == kNone) {
           continue;
         }
+        position_[b].push_back(kNone);
         list.push_back(Edge{at(e.from), at(e.to), e.bound, e.tag});
       }
-      for (const std::uint32_t p : used) slot[p] = kFree;
+      for (const std::uint32_t p : used) slot[p] = kNone;
       used.clear();
       subsets_.emplace_back(potentials_.emplace_back(list, count), list.size());
     }
   }
 
-  // Whether the conflict's constraints but `tag` (kNoTag: all of them) hold
-  // together; if not, sets `cycle` to the tags of a negative cycle among them,
-  // each once, in the cycle's order, and `axis` to its axis.
-  static constexpr std::uint32_t kNoTag = 0xfffffffeu;
-  bool consistent_without(std::uint32_t tag, std::vector<std::uint32_t>& cycle, int& axis) {
+  std::uint32_t tag(std::uint32_t x) const { return tags_[x]; }
+
+  // Whether the constraints still in but the one at position `x` (kNone: all
+  // of them) hold together; if not, sets `cycle` to the positions of a
+  // negative cycle among them, each once, in the cycle's order, and `axis` to
+  // its axis.
+  bool consistent_without(std::uint32_t x, std::vector<std::uint32_t>& cycle, int& axis) {
     std::vector<std::vector<std::uint32_t>> out(potentials_.size());
-    if (tag != kNoTag) {
-      for (const auto& [b, i] : edges_of_[index(tag)]) out[b].push_back(i);
+    if (x != kNone) {
+      for (const auto& [b, i] : edges_of_[x]) out[b].push_back(i);
     }
     for (std::size_t b = 0; b < potentials_.size(); ++b) {
       if (subsets_[b].make(out[b])) continue;
       cycle.clear();
       for (const std::uint32_t k : potentials_[b].cycle()) {
-        const std::uint32_t t = potentials_[b].edges()[k].tag;
-        if (t != kInternal && std::find(cycle.begin(), cycle.end(), t) == cycle.end()) {
-          cycle.push_back(t);
-        }
+        const std::uint32_t y = position_[b][k];
+        if (y == kNone || mark_[y]) continue;
+        mark_[y] = 1;
+        cycle.push_back(y);
       }
+      for (const std::uint32_t y : cycle) mark_[y] = 0;
       axis = static_cast<int>(b);
       return false;
     }
     return true;
   }
 
-  // Takes every tag not in `kept` (sorted) out of the conflict.
-  void keep_only(const std::vector<std::uint32_t>& kept) {
-    for (std::size_t x = 0; x < tags_.size(); ++x) {
-      if (!in_[x] || std::binary_search(kept.begin(), kept.end(), tags_[x])) continue;
-      in_[x] = 0;
-      for (const auto& [b, i] : edges_of_[x]) subsets_[b].drop(i);
+  // Takes every constraint not at the positions `kept` out for good.
+  void keep_only(std::span<const std::uint32_t> kept) {
+    for (const std::uint32_t y : kept) mark_[y] = 1;
+    for (std::size_t y = 0; y < tags_.size(); ++y) {
+      if (!in_[y] || mark_[y]) continue;
+      in_[y] = 0;
+      for (const auto& [b, i] : edges_of_[y]) subsets_[b].drop(i);
     }
+    for (const std::uint32_t y : kept) mark_[y] = 0;
   }
 
  private:
-  static constexpr std::uint32_t kFree = 0xffffffffu;
-  std::size_t index(std::uint32_t tag) const {
+  std::uint32_t position(std::uint32_t tag) const {
     const auto it = std::lower_bound(tags_.begin(), tags_.end(), tag);
-    return it != tags_.end() && *it == tag ? static_cast<std::size_t>(it - tags_.begin()) : kFree;
+    return it != tags_.end() && *it == tag ? static_cast<std::uint32_t>(it - tags_.begin()) : kNone;
   }
 
   std::vector<std::uint32_t> tags_;  // the first conflict, sorted
-  std::vector<char> in_;             // per tag: still in the conflict
+  std::vector<char> in_;             // per position: still in the conflict
+  std::vector<char> mark_;           // per position: scratch, all 0 between calls
   std::vector<std::vector<std::pair<std::size_t, std::uint32_t>>> edges_of_;  // (axis, edge)
+  std::vector<std::vector<std::uint32_t>> position_;  // per axis and edge: its position, or kNone
   std::vector<detail::IncrementalPotentials> potentials_;
   std::vector<detail::AllBut> subsets_;
 };
@@ -191,33 +202,33 @@ std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
   std::sort(conflict.begin(), conflict.end());
   conflict.erase(std::unique(conflict.begin(), conflict.end()), conflict.end());
   ConflictEdges edges(conflict, axes, points);
-  // A tag whose removal leaves the rest consistent is needed, and stays needed
-  // in every inconsistent subset; any other one goes, and the cycle left
-  // without it (a subset that keeps every needed tag) replaces the conflict.
-  // The tags are tried in the order of the first cycle, each trial downstream
-  // of the one before, so re-adding the previous tag lowers few potentials; so
-  // ordered, the needed tags are always a prefix of `conflict`.
+  // A constraint whose removal leaves the rest consistent is needed, and stays
+  // needed in every inconsistent subset; any other one goes, and the cycle left
+  // without it (a subset that keeps every needed one) replaces the conflict.
+  // They are tried in the order of the first cycle, each trial downstream of
+  // the one before, so re-adding the previous one lowers few potentials; so
+  // ordered, the needed ones are always a prefix of `order`, and each new
+  // cycle is `order` filtered (in O(conflict), not sorted again).
   std::vector<std::uint32_t> cycle;
-  if (edges.consistent_without(ConflictEdges::kNoTag, cycle, axis)) return conflict;
-  std::unordered_map<std::uint32_t, std::size_t> rank;
-  for (std::size_t i = 0; i < cycle.size(); ++i) rank[cycle[i]] = i;
-  auto shrink = [&](std::vector<std::uint32_t> tags) {
-    std::sort(tags.begin(), tags.end(),
-              [&](std::uint32_t x, std::uint32_t y) { return rank.at(x) < rank.at(y); });
-    conflict = tags;
-    std::sort(tags.begin(), tags.end());
-    edges.keep_only(tags);
-  };
-  shrink(cycle);
-  for (std::size_t needed = 0; needed < conflict.size();) {
-    if (edges.consistent_without(conflict[needed], cycle, axis)) {
+  if (edges.consistent_without(ConflictEdges::kNone, cycle, axis)) return conflict;
+  std::vector<std::uint32_t> order = cycle;  // positions, in the first cycle's order
+  std::vector<char> in_cycle(conflict.size(), 0);
+  edges.keep_only(order);
+  for (std::size_t needed = 0; needed < order.size();) {
+    if (edges.consistent_without(order[needed], cycle, axis)) {
       ++needed;
-    } else {
-      shrink(cycle);
+      continue;
     }
+    for (const std::uint32_t y : cycle) in_cycle[y] = 1;
+    std::erase_if(order, [&](std::uint32_t y) { return !in_cycle[y]; });
+    for (const std::uint32_t y : cycle) in_cycle[y] = 0;
+    edges.keep_only(order);
   }
-  std::sort(conflict.begin(), conflict.end());
-  return conflict;
+  std::vector<std::uint32_t> out;
+  out.reserve(order.size());
+  for (const std::uint32_t y : order) out.push_back(edges.tag(y));
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 namespace {

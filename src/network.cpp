@@ -175,14 +175,20 @@ AddResult Network::add_all(std::span<const Constraint> cs) {
   return r;
 }
 
+namespace {
+constexpr std::size_t kSizedBatch = std::size_t{1} << 14;  // constraints; see commit
+}  // namespace
+
 AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
   for (const Constraint& c : cs) check_constraint(c, dimensions_, names_.size(), family_);
   const std::uint32_t first = next_id_;
   std::vector<ConstraintId> ids;
   ids.reserve(cs.size());
   for (std::size_t i = 0; i < cs.size(); ++i) ids.push_back(ConstraintId::from_tag(next_id_++));
-  // The new edges go straight into each axis's list, sized once for a batch (a
-  // first translation counts them): a scene's edges are held once.
+  // The new edges go straight into each axis's list: a scene's edges are held
+  // once. A large batch sizes the lists first (a first translation counts
+  // them), which spares a large scene the lists' regrowth (47 MB of 540 at
+  // 100,000 objects); a small one grows them, cheaper than translating twice.
   std::array<std::size_t, kMaxDimensions> kept{};
   for (int a = 0; a < dimensions_; ++a) kept[a] = axes_[a].potentials.edges().size();
   Counted counted;
@@ -193,7 +199,7 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       translate(cs[i], dimensions_, grid_, ids[i].value(), one);
       return one;
     };
-    if (batch) {
+    if (batch && cs.size() >= kSizedBatch) {
       std::array<std::size_t, kMaxDimensions> count = kept;
       for (std::size_t i = 0; i < cs.size(); ++i) {
         for (int a = 0; a < dimensions_; ++a) count[a] += translated(i)[a].size();

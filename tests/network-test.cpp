@@ -635,6 +635,41 @@ TEST(Network, RefusedBatchLeavesTheGuardAsItWas) {
   EXPECT_EQ(n.constraints().size(), fit);
 }
 
+// A batch large enough to size the axes' lists first (see Network::commit):
+// 10,000 unit intervals, each meeting the next, the first at 0, so interval k
+// starts at k. The same batch with the first interval also at 2 is refused,
+// with those two constraints as its conflict, and the network keeps nothing.
+TEST(Network, LargeBatchIsSizedOnceAndRefusedWhole) {
+  constexpr int kCount = 10000;
+  auto network = [] {
+    Network n(1, Fixed(), kFamily);
+    for (int k = 0; k < kCount; ++k) n.add_object(object_name(k));
+    return n;
+  };
+  Network n = network();
+  std::vector<Constraint> cs;
+  cs.push_back(at(n.object(0), {point(0)}, {}));
+  for (int k = 0; k < kCount; ++k) cs.push_back(size(n.object(k), {point(1)}));
+  for (int k = 0; k + 1 < kCount; ++k) {
+    cs.push_back(box(n.object(k), n.object(k + 1), {ax(Relation(Atom::m))}));
+  }
+  ASSERT_GE(cs.size(), std::size_t{1} << 14);
+  const AddResult accepted = n.add_all(cs);
+  ASSERT_TRUE(accepted);
+  for (int k : {0, 1, 4321, kCount - 1}) {
+    EXPECT_EQ(n.range(n.object(k), 0, Side::start), point(k));
+    EXPECT_EQ(n.range(n.object(k), 0, Side::end), point(k + 1));
+  }
+  Network fresh = network();
+  cs.push_back(at(fresh.object(0), {point(2)}, {}));
+  const AddResult r = fresh.add_all(cs);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.conflict(), (std::vector<ConstraintId>{r.ids().front(), r.ids().back()}));
+  EXPECT_TRUE(fresh.constraints().empty());
+  EXPECT_EQ(fresh.edges(0).size(), static_cast<std::size_t>(kCount));  // the positive lengths
+  EXPECT_EQ(fresh.range(fresh.object(kCount - 1), 0, Side::start), Range::all());
+}
+
 // Issue 14: copies of one `At` line at the format's number limits are counted
 // once (each pair of points with its tightest edge), so they never pass the
 // exact range, and where a limit is hit the error names the constraint.
