@@ -66,6 +66,37 @@ bool contains(const VarSet& s, std::uint32_t v) {
   return std::binary_search(s.begin(), s.end(), v);
 }
 
+// The composition of every pair of half labels (atoms 0-6 and 7-12 of each
+// side), so that `r ; s` of two labels is the union of four entries.
+struct PairCompositions {
+  std::array<std::array<std::uint16_t, 128>, 128> low_low{};
+  std::array<std::array<std::uint16_t, 64>, 128> low_high{};
+  std::array<std::array<std::uint16_t, 128>, 64> high_low{};
+  std::array<std::array<std::uint16_t, 64>, 64> high_high{};
+
+  PairCompositions() {
+    auto fill = [](auto& t, unsigned r_shift, unsigned s_shift) {
+      for (std::size_t r = 0; r < t.size(); ++r) {
+        for (std::size_t s = 0; s < t[r].size(); ++s) {
+          t[r][s] = compose(Relation::from_bits(static_cast<std::uint16_t>(r << r_shift)),
+                            Relation::from_bits(static_cast<std::uint16_t>(s << s_shift)))
+                        .bits();
+        }
+      }
+    };
+    fill(low_low, 0, 0);
+    fill(low_high, 0, 7);
+    fill(high_low, 7, 0);
+    fill(high_high, 7, 7);
+  }
+};
+
+// Built once, immutable after (a thread-safe static).
+const PairCompositions& pair_compositions() {
+  static const PairCompositions table;
+  return table;
+}
+
 // The search over one problem: the convex constraints closed once in one Stn
 // per axis, then one decision level per chosen disjunct. With learning, each
 // refuted disjunct keeps why (the constraints whose chosen disjuncts close the
@@ -154,7 +185,7 @@ class Engine {
   // The labels of every pair on every axis: the convex constraints' relations
   // and each disjunction's union of disjuncts, queued for path consistency.
   void init_labels(const Problem& p) {
-    compositions_.assign(std::size_t{1} << kCompositionBits, 0);
+    compositions_ = &pair_compositions();
     const std::size_t n = objects_;
     for (int x = 0; x < kAtomCount; ++x) {
       for (int y = 0; y < kAtomCount; ++y) {
@@ -316,15 +347,13 @@ class Engine {
     return true;
   }
 
-  // `r ; s`, remembered: a search composes the same few labels again and again
-  // (a direct-mapped table of the last pair at each slot).
-  std::uint16_t composed(std::uint16_t r, std::uint16_t s) {
-    const std::uint32_t key = (std::uint32_t{r} << 13) | s;
-    std::uint64_t& slot = compositions_[(key * 2654435761u) >> (32 - kCompositionBits)];
-    if ((slot >> 16) == key + 1) return static_cast<std::uint16_t>(slot);
-    const std::uint16_t out = compose(Relation::from_bits(r), Relation::from_bits(s)).bits();
-    slot = (std::uint64_t{key + 1} << 16) | out;
-    return out;
+  // `r ; s` in four lookups: composition distributes over union, so the
+  // table of each half of r (7 and 6 atoms) with each half of s is exact.
+  std::uint16_t composed(std::uint16_t r, std::uint16_t s) const {
+    const PairCompositions& t = *compositions_;
+    const unsigned rl = r & 127u, rh = r >> 7, sl = s & 127u, sh = s >> 7;
+    return static_cast<std::uint16_t>(t.low_low[rl][sl] | t.low_high[rl][sh] | t.high_low[rh][sl] |
+                                      t.high_high[rh][sh]);
   }
 
   void clear_queue() {
@@ -873,10 +902,9 @@ class Engine {
   // By atom x: the atoms y with x ; y universal, and those with y ; x universal.
   std::array<std::uint16_t, kAtomCount> universal_after_{};
   std::array<std::uint16_t, kAtomCount> universal_before_{};
-  static constexpr int kCompositionBits = 12;
-  std::vector<std::uint64_t> compositions_;  // (key + 1) << 16 | r ; s; sized with the labels
-  std::vector<std::uint32_t> decisions_;     // the variables decided, in order
-  std::vector<std::uint64_t> degree_;        // by object: the disjunctions it takes part in
+  const PairCompositions* compositions_ = nullptr;  // set with the labels
+  std::vector<std::uint32_t> decisions_;            // the variables decided, in order
+  std::vector<std::uint64_t> degree_;               // by object: the disjunctions it takes part in
   std::array<Stn, kMaxDimensions> stn_;
   std::array<std::vector<Wide>, kMaxDimensions> witness_;           // by point, per axis
   std::array<std::vector<std::vector<Edge>>, kMaxDimensions> out_;  // edges by their from point
