@@ -24,6 +24,7 @@ SearchStats& SearchStats::operator+=(const SearchStats& o) {
   pruned += o.pruned;
   forced += o.forced;
   path_pruned += o.path_pruned;
+  restarts += o.restarts;
   return *this;
 }
 
@@ -97,6 +98,16 @@ const PairCompositions& pair_compositions() {
   return table;
 }
 
+// The Luby sequence 1 1 2 1 1 2 4 ..., from i = 1.
+std::uint64_t luby(std::uint64_t i) {
+  for (;;) {
+    std::uint64_t k = 1;
+    while ((std::uint64_t{1} << k) - 1 < i) ++k;
+    if ((std::uint64_t{1} << k) - 1 == i) return std::uint64_t{1} << (k - 1);
+    i -= (std::uint64_t{1} << (k - 1)) - 1;
+  }
+}
+
 // The search over one problem: the convex constraints closed once in one Stn
 // per axis, then one decision level per chosen disjunct. With learning, each
 // refuted disjunct keeps why (the constraints whose chosen disjuncts close the
@@ -165,10 +176,6 @@ class Engine {
                    return false;
                  });
     if (labels_on_) init_labels(p);
-    degree_.assign(p.names.size(), 0);
-    for (const Var& v : vars_) {
-      if (v.paired) ++degree_[v.oa], ++degree_[v.ob];
-    }
     for (int a = 0; a < dims_; ++a) {
       stn_[a].reserve(points);
       while (stn_[a].size() < points) stn_[a].add_point();
@@ -186,6 +193,7 @@ class Engine {
   // and each disjunction's union of disjuncts, queued for path consistency.
   void init_labels(const Problem& p) {
     compositions_ = &pair_compositions();
+    pair_weight_.assign(objects_ * objects_, 1);
     const std::size_t n = objects_;
     for (int x = 0; x < kAtomCount; ++x) {
       for (int y = 0; y < kAtomCount; ++y) {
@@ -217,10 +225,22 @@ class Engine {
   SearchResult run() {
     SearchResult r;
     VarSet conflict;
-    if (consistent_ && (!options_.forward_checking || forward_check(conflict)) &&
-        descend(conflict)) {
-      r.consistent = true;
-      for (const Var& v : vars_) r.scenario.push_back(v.chosen);
+    if (consistent_ && (!options_.forward_checking || forward_check(conflict))) {
+      // With labels the order learns from the dead ends (their weights), so a
+      // search that restarts takes another path; the Luby cutoffs grow without
+      // bound, so it stays complete.
+      const std::uint64_t base = labels_on_ ? options_.restart_nodes : 0;
+      for (std::uint64_t round = 1;; ++round) {
+        restart_at_ = base == 0 ? 0 : stats_.nodes + base * luby(round);
+        restart_ = false;
+        if (descend(conflict)) {
+          r.consistent = true;
+          for (const Var& v : vars_) r.scenario.push_back(v.chosen);
+          break;
+        }
+        if (!restart_ || stopped_) break;
+        ++stats_.restarts;
+      }
     }
     r.decided = !stopped_;
     r.stats = stats_;
@@ -280,9 +300,11 @@ class Engine {
     l[at] = now;
     l[j * objects_ + i] = Relation::from_bits(now).inverse().bits();
     if (now == 0) return false;
-    if (!queued_[a][at]) {
-      queued_[a][at] = 1;
-      queue_.push_back({a, at});
+    // (i, j) and (j, i) revise the same triangles: one of them is queued.
+    const std::uint32_t key = i < j ? at : j * static_cast<std::uint32_t>(objects_) + i;
+    if (!queued_[a][key]) {
+      queued_[a][key] = 1;
+      queue_.push_back({a, key});
     }
     return true;
   }
@@ -331,15 +353,24 @@ class Engine {
       }
       for (std::uint32_t k = 0; k < n; ++k) {
         if (k == i || k == j) continue;
+        // (A label already within the composition is left as it is, without a call.)
         const std::uint16_t rjk = l[j * n + k];
-        if ((rjk & after) == 0 && !tighten(a, i, k, composed(rij.bits(), rjk))) {
-          clear_queue();
-          return false;
+        if ((rjk & after) == 0) {
+          const std::uint16_t c = composed(rij.bits(), rjk);
+          if ((l[i * n + k] & ~c) != 0 && !tighten(a, i, k, c)) {
+            bump(i, j), bump(j, k), bump(i, k);
+            clear_queue();
+            return false;
+          }
         }
         const std::uint16_t rki = l[k * n + i];
-        if ((rki & before) == 0 && !tighten(a, k, j, composed(rki, rij.bits()))) {
-          clear_queue();
-          return false;
+        if ((rki & before) == 0) {
+          const std::uint16_t c = composed(rki, rij.bits());
+          if ((l[k * n + j] & ~c) != 0 && !tighten(a, k, j, c)) {
+            bump(i, j), bump(k, i), bump(k, j);
+            clear_queue();
+            return false;
+          }
         }
       }
     }
@@ -354,6 +385,13 @@ class Engine {
     const unsigned rl = r & 127u, rh = r >> 7, sl = s & 127u, sh = s >> 7;
     return static_cast<std::uint16_t>(t.low_low[rl][sl] | t.low_high[rl][sh] | t.high_low[rh][sl] |
                                       t.high_high[rh][sh]);
+  }
+
+  void bump(std::uint32_t i, std::uint32_t j) {
+    ++pair_weight_[std::min(i, j) * objects_ + std::max(i, j)];
+  }
+  std::uint32_t weight(const Var& v) const {
+    return pair_weight_[std::min(v.oa, v.ob) * objects_ + std::max(v.oa, v.ob)];
   }
 
   void clear_queue() {
@@ -651,6 +689,7 @@ class Engine {
           }
         }
         if (v.left == 0) {
+          if (labels_on_ && v.paired) bump(v.oa, v.ob);
           if (learning_) {
             VarSet all;
             for (std::size_t k = 0; k < v.live.size(); ++k) unite(all, reason(v, k));
@@ -722,32 +761,48 @@ class Engine {
     return total;
   }
 
-  // The unassigned constraint with the fewest live disjuncts; among those, the
-  // one whose objects take part in the most disjunctions (as qualitative
-  // solvers weigh by degree), then the one with the smallest label; the first
-  // of them. Without labels, among those the witness does not satisfy, the
-  // first with the fewest live disjuncts.
+  // With labels, the unassigned constraint whose label is smallest for its
+  // weight (the dead ends met through its pair) times its degree (the
+  // unassigned constraints on its two objects): dom/wdeg, as constraint and
+  // qualitative solvers choose. Without labels, the first with the fewest live
+  // disjuncts, among those the witness does not satisfy if any.
   std::size_t choose() const {
+    if (labels_on_) return choose_weighted();
     std::size_t best = vars_.size();
     std::uint64_t best_key = 0;
     for (std::size_t j = 0; j < vars_.size(); ++j) {
       const Var& v = vars_[j];
       if (v.assigned) continue;
-      // Without labels, one the witness satisfies waits behind all others: the
-      // network's pruning says little there, the witness's conflicts more.
-      // (With labels, failing first decides sooner: the order is theirs.)
-      const std::uint64_t waits = v.witnessed && !labels_on_ ? std::uint64_t{1} << 62 : 0;
-      std::uint64_t key = (static_cast<std::uint64_t>(v.left) << 40) + waits;
-      if (labels_on_ && v.paired) {
-        int atoms = 0;
-        for (int a = 0; a < dims_; ++a)
-          atoms += Relation::from_bits(label_[a][v.oa * objects_ + v.ob]).size();
-        const std::uint64_t most = 2 * vars_.size();
-        key += ((most - degree_[v.oa] - degree_[v.ob]) << 7) +
-               (static_cast<std::uint64_t>(atoms) << 1);
-      }
+      // One the witness satisfies waits behind all others: the network's
+      // pruning says little there, the witness's conflicts more.
+      const std::uint64_t waits = v.witnessed ? std::uint64_t{1} << 62 : 0;
+      const std::uint64_t key = (static_cast<std::uint64_t>(v.left) << 40) + waits;
       if (best == vars_.size() || key < best_key) best = j, best_key = key;
       if (v.left <= 1) break;
+    }
+    return best;
+  }
+
+  std::size_t choose_weighted() const {
+    std::vector<std::uint32_t> degree(objects_, 0);
+    for (const Var& v : vars_) {
+      if (!v.assigned && v.paired) ++degree[v.oa], ++degree[v.ob];
+    }
+    std::size_t best = vars_.size();
+    double best_key = 0;
+    for (std::size_t j = 0; j < vars_.size(); ++j) {
+      const Var& v = vars_[j];
+      if (v.assigned) continue;
+      if (v.left <= 1) return j;
+      double key = static_cast<double>(v.left);  // one object: no label, no pair
+      if (v.paired) {
+        int atoms = 0;
+        for (int a = 0; a < dims_; ++a) {
+          atoms += Relation::from_bits(label_[a][v.oa * objects_ + v.ob]).size();
+        }
+        key = atoms / (static_cast<double>(weight(v)) * (degree[v.oa] + degree[v.ob]));
+      }
+      if (best == vars_.size() || key < best_key) best = j, best_key = key;
     }
     return best;
   }
@@ -828,9 +883,10 @@ class Engine {
     // The atoms of the disjuncts tried here and failed, by axis: out of the
     // pair's label for the next ones, so that no atom is searched twice.
     std::array<std::uint16_t, kMaxDimensions> failed{};
-    // With labels, the narrowest disjunct (fewest atoms left in the label)
-    // first: the ones after it lose its atoms when it fails. Without, the one
-    // the witness is nearest to: the least the placement must move.
+    // With labels, the widest disjunct (most atoms left in the label) first:
+    // it constrains the other pairs least, and the ones after it lose its
+    // atoms when it fails. Without, the one the witness is nearest to: the
+    // least the placement must move.
     std::vector<std::size_t> order;
     for (std::size_t k = 0; k < vars_[j].live.size(); ++k) {
       if (vars_[j].live[k]) order.push_back(k);
@@ -851,11 +907,12 @@ class Engine {
         return w;
       };
       std::stable_sort(order.begin(), order.end(),
-                       [&](std::size_t x, std::size_t y) { return width(x) < width(y); });
+                       [&](std::size_t x, std::size_t y) { return width(x) > width(y); });
     }
     for (const std::size_t k : order) {
       if (options_.node_limit != 0 && stats_.nodes >= options_.node_limit) stopped_ = true;
-      if (stopped_) return false;
+      if (restart_at_ != 0 && stats_.nodes >= restart_at_) restart_ = true;
+      if (stopped_ || restart_) return false;
       ++stats_.nodes;
       const Mark mark = push();
       decisions_.push_back(jv);
@@ -872,7 +929,7 @@ class Engine {
         }
       }
       ++stats_.backtracks;
-      if (stopped_) return false;
+      if (stopped_ || restart_) return false;
       if (!learning_) continue;
       if (!contains(c, jv)) {
         ++stats_.backjumps;
@@ -904,7 +961,6 @@ class Engine {
   std::array<std::uint16_t, kAtomCount> universal_before_{};
   const PairCompositions* compositions_ = nullptr;  // set with the labels
   std::vector<std::uint32_t> decisions_;            // the variables decided, in order
-  std::vector<std::uint64_t> degree_;               // by object: the disjunctions it takes part in
   std::array<Stn, kMaxDimensions> stn_;
   std::array<std::vector<Wide>, kMaxDimensions> witness_;           // by point, per axis
   std::array<std::vector<std::vector<Edge>>, kMaxDimensions> out_;  // edges by their from point
@@ -917,7 +973,12 @@ class Engine {
   std::vector<std::uint64_t> seen_;  // variables met by the current resolution
   std::uint64_t seen_now_ = 0;
   bool consistent_ = true;
-  bool stopped_ = false;  // the node limit was reached
+  bool stopped_ = false;          // the node limit was reached
+  bool restart_ = false;          // this round's cutoff was reached: unwind
+  std::uint64_t restart_at_ = 0;  // the node count that ends this round (0: none)
+  // By pair (i < j), i * objects + j: 1 and one more for each dead end of path
+  // consistency on a triangle through it, or of its disjunction's disjuncts.
+  std::vector<std::uint32_t> pair_weight_;
   SearchStats stats_;
 };
 

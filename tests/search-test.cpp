@@ -331,4 +331,39 @@ TEST(Search, PathConsistencyKeepsTheVerdictOnRandomNetworks) {
   EXPECT_LT(nodes_with, nodes_without);
 }
 
+// Restarting after every few nodes (the weights reorder the choices each
+// round) keeps every verdict of the search without labels, on networks large
+// enough to restart many times.
+TEST(Search, RestartsKeepTheVerdictOnRandomNetworks) {
+  Rng rng(20261218);
+  int consistent = 0, inconsistent = 0;
+  std::uint64_t restarts = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int dims = 1 + trial % 2;
+    const bool metric = trial % 3 == 2;
+    const int n = 6 + rng.below(6);
+    const std::string text = random_network(rng, dims, n, metric);
+    const Problem p = read(text);
+    const SearchResult often = search(p, SearchOptions{.restart_nodes = 1});
+    const SearchResult never = search(p, SearchOptions{.restart_nodes = 0});
+    const SearchResult without = search(p, SearchOptions{.path_consistency = false});
+    ASSERT_TRUE(often.decided && never.decided && without.decided);
+    ASSERT_EQ(often.consistent, without.consistent) << text;
+    ASSERT_EQ(never.consistent, without.consistent) << text;
+    EXPECT_EQ(never.stats.restarts, 0u);
+    restarts += often.stats.restarts;
+    if (!often.consistent) {
+      ++inconsistent;
+      continue;
+    }
+    ++consistent;
+    const Problem s = scenario_problem(p, often.scenario);
+    Network net = s.network();
+    ASSERT_TRUE(net.add_all(s.constraints)) << text;
+  }
+  EXPECT_GT(consistent, 50);
+  EXPECT_GT(inconsistent, 50);
+  EXPECT_GT(restarts, 300u);
+}
+
 }  // namespace

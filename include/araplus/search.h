@@ -20,7 +20,8 @@ namespace araplus {
 /// backjumping); `nogoods`: sets of choices learned not to hold together;
 /// `pruned`: disjuncts dropped by forward checking (by the network, a nogood or
 /// the labels); `forced`: constraints committed because one disjunct was left;
-/// `path_pruned`: those of `pruned` that path consistency over the labels dropped.
+/// `path_pruned`: those of `pruned` that path consistency over the labels dropped;
+/// `restarts`: rounds ended by `SearchOptions::restart_nodes`.
 struct SearchStats {
   std::uint64_t nodes = 0;
   std::uint64_t backtracks = 0;
@@ -29,6 +30,7 @@ struct SearchStats {
   std::uint64_t pruned = 0;
   std::uint64_t forced = 0;
   std::uint64_t path_pruned = 0;
+  std::uint64_t restarts = 0;
   SearchStats& operator+=(const SearchStats& o);
 };
 
@@ -57,6 +59,11 @@ struct SearchOptions {
   bool path_consistency = true;
   /// Give up after this many nodes (0: never); the result is then not decided.
   std::uint64_t node_limit = 0;
+  /// With labels: restart the search from the top after this many nodes times
+  /// the Luby sequence (1 1 2 1 1 2 4 ...), keeping the nogoods and the weights
+  /// that order the choices, so that a round takes another path (0: never).
+  /// The cutoffs grow without bound, so the search stays complete.
+  std::uint64_t restart_nodes = 300;
 };
 
 /// The outcome of a search: consistent or not, and the scenario found.
