@@ -12,9 +12,10 @@
 // of each disjunct, strict kept strict) as a disjunction of conjunctions.
 //
 //   disjunction-bench [FAMILY [SIZE...]] [--instances N] [--timeout S] [--ours-only]
-//                     [--node-limit N]
+//                     [--node-limit N] [--restart N]
 // (--ours-only: the search alone, for profiling; the other columns stay 0;
-// --node-limit: where the search gives up, 2e5 by default).
+// --node-limit: where the search gives up, 2e5 by default; --restart: the
+// search's restart_nodes, 0 for none).
 #include <z3++.h>
 
 #include <algorithm>
@@ -185,14 +186,24 @@ struct Row {
   std::uint64_t nodes = 0, backjumps = 0, nogoods = 0;
 };
 
-void run(const std::string& family, const std::string& label, int instances, double timeout,
-         bool ours_only, std::uint64_t node_limit, const std::function<std::string(Rng&)>& make) {
+struct Settings {
+  int instances = 20;
+  double timeout = 30;
+  bool ours_only = false;
+  SearchOptions ours{.node_limit = 200000};
+};
+
+void run(const std::string& family, const std::string& label, const Settings& settings,
+         const std::function<std::string(Rng&)>& make) {
+  const int instances = settings.instances;
+  const double timeout = settings.timeout;
+  const bool ours_only = settings.ours_only;
   Row row;
   Rng rng(0xbe11c4u + std::hash<std::string>()(label));
   for (int i = 0; i < instances; ++i) {
     const Problem p = read_problem(make(rng), family + ".ara");
     auto t = std::chrono::steady_clock::now();
-    const SearchResult r = search(p, SearchOptions{.node_limit = node_limit});
+    const SearchResult r = search(p, settings.ours);
     row.ours.push_back(r.decided ? seconds_since(t) : timeout);
     if (!r.decided) ++row.ours_gave_up;
     row.nodes += r.stats.nodes;
@@ -245,20 +256,19 @@ void run(const std::string& family, const std::string& label, int instances, dou
 
 int main(int argc, char** argv) {
   std::vector<std::string> words;
-  int instances = 20;
-  double timeout = 30;
-  bool ours_only = false;
-  std::uint64_t node_limit = 200000;
+  Settings settings;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--instances" && i + 1 < argc) {
-      instances = std::atoi(argv[++i]);
+      settings.instances = std::atoi(argv[++i]);
     } else if (a == "--timeout" && i + 1 < argc) {
-      timeout = std::atof(argv[++i]);
+      settings.timeout = std::atof(argv[++i]);
     } else if (a == "--node-limit" && i + 1 < argc) {
-      node_limit = std::strtoull(argv[++i], nullptr, 10);
+      settings.ours.node_limit = std::strtoull(argv[++i], nullptr, 10);
+    } else if (a == "--restart" && i + 1 < argc) {
+      settings.ours.restart_nodes = std::strtoull(argv[++i], nullptr, 10);
     } else if (a == "--ours-only") {
-      ours_only = true;
+      settings.ours_only = true;
     } else {
       words.push_back(a);
     }
@@ -276,22 +286,20 @@ int main(int argc, char** argv) {
     for (int n : sizes_or({20, 50, 100})) {
       for (double d : {8.0, 10.0}) {
         run("qual", "n=" + std::to_string(n) + " d=" + std::to_string(static_cast<int>(d)),
-            instances, timeout, ours_only, node_limit,
-            [n, d](Rng& r) { return qualitative(r, n, d); });
+            settings, [n, d](Rng& r) { return qualitative(r, n, d); });
       }
     }
   }
   if (family == "all" || family == "pack") {
     for (int k : sizes_or({5, 10, 20, 30, 40})) {
-      run("pack", "k=" + std::to_string(k), instances, timeout, ours_only, node_limit,
-          [k](Rng& r) { return packing(r, k); });
+      run("pack", "k=" + std::to_string(k), settings, [k](Rng& r) { return packing(r, k); });
     }
   }
   if (family == "all" || family == "tcsp") {
     for (int n : sizes_or({10, 20, 40})) {
       for (int ratio : {2, 6, 10}) {
-        run("tcsp", "n=" + std::to_string(n) + " r=" + std::to_string(ratio), instances, timeout,
-            ours_only, node_limit, [n, ratio](Rng& r) { return tcsp(r, n, ratio); });
+        run("tcsp", "n=" + std::to_string(n) + " r=" + std::to_string(ratio), settings,
+            [n, ratio](Rng& r) { return tcsp(r, n, ratio); });
       }
     }
   }
