@@ -202,7 +202,8 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
     if (batch && cs.size() >= kSizedBatch) {
       std::array<std::size_t, kMaxDimensions> count = kept;
       for (std::size_t i = 0; i < cs.size(); ++i) {
-        for (int a = 0; a < dimensions_; ++a) count[a] += translated(i)[a].size();
+        const auto& edges = translated(i);
+        for (int a = 0; a < dimensions_; ++a) count[a] += edges[a].size();
       }
       for (int a = 0; a < dimensions_; ++a) axes_[a].potentials.reserve(count[a]);
     }
