@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <string_view>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -33,6 +35,59 @@ struct Token {
 struct LineError {
   std::int64_t column;
   std::string message;
+};
+
+// The objects' names to their indices in the problem's list: a flat table of
+// (hash, index) slots, linear probing, at most half full. A scene names two
+// objects a line, and a table of nodes cost a cache miss or two more a name.
+class NameTable {
+ public:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+
+  // The index of `name` in `names`, or kNone.
+  std::uint32_t find(std::string_view name, const std::vector<std::string>& names) const {
+    if (slots_.empty()) return kNone;
+    const std::uint64_t h = std::hash<std::string_view>{}(name);
+    for (std::size_t i = home(h);; i = (i + 1) & (slots_.size() - 1)) {
+      const Slot& s = slots_[i];
+      if (s.index == kNone) return kNone;
+      if (s.hash == static_cast<std::uint32_t>(h) && names[s.index] == name) return s.index;
+    }
+  }
+  // Records that `names[index]` is `name`. Precondition: no other index has it.
+  void insert(std::string_view name, std::uint32_t index) {
+    if (2 * (used_ + 1) > slots_.size()) grow();
+    place(Slot{static_cast<std::uint32_t>(std::hash<std::string_view>{}(name)), index});
+    ++used_;
+  }
+
+ private:
+  struct Slot {
+    std::uint32_t hash = 0;  // the low half of the name's hash
+    std::uint32_t index = kNone;
+  };
+  std::size_t home(std::uint64_t hash) const {
+    // The high bits of a multiplicative spread: std::hash may be weak in the low ones.
+    return static_cast<std::size_t>((static_cast<std::uint32_t>(hash) * 0x9e3779b97f4a7c15ull) >>
+                                    shift_);
+  }
+  void place(const Slot& s) {
+    std::size_t i = home(s.hash);
+    while (slots_[i].index != kNone) i = (i + 1) & (slots_.size() - 1);
+    slots_[i] = s;
+  }
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(old.empty() ? 64 : 2 * old.size(), Slot{});
+    shift_ = 64 - std::countr_zero(slots_.size());
+    for (const Slot& s : old) {
+      if (s.index != kNone) place(s);
+    }
+  }
+
+  std::vector<Slot> slots_;  // a power of two in size, or empty
+  std::size_t used_ = 0;
+  int shift_ = 64;
 };
 
 // ASCII only, whatever the C locale says (the format is ASCII outside comments).
@@ -727,10 +782,9 @@ class Reader {
     if (t.kind != Token::word || !is_name(t.text)) {
       throw LineError{t.column, "expected an object name, found " + shown(t)};
     }
-    auto it = index_.find(t.text);
-    if (it != index_.end()) {
-      ++uses_[it->second].count;
-      return problem_.id(it->second);
+    if (const std::uint32_t i = index_.find(t.text, problem_.names); i != NameTable::kNone) {
+      ++uses_[i].count;
+      return problem_.id(i);
     }
     if (objects_first_line_ != 0) {
       throw LineError{
@@ -744,7 +798,7 @@ class Reader {
       throw LimitError{t.column, "more than " + counted(options_.limits.objects, "object") +
                                      ", the limit of a problem"};
     }
-    index_.emplace(t.text, problem_.names.size());
+    index_.insert(t.text, static_cast<std::uint32_t>(problem_.names.size()));
     problem_.names.push_back(t.text);
     problem_.fixed.push_back(false);
     uses_.push_back({number, t.column, objects_first_line_ == 0 ? 1u : 0u});
@@ -868,9 +922,9 @@ class Reader {
       Token t = p.next();
       if (t.kind != Token::word || !is_name(t.text))
         p.fail(t, "expected an object name, found " + shown(t));
-      if (auto it = index_.find(t.text); it != index_.end()) {
+      if (const std::uint32_t i = index_.find(t.text, problem_.names); i != NameTable::kNone) {
         p.fail(t, "object '" + clip(t.text) + "' is already declared at line " +
-                      std::to_string(uses_[it->second].line));
+                      std::to_string(uses_[i].line));
       }
       if (!here.insert(t.text).second) {
         p.fail(t, "object '" + clip(t.text) + "' is already declared at line " +
@@ -961,7 +1015,7 @@ class Reader {
   std::string file_;
   const ReadOptions& options_;
   Problem problem_;
-  std::unordered_map<std::string, std::size_t> index_;
+  NameTable index_;
   std::vector<Use> uses_;  // by object index
   std::vector<Diagnostic> errors_;
   bool seen_statement_ = false;  // any statement: `dimensions` comes first

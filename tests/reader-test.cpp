@@ -129,6 +129,30 @@ TEST(Reader, BoxRelationNamesItsObjectsInOrder) {
   EXPECT_EQ(box(p, 1).b.index(), 2u);  // names are case-sensitive
 }
 
+// Thousands of names, met first in a shuffled order and again later: each
+// is one object, numbered where it was first met.
+TEST(Reader, ManyNamesEachOneObject) {
+  constexpr std::size_t kCount = 5000;
+  std::vector<std::size_t> first(kCount);
+  for (std::size_t i = 0; i < kCount; ++i) first[i] = (i * 7919) % kCount;  // a permutation
+  std::string text;
+  for (std::size_t k = 0; k + 1 < kCount; k += 2) {
+    text += "n" + std::to_string(first[k]) + " <b, b> n" + std::to_string(first[k + 1]) + "\n";
+  }
+  for (std::size_t k = 0; k < kCount; ++k) {
+    text += "n" + std::to_string(first[k]) + " <m, m> N" + std::to_string(first[k]) + "\n";
+  }
+  const Problem p = read(text);
+  ASSERT_EQ(p.names.size(), 2 * kCount);
+  for (std::size_t k = 0; k < kCount; ++k) {
+    EXPECT_EQ(p.names[k], "n" + std::to_string(first[k]));
+    const BoxRelation& again = box(p, kCount / 2 + k);
+    ASSERT_EQ(again.a.index(), k);
+    ASSERT_EQ(again.b.index(), kCount + k);
+    ASSERT_EQ(p.names[kCount + k], "N" + std::to_string(first[k]));
+  }
+}
+
 TEST(Reader, UniversalAndConvexSets) {
   expect_unbounded(axis_of("A <*, b> B"), Relation::all());
   expect_unbounded(axis_of("A <{b,m,o}, b> B"), set({Atom::b, Atom::m, Atom::o}));
