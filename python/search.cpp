@@ -16,7 +16,7 @@ std::string stats_text(const SearchStats& s) {
   return "nodes=" + std::to_string(s.nodes) + ", backtracks=" + std::to_string(s.backtracks) +
          ", backjumps=" + std::to_string(s.backjumps) + ", nogoods=" + std::to_string(s.nogoods) +
          ", pruned=" + std::to_string(s.pruned) + ", path_pruned=" + std::to_string(s.path_pruned) +
-         ", forced=" + std::to_string(s.forced);
+         ", forced=" + std::to_string(s.forced) + ", restarts=" + std::to_string(s.restarts);
 }
 
 // The preconditions of hull and irreducible_conflict, as errors rather than
@@ -42,7 +42,8 @@ void bind_search(py::module_& m) {
       "`backjumps`, `nogoods` (dead ends learned), `pruned` (disjuncts "
       "dropped by forward checking), `path_pruned` (of those, by path consistency over "
       "the labels), `forced` (constraints left with one "
-      "disjunct).")
+      "disjunct), `restarts` (of a search with labels). `to_dict()` is the command "
+      "line's JSON `search`, whose schema has no `restarts`.")
       .def(py::init<>())
       .def_readonly("nodes", &SearchStats::nodes)
       .def_readonly("backtracks", &SearchStats::backtracks)
@@ -51,6 +52,7 @@ void bind_search(py::module_& m) {
       .def_readonly("pruned", &SearchStats::pruned)
       .def_readonly("path_pruned", &SearchStats::path_pruned)
       .def_readonly("forced", &SearchStats::forced)
+      .def_readonly("restarts", &SearchStats::restarts)
       .def("to_dict",
            [](const SearchStats& s) {
              py::dict d;
@@ -108,21 +110,24 @@ void bind_search(py::module_& m) {
   m.def(
       "search",
       [](const Problem& p, bool forward_checking, bool learning, bool path_consistency,
-         std::uint64_t node_limit) {
+         std::uint64_t node_limit, std::uint64_t restart_nodes) {
         SearchOptions o;
         o.forward_checking = forward_checking;
         o.learning = learning;
         o.path_consistency = path_consistency;
         o.node_limit = node_limit;
+        o.restart_nodes = restart_nodes;
         py::gil_scoped_release unlocked;
         return search(p, o);
       },
       py::arg("problem"), py::kw_only(), py::arg("forward_checking") = true,
       py::arg("learning") = true, py::arg("path_consistency") = true, py::arg("node_limit") = 0,
+      py::arg("restart_nodes") = SearchOptions{}.restart_nodes,
       "Decides the problem, disjunctions included, exactly: complete backtracking with "
       "forward checking, conflict-directed backjumping and nogoods (`learning`), path "
       "consistency over the qualitative labels (`path_consistency`); "
-      "`node_limit` nodes at most (0: no limit; past it the result is not decided).");
+      "`node_limit` nodes at most (0: no limit; past it the result is not decided); with "
+      "labels, a restart after `restart_nodes` nodes times the Luby sequence (0: never).");
 
   auto check_refs = [](const Problem& p, const std::vector<ConstraintRef>& refs) {
     for (const ConstraintRef& c : refs) {

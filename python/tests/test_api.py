@@ -305,6 +305,33 @@ def test_disjunctions_in_code_are_the_formats():
         araplus.Disjunction(a, b, ["b"])
 
 
+def test_search_restarts_keep_the_verdict():
+    # Random qualitative networks with non-convex labels: restarting after every
+    # node (with labels the order learns, so each round differs) decides as the
+    # search that never restarts.
+    rng = random.Random(20131103)
+    atoms = ["b", "bi", "m", "mi", "o", "oi", "s", "si", "d", "di", "f", "fi", "eq"]
+    restarted = 0
+    for _ in range(60):
+        lines = ["dimensions 1"]
+        for i in range(8):
+            for j in range(i + 1, 8):
+                if rng.random() < 0.6:
+                    label = [a for a in atoms if rng.random() < 0.5] or ["eq"]
+                    lines.append(f"v{i} <{{{','.join(label)}}}> v{j}")
+        p = araplus.read("\n".join(lines) + "\n")
+        never = araplus.search(p, restart_nodes=0)
+        often = araplus.search(p, restart_nodes=1)
+        assert never.decided and often.decided
+        assert never.consistent == often.consistent
+        assert never.stats.restarts == 0
+        restarted += often.stats.restarts
+        if often.consistent:
+            net = araplus.scenario_problem(p, often.scenario).network()
+            assert net.add_all(araplus.scenario_problem(p, often.scenario).constraints)
+    assert restarted > 10
+
+
 def test_search_a_scenario_worked_by_hand():
     p = shelf_with_apart()
     r = araplus.search(p)
@@ -315,7 +342,7 @@ def test_search_a_scenario_worked_by_hand():
     s = r.stats
     assert s.nodes == 0 and s.backtracks == 0
     assert set(s.to_dict()) == {"nodes", "backtracks", "backjumps", "nogoods", "pruned",
-                                "path_pruned", "forced"}
+                                "path_pruned", "forced"}  # the JSON's: no restarts
     # Without path consistency the verdict and scenario are the same.
     plain = araplus.search(p, path_consistency=False)
     assert plain.scenario == r.scenario and plain.stats.path_pruned == 0
