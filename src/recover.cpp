@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "araplus/anchored.h"
+#include "araplus/explain.h"
 
 namespace araplus {
 namespace {
@@ -865,10 +866,19 @@ Recovery recommend_recovery(const Problem& problem, const RecoverOptions& option
   if (options.place == Place::nearest && !culprits.empty()) {
     std::vector<AtConstraint> pins;
     for (ObjectId o : culprits) pins.push_back(AtConstraint{o, {}, {}});
+    std::vector<int> beyond;  // axes whose nearest values leave the format's range
     for (int a = 0; a < dims; ++a) {
       const std::optional<Stn> grid = grid_axis(out.repaired, a);
       if (!grid) continue;  // centred there, with solve's note
       const std::vector<Wide> v = nearest_on_axis(*grid, culprits, observed, a);
+      // The pins are At constraints, held to the format's range of 1e9; a
+      // nearest value past it (an observation near the limit) is not written:
+      // that axis is centred, and a note says so.
+      const Wide limit = kMaxMagnitude.millionths();
+      if (std::any_of(v.begin(), v.end(), [&](Wide w) { return w > limit || w < -limit; })) {
+        beyond.push_back(a);
+        continue;
+      }
       for (std::size_t i = 0; i < culprits.size(); ++i) {
         pins[i].start[a] =
             Range::point(Fixed::from_millionths(static_cast<std::int64_t>(v[2 * i])));
@@ -883,6 +893,11 @@ Recovery recommend_recovery(const Problem& problem, const RecoverOptions& option
       throw Error("internal error: the nearest placement is inconsistent");
     }
     out.solution = solve(pinned, Method::centered);
+    for (int a : beyond) {
+      out.solution.notes.push_back(std::string(1, axis_name(a)) +
+                                   " axis: the nearest placement lies beyond 1e9 in magnitude, "
+                                   "outside the format's range; the culprits are centred there");
+    }
   } else {
     out.solution = solve(out.repaired, Method::centered);
   }

@@ -223,8 +223,9 @@ struct Recovery {
 ///     its observation.
 /// Every step reads bounds of the closed network restricted to the culprits'
 /// points and the origin, to which it adds difference edges (docs/recover.md).
-/// On an axis with no placement on the grid (a gap below 1e-6), the culprits
-/// keep their centred places there and a note says so.
+/// On an axis with no placement on the grid (a gap below 1e-6), or whose nearest
+/// values lie beyond 1e9 in magnitude (the format's range, which the pins must
+/// keep), the culprits keep their centred places there and a note says so.
 Recovery recommend_recovery(const Problem& problem, const RecoverOptions& options = {});
 /// The same for a network and the constraints it refused: see `find_culprits`.
 Recovery recommend_recovery(const Network& net, std::span<const Constraint> more,
