@@ -142,6 +142,8 @@ class ConflictEdges {
   }
 
   std::uint32_t tag(std::uint32_t x) const { return tags_[x]; }
+  // Whether the constraint at position `x` is still in the conflict.
+  bool in(std::uint32_t x) const { return in_[x] != 0; }
 
   // Whether the constraints still in but the one at position `x` (kNone: all
   // of them) hold together; if not, sets `cycle` to the positions of a
@@ -212,17 +214,16 @@ std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
   std::vector<std::uint32_t> cycle;
   if (edges.consistent_without(ConflictEdges::kNone, cycle, axis)) return conflict;
   std::vector<std::uint32_t> order = cycle;  // positions, in the first cycle's order
-  std::vector<char> in_cycle(conflict.size(), 0);
   edges.keep_only(order);
   for (std::size_t needed = 0; needed < order.size();) {
     if (edges.consistent_without(order[needed], cycle, axis)) {
       ++needed;
       continue;
     }
-    for (const std::uint32_t y : cycle) in_cycle[y] = 1;
-    std::erase_if(order, [&](std::uint32_t y) { return !in_cycle[y]; });
-    for (const std::uint32_t y : cycle) in_cycle[y] = 0;
-    edges.keep_only(order);
+    // The cycle lies among the constraints still in: keeping it alone leaves
+    // exactly its positions in, which filter `order`.
+    edges.keep_only(cycle);
+    std::erase_if(order, [&](std::uint32_t y) { return !edges.in(y); });
   }
   std::vector<std::uint32_t> out;
   out.reserve(order.size());
