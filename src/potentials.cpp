@@ -141,6 +141,7 @@ class Solver {
         via_(g.n, kNone),
         dfs_(g.n, 0),
         scanned_(g.n, 0),
+        moved_(g.n, 0),
         queued_(g.n, 0),
         on_path_(g.n, 0),
         walk_(g.n, 0) {
@@ -186,7 +187,7 @@ class Solver {
   bool settle(std::uint32_t c, std::span<const std::uint32_t> nodes) {
     const std::size_t m = nodes.size();
     for (const std::uint32_t v : nodes) length_[v] = 0;
-    std::vector<std::uint32_t> changed(nodes.begin(), nodes.end()), roots, order;
+    std::vector<std::uint32_t> changed(nodes.begin(), nodes.end()), roots, order, moved;
     struct Frame {
       std::uint32_t v, k;
     };
@@ -237,6 +238,7 @@ class Solver {
         }
       }
       changed.clear();
+      moved.clear();
       for (std::size_t i = order.size(); i-- > 0;) {
         const std::uint32_t u = order[i];
         scanned_[u] = pass;
@@ -247,6 +249,10 @@ class Solver {
           if (!(cand < h_[v])) continue;
           h_[v] = cand;
           parent_[v] = k;
+          if (moved_[v] != pass) {
+            moved_[v] = pass;
+            moved.push_back(v);
+          }
           length_[v] = length_[u] + 1;
           if (length_[v] >= m) return cycle_from(c, v, nodes);
           // Scanned later in this pass unless already scanned or not reached.
@@ -256,21 +262,20 @@ class Solver {
           }
         }
       }
-      if (parents_close(c)) return false;
+      if (parents_close(c, moved)) return false;
     }
     return true;
   }
 
   // Whether the parents inside component `c` close a cycle (always a negative
-  // one), walked from every point that has a parent: O(points) per pass. A
-  // strongly negative cycle closes its parents on its first lap, where the
-  // walk-length test would wait for as many passes as the component has
-  // points divided by the cycle's length.
-  bool parents_close(std::uint32_t c) {
+  // one). A strongly negative cycle closes its parents on its first lap, where
+  // the walk-length test would wait for as many passes as the component has
+  // points divided by the cycle's length. Walked only from the points `moved`
+  // given a new parent in this pass: a cycle without one was there after the
+  // pass before, which found none. Each point is walked at most once a pass.
+  bool parents_close(std::uint32_t c, std::span<const std::uint32_t> moved) {
     const std::uint64_t base = walk_counter_;
-    const std::span<const std::uint32_t> nodes(comps_.members.data() + comps_.begin[c],
-                                               comps_.begin[c + 1] - comps_.begin[c]);
-    for (const std::uint32_t s : nodes) {
+    for (const std::uint32_t s : moved) {
       if (walk_[s] > base) continue;
       const std::uint64_t id = ++walk_counter_;
       for (std::uint32_t x = s;;) {
@@ -342,8 +347,9 @@ class Solver {
   std::vector<Wide>& h_;
   Components comps_;
   std::vector<std::uint32_t> parent_, tail_, length_, via_;
-  // Per-point pass stamps: reached by the pass's search, scanned, queued.
-  std::vector<std::uint32_t> dfs_, scanned_, queued_;
+  // Per-point pass stamps: reached by the pass's search, scanned, given a new
+  // parent, queued.
+  std::vector<std::uint32_t> dfs_, scanned_, moved_, queued_;
   std::vector<char> on_path_;
   std::uint32_t stamp_ = 0;
   // parents_close: the walk that last reached each point (0: none), counted in
