@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <cassert>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <thread>
 
@@ -24,39 +26,70 @@ std::int64_t raw_of(Key k) { return PathWeight::from_packed(k).raw(); }
 
 using Graph = detail::Digraph;
 
-// The reduced weights w(u, v) + h(u) - h(v) >= 0 of every arc, and the same in
-// 64 bits when they fit. A reduced weight is a pair (sum, count) with |count| <=
-// n + 1 (a weight's count plus a difference of two potentials'), and a reduced
-// path's count is a path's count plus such a difference, so within [-n, 2n + 1]:
-// `sum * 2^shift - count` keeps the order with 2^(shift-1) > 2n + 1. Every
-// Dijkstra distance is the reduced weight of a simple path, at most the sum of
-// all reduced weights; when that is below 2^62, 64-bit keys are exact.
+// The arcs of a graph as rows of heads with their reduced weights w(u, v) +
+// h(u) - h(v) >= 0, all Dijkstra needs: 64-bit keys when they fit, else the
+// packed pairs. A reduced weight is a pair (sum, count) with |count| <= n + 1
+// (a weight's count plus a difference of two potentials'), and a reduced path's
+// count is a path's count plus such a difference, so within [-n, 2n + 1]:
+// `sum * 2^shift - count` keeps the order with 2^(shift-1) > 2n + 1. Such keys
+// are exact while they stay below kNarrowLimit; a 64-bit Dijkstra that would
+// pass it stops, and the keys are widened (`make_wide`) for a 128-bit one.
+constexpr std::int64_t kNarrowLimit = std::int64_t{1} << 62;
+
 struct Reduced {
-  std::vector<Key> wide;
+  std::size_t n = 0;
+  std::vector<std::uint32_t> first;  // n + 1 offsets into head and the weights
+  std::vector<std::uint32_t> head;
+  std::vector<Key> wide;  // only when the 64-bit keys do not fit
   std::vector<std::int64_t> narrow;
   int shift = 0;
-  Reduced(const Graph& g, const std::vector<Key>& h) : wide(g.head.size()) {
-    for (std::size_t u = 0; u < g.n; ++u) {
-      for (std::uint32_t k = g.first[u]; k < g.first[u + 1]; ++k) {
-        wide[k] = g.weight[k] + h[u] - h[g.head[k]];
+  bool wide_keys = false;
+
+  // From a graph's rows.
+  Reduced(const Graph& g, const std::vector<Key>& h)
+      : n(g.n), first(g.first), head(g.head), shift(shift_for(g.n)) {
+    weigh([&](auto put) {
+      for (std::size_t u = 0; u < n; ++u) {
+        for (std::uint32_t k = first[u]; k < first[u + 1]; ++k) {
+          put(k, g.weight[k] + h[u] - h[g.head[k]]);
+        }
       }
-    }
-    shift = static_cast<int>(std::bit_width(2 * g.n + 2)) + 1;
-    Key total = 0;
-    narrow.resize(wide.size());
-    for (std::size_t k = 0; k < wide.size(); ++k) {
-      const Key sum = (wide[k] + (Key{1} << 31)) >> 32;
-      const Key count = (sum << 32) - wide[k];
-      const Key x = (sum << shift) - count;
-      total += x;
-      if (total >= (Key{1} << 62)) {
-        narrow.clear();
-        return;
-      }
-      narrow[k] = static_cast<std::int64_t>(x);
-    }
+    });
   }
-  bool fits() const { return narrow.size() == wide.size(); }
+  // Straight from the finite edges between distinct points (below `points`),
+  // turned around when `reversed`, without a graph's weights and edge indices
+  // (a third of its memory).
+  Reduced(std::span<const Edge> edges, std::size_t points, bool reversed, const std::vector<Key>& h)
+      : n(points), first(points + 1, 0), shift(shift_for(points)) {
+    auto tail = [&](const Edge& e) { return (reversed ? e.to : e.from).index(); };
+    auto used = [](const Edge& e) { return !e.bound.is_infinite() && e.from != e.to; };
+    for (const Edge& e : edges) {
+      if (used(e)) ++first[tail(e) + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+    head.resize(first[n]);
+    std::vector<std::uint32_t> next(n);
+    weigh([&](auto put) {
+      std::copy(first.begin(), first.end() - 1, next.begin());
+      for (const Edge& e : edges) {
+        if (!used(e)) continue;
+        const std::uint32_t u = tail(e), v = (reversed ? e.from : e.to).index();
+        const std::uint32_t k = next[u]++;
+        head[k] = v;
+        put(k, PathWeight::of(e.bound).packed() + h[u] - h[v]);
+      }
+    });
+  }
+
+  bool fits() const { return !wide_keys; }
+  // The packed pairs of the 64-bit keys.
+  void make_wide() {
+    if (wide_keys) return;
+    wide.resize(narrow.size());
+    for (std::size_t k = 0; k < narrow.size(); ++k) wide[k] = widen(narrow[k]);
+    narrow = {};
+    wide_keys = true;
+  }
   // A 64-bit key back to the pair encoding of Key.
   Key widen(std::int64_t x) const {
     const std::int64_t sum = (x + (std::int64_t{1} << (shift - 1))) >> shift;
@@ -64,10 +97,32 @@ struct Reduced {
     return (static_cast<Key>(sum) << 32) - count;
   }
   Key widen(Key x) const { return x; }
+
+ private:
+  static int shift_for(std::size_t n) { return static_cast<int>(std::bit_width(2 * n + 2)) + 1; }
+  // The weights from `each(put)`, which calls `put(k, w)` with the reduced
+  // weight `w` of every arc `k`: 64-bit keys when each is below kNarrowLimit,
+  // else `each` runs again for the pairs.
+  template <class Each>
+  void weigh(Each each) {
+    narrow.resize(head.size());
+    each([&](std::uint32_t k, Key w) {
+      const Key sum = (w + (Key{1} << 31)) >> 32;
+      const Key count = (sum << 32) - w;
+      const Key x = (sum << shift) - count;
+      wide_keys = wide_keys || x >= kNarrowLimit;
+      narrow[k] = static_cast<std::int64_t>(x);
+    });
+    if (!wide_keys) return;
+    narrow = {};
+    wide.resize(head.size());
+    each([&](std::uint32_t k, Key w) { wide[k] = w; });
+  }
 };
 
 // One Dijkstra from `s` on the reduced weights, keys of type K (std::int64_t
-// when `Reduced::narrow`, else Key): a 4-ary heap of (key, point), a point pushed
+// when `Reduced::narrow`, else Key; a 64-bit run stops, returning false, at a
+// key that would reach kNarrowLimit): a 4-ary heap of (key, point), a point pushed
 // again only when its tentative distance improves and stale entries skipped when
 // popped; points reached at the current minimum through zero-weight arcs are
 // settled from a stack without the heap. Every point pushed is settled, so the
@@ -75,8 +130,8 @@ struct Reduced {
 template <class K>
 class Dijkstra {
  public:
-  Dijkstra(const Graph& g, const std::vector<Key>& h, const Reduced& r)
-      : g_(g), h_(h), r_(r), dist_(g.n, far()), done_(g.n, 0) {
+  Dijkstra(const std::vector<Key>& h, const Reduced& r)
+      : h_(h), r_(r), dist_(r.n, far()), done_(r.n, 0) {
     if constexpr (sizeof(K) == 8) {
       reduced_ = r.narrow.data();
     } else {
@@ -84,7 +139,7 @@ class Dijkstra {
     }
   }
 
-  void run(std::uint32_t s) {
+  bool run(std::uint32_t s) {
     for (std::uint32_t v : reached_) {
       done_[v] = 0;
       dist_[v] = far();
@@ -103,9 +158,12 @@ class Dijkstra {
         const std::uint32_t u = same_.back();
         same_.pop_back();
         reached_.push_back(u);
-        for (std::uint32_t k = g_.first[u]; k < g_.first[u + 1]; ++k) {
-          const std::uint32_t v = g_.head[k];
-          const K c = key + reduced_[k];
+        for (std::uint32_t k = r_.first[u]; k < r_.first[u + 1]; ++k) {
+          const std::uint32_t v = r_.head[k];
+          const K c = key + reduced_[k];  // both below kNarrowLimit: no overflow
+          if constexpr (sizeof(K) == 8) {
+            if (c >= kNarrowLimit) return false;
+          }
           if (!(c < dist_[v])) continue;
           dist_[v] = c;
           if (c == key) {  // at the minimum: settled now
@@ -117,6 +175,7 @@ class Dijkstra {
         }
       }
     }
+    return true;
   }
 
   // The bound of the path from the last source `s` to `t` (reached).
@@ -172,7 +231,6 @@ class Dijkstra {
     return top;
   }
 
-  const Graph& g_;
   const std::vector<Key>& h_;
   const Reduced& r_;
   const K* reduced_;
@@ -182,16 +240,18 @@ class Dijkstra {
   std::vector<Item> heap_;
 };
 
-// Runs `f(dijkstra)` with the narrowest keys that are exact for `r`.
+// Runs `f(dijkstra)` with 64-bit keys when `r` has them, and again with
+// 128-bit keys when `f` returns false (a run of the first stopped).
 template <class F>
-void with_dijkstra(const Graph& g, const std::vector<Key>& h, const Reduced& r, F&& f) {
+void with_dijkstra(const std::vector<Key>& h, Reduced& r, F&& f) {
   if (r.fits()) {
-    Dijkstra<std::int64_t> d(g, h, r);
-    f(d);
-  } else {
-    Dijkstra<Key> d(g, h, r);
-    f(d);
+    Dijkstra<std::int64_t> d(h, r);
+    if (f(d)) return;
+    r.make_wide();
   }
+  Dijkstra<Key> d(h, r);
+  [[maybe_unused]] const bool done = f(d);
+  assert(done);
 }
 
 }  // namespace
@@ -203,29 +263,40 @@ bool close_sparse(std::span<const Edge> edges, std::span<const Edge> more, std::
   std::vector<Key> h;
   if (!detail::potentials(g, h)) return false;
   const unsigned threads = kernel_threads(opt, n, n);
-  std::atomic<std::size_t> next{0};
-  constexpr std::size_t kChunk = 8;
-  const Reduced reduced(g, h);
-  auto work = [&] {
-    with_dijkstra(g, h, reduced, [&](auto& d) {
-      for (;;) {
+  Reduced reduced(g, h);
+  // Every source with keys of type K, shared among the threads; false when a
+  // 64-bit run stopped (then every row is written again with 128-bit keys).
+  auto every_source = [&]<class K>(K) {
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stopped{false};
+    constexpr std::size_t kChunk = 8;
+    auto work = [&] {
+      Dijkstra<K> d(h, reduced);
+      while (!stopped.load(std::memory_order_relaxed)) {
         const std::size_t begin = next.fetch_add(kChunk, std::memory_order_relaxed);
         if (begin >= n) return;
         for (std::size_t s = begin; s < std::min(n, begin + kChunk); ++s) {
           std::int64_t* row = out + s * stride;
           std::fill(row, row + n, kRawInf);
-          d.run(static_cast<std::uint32_t>(s));
+          if (!d.run(static_cast<std::uint32_t>(s))) {
+            stopped = true;
+            return;
+          }
           for (const std::uint32_t t : d.reached()) {
             row[t] = d.bound(static_cast<std::uint32_t>(s), t);
           }
         }
       }
-    });
+    };
+    std::vector<std::jthread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    pool.clear();  // joins
+    return !stopped.load();
   };
-  std::vector<std::jthread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  pool.clear();  // joins
+  if (reduced.fits() && every_source(std::int64_t{})) return true;
+  reduced.make_wide();
+  every_source(Key{});
   return true;
 }
 
@@ -246,25 +317,40 @@ OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n) {
 
 OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n, std::span<const Wide> h) {
   OriginBounds b;
-  const std::span<const Edge> parts[1] = {edges};
-  const std::vector<Key> forward_h(h.begin(), h.end());
-  {
-    const Graph forward(parts, n, false);
-    b.up.assign(n, Bound::infinity());
-    with_dijkstra(forward, forward_h, Reduced(forward, forward_h), [&](auto& d) {
-      d.run(0);
-      for (const std::uint32_t t : d.reached()) b.up[t] = Bound::from_raw(d.bound(0, t));
-    });
-  }
-  const Graph backward(parts, n, true);
-  // Potentials of the reversed graph: -h (w(u, v) + h(u) - h(v) >= 0 read backwards).
-  std::vector<Key> minus(h.size());
-  for (std::size_t i = 0; i < h.size(); ++i) minus[i] = -h[i];
+  b.up.assign(n, Bound::infinity());
   b.down.assign(n, Bound::infinity());
-  with_dijkstra(backward, minus, Reduced(backward, minus), [&](auto& d) {
-    d.run(0);
-    for (const std::uint32_t t : d.reached()) b.down[t] = Bound::from_raw(d.bound(0, t));
-  });
+  // Forward from the origin gives `up`; on the reversed graph, with potentials
+  // -h (w(u, v) + h(u) - h(v) >= 0 read backwards), `down`. The two are
+  // independent, so a large graph runs them on two threads.
+  auto from_origin = [&](bool reversed, std::vector<Bound>& out) {
+    std::vector<Key> p(h.begin(), h.end());
+    if (reversed) {
+      for (Key& x : p) x = -x;
+    }
+    Reduced r(edges, n, reversed, p);
+    with_dijkstra(p, r, [&](auto& d) {
+      if (!d.run(0)) return false;
+      for (const std::uint32_t t : d.reached()) out[t] = Bound::from_raw(d.bound(0, t));
+      return true;
+    });
+  };
+  if (kernel_threads(ClosureOptions{}, n, 2) > 1) {
+    std::exception_ptr failed;  // the thread's, rethrown here (std::bad_alloc)
+    {
+      std::jthread backward([&] {
+        try {
+          from_origin(true, b.down);
+        } catch (...) {
+          failed = std::current_exception();
+        }
+      });
+      from_origin(false, b.up);
+    }
+    if (failed) std::rethrow_exception(failed);
+  } else {
+    from_origin(false, b.up);
+    from_origin(true, b.down);
+  }
   return b;
 }
 

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cassert>
+#include <exception>
 #include <numeric>
+#include <thread>
 #include <type_traits>
 
 namespace araplus {
@@ -222,33 +224,63 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
   // Whether a Stn would take `added` new edges as one batch (one reclosure).
   auto stn_batch = [&](std::size_t added) { return batch && Stn::batch_pays(added, points); };
   // Axis by axis, as one Stn per axis would: the magnitude guard, then
-  // consistency; the first axis that refuses undoes them all.
-  for (int a = 0; a < dimensions_; ++a) {
+  // consistency; the first axis that refuses undoes them all. The axes share
+  // nothing, so a batch on a large network settles them on threads at once
+  // (closure.h's rule) and the outcomes are then taken in order of the axes.
+  struct Settled {
+    bool ok = true;
+    bool pass = false;
+    std::size_t used = 0;  // the new edges the refusal's cycle is sought among
+    std::exception_ptr error;
+  };
+  auto settle = [&](int a) {
     Axis& ax = axes_[a];
     const std::size_t added = fresh(a).size();
-    const bool pass = one_pass(batch, added, kept[a] + added);
-    bool ok = true;
-    std::size_t used = added;  // the new edges the refusal's cycle is sought among
+    Settled r;
+    r.pass = one_pass(batch, added, kept[a] + added);
+    r.used = added;
     try {
-      counted.recount[a] = pass;
-      for (const Edge& e : fresh(a)) ax.guard.count(e, pass ? nullptr : &counted.trail[a]);
-      if (pass) {
+      counted.recount[a] = r.pass;
+      for (const Edge& e : fresh(a)) ax.guard.count(e, r.pass ? nullptr : &counted.trail[a]);
+      if (r.pass) {
         std::vector<std::uint32_t> which(added);
         std::iota(which.begin(), which.end(), static_cast<std::uint32_t>(kept[a]));
-        ok = ax.potentials.add_all(which);
+        r.ok = ax.potentials.add_all(which);
       } else {
-        for (std::size_t k = 0; k < added && ok; ++k) {
-          ok = ax.potentials.add(kept[a] + k);
-          used = k + 1;
+        for (std::size_t k = 0; k < added && r.ok; ++k) {
+          r.ok = ax.potentials.add(kept[a] + k);
+          r.used = k + 1;
         }
       }
-    } catch (const ExactRangeError& e) {
-      abandon(dimensions_ - 1, kept, counted);
-      throw_located(e, cs, first);
     } catch (...) {
-      abandon(dimensions_ - 1, kept, counted);
-      throw;
+      r.error = std::current_exception();
     }
+    return r;
+  };
+  std::array<Settled, kMaxDimensions> settled;
+  const bool threaded =
+      batch && dimensions_ > 1 && kernel_threads(ClosureOptions{}, points, dimensions_) > 1;
+  if (threaded) {
+    std::vector<std::jthread> pool;
+    for (int a = 1; a < dimensions_; ++a) pool.emplace_back([&, a] { settled[a] = settle(a); });
+    settled[0] = settle(0);
+  }  // joined
+  for (int a = 0; a < dimensions_; ++a) {
+    Axis& ax = axes_[a];
+    if (!threaded) settled[a] = settle(a);
+    const Settled& r = settled[a];
+    const std::size_t added = fresh(a).size();
+    const bool pass = r.pass;
+    std::size_t used = r.used;
+    if (r.error) {
+      abandon(dimensions_ - 1, kept, counted);
+      try {
+        std::rethrow_exception(r.error);
+      } catch (const ExactRangeError& e) {
+        throw_located(e, cs, first);
+      }
+    }
+    const bool ok = r.ok;
     if (!ok) {
       // The cycle a Stn would report: among the kept edges and the new ones
       // up to the first refused (all of a batch that a Stn would close). After

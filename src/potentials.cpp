@@ -136,7 +136,7 @@ class Solver {
         h_(h),
         comps_(g),
         parent_(g.n, kNone),
-        tail_(g.head.size()),
+        from_(g.n, kNone),
         length_(g.n, 0),
         via_(g.n, kNone),
         dfs_(g.n, 0),
@@ -144,11 +144,7 @@ class Solver {
         moved_(g.n, 0),
         queued_(g.n, 0),
         on_path_(g.n, 0),
-        walk_(g.n, 0) {
-    for (std::uint32_t u = 0; u < g.n; ++u) {
-      for (std::uint32_t k = g.first[u]; k < g.first[u + 1]; ++k) tail_[k] = u;
-    }
-  }
+        walk_(g.n, 0) {}
 
   // False on a negative cycle, its arcs then in `cycle_arcs`.
   bool run() {
@@ -166,6 +162,7 @@ class Solver {
           if (cand < h_[v]) {
             h_[v] = cand;
             parent_[v] = k;
+            from_[v] = u;
           }
         }
       }
@@ -249,6 +246,7 @@ class Solver {
           if (!(cand < h_[v])) continue;
           h_[v] = cand;
           parent_[v] = k;
+          from_[v] = u;
           if (moved_[v] != pass) {
             moved_[v] = pass;
             moved.push_back(v);
@@ -282,9 +280,8 @@ class Solver {
         if (walk_[x] == id) return !parents_cycle(x);
         if (walk_[x] > base) break;  // walked before: no cycle from there
         walk_[x] = id;
-        const std::uint32_t k = parent_[x];
-        if (k == kNone || comps_.of[tail_[k]] != c) break;
-        x = tail_[k];
+        if (parent_[x] == kNone || comps_.of[from_[x]] != c) break;
+        x = from_[x];
       }
     }
     return false;
@@ -299,9 +296,8 @@ class Solver {
     for (std::size_t step = 0; step <= nodes.size(); ++step) {
       if (scanned_[x] == mark) return parents_cycle(x);  // revisited: on a cycle of parents
       scanned_[x] = mark;
-      const std::uint32_t k = parent_[x];
-      if (k == kNone || comps_.of[tail_[k]] != c) break;
-      x = tail_[k];
+      if (parent_[x] == kNone || comps_.of[from_[x]] != c) break;
+      x = from_[x];
     }
     return bellman_ford(c, nodes);
   }
@@ -321,6 +317,7 @@ class Solver {
           if (cand < h_[v]) {
             h_[v] = cand;
             parent_[v] = k;
+            from_[v] = u;
             last = v;
           }
         }
@@ -328,7 +325,7 @@ class Solver {
       if (last == kNone) return true;
     }
     std::uint32_t x = last;
-    for (std::size_t i = 0; i < m; ++i) x = tail_[parent_[x]];
+    for (std::size_t i = 0; i < m; ++i) x = from_[x];
     return parents_cycle(x);
   }
 
@@ -338,7 +335,7 @@ class Solver {
     std::uint32_t y = x;
     do {
       cycle_arcs.push_back(parent_[y]);
-      y = tail_[parent_[y]];
+      y = from_[y];
     } while (y != x);
     return false;
   }
@@ -346,7 +343,8 @@ class Solver {
   const Digraph& g_;
   std::vector<Wide>& h_;
   Components comps_;
-  std::vector<std::uint32_t> parent_, tail_, length_, via_;
+  // Each point's parent arc and that arc's tail (kNone: none yet).
+  std::vector<std::uint32_t> parent_, from_, length_, via_;
   // Per-point pass stamps: reached by the pass's search, scanned, given a new
   // parent, queued.
   std::vector<std::uint32_t> dfs_, scanned_, moved_, queued_;
@@ -468,6 +466,18 @@ bool IncrementalPotentials::add(std::size_t i) {
   if (u == v) {
     cycle_.assign({static_cast<std::uint32_t>(i)});
     return false;
+  }
+  // A head without active out-edges (a new object's end point) comes down
+  // alone and closes no cycle: what the propagation below would do, without
+  // its scratch space.
+  bool leaf = true;
+  for (std::uint32_t j = first_[v]; j != kNone && leaf; j = next_[j]) {
+    leaf = !active_[j] || edges_[j].bound.is_infinite();
+  }
+  if (leaf) {
+    h_[v] += start;
+    active_[i] = 1;
+    return true;
   }
   // Points by how far their potential comes down, most first: each settled
   // point comes down by exactly that (reduced weights are non-negative, so the

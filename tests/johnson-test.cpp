@@ -85,7 +85,10 @@ TEST(Johnson, JohnsonEqualsThePlainLoop) {
     const Stn shape = with_points(n);
     const auto degree = static_cast<std::size_t>(rng.uniform(1, 6));
     const bool break_it = rng.uniform(0, 1) == 0;
-    const std::int64_t scale = rng.uniform(0, 3) == 0 ? (std::int64_t{1} << 40) : 8;
+    const int kind = static_cast<int>(rng.uniform(0, 5));
+    const std::int64_t scale = kind == 0   ? (std::int64_t{1} << 40)
+                               : kind == 1 ? (std::int64_t{1} << 47)
+                                           : 8;
     const std::vector<Edge> edges = random_edges(rng, shape, n, degree * n, break_it, scale);
     std::vector<std::int64_t> plain = open_matrix(edges, n);
     const bool ok = close_matrix_plain(plain.data(), n, n);
@@ -198,8 +201,11 @@ TEST(Johnson, OriginBoundsEqualTheClosedStn) {
   for (int round = 0; round < 300; ++round) {
     const std::size_t n = 1 + static_cast<std::size_t>(rng.uniform(0, 60));
     Stn s = with_points(n);
+    // Large weights as well: a path of a few reduced weights then passes the
+    // 64-bit keys' limit, and the Dijkstras go on with 128-bit ones.
+    const std::int64_t scale = rng.uniform(0, 2) == 0 ? (std::int64_t{1} << 47) : 9;
     const std::vector<Edge> edges = random_edges(
-        rng, s, n, n * static_cast<std::size_t>(rng.uniform(1, 4)), rng.uniform(0, 3) == 0, 9);
+        rng, s, n, n * static_cast<std::size_t>(rng.uniform(1, 4)), rng.uniform(0, 3) == 0, scale);
     const OriginBounds b = origin_bounds(edges, n);
     const bool ok = static_cast<bool>(s.add_batch(edges));
     ASSERT_EQ(b.consistent, ok) << round;
@@ -215,6 +221,51 @@ TEST(Johnson, OriginBoundsEqualTheClosedStn) {
     }
   }
   EXPECT_GT(consistent, 100);
+}
+
+// Distances past what the Dijkstras' 64-bit keys hold: a chain of 200 points
+// whose links are near the format's largest value (1e9 units), each way, with
+// chords. A few links' reduced weights already pass 2^62 as keys, so the runs
+// stop and go on with 128-bit keys; the answers stay the plain loop's.
+TEST(Johnson, DistancesBeyondTheNarrowKeys) {
+  bench::Rng rng(17);
+  for (int round = 0; round < 20; ++round) {
+    constexpr std::size_t n = 200;
+    Stn s = with_points(n);
+    std::vector<Edge> edges;
+    std::vector<std::int64_t> at(n, 0);              // a placement the edges admit
+    const std::int64_t big = std::int64_t{1} << 49;  // millionths, below 1e15
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const std::int64_t gap = rng.uniform(big / 2, big);
+      at[i + 1] = at[i] + gap;
+      const std::int64_t up = rng.uniform(0, big / 4), down = rng.uniform(0, big / 4);
+      const auto tag = static_cast<std::uint32_t>(edges.size());
+      edges.push_back(Edge{s.point(i), s.point(i + 1), Bound::le(M(gap + up)), tag});
+      edges.push_back(
+          Edge{s.point(i + 1), s.point(i), Bound::of(M(down - gap), down > 0), tag + 1});
+    }
+    for (int k = 0; k < 20; ++k) {
+      const auto i = static_cast<std::size_t>(rng.uniform(0, n - 2));
+      const auto j = static_cast<std::size_t>(rng.uniform(static_cast<std::int64_t>(i) + 1, n - 1));
+      const std::int64_t slack = rng.uniform(0, 2) == 0 ? 0 : rng.uniform(1, big);
+      if (at[j] - at[i] + slack > 1'000'000'000'000'000) continue;
+      edges.push_back(Edge{s.point(i), s.point(j), Bound::le(M(at[j] - at[i] + slack)),
+                           static_cast<std::uint32_t>(edges.size())});
+    }
+    std::vector<std::int64_t> plain = open_matrix(edges, n);
+    ASSERT_TRUE(close_matrix_plain(plain.data(), n, n));
+    for (unsigned threads : {1u, 2u}) {
+      std::vector<std::int64_t> out(n * n, 42);
+      ASSERT_TRUE(close_sparse(edges, {}, n, out.data(), n, ClosureOptions{threads}));
+      ASSERT_EQ(out, plain) << "round " << round << " threads " << threads;
+    }
+    const OriginBounds b = origin_bounds(edges, n);
+    ASSERT_TRUE(b.consistent);
+    for (std::size_t p = 0; p < n; ++p) {
+      ASSERT_EQ(b.up[p].raw(), plain[p]) << round << " " << p;
+      ASSERT_EQ(b.down[p].raw(), plain[p * n]) << round << " " << p;
+    }
+  }
 }
 
 }  // namespace

@@ -670,6 +670,81 @@ TEST(Network, LargeBatchIsSizedOnceAndRefusedWhole) {
   EXPECT_EQ(fresh.range(fresh.object(kCount - 1), 0, Side::start), Range::all());
 }
 
+// A batch on a network of 256 points or more settles its axes on two threads;
+// the answer is still the one of the axes taken in order: a conflict on x
+// before one on y, and before a range error on y; a range error on x before a
+// conflict on y. Refused, the batch leaves both axes as they were.
+TEST(Network, AxesSettledTogetherAnswerInTheirOrder) {
+  constexpr int kCount = 200;  // 401 points per axis
+  const Range wide = closed(-1000000000, 1000000000);
+  Network n(2, Fixed(), kFamily);
+  for (int k = 0; k < kCount; ++k) n.add_object(object_name(k));
+  const ObjectId last = n.object(kCount - 1);
+  std::vector<Constraint> chain;  // unit intervals, each meeting the next, from 0
+  chain.push_back(at(n.object(0), {point(0), point(0)}, {}));
+  for (int k = 0; k < kCount; ++k) chain.push_back(size(n.object(k), {point(1), point(1)}));
+  for (int k = 0; k + 1 < kCount; ++k) {
+    chain.push_back(
+        box(n.object(k), n.object(k + 1), {ax(Relation(Atom::m)), ax(Relation(Atom::m))}));
+  }
+  const Constraint wrong_x = at(last, {point(5), Range::all()}, {});
+  const Constraint wrong_y = at(last, {Range::all(), point(5)}, {});
+  auto huge = [&](int axis) {  // past the exact range on `axis` alone
+    std::vector<Constraint> cs;
+    for (int k = 0; k < kCount; ++k) {
+      cs.push_back(axis == 0 ? at(n.object(k), {wide, Range::all()}, {wide, Range::all()})
+                             : at(n.object(k), {Range::all(), wide}, {Range::all(), wide}));
+    }
+    return cs;
+  };
+  auto batch = [&](std::vector<std::vector<Constraint>> parts) {
+    std::vector<Constraint> cs = chain;
+    for (auto& part : parts) cs.insert(cs.end(), part.begin(), part.end());
+    return cs;
+  };
+  const std::size_t edges0 = n.edges(0).size(), edges1 = n.edges(1).size();
+  auto untouched = [&] {
+    EXPECT_TRUE(n.constraints().empty());
+    EXPECT_EQ(n.edges(0).size(), edges0);
+    EXPECT_EQ(n.edges(1).size(), edges1);
+  };
+  // Which of the batch's constraints a conflict names, by position.
+  auto named = [](const AddResult& r, std::size_t k) {
+    const std::vector<ConstraintId> c = r.conflict();
+    return std::find(c.begin(), c.end(), r.ids()[k]) != c.end();
+  };
+  const std::size_t x_at = chain.size(), y_at = chain.size() + 1;
+  {
+    const AddResult r = n.add_all(batch({{wrong_x, wrong_y}}));
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.conflict_axis(), 0);
+    EXPECT_TRUE(named(r, x_at));
+    EXPECT_FALSE(named(r, y_at));
+    untouched();
+  }
+  {
+    const AddResult r = n.add_all(batch({{wrong_y}}));
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.conflict_axis(), 1);
+    EXPECT_TRUE(named(r, chain.size()));
+    untouched();
+  }
+  {
+    const AddResult r = n.add_all(batch({{wrong_x}, huge(1)}));
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.conflict_axis(), 0);
+    EXPECT_TRUE(named(r, x_at));
+    untouched();
+  }
+  EXPECT_THROW((void)n.add_all(batch({{wrong_y}, huge(0)})), RangeError);
+  untouched();
+  ASSERT_TRUE(n.add_all(chain));
+  for (int a = 0; a < 2; ++a) {
+    EXPECT_EQ(n.range(last, a, Side::start), point(kCount - 1));
+    EXPECT_EQ(n.range(n.object(7), a, Side::end), point(8));
+  }
+}
+
 // Issue 14: copies of one `At` line at the format's number limits are counted
 // once (each pair of points with its tightest edge), so they never pass the
 // exact range, and where a limit is hit the error names the constraint.

@@ -27,7 +27,9 @@ void prepare_heap(const std::string& file) {
   // One heap, grown in large steps and not trimmed: blocks freed (a vector's
   // old storage) are reused, not faulted in again, and the advice below covers
   // every block, since none is mapped apart (no mmap).
-  if (mallopt(M_MMAP_MAX, 0) == 0 ||
+  // Threads (the kernels' second core) take their blocks from it too, rather
+  // than from heaps of their own that keep what they free.
+  if (mallopt(M_ARENA_MAX, 1) == 0 || mallopt(M_MMAP_MAX, 0) == 0 ||
       mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max()) == 0 ||
       mallopt(M_TOP_PAD, static_cast<int>(kLeast)) == 0) {
     return;
