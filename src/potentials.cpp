@@ -387,7 +387,6 @@ IncrementalPotentials::IncrementalPotentials(const IncrementalPotentials& o)
       last_(o.last_),
       next_(o.next_),
       prev_(o.prev_),
-      weight_(o.weight_),
       h_(o.h_),
       active_(o.active_) {}
 
@@ -413,7 +412,6 @@ void IncrementalPotentials::reserve(std::size_t edges) {
   // Geometric, as appending would grow: batches one after another stay linear.
   edges = std::max(edges, 2 * edges_.capacity());
   edges_.reserve(edges);
-  weight_.reserve(edges);
   active_.reserve(edges);
   next_.reserve(edges);
   prev_.reserve(edges);
@@ -428,7 +426,6 @@ void IncrementalPotentials::add_point() {
 std::uint32_t IncrementalPotentials::append(const Edge& e) {
   const auto i = static_cast<std::uint32_t>(edges_.size());
   edges_.push_back(e);
-  weight_.push_back(e.bound.is_infinite() ? Wide(0) : PathWeight::of(e.bound).packed());
   active_.push_back(0);
   // Linked behind the point's last out-edge: the lists keep the order of
   // addition, and a copy of the whole is a few flat arrays.
@@ -447,7 +444,6 @@ void IncrementalPotentials::pop_back() {
   next_.pop_back();
   prev_.pop_back();
   edges_.pop_back();
-  weight_.pop_back();
   active_.pop_back();
 }
 
@@ -458,7 +454,7 @@ bool IncrementalPotentials::add(std::size_t i) {
     return true;
   }
   const std::uint32_t u = e.from.index(), v = e.to.index();
-  const Wide start = h_[u] + weight_[i] - h_[v];  // how much v must come down
+  const Wide start = h_[u] + weight(i) - h_[v];  // how much v must come down
   if (start >= 0) {
     active_[i] = 1;
     return true;
@@ -510,7 +506,7 @@ bool IncrementalPotentials::add(std::size_t i) {
       if (!active_[j] || edges_[j].bound.is_infinite()) continue;
       const std::uint32_t y = edges_[j].to.index();
       if (done_[y]) continue;
-      const Wide c = h_[x] + weight_[j] - h_[y];
+      const Wide c = h_[x] + weight(j) - h_[y];
       if (c >= 0 || c >= best_[y]) continue;
       if (best_[y] == 0 && parent_[y] == kNone) touched_.push_back(y);
       best_[y] = c;
@@ -596,7 +592,7 @@ bool IncrementalPotentials::distance(std::uint32_t s, std::uint32_t t, Wide& out
     for (std::uint32_t j = first_[x]; j != kNone; j = next_[j]) {
       if (!active_[j] || edges_[j].bound.is_infinite()) continue;
       const std::uint32_t y = edges_[j].to.index();
-      const Wide c = d + weight_[j] + h_[x] - h_[y];
+      const Wide c = d + weight(j) + h_[x] - h_[y];
       if (parent_[y] != kNone && c >= best_[y]) continue;
       if (parent_[y] == kNone) touched_.push_back(y);
       best_[y] = c;

@@ -114,7 +114,9 @@ class IncrementalPotentials {
   // The out-edges of each point as a list through the edges, in order: per
   // point its first and last, per edge the next and previous of its point.
   std::vector<std::uint32_t> first_, last_, next_, prev_;
-  std::vector<Wide> weight_, h_;
+  std::vector<Wide> h_;
+  // The weight of finite edge `i`, from its bound (not kept: 16 bytes an edge).
+  Wide weight(std::size_t i) const { return PathWeight::of(edges_[i].bound).packed(); }
   std::vector<char> active_;
   // Scratch of one propagation or Dijkstra, per point; sized on use.
   void size_scratch();
