@@ -247,8 +247,9 @@ void BM_SceneEndToEnd(benchmark::State& state) {
   for (auto _ : state) {
     const Problem p = read_problem(kTableSettingScene, "table-setting.ara");
     Network net = p.network();
-    if (net.add_all(p.constraints)) state.SkipWithError("the scene should be inconsistent");
-    Recovery r = recommend_recovery(p);
+    const AddResult checked = net.add_all(p.constraints);
+    if (checked) state.SkipWithError("the scene should be inconsistent");
+    Recovery r = recommend_recovery(p, checked);  // the check not made twice
     if (r.search.outcome != Culprits::Outcome::recovered) state.SkipWithError("not recovered");
     benchmark::DoNotOptimize(r.solution.boxes.data());
   }

@@ -40,10 +40,13 @@ struct Prelude {
   // Per movable object: the indices of its `At` constraints, ascending.
   std::vector<std::vector<std::size_t>> ats;
 
-  Prelude(const Problem& p, const RecoverOptions& o) : net(p.network(o.grid)) {
-    // First, as given; this also rejects a malformed constraint before anything else.
-    Network full = net;
-    const AddResult whole = full.add_all(p.constraints);
+  // `checked`: the caller's refusal of the problem as given, or null.
+  Prelude(const Problem& p, const RecoverOptions& o, const AddResult* checked = nullptr)
+      : net(p.network(o.grid)) {
+    // First, as given; this also rejects a malformed constraint before anything
+    // else. A refusal the caller already has is taken as it is.
+    std::optional<Network> full;
+    const AddResult whole = checked ? *checked : (full.emplace(net), full->add_all(p.constraints));
 
     std::vector<char> has_at(p.names.size(), 0);
     for (const Constraint& c : p.constraints) {
@@ -66,7 +69,7 @@ struct Prelude {
     }
 
     if (whole) {
-      net = std::move(full);
+      net = std::move(*full);
       done = true;
       return;
     }
@@ -837,8 +840,28 @@ Culprits find_culprits_reference(const Problem& problem, const RecoverOptions& o
   return std::move(result);
 }
 
+namespace {
+Recovery recover(const Problem& problem, const RecoverOptions& options, const AddResult* checked);
+}  // namespace
+
 Recovery recommend_recovery(const Problem& problem, const RecoverOptions& options) {
-  Prelude pre(problem, options);
+  return recover(problem, options, nullptr);
+}
+
+Recovery recommend_recovery(const Problem& problem, const AddResult& checked,
+                            const RecoverOptions& options) {
+  if (checked.ids().size() != problem.constraints.size()) {
+    throw InvalidConstraint("the check given is of another problem (constraints checked: " +
+                            std::to_string(checked.ids().size()) + "; in the problem: " +
+                            std::to_string(problem.constraints.size()) + ")");
+  }
+  return recover(problem, options, checked ? nullptr : &checked);
+}
+
+namespace {
+
+Recovery recover(const Problem& problem, const RecoverOptions& options, const AddResult* checked) {
+  Prelude pre(problem, options, checked);
   if (!pre.done) search(problem, options, pre);
   Recovery out{std::move(pre.result), std::move(pre.net), {}, {}, options.place, Fixed()};
   if (out.search.outcome == Culprits::Outcome::impossible) return out;
@@ -933,6 +956,8 @@ Recovery recommend_recovery(const Problem& problem, const RecoverOptions& option
   }
   return out;
 }
+
+}  // namespace
 
 std::string_view to_string(Place p) { return p == Place::nearest ? "nearest" : "centred"; }
 

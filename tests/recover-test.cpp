@@ -13,6 +13,7 @@
 #include <string>
 
 #include "araplus/reader.h"
+#include "expect-throw.h"
 #include "recover-scenes.h"
 
 using namespace araplus;
@@ -475,6 +476,46 @@ TEST(Recover, FastSearchEqualsReferenceOnRandomScenes) {
   EXPECT_GT(sizes[2], 40);
   EXPECT_GT(sizes[3], 20);
   EXPECT_GT(several, 20);
+}
+
+// Given the check the caller made, the recovery is the one it makes itself,
+// box for box; a check of another problem is refused.
+TEST(Recover, TheCallersCheckIsTakenAsItIs) {
+  int recovered = 0;
+  for (std::uint32_t seed = 1; seed <= 120; ++seed) {
+    const Problem p = read_problem(
+        scenes::random_scene(5 + static_cast<int>(seed % 6), 1 + static_cast<int>(seed % 3), seed),
+        "scene.ara");
+    RecoverOptions o{seed % 2 ? Rigidity::pairwise : Rigidity::reference,
+                     seed % 3 == 0 ? fixed_from_int(1) : Fixed()};
+    o.place = seed % 4 == 0 ? Place::centred : Place::nearest;
+    const AddResult checked = p.network(o.grid).add_all(p.constraints);
+    const Recovery given = recommend_recovery(p, checked, o);
+    const Recovery own = recommend_recovery(p, o);
+    SCOPED_TRACE(std::string("seed ").append(std::to_string(seed)));
+    expect_same(p, given.search, own.search);
+    EXPECT_EQ(given.search.conflict_axis, own.search.conflict_axis);
+    ASSERT_EQ(given.solution.boxes.size(), own.solution.boxes.size());
+    for (std::size_t i = 0; i < own.solution.boxes.size(); ++i) {
+      EXPECT_EQ(given.solution.boxes[i].start, own.solution.boxes[i].start);
+      EXPECT_EQ(given.solution.boxes[i].end, own.solution.boxes[i].end);
+    }
+    ASSERT_EQ(given.moves.size(), own.moves.size());
+    EXPECT_EQ(given.displacement, own.displacement);
+    EXPECT_EQ(given.repaired.constraints().size(), own.repaired.constraints().size());
+    if (own.search.outcome == Culprits::Outcome::recovered) ++recovered;
+  }
+  EXPECT_GT(recovered, 60);
+  const Problem consistent = read_problem("A Size[1,2][1,2]\nA At[0,0][0,0][1,1][1,1]\n", "a.ara");
+  const Recovery r =
+      recommend_recovery(consistent, consistent.network().add_all(consistent.constraints));
+  EXPECT_EQ(r.search.outcome, Culprits::Outcome::consistent);
+  EXPECT_EQ(r.repaired.constraints().size(), 2u);
+  const Problem other = read_problem("A Size[1,2][1,2]\n", "b.ara");
+  EXPECT_THROW_MSG(
+      (void)recommend_recovery(consistent, other.network().add_all(other.constraints)),
+      InvalidConstraint,
+      "the check given is of another problem (constraints checked: 1; in the problem: 2)");
 }
 
 // The culprit sets as a product of independent groups are exactly the

@@ -227,6 +227,13 @@ struct Recovery {
 /// values lie beyond 1e9 in magnitude (the format's range, which the pins must
 /// keep), the culprits keep their centred places there and a note says so.
 Recovery recommend_recovery(const Problem& problem, const RecoverOptions& options = {});
+/// The same, with the problem's check already made, so that it is not made
+/// twice: `checked` is what `problem.network(options.grid).add_all(problem.constraints)`
+/// answered (a refusal is taken as it is; an acceptance is checked again, to
+/// build the network). Throws InvalidConstraint when `checked` does not hold one
+/// id per constraint of the problem.
+Recovery recommend_recovery(const Problem& problem, const AddResult& checked,
+                            const RecoverOptions& options = {});
 /// The same for a network and the constraints it refused: see `find_culprits`.
 Recovery recommend_recovery(const Network& net, std::span<const Constraint> more,
                             const RecoverOptions& options = {});

@@ -210,7 +210,9 @@ int draw(const Problem& p, const RenderOptions& o, const ScenarioDrawn* scenario
       d.title += o.recover ? ", nothing to recover; centred placement" : ", centred placement";
     }
   } else if (o.recover) {
-    recovery = recommend_recovery(p, recover_options(o.search));
+    // The check just made is the recovery's own, unless it reads another grid.
+    const RecoverOptions ro = recover_options(o.search);
+    recovery = ro.grid == Fixed() ? recommend_recovery(p, r, ro) : recommend_recovery(p, ro);
     const Culprits& c = recovery->search;
     if (c.outcome == Culprits::Outcome::recovered) {
       d.network = &recovery->repaired;
