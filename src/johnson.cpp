@@ -8,6 +8,8 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <optional>
+#include <system_error>
 #include <thread>
 
 #include "araplus/potentials.h"
@@ -146,6 +148,7 @@ class Dijkstra {
     }
     reached_.clear();
     heap_.clear();
+    same_.clear();  // left by a run that stopped
     dist_[s] = 0;
     heap_.push_back(Item{0, s});
     while (!heap_.empty()) {
@@ -334,21 +337,25 @@ OriginBounds origin_bounds(std::span<const Edge> edges, std::size_t n, std::span
       return true;
     });
   };
+  std::exception_ptr failed;  // the thread's, rethrown here (std::bad_alloc)
+  std::optional<std::jthread> backward;
   if (kernel_threads(ClosureOptions{}, n, 2) > 1) {
-    std::exception_ptr failed;  // the thread's, rethrown here (std::bad_alloc)
-    {
-      std::jthread backward([&] {
+    try {
+      backward.emplace([&] {
         try {
           from_origin(true, b.down);
         } catch (...) {
           failed = std::current_exception();
         }
       });
-      from_origin(false, b.up);
+    } catch (const std::system_error&) {  // no thread to be had: both here
     }
+  }
+  from_origin(false, b.up);
+  if (backward) {
+    backward->join();
     if (failed) std::rethrow_exception(failed);
   } else {
-    from_origin(false, b.up);
     from_origin(true, b.down);
   }
   return b;

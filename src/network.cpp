@@ -6,6 +6,7 @@
 #include <cassert>
 #include <exception>
 #include <numeric>
+#include <system_error>
 #include <thread>
 #include <type_traits>
 
@@ -258,16 +259,23 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
     return r;
   };
   std::array<Settled, kMaxDimensions> settled;
-  const bool threaded =
-      batch && dimensions_ > 1 && kernel_threads(ClosureOptions{}, points, dimensions_) > 1;
-  if (threaded) {
+  std::array<bool, kMaxDimensions> done{};
+  if (batch && dimensions_ > 1 && kernel_threads(ClosureOptions{}, points, dimensions_) > 1) {
     std::vector<std::jthread> pool;
-    for (int a = 1; a < dimensions_; ++a) pool.emplace_back([&, a] { settled[a] = settle(a); });
+    for (int a = 1; a < dimensions_; ++a) {
+      try {
+        pool.emplace_back([&, a] { settled[a] = settle(a); });
+        done[a] = true;
+      } catch (const std::system_error&) {
+        break;  // no thread to be had: the axes left are taken in turn below
+      }
+    }
     settled[0] = settle(0);
+    done[0] = true;
   }  // joined
   for (int a = 0; a < dimensions_; ++a) {
     Axis& ax = axes_[a];
-    if (!threaded) settled[a] = settle(a);
+    if (!done[a]) settled[a] = settle(a);
     const Settled& r = settled[a];
     const std::size_t added = fresh(a).size();
     const bool pass = r.pass;
