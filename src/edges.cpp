@@ -76,6 +76,44 @@ void MagnitudeGuard::erase(std::size_t i) {
   --used_;
 }
 
+void LazyMagnitudeGuard::count(std::span<const Edge> counted, std::span<const Edge> fresh,
+                               Change* change) {
+  if (!exact_) {
+    std::uint64_t sum = 0;  // at most 2^60 + 2^63 before the test stops it: no overflow
+    bool within = true;
+    for (const Edge& e : fresh) {
+      sum += magnitude(e.bound);
+      if (sum > kMaxMagnitudeSum - plain_) {
+        within = false;
+        break;
+      }
+    }
+    if (within) {
+      plain_ += sum;
+      if (change) change->plain += sum;
+      return;
+    }
+    // Each pair once from now on; the edges counted so far are within range,
+    // since even their plain sum is.
+    exact_.emplace();
+    for (const Edge& e : counted) exact_->count(e, nullptr);
+  }
+  for (const Edge& e : fresh) exact_->count(e, change ? &change->exact : nullptr);
+}
+
+void LazyMagnitudeGuard::revert(const Change& c) {
+  if (exact_) {
+    for (auto it = c.exact.rbegin(); it != c.exact.rend(); ++it) exact_->revert(*it);
+  }
+  plain_ -= c.plain;
+}
+
+void LazyMagnitudeGuard::recount(std::span<const Edge> edges) {
+  plain_ = 0;
+  exact_.reset();
+  count({}, edges, nullptr);
+}
+
 std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size_t points) {
   const std::span<const Edge> parts[1] = {edges};
   const detail::Digraph g(parts, points);

@@ -58,7 +58,8 @@ ObjectId Network::add_object(std::string name) {
   for (int a = 0; a < dimensions_; ++a) {
     kept[a] = axes_[a].potentials.edges().size();
     try {
-      axes_[a].guard.count(positive, counted.trail[a]);
+      axes_[a].guard.count(axes_[a].potentials.edges(), std::span(&positive, 1),
+                           &counted.change[a]);
     } catch (...) {
       abandon(a, kept, counted);
       throw;
@@ -242,7 +243,8 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
     r.used = added;
     try {
       counted.recount[a] = r.pass;
-      for (const Edge& e : fresh(a)) ax.guard.count(e, r.pass ? nullptr : &counted.trail[a]);
+      ax.guard.count(ax.potentials.edges().first(kept[a]), fresh(a),
+                     r.pass ? nullptr : &counted.change[a]);
       if (r.pass) {
         std::vector<std::uint32_t> which(added);
         std::iota(which.begin(), which.end(), static_cast<std::uint32_t>(kept[a]));
@@ -346,11 +348,10 @@ void Network::abandon(int last, const std::array<std::size_t, kMaxDimensions>& k
       ax.potentials.pop_back();
     }
     if (counted.recount[a]) {
-      ax.guard.clear();
-      for (const Edge& e : ax.potentials.edges()) ax.guard.count(e, nullptr);  // passed before
+      ax.guard.recount(ax.potentials.edges());  // they passed before
+    } else {
+      ax.guard.revert(counted.change[a]);
     }
-    const auto& trail = counted.trail[a];
-    for (auto it = trail.rbegin(); it != trail.rend(); ++it) ax.guard.revert(*it);
   }
 }
 
@@ -381,26 +382,31 @@ void Network::remove(ConstraintId id) {
   if (i == kept_.size()) {
     throw InvalidConstraint("no constraint " + std::to_string(id.value()) + " in the network");
   }
-  kept_.erase(kept_.begin() + static_cast<std::ptrdiff_t>(i));
-  kept_ids_.erase(kept_ids_.begin() + static_cast<std::ptrdiff_t>(i));
+  // Every axis rebuilt aside first. A subset of consistent edges is
+  // consistent, but not always within the exact range: where a pair loses its
+  // tightest edge, a looser one counts, of a larger magnitude. Then the
+  // removal is refused (ExactRangeError, naming the constraint's own line),
+  // changing nothing.
+  std::array<Axis, kMaxDimensions> rebuilt;
   for (int a = 0; a < dimensions_; ++a) {
-    Axis& ax = axes_[a];
     std::vector<Edge> rest;
-    for (const Edge& e : ax.potentials.edges()) {
+    for (const Edge& e : axes_[a].potentials.edges()) {
       if (e.tag != id.value()) rest.push_back(e);
     }
-    // A subset of consistent edges is consistent, and passes the guard.
-    detail::IncrementalPotentials potentials(rest, ax.potentials.points());
+    try {
+      rebuilt[a].guard.recount(rest);
+    } catch (const ExactRangeError&) {
+      throw_located(ExactRangeError(id.value()), std::span(&kept_[i], 1), id.value());
+    }
+    rebuilt[a].potentials = detail::IncrementalPotentials(rest, axes_[a].potentials.points());
     std::vector<std::uint32_t> all(rest.size());
     for (std::uint32_t k = 0; k < all.size(); ++k) all[k] = k;
-    [[maybe_unused]] const bool ok = potentials.add_all(all);
+    [[maybe_unused]] const bool ok = rebuilt[a].potentials.add_all(all);
     assert(ok);
-    ax.potentials = std::move(potentials);
-    ax.guard.clear();
-    for (const Edge& e : rest) ax.guard.count(e, nullptr);
-    ax.bounds.reset();
-    ax.closed.reset();
   }
+  kept_.erase(kept_.begin() + static_cast<std::ptrdiff_t>(i));
+  kept_ids_.erase(kept_ids_.begin() + static_cast<std::ptrdiff_t>(i));
+  for (int a = 0; a < dimensions_; ++a) axes_[a] = std::move(rebuilt[a]);
 }
 
 std::size_t Network::index_of(ConstraintId id) const {

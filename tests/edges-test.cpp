@@ -224,6 +224,86 @@ TEST(Edges, MagnitudeGuardAgreesWithAMapOfPairs) {
   }
 }
 
+// The lazy guard refuses exactly the edges the guard refuses, naming the same
+// tag, through batches as a Network counts them: each refused by the guard or
+// taken back (an inconsistent batch) right after, undone by its change or by a
+// recount, and edges removed (a recount). The plain sum passes the range in
+// some rounds (then the table is built from the list); repeats keep the exact
+// total within it.
+TEST(Edges, LazyMagnitudeGuardRefusesWhatTheGuardRefuses) {
+  std::mt19937_64 rng(17);
+  int refused = 0, exact = 0;
+  for (int round = 0; round < 200; ++round) {
+    LazyMagnitudeGuard lazy;
+    MagnitudeGuard guard;
+    std::vector<Edge> list;
+    const auto points = static_cast<std::uint32_t>(2 + rng() % 5);
+    const int shift = 52 + static_cast<int>(rng() % 7);  // magnitudes about 2^52..2^58
+    std::uint32_t tag = 0;
+    for (int step = 0; step < 60; ++step) {
+      if (rng() % 8 == 0 && !list.empty()) {  // an edge removed: both counted afresh
+        std::vector<Edge> rest = list;
+        rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(rng() % rest.size()));
+        // A pair that loses its tightest edge counts a looser one, which can
+        // pass the range: then both refuse, at the same edge.
+        LazyMagnitudeGuard lazy_rest;
+        MagnitudeGuard guard_rest;
+        std::uint32_t lazy_tag = 0, reference_tag = 0;
+        try {
+          lazy_rest.recount(rest);
+        } catch (const ExactRangeError& e) {
+          lazy_tag = e.tag();
+        }
+        try {
+          for (const Edge& e : rest) guard_rest.count(e, nullptr);
+        } catch (const ExactRangeError& e) {
+          reference_tag = e.tag();
+        }
+        ASSERT_EQ(lazy_tag, reference_tag) << "round " << round << " step " << step;
+        if (reference_tag == 0) {
+          list = std::move(rest);
+          lazy = std::move(lazy_rest);
+          guard = std::move(guard_rest);
+        }
+        continue;
+      }
+      std::vector<Edge> fresh;
+      for (std::size_t k = 0, size = 1 + rng() % 4; k < size; ++k) {
+        const auto from = static_cast<std::uint32_t>(rng() % points);
+        const auto to = static_cast<std::uint32_t>(rng() % points);
+        const auto v = static_cast<std::int64_t>(rng() % (std::uint64_t{1} << shift));
+        fresh.push_back(edge(from, to, Bound::le(M(rng() % 2 ? v : -v)), ++tag));
+      }
+      const bool trail_kept = rng() % 2 == 0;  // else undone by a recount
+      LazyMagnitudeGuard::Change change;
+      std::vector<MagnitudeGuard::Change> trail;
+      std::uint32_t lazy_tag = 0, reference_tag = 0;
+      try {
+        lazy.count(list, fresh, trail_kept ? &change : nullptr);
+      } catch (const ExactRangeError& e) {
+        lazy_tag = e.tag();
+      }
+      try {
+        for (const Edge& e : fresh) guard.count(e, trail);
+      } catch (const ExactRangeError& e) {
+        reference_tag = e.tag();
+      }
+      ASSERT_EQ(lazy_tag, reference_tag) << "round " << round << " step " << step;
+      if (reference_tag != 0) ++refused;
+      if (reference_tag != 0 || rng() % 4 == 0) {  // refused, or taken back
+        trail_kept ? lazy.revert(change) : lazy.recount(list);
+        for (auto it = trail.rbegin(); it != trail.rend(); ++it) guard.revert(*it);
+        continue;
+      }
+      list.insert(list.end(), fresh.begin(), fresh.end());
+    }
+    if (lazy.exact()) ++exact;
+  }
+  EXPECT_GT(refused, 100);
+  EXPECT_GT(exact, 50);
+  EXPECT_LT(exact, 190);
+}
+
 TEST(Edges, OnGrid) {
   EXPECT_EQ(on_grid(Bound::lt(M(5)), M(0)), Bound::lt(M(5)));
   EXPECT_EQ(on_grid(Bound::lt(M(5)), M(2)), Bound::le(M(3)));

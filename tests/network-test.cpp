@@ -835,6 +835,35 @@ TEST(Network, Remove) {
   }
 }
 
+// Removing a pair's tightest edge makes its looser one count, of a larger
+// magnitude: near the exact range, the removal is refused and changes nothing.
+TEST(Network, RemovalPastTheExactRangeIsRefused) {
+  Network n(1, Fixed(), kFamily);
+  const Range wide = closed(-1000000000, 1000000000);
+  const Range below_max{Limit::unbounded(), Limit::closed(Fixed(1000000000))};
+  // 143 objects of four pairs of 2e15 + 1, four of one pair: 2^60 less 0.92e15.
+  for (int k = 0; k < 147; ++k) {
+    const ObjectId o = n.add_object(object_name(k));
+    ASSERT_TRUE(n.add(k < 143 ? at(o, {wide}, {wide}) : at(o, {below_max}, {})));
+  }
+  const ObjectId a = n.add_object("A");
+  const AddResult tight = n.add(at(a, {Range{Limit::unbounded(), Limit::closed(Fixed())}}, {}));
+  ASSERT_TRUE(tight);
+  const AddResult loose = n.add(at(a, {below_max}, {}));  // the same pair: counts nothing
+  ASSERT_TRUE(loose);
+  const std::vector<std::int64_t> before = snapshot(n);
+  EXPECT_THROW_MSG(n.remove(tight.ids()[0]), RangeError,
+                   "constraint " + std::to_string(tight.ids()[0].value()) +
+                       ": the bounds of the network sum past the exact range (2^60 millionths)");
+  EXPECT_EQ(snapshot(n), before);
+  EXPECT_EQ(n.constraints().size(), 149u);
+  EXPECT_EQ(n.range(a, 0, Side::start).hi, Limit::closed(Fixed()));
+  // The looser one goes: the pair keeps its tightest.
+  n.remove(loose.ids()[0]);
+  EXPECT_EQ(n.constraints().size(), 148u);
+  EXPECT_EQ(snapshot(n), before);
+}
+
 TEST(Network, RemovedConstraintFreesItsBounds) {
   Network n(1, Fixed(), kFamily);
   const ObjectId a = n.add_object("A"), b = n.add_object("B");

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -134,6 +135,37 @@ class MagnitudeGuard {
   std::size_t used_ = 0;
   int shift_ = 64;
   std::uint64_t total_ = 0;
+};
+
+/// MagnitudeGuard's verdicts for a list of edges that changes at its end (a
+/// Network axis's), at O(1) an edge and without a table while the plain sum of
+/// the edges' magnitudes, repeats included (so at least the guard's total),
+/// stays within kMaxMagnitudeSum: a scene in the format's usual ranges never
+/// needs more. The first batch whose plain sum would pass it builds the
+/// guard's table from the list, and the edges are counted exactly from then on.
+class LazyMagnitudeGuard {
+ public:
+  /// What `count` changed, for `revert`.
+  struct Change {
+    std::uint64_t plain = 0;  // added to the plain sum
+    std::vector<MagnitudeGuard::Change> exact;
+  };
+
+  /// Counts `fresh`, the edges joining `counted` (those counted so far, in
+  /// order). Throws ExactRangeError as MagnitudeGuard does, with the same edge's
+  /// tag; what was counted before it is in `change` for `revert`, or, when
+  /// `change` is null, undone by a `recount` of the edges kept.
+  void count(std::span<const Edge> counted, std::span<const Edge> fresh, Change* change);
+  /// Undoes the one `count` that filled `c`, the latest.
+  void revert(const Change& c);
+  /// Counts `edges` afresh, as if alone. Precondition: they passed before.
+  void recount(std::span<const Edge> edges);
+  /// Whether the table of pairs is built (the plain sum passed the range).
+  bool exact() const { return exact_.has_value(); }
+
+ private:
+  std::uint64_t plain_ = 0;
+  std::optional<MagnitudeGuard> exact_;
 };
 
 /// Grid semantics: with `grid > 0` a strict `x < c` reads `x <= c - grid` (an

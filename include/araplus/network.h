@@ -216,7 +216,9 @@ class Network {
   AddResult add_all(std::span<const Constraint> cs);
   /// Removes a kept constraint: one label-correcting pass per axis, and the
   /// closed matrices dropped (built again when asked). Throws InvalidConstraint
-  /// when `id` is not kept.
+  /// when `id` is not kept, and RangeError (naming it), changing nothing, when
+  /// the bounds left would sum past the exact range: a pair that loses its
+  /// tightest bound counts its next one, which may be larger in magnitude.
   void remove(ConstraintId id);
   /// The constraint kept under `id` (its `source` says where it was written), or
   /// nullptr when the network does not keep it (refused constraints travel in
@@ -283,7 +285,7 @@ class Network {
   // matrix (kept closed once built, dropped on removal).
   struct Axis {
     mutable detail::IncrementalPotentials potentials;  // mutable: its Dijkstra's scratch
-    MagnitudeGuard guard;
+    LazyMagnitudeGuard guard;
     mutable std::optional<OriginBounds> bounds;
     mutable std::optional<Stn> closed;
   };
@@ -297,7 +299,7 @@ class Network {
   // where a batch is a quarter of the axis or more (its trail would outweigh
   // counting the rest again), a recount of the kept edges.
   struct Counted {
-    std::array<std::vector<MagnitudeGuard::Change>, kMaxDimensions> trail;
+    std::array<LazyMagnitudeGuard::Change, kMaxDimensions> change;
     std::array<bool, kMaxDimensions> recount{};
   };
   // Undoes an addition to axes 0..last: the edges past `kept[a]`, and the
