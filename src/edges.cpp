@@ -359,93 +359,91 @@ void check_constraint(const Constraint& c, int dimensions, std::size_t objects, 
   }
 }
 
-void translate(const Constraint& c, int dimensions, Fixed grid, std::uint32_t tag,
-               std::span<std::vector<Edge>> out) {
+void translate_axis(const Constraint& c, int a, Fixed grid, std::uint32_t tag,
+                    std::vector<Edge>& edges) {
   auto edge = [&](PointId from, PointId to, Bound b) {
     return Edge{from, to, on_grid(b, grid), tag};
   };
   // `to - from` within r.
-  auto gap = [&](std::vector<Edge>& edges, PointId from, PointId to, const Range& r) {
+  auto gap = [&](PointId from, PointId to, const Range& r) {
     if (!r.hi.infinite) edges.push_back(edge(from, to, r.upper_bound()));
     if (!r.lo.infinite) edges.push_back(edge(to, from, r.lower_bound()));
   };
   const PointId origin = PointId::at(0);
   if (const auto* r = std::get_if<BoxRelation>(&c.what)) {
-    for (int a = 0; a < dimensions; ++a) {
-      std::vector<Edge>& edges = out[a];
-      const std::array<PointId, 4> p{endpoint(r->a, Side::start), endpoint(r->a, Side::end),
-                                     endpoint(r->b, Side::start), endpoint(r->b, Side::end)};
-      auto at = [&](Endpoint e) { return p[static_cast<int>(e)]; };
-      const AxisRelation& ar = r->axes[a];
-      if (ar.bounded) {
-        const AtomInfo& atom = info(ar.relation.atom());
-        for (int k = 0; k < atom.equal_count; ++k) {
-          gap(edges, at(atom.equal[k].from), at(atom.equal[k].to), Range::point(Fixed()));
-        }
-        for (int k = 0; k < atom.slot_count; ++k) {
-          gap(edges, at(atom.slots[k].from), at(atom.slots[k].to), ar.slots[k]);
-        }
-        continue;
+    const std::array<PointId, 4> p{endpoint(r->a, Side::start), endpoint(r->a, Side::end),
+                                   endpoint(r->b, Side::start), endpoint(r->b, Side::end)};
+    auto at = [&](Endpoint e) { return p[static_cast<int>(e)]; };
+    const AxisRelation& ar = r->axes[a];
+    if (ar.bounded) {
+      const AtomInfo& atom = info(ar.relation.atom());
+      for (int k = 0; k < atom.equal_count; ++k) {
+        gap(at(atom.equal[k].from), at(atom.equal[k].to), Range::point(Fixed()));
       }
-      // A convex relation is a box of Ligozat's lattice: a range of places for
-      // A- and one for A+ among B's endpoints; each bounds the point on its own.
-      int lo[2] = {4, 4}, hi[2] = {0, 0};
-      for (int i = 0; i < kAtomCount; ++i) {
-        if (!ar.relation.contains(static_cast<Atom>(i))) continue;
-        const AtomInfo& atom = info(static_cast<Atom>(i));
-        lo[0] = std::min<int>(lo[0], atom.start_place);
-        hi[0] = std::max<int>(hi[0], atom.start_place);
-        lo[1] = std::min<int>(lo[1], atom.end_place);
-        hi[1] = std::max<int>(hi[1], atom.end_place);
+      for (int k = 0; k < atom.slot_count; ++k) {
+        gap(at(atom.slots[k].from), at(atom.slots[k].to), ar.slots[k]);
       }
-      const PointId bs = p[2], be = p[3];
-      for (int k = 0; k < 2; ++k) {
-        const PointId x = p[k];
-        switch (lo[k]) {  // x above its lowest place
-          case 1:
-            edges.push_back(edge(x, bs, Bound::le(Fixed())));
-            break;
-          case 2:
-            edges.push_back(edge(x, bs, Bound::lt(Fixed())));
-            break;
-          case 3:
-            edges.push_back(edge(x, be, Bound::le(Fixed())));
-            break;
-          case 4:
-            edges.push_back(edge(x, be, Bound::lt(Fixed())));
-            break;
-          default:
-            break;
-        }
-        switch (hi[k]) {  // x below its highest place
-          case 0:
-            edges.push_back(edge(bs, x, Bound::lt(Fixed())));
-            break;
-          case 1:
-            edges.push_back(edge(bs, x, Bound::le(Fixed())));
-            break;
-          case 2:
-            edges.push_back(edge(be, x, Bound::lt(Fixed())));
-            break;
-          case 3:
-            edges.push_back(edge(be, x, Bound::le(Fixed())));
-            break;
-          default:
-            break;
-        }
+      return;
+    }
+    // A convex relation is a box of Ligozat's lattice: a range of places for
+    // A- and one for A+ among B's endpoints; each bounds the point on its own.
+    int lo[2] = {4, 4}, hi[2] = {0, 0};
+    for (int i = 0; i < kAtomCount; ++i) {
+      if (!ar.relation.contains(static_cast<Atom>(i))) continue;
+      const AtomInfo& atom = info(static_cast<Atom>(i));
+      lo[0] = std::min<int>(lo[0], atom.start_place);
+      hi[0] = std::max<int>(hi[0], atom.start_place);
+      lo[1] = std::min<int>(lo[1], atom.end_place);
+      hi[1] = std::max<int>(hi[1], atom.end_place);
+    }
+    const PointId bs = p[2], be = p[3];
+    for (int k = 0; k < 2; ++k) {
+      const PointId x = p[k];
+      switch (lo[k]) {  // x above its lowest place
+        case 1:
+          edges.push_back(edge(x, bs, Bound::le(Fixed())));
+          break;
+        case 2:
+          edges.push_back(edge(x, bs, Bound::lt(Fixed())));
+          break;
+        case 3:
+          edges.push_back(edge(x, be, Bound::le(Fixed())));
+          break;
+        case 4:
+          edges.push_back(edge(x, be, Bound::lt(Fixed())));
+          break;
+        default:
+          break;
+      }
+      switch (hi[k]) {  // x below its highest place
+        case 0:
+          edges.push_back(edge(bs, x, Bound::lt(Fixed())));
+          break;
+        case 1:
+          edges.push_back(edge(bs, x, Bound::le(Fixed())));
+          break;
+        case 2:
+          edges.push_back(edge(be, x, Bound::lt(Fixed())));
+          break;
+        case 3:
+          edges.push_back(edge(be, x, Bound::le(Fixed())));
+          break;
+        default:
+          break;
       }
     }
   } else if (const auto* s = std::get_if<SizeConstraint>(&c.what)) {
-    for (int a = 0; a < dimensions; ++a) {
-      gap(out[a], endpoint(s->object, Side::start), endpoint(s->object, Side::end), s->length[a]);
-    }
+    gap(endpoint(s->object, Side::start), endpoint(s->object, Side::end), s->length[a]);
   } else {
     const auto& at = std::get<AtConstraint>(c.what);
-    for (int a = 0; a < dimensions; ++a) {
-      gap(out[a], origin, endpoint(at.object, Side::start), at.start[a]);
-      gap(out[a], origin, endpoint(at.object, Side::end), at.end[a]);
-    }
+    gap(origin, endpoint(at.object, Side::start), at.start[a]);
+    gap(origin, endpoint(at.object, Side::end), at.end[a]);
   }
+}
+
+void translate(const Constraint& c, int dimensions, Fixed grid, std::uint32_t tag,
+               std::span<std::vector<Edge>> out) {
+  for (int a = 0; a < dimensions; ++a) translate_axis(c, a, grid, tag, out[a]);
 }
 
 }  // namespace araplus

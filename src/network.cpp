@@ -190,45 +190,50 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
   ids.reserve(cs.size());
   for (std::size_t i = 0; i < cs.size(); ++i) ids.push_back(ConstraintId::from_tag(next_id_++));
   // The new edges go straight into each axis's list: a scene's edges are held
-  // once. A large batch sizes the lists first (a first translation counts
+  // once. A large batch sizes the list first (a first translation counts
   // them), which spares a large scene the lists' regrowth (47 MB of 540 at
-  // 100,000 objects); a small one grows them, cheaper than translating twice.
+  // 100,000 objects); a small one grows it, cheaper than translating twice.
   std::array<std::size_t, kMaxDimensions> kept{};
   for (int a = 0; a < dimensions_; ++a) kept[a] = axes_[a].potentials.edges().size();
   Counted counted;
-  try {
-    std::array<std::vector<Edge>, kMaxDimensions> one;  // one constraint's
-    auto translated = [&](std::size_t i) -> auto& {
-      for (std::vector<Edge>& edges : one) edges.clear();
-      translate(cs[i], dimensions_, grid_, ids[i].value(), one);
-      return one;
-    };
+  auto translate_onto = [&](int a) {
+    detail::IncrementalPotentials& list = axes_[a].potentials;
+    std::vector<Edge> one;  // one constraint's
     if (batch && cs.size() >= kSizedBatch) {
-      std::array<std::size_t, kMaxDimensions> count = kept;
+      std::size_t count = kept[a];
       for (std::size_t i = 0; i < cs.size(); ++i) {
-        const auto& edges = translated(i);
-        for (int a = 0; a < dimensions_; ++a) count[a] += edges[a].size();
+        one.clear();
+        translate_axis(cs[i], a, grid_, ids[i].value(), one);
+        count += one.size();
       }
-      for (int a = 0; a < dimensions_; ++a) axes_[a].potentials.reserve(count[a]);
+      list.reserve(count);
     }
     for (std::size_t i = 0; i < cs.size(); ++i) {
-      translated(i);
-      for (int a = 0; a < dimensions_; ++a) {
-        for (const Edge& e : one[a]) axes_[a].potentials.append(e);
-      }
+      one.clear();
+      translate_axis(cs[i], a, grid_, ids[i].value(), one);
+      for (const Edge& e : one) list.append(e);
     }
-  } catch (...) {
-    abandon(dimensions_ - 1, kept, counted);
-    throw;
-  }
+  };
   const std::size_t points = point_count(names_.size());
+  // A batch on a large network takes both cores (closure.h's rule): each axis
+  // translated and settled on its own thread (below).
+  const bool threaded =
+      batch && dimensions_ > 1 && kernel_threads(ClosureOptions{}, points, dimensions_) > 1;
+  if (!threaded) {
+    try {
+      for (int a = 0; a < dimensions_; ++a) translate_onto(a);
+    } catch (...) {
+      abandon(dimensions_ - 1, kept, counted);
+      throw;
+    }
+  }
   auto fresh = [&](int a) { return axes_[a].potentials.edges().subspan(kept[a]); };
   // Whether a Stn would take `added` new edges as one batch (one reclosure).
   auto stn_batch = [&](std::size_t added) { return batch && Stn::batch_pays(added, points); };
   // Axis by axis, as one Stn per axis would: the magnitude guard, then
   // consistency; the first axis that refuses undoes them all. The axes share
-  // nothing, so a batch on a large network settles them on threads at once
-  // (closure.h's rule) and the outcomes are then taken in order of the axes.
+  // nothing, so threaded, they are settled at once and the outcomes then taken
+  // in the order of the axes.
   struct Settled {
     bool ok = true;
     bool pass = false;
@@ -237,11 +242,12 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
   };
   auto settle = [&](int a) {
     Axis& ax = axes_[a];
-    const std::size_t added = fresh(a).size();
     Settled r;
-    r.pass = one_pass(batch, added, kept[a] + added);
-    r.used = added;
     try {
+      if (threaded) translate_onto(a);
+      const std::size_t added = fresh(a).size();
+      r.pass = one_pass(batch, added, kept[a] + added);
+      r.used = added;
       counted.recount[a] = r.pass;
       ax.guard.count(ax.potentials.edges().first(kept[a]), fresh(a),
                      r.pass ? nullptr : &counted.change[a]);
@@ -262,7 +268,7 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
   };
   std::array<Settled, kMaxDimensions> settled;
   std::array<bool, kMaxDimensions> done{};
-  if (batch && dimensions_ > 1 && kernel_threads(ClosureOptions{}, points, dimensions_) > 1) {
+  if (threaded) {
     std::vector<std::jthread> pool;
     for (int a = 1; a < dimensions_; ++a) {
       try {

@@ -284,5 +284,9 @@ void check_constraint(const Constraint& c, int dimensions, std::size_t objects, 
 /// `on_grid`.
 void translate(const Constraint& c, int dimensions, Fixed grid, std::uint32_t tag,
                std::span<std::vector<Edge>> out);
+/// The same for axis `axis` alone, appended to `out`: what `translate` appends
+/// to `out[axis]`.
+void translate_axis(const Constraint& c, int axis, Fixed grid, std::uint32_t tag,
+                    std::vector<Edge>& out);
 
 }  // namespace araplus
