@@ -231,6 +231,15 @@ TEST(Edges, MagnitudeGuardAgreesWithAMapOfPairs) {
 // some rounds (then the table is built from the list); repeats keep the exact
 // total within it.
 TEST(Edges, LazyMagnitudeGuardRefusesWhatTheGuardRefuses) {
+  // The tag of the edge `count` refuses, 0 when it refuses none.
+  auto refusal = [](auto count) -> std::uint32_t {
+    try {
+      count();
+    } catch (const ExactRangeError& e) {
+      return e.tag();
+    }
+    return 0;
+  };
   std::mt19937_64 rng(17);
   int refused = 0, exact = 0;
   for (int round = 0; round < 200; ++round) {
@@ -248,17 +257,10 @@ TEST(Edges, LazyMagnitudeGuardRefusesWhatTheGuardRefuses) {
         // pass the range: then both refuse, at the same edge.
         LazyMagnitudeGuard lazy_rest;
         MagnitudeGuard guard_rest;
-        std::uint32_t lazy_tag = 0, reference_tag = 0;
-        try {
-          lazy_rest.recount(rest);
-        } catch (const ExactRangeError& e) {
-          lazy_tag = e.tag();
-        }
-        try {
+        const std::uint32_t lazy_tag = refusal([&] { lazy_rest.recount(rest); });
+        const std::uint32_t reference_tag = refusal([&] {
           for (const Edge& e : rest) guard_rest.count(e, nullptr);
-        } catch (const ExactRangeError& e) {
-          reference_tag = e.tag();
-        }
+        });
         ASSERT_EQ(lazy_tag, reference_tag) << "round " << round << " step " << step;
         if (reference_tag == 0) {
           list = std::move(rest);
@@ -277,17 +279,11 @@ TEST(Edges, LazyMagnitudeGuardRefusesWhatTheGuardRefuses) {
       const bool trail_kept = rng() % 2 == 0;  // else undone by a recount
       LazyMagnitudeGuard::Change change;
       std::vector<MagnitudeGuard::Change> trail;
-      std::uint32_t lazy_tag = 0, reference_tag = 0;
-      try {
-        lazy.count(list, fresh, trail_kept ? &change : nullptr);
-      } catch (const ExactRangeError& e) {
-        lazy_tag = e.tag();
-      }
-      try {
+      const std::uint32_t lazy_tag =
+          refusal([&] { lazy.count(list, fresh, trail_kept ? &change : nullptr); });
+      const std::uint32_t reference_tag = refusal([&] {
         for (const Edge& e : fresh) guard.count(e, trail);
-      } catch (const ExactRangeError& e) {
-        reference_tag = e.tag();
-      }
+      });
       ASSERT_EQ(lazy_tag, reference_tag) << "round " << round << " step " << step;
       if (reference_tag != 0) ++refused;
       if (reference_tag != 0 || rng() % 4 == 0) {  // refused, or taken back
