@@ -7,6 +7,7 @@
 #include <cassert>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <new>
 
 #include "araplus/closure.h"
@@ -276,9 +277,16 @@ Status Stn::reject(std::span<const Edge> added) const {
 
 void Stn::remove(std::uint32_t tag) {
   assert(levels_.empty());
-  std::erase_if(edges_, [tag](const Edge& e) { return e.tag == tag; });
-  guard_.clear();
-  for (const Edge& e : edges_) guard_.count(e, guard_trail_);  // a subset passes too
+  std::vector<Edge> rest;
+  std::copy_if(edges_.begin(), edges_.end(), std::back_inserter(rest),
+               [tag](const Edge& e) { return e.tag != tag; });
+  // Counted aside first: a pair that loses its tightest edge counts its next,
+  // which may be larger in magnitude, so the rest can pass the exact range;
+  // then the removal throws having changed nothing.
+  MagnitudeGuard guard;
+  for (const Edge& e : rest) guard.count(e, nullptr);
+  edges_ = std::move(rest);
+  guard_ = std::move(guard);
   guard_trail_.clear();
   std::fill(matrix_.begin(), matrix_.end(), kRawInf);
   for (std::size_t i = 0; i < size_; ++i) at(i, i) = kRawZero;

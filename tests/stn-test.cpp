@@ -621,6 +621,29 @@ TEST(Stn, MagnitudeGuard) {
   EXPECT_TRUE(t.edges().empty());
 }
 
+// Removing a pair's tightest edge makes its looser one count: past the exact
+// range, the removal throws and changes nothing.
+TEST(Stn, RemovalPastTheExactRangeChangesNothing) {
+  Stn s = with_points(3);
+  const Fixed big = M(std::int64_t{1} << 57);  // raw 2^58 + 1
+  const Edge edges[] = {make(s, 0, 1, Bound::le(big), 1), make(s, 1, 2, Bound::le(big), 2),
+                        make(s, 2, 0, Bound::le(big), 3), make(s, 0, 2, Bound::le(M(0)), 4),
+                        make(s, 0, 2, Bound::le(big), 5)};  // 3 (2^58 + 1) + 1: within 2^60
+  ASSERT_TRUE(s.add(edges));
+  const std::vector<std::int64_t> before = snapshot(s);
+  try {
+    s.remove(4);  // then (0, 2) counts 2^58 + 1: 2^60 + 4
+    ADD_FAILURE() << "no ExactRangeError";
+  } catch (const ExactRangeError& e) {
+    EXPECT_EQ(e.tag(), 5u);
+  }
+  EXPECT_EQ(snapshot(s), before);
+  EXPECT_EQ(s.edges().size(), 5u);
+  EXPECT_EQ(s.magnitude(), 3 * ((std::uint64_t{1} << 58) + 1) + 1);
+  s.remove(5);  // the looser one: nothing changes in the count
+  EXPECT_EQ(s.magnitude(), 3 * ((std::uint64_t{1} << 58) + 1) + 1);
+}
+
 TEST(Stn, CopiesAreDeep) {
   Stn s = with_points(3);
   const Edge e = make(s, 0, 1, Bound::le(M(3)), 1);

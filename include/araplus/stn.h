@@ -122,7 +122,9 @@ class Stn {
   /// (Network::add_all, and the sparse path, which must give the same conflicts).
   static bool batch_pays(std::size_t edges, std::size_t points) { return edges >= points; }
   /// Removes every edge with this tag and recloses from scratch (O(N^3)).
-  /// Precondition: no level open (`levels() == 0`).
+  /// Throws ExactRangeError, changing nothing, when the edges left pass the
+  /// exact range (a pair that loses its tightest edge counts its next, which
+  /// may be larger in magnitude). Precondition: no level open (`levels() == 0`).
   void remove(std::uint32_t tag);
 
   // --- Backtracking --------------------------------------------------------
