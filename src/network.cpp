@@ -286,7 +286,6 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
     if (!done[a]) settled[a] = settle(a);
     const Settled& r = settled[a];
     const std::size_t added = fresh(a).size();
-    const bool pass = r.pass;
     std::size_t used = r.used;
     if (r.error) {
       abandon(dimensions_ - 1, kept, counted);
@@ -296,14 +295,13 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
         throw_located(e, cs, first);
       }
     }
-    const bool ok = r.ok;
-    if (!ok) {
+    if (!r.ok) {
       // The cycle a Stn would report: among the kept edges and the new ones
       // up to the first refused (all of a batch that a Stn would close). After
       // one pass, the first refused is the shortest inconsistent prefix.
       std::vector<Edge> searched(ax.potentials.edges().begin(), ax.potentials.edges().end());
       abandon(dimensions_ - 1, kept, counted);
-      if (pass && !stn_batch(added)) {
+      if (r.pass && !stn_batch(added)) {
         std::size_t lo = 0, hi = added;  // prefixes: of lo consistent, of hi not
         while (hi - lo > 1) {
           const std::size_t mid = lo + (hi - lo) / 2;
