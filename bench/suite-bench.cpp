@@ -117,6 +117,30 @@ void BM_Centring(benchmark::State& state) {
 }
 BENCHMARK(BM_Centring)->Apply(objects_args);
 
+// The centred solution of a network just checked (its matrices not built), as
+// `ara solve` does: by the rule of `solve` (on the edges on large axes), against
+// the same network with its matrices closed first (arg 1: the matrix path, the
+// closure included).
+void BM_SolveFresh(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Network checked = scene(n).problem.network();
+  if (!checked.add_all(scene(n).problem.constraints)) throw Error("inconsistent");
+  for (auto _ : state) {
+    Network net = checked;
+    for (int a = 0; state.range(1) != 0 && a < net.dimensions(); ++a) (void)net.axis(a);
+    Solution s = solve(net, Method::centered);
+    benchmark::DoNotOptimize(s.boxes.data());
+    if (!s.exact) state.SkipWithError("placement not exact");
+  }
+  state.counters["points"] = static_cast<double>(checked.potentials(0).size());
+  state.counters["edges"] = static_cast<double>(checked.edges(0).size());
+}
+BENCHMARK(BM_SolveFresh)
+    ->ArgsProduct({{10, 25, 50, 100, 200, 400, 1000}, {0, 1}})
+    ->ArgNames({"n", "matrix"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // RMS rigidity (the paper's pairwise definition) of the closed network.
 void BM_Rigidity(benchmark::State& state) {
   const Network& net = closed(static_cast<std::size_t>(state.range(0)));

@@ -3,6 +3,10 @@
 
 #include <algorithm>
 #include <cassert>
+#include <functional>
+
+#include "araplus/johnson.h"
+#include "araplus/potentials.h"
 
 namespace araplus {
 
@@ -96,6 +100,163 @@ void AnchoredStn::commit_level() {
   assert(!levels_.empty());
   levels_.pop_back();
   if (levels_.empty()) trail_.clear();
+}
+
+// --- AnchoredEdges ------------------------------------------------------------------
+
+namespace {
+
+// The tightest bound of a path of packed weight `w` (a sum inside the guard's range).
+Bound bound_of(Wide w) { return Bound::from_raw(PathWeight::from_packed(w).raw()); }
+
+}  // namespace
+
+AnchoredEdges::AnchoredEdges(std::span<const Edge> edges, std::size_t n, std::span<const Wide> h)
+    : h_(h.begin(), h.end()) {
+  assert(h.size() == n);
+  OriginBounds b = origin_bounds(edges, n, h);
+  if (!b.consistent) throw Error("internal error: anchored edges that are inconsistent");
+  up_ = std::move(b.up);
+  down_ = std::move(b.down);
+  for (Rows* rows : {&forward_, &backward_}) {
+    rows->first.assign(n + 1, 0);
+    const bool back = rows == &backward_;
+    for (const Edge& e : edges) {
+      if (e.bound.is_finite() && e.from != e.to) ++rows->first[(back ? e.to : e.from).index() + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) rows->first[i + 1] += rows->first[i];
+    rows->head.resize(rows->first[n]);
+    rows->cost.resize(rows->first[n]);
+    std::vector<std::uint32_t> next(rows->first.begin(), rows->first.end() - 1);
+    for (const Edge& e : edges) {
+      if (e.bound.is_infinite() || e.from == e.to) continue;
+      const std::uint32_t u = e.from.index(), v = e.to.index();
+      const std::uint32_t k = next[back ? v : u]++;
+      rows->head[k] = back ? u : v;
+      rows->cost[k] = PathWeight::of(e.bound).packed() + h_[u] - h_[v];
+    }
+  }
+  key_.assign(n, 0);
+  state_.assign(n, 0);
+}
+
+std::optional<AnchoredEdges> AnchoredEdges::of(std::span<const Edge> edges, std::size_t n) {
+  const std::span<const Edge> parts[] = {edges};
+  std::vector<Wide> h;
+  if (!detail::potentials(detail::Digraph(parts, n), h)) return std::nullopt;
+  return AnchoredEdges(edges, n, h);
+}
+
+void AnchoredEdges::seed(std::uint32_t p, Wide key) const {
+  if (state_[p] == 0) touched_.push_back(p);
+  if (state_[p] != 0 && key_[p] <= key) return;
+  state_[p] = 1;
+  key_[p] = key;
+  heap_.emplace_back(key, p);
+  std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+}
+
+template <class Visit>
+void AnchoredEdges::settle(const Rows& rows, Visit visit) const {
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const auto [key, u] = heap_.back();
+    heap_.pop_back();
+    if (state_[u] == 2 || key != key_[u]) continue;  // settled, or a stale entry
+    state_[u] = 2;
+    const Step step = visit(u, key);
+    if (step == Step::stop) break;
+    if (step == Step::skip) continue;
+    for (std::uint32_t k = rows.first[u]; k < rows.first[u + 1]; ++k) {
+      const std::uint32_t v = rows.head[k];
+      if (state_[v] != 2) seed(v, key + rows.cost[k]);
+    }
+  }
+  heap_.clear();
+  for (const std::uint32_t p : touched_) state_[p] = 0;
+  touched_.clear();
+}
+
+void AnchoredEdges::lower(bool up, std::uint32_t j, Bound b) {
+  Bound& old = (up ? up_ : down_)[j];
+  if (tracing_) trail_.emplace_back(j | (up ? kUpBit : 0u), old);
+  old = b;
+}
+
+bool AnchoredEdges::add(const Edge& e) {
+  assert(e.from.index() == 0 || e.to.index() == 0);
+  if (e.bound.is_infinite()) return true;
+  const Wide w = PathWeight::of(e.bound).packed();
+  if (e.from.index() == 0) {  // x_q - x_0 <= w: up[j] to w + d(q,j)
+    const std::uint32_t q = e.to.index();
+    if (e.bound + down_[q] < Bound::zero()) return false;
+    if (e.bound >= up_[q]) return true;
+    // Keys are d(q,u) - h[u] (reduced, shifted by h[q]).
+    seed(q, -h_[q]);
+    settle(forward_, [&](std::uint32_t u, Wide key) {
+      const Bound b = bound_of(w + key + h_[u]);
+      if (!(b < up_[u])) return Step::skip;
+      lower(true, u, b);
+      return Step::expand;
+    });
+  } else {  // x_0 - x_p <= w: down[i] to d(i,p) + w, backwards
+    const std::uint32_t p = e.from.index();
+    if (up_[p] + e.bound < Bound::zero()) return false;
+    if (e.bound >= down_[p]) return true;
+    // Keys are d(u,p) + h[u], the reversed graph's reduction.
+    seed(p, h_[p]);
+    settle(backward_, [&](std::uint32_t u, Wide key) {
+      const Bound b = bound_of(key - h_[u] + w);
+      if (!(b < down_[u])) return Step::skip;
+      lower(false, u, b);
+      return Step::expand;
+    });
+  }
+  return true;
+}
+
+bool AnchoredEdges::add(std::span<const Edge> edges) {
+  tracing_ = true;
+  for (const Edge& e : edges) {
+    if (add(e)) continue;
+    for (auto it = trail_.rbegin(); it != trail_.rend(); ++it) {
+      (it->first & kUpBit ? up_ : down_)[it->first & ~kUpBit] = it->second;
+    }
+    trail_.clear();
+    tracing_ = false;
+    return false;
+  }
+  trail_.clear();
+  tracing_ = false;
+  return true;
+}
+
+Bound AnchoredEdges::distance(PointId from, PointId to) const {
+  const std::uint32_t s = from.index(), t = to.index();
+  if (s == t) return Bound::zero();
+  const Bound via = down_[s] + up_[t];
+  // d(s,t) >= key + h[t] for a key not yet settled: stop once that cannot beat `via`.
+  const Wide beat = via.is_finite() ? PathWeight::of(via).packed() : Wide{0};
+  Bound out = via;
+  seed(s, -h_[s]);
+  settle(forward_, [&](std::uint32_t u, Wide key) {
+    if (via.is_finite() && key + h_[t] >= beat) return Step::stop;
+    if (u != t) return Step::expand;
+    out = std::min(out, bound_of(key + h_[t]));
+    return Step::stop;
+  });
+  return out;
+}
+
+Fixed AnchoredEdges::largest_separation() const {
+  const std::size_t n = size();
+  for (std::uint32_t p = 1; p < n; ++p) seed(p, -h_[p]);
+  Wide least = 0;
+  settle(forward_, [&](std::uint32_t u, Wide key) {
+    if (u != 0) least = std::min(least, PathWeight::from_packed(key + h_[u]).sum());
+    return Step::expand;
+  });
+  return Fixed::from_millionths(static_cast<std::int64_t>(-least));
 }
 
 }  // namespace araplus

@@ -78,10 +78,26 @@ struct Extent {
   Fixed separation;
 };
 
-Extent extent_of(const Stn& stn) {
+// S by every pair of the closed matrix, or by one search on the edges.
+Fixed separation_of(const AnchoredStn& a) {
+  const Stn& stn = a.base();
+  Fixed s;
+  for (std::size_t q = 1; q < stn.size(); ++q) {  // row by row: the matrix's order
+    for (std::size_t p = 1; p < stn.size(); ++p) {
+      const Bound b = stn.distance(stn.point(q), stn.point(p));  // x_p - x_q <= b
+      if (p != q && b.is_finite()) s = std::max(s, -b.value());
+    }
+  }
+  return s;
+}
+Fixed separation_of(const AnchoredEdges& a) { return a.largest_separation(); }
+
+// Of an axis with nothing added yet: an AnchoredStn or an AnchoredEdges.
+template <class A>
+Extent extent_of(const A& stn) {
   Extent x;
   for (std::size_t i = 1; i < stn.size(); ++i) {
-    const Range r = stn.range(stn.point(i));
+    const Range r = stn.range(PointId::at(i));
     for (const Limit* l : {&r.lo, &r.hi}) {
       if (l->infinite) {
         x.needed = true;
@@ -91,13 +107,7 @@ Extent extent_of(const Stn& stn) {
       }
     }
   }
-  if (!x.needed) return x;
-  for (std::size_t q = 1; q < stn.size(); ++q) {  // row by row: the matrix's order
-    for (std::size_t p = 1; p < stn.size(); ++p) {
-      const Bound b = stn.distance(stn.point(q), stn.point(p));  // x_p - x_q <= b
-      if (p != q && b.is_finite()) x.separation = std::max(x.separation, -b.value());
-    }
-  }
+  if (x.needed) x.separation = separation_of(stn);
   return x;
 }
 
@@ -117,15 +127,15 @@ std::vector<Edge> frame_edges(const Network& net, int axis, const Frame& f,
                               std::vector<std::string>* notes) {
   std::vector<Edge> edges;
   std::string names;
-  const Stn& stn = net.axis(axis);
+  const PointId origin = PointId::at(0);
   for (std::size_t i = 0; i < net.object_count(); ++i) {
     const ObjectId o = net.object(i);
     for (Side side : {Side::start, Side::end}) {
       const PointId p = net.point(o, axis, side);
-      const Range r = stn.range(p);
+      const Range r = net.range(o, axis, side);
       if (!r.lo.infinite && !r.hi.infinite) continue;
-      if (r.lo.infinite) edges.push_back(Edge{p, stn.origin(), Bound::le(-f.lo), Stn::kInternal});
-      if (r.hi.infinite) edges.push_back(Edge{stn.origin(), p, Bound::le(f.hi), Stn::kInternal});
+      if (r.lo.infinite) edges.push_back(Edge{p, origin, Bound::le(-f.lo), Stn::kInternal});
+      if (r.hi.infinite) edges.push_back(Edge{origin, p, Bound::le(f.hi), Stn::kInternal});
       names += (names.empty() ? "" : ", ") + point_name(net, o, axis, side);
     }
   }
@@ -138,7 +148,8 @@ std::vector<Edge> frame_edges(const Network& net, int axis, const Frame& f,
 
 // One edge at a time: a failure is an internal error, so the all-or-nothing
 // `add(span)` and its copy of the bounds are not needed.
-void must_add(AnchoredStn& stn, std::span<const Edge> edges) {
+template <class A>
+void must_add(A& stn, std::span<const Edge> edges) {
   for (const Edge& e : edges) {
     if (!stn.add(e)) throw Error("internal error: a placement the closure admits was rejected");
   }
@@ -147,7 +158,8 @@ void must_add(AnchoredStn& stn, std::span<const Edge> edges) {
 // --- Centring one axis -----------------------------------------------------
 
 // The edges that fix `s` at `sv` and `e` at `ev` against the origin `o`.
-std::array<Edge, 4> fix_edges(PointId o, PointId s, Fixed sv, PointId e, Fixed ev) {
+std::array<Edge, 4> fix_edges(PointId s, Fixed sv, PointId e, Fixed ev) {
+  const PointId o = PointId::at(0);
   return {Edge{o, s, Bound::le(sv), Stn::kInternal}, Edge{s, o, Bound::le(-sv), Stn::kInternal},
           Edge{o, e, Bound::le(ev), Stn::kInternal}, Edge{e, o, Bound::le(-ev), Stn::kInternal}};
 }
@@ -155,7 +167,6 @@ std::array<Edge, 4> fix_edges(PointId o, PointId s, Fixed sv, PointId e, Fixed e
 // The strict constraints of `net` on `axis` that `boxes` meets only with equality
 // (or violates), described for a note.
 std::string strict_ties(const Network& net, int axis, const std::vector<Box>& boxes) {
-  const Stn& stn = net.axis(axis);
   auto value = [&](PointId p) -> Fixed {
     if (p.index() == 0) return Fixed();
     const Box& b = boxes[(p.index() - 1) / 2];
@@ -163,7 +174,7 @@ std::string strict_ties(const Network& net, int axis, const std::vector<Box>& bo
   };
   std::vector<std::uint32_t> tags;
   bool length = false;
-  for (const Edge& e : stn.edges()) {
+  for (const Edge& e : net.edges(axis)) {
     if (e.bound.is_infinite()) continue;
     const Fixed d = value(e.to) - value(e.from);
     if (d > e.bound.value() || (d == e.bound.value() && e.bound.strict())) {
@@ -190,30 +201,29 @@ std::string strict_ties(const Network& net, int axis, const std::vector<Box>& bo
 }
 
 // The placement of `centre_axis` without its grid copy: each rounded centroid
-// fixed on the network itself while the network accepts the fix (strict bounds
-// held strictly). Where this completes it is what `centre_axis` writes: the
-// values are a placement on the grid, so each fix kept the grid copy consistent,
-// and the grid copy's clamps leave a fix it admits as it is. O(N) per object
-// instead of a second closure of the axis. Returns false, having written
-// nothing that counts, at the first fix refused (a window thinner than the
-// grid, a strict chain the rounding broke), where the grid copy must decide.
-bool centre_on_network(const Network& net, int axis, std::span<const ObjectId> order,
+// fixed on the network itself (`shape`, nothing added yet) while the network
+// accepts the fix (strict bounds held strictly). Where this completes it is what
+// `centre_axis` writes: the values are a placement on the grid, so each fix kept
+// the grid copy consistent, and the grid copy's clamps leave a fix it admits as
+// it is. Spares the grid copy's closure. Returns false, having written nothing
+// that counts, at the first fix refused (a window thinner than the grid, a
+// strict chain the rounding broke), where the grid copy must decide.
+template <class A>
+bool centre_on_network(A shape, const Network& net, int axis, std::span<const ObjectId> order,
                        std::vector<Box>& boxes, std::vector<std::string>& notes) {
-  const Stn& original = net.axis(axis);
   // The grid copy's extent fits the network's frame: its ranges lie inside the
   // network's, its separations exceed them by less than N ticks, and the frame
   // leaves one unit of room. Beyond 10^6 points that last step could fail.
-  if (original.size() >= 1'000'000) return false;
-  AnchoredStn shape(original);
+  if (shape.size() >= 1'000'000) return false;
   std::vector<std::string> framed;
-  const Frame f = frame_of(extent_of(original));
+  const Frame f = frame_of(extent_of(shape));
   if (f.needed) must_add(shape, frame_edges(net, axis, f, &framed));
   for (ObjectId o : order) {
     const PointId s = net.point(o, axis, Side::start), e = net.point(o, axis, Side::end);
     const Centroid c = centroid(polygon(window_of(shape, s, e)));
     const Fixed sv = Fixed::from_millionths(std::llroundl(c.start));
     const Fixed ev = Fixed::from_millionths(std::llroundl(c.end));
-    if (!shape.add(fix_edges(original.origin(), s, sv, e, ev))) return false;
+    if (!shape.add(fix_edges(s, sv, e, ev))) return false;
     boxes[o.index()].start[axis] = sv;
     boxes[o.index()].end[axis] = ev;
   }
@@ -221,16 +231,72 @@ bool centre_on_network(const Network& net, int axis, std::span<const ObjectId> o
   return true;
 }
 
+// The loop of `centre_axis`: `shape` gives the windows, `admit` (when given, the
+// grid copy) the grid points that may be chosen; both have nothing added yet.
+// Frames and fixes are bounds against the origin added on top.
+template <class A>
+void centre_loop(A& shape, A* admit, const Network& net, int axis, std::span<const ObjectId> order,
+                 std::vector<Box>& boxes, std::vector<std::string>& notes) {
+  // The frame of the network itself; the grid copy's bounds and separations differ
+  // by at most one millionth per edge of a path, far inside the frame's margin of
+  // one unit, but the frame is widened if they do not fit.
+  Frame f = frame_of(extent_of(shape));
+  if (admit) {
+    const Extent g = extent_of(*admit);
+    if (!fits(f, g)) {
+      const Frame fg = frame_of(g);
+      f.lo = std::min(f.lo, fg.lo);
+      f.hi = std::max(f.hi, fg.hi);
+    }
+  }
+  if (f.needed) {
+    const std::vector<Edge> edges = frame_edges(net, axis, f, &notes);
+    must_add(shape, edges);
+    if (admit) must_add(*admit, edges);
+  }
+  const A& chooser = admit ? *admit : shape;
+  for (ObjectId o : order) {
+    const PointId s = net.point(o, axis, Side::start), e = net.point(o, axis, Side::end);
+    const std::vector<Vertex> poly = polygon(window_of(shape, s, e));
+    const Centroid c = centroid(poly);
+    const Window g = window_of(chooser, s, e);
+    const IntRange gs = grid_values(g.start), ge = grid_values(g.end), gl = grid_values(g.length);
+    const Fixed s_lo = std::max(gs.lo, ge.lo - gl.hi), s_hi = std::min(gs.hi, ge.hi - gl.lo);
+    const Fixed sv = std::clamp(Fixed::from_millionths(std::llroundl(c.start)), s_lo, s_hi);
+    const Fixed e_lo = std::max(ge.lo, sv + gl.lo), e_hi = std::min(ge.hi, sv + gl.hi);
+    const Fixed ev = std::clamp(Fixed::from_millionths(std::llroundl(c.end)), e_lo, e_hi);
+    const std::array<Edge, 4> fix = fix_edges(s, sv, e, ev);
+    must_add(shape, fix);
+    if (admit) must_add(*admit, fix);
+    boxes[o.index()].start[axis] = sv;
+    boxes[o.index()].end[axis] = ev;
+  }
+}
+
+// Whether an axis is worked on its edges rather than its closed matrix: when the
+// matrix is not built and closing it would cost more than the searches. The
+// closure costs about N^3, the searches about N (e + N) log2 N times a constant
+// measured with BM_SolveFresh (bench/RESULTS.md): 6, which on the random family
+// (e about 5.2 N) picks the edges from about 165 objects (330 points) on.
+bool on_edges(const Network& net, int axis) {
+  if (net.is_closed(axis)) return false;
+  const double n = static_cast<double>(net.potentials(axis).size());
+  const double e = static_cast<double>(net.edges(axis).size());
+  return 6 * (e + n) * std::log2(std::max(n, 2.0)) < n * n;
+}
+
 // Fixes the objects of `order` on `axis` at their window centroids, one after the
 // other; writes their coordinates into `boxes`. Returns false when the axis has no
 // placement on the grid (then the closed network is used; see `solve`).
-bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
-                 std::vector<Box>& boxes, std::vector<std::string>& notes) {
-  if (net.grid() == Fixed() && centre_on_network(net, axis, order, boxes, notes)) return true;
+bool centre_on_matrix(const Network& net, int axis, std::span<const ObjectId> order,
+                      std::vector<Box>& boxes, std::vector<std::string>& notes) {
   const Stn& original = net.axis(axis);
-  // `shape` gives the windows; `admit` the grid points that may be chosen. Both
-  // are closed once; frames and fixes are bounds against the origin, added on top
-  // in O(N) each (AnchoredStn), so the loop costs O(n N) after the closures.
+  if (net.grid() == Fixed() &&
+      centre_on_network(AnchoredStn(original), net, axis, order, boxes, notes)) {
+    return true;
+  }
+  // Both copies are closed once; frames and fixes are added on top in O(N)
+  // each (AnchoredStn), so the loop costs O(n N) after the closures.
   std::optional<Stn> admit_base, closed_base;
   const Stn* shape_base = &original;
   bool on_grid_ok = true;
@@ -245,41 +311,68 @@ bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
   AnchoredStn shape(*shape_base);
   std::optional<AnchoredStn> admit;
   if (admit_base) admit.emplace(*admit_base);
-  // The frame of the network itself; the grid copy's bounds and separations differ
-  // by at most one millionth per edge of a path, far inside the frame's margin of
-  // one unit, but the frame is widened if they do not fit.
-  Frame f = frame_of(extent_of(*shape_base));
-  if (admit_base) {
-    const Extent g = extent_of(*admit_base);
-    if (!fits(f, g)) {
-      const Frame fg = frame_of(g);
-      f.lo = std::min(f.lo, fg.lo);
-      f.hi = std::max(f.hi, fg.hi);
+  centre_loop(shape, admit ? &*admit : nullptr, net, axis, order, boxes, notes);
+  return on_grid_ok;
+}
+
+// The same on the axis's edges: every window and fix by searches that visit
+// what they change (AnchoredEdges), in memory linear in the edges.
+bool centre_on_edges(const Network& net, int axis, std::span<const ObjectId> order,
+                     std::vector<Box>& boxes, std::vector<std::string>& notes) {
+  const std::span<const Edge> edges = net.edges(axis);
+  const std::size_t n = net.potentials(axis).size();
+  auto network = [&] { return AnchoredEdges(edges, n, net.potentials(axis)); };
+  if (net.grid() == Fixed() && centre_on_network(network(), net, axis, order, boxes, notes)) {
+    return true;
+  }
+  auto copy = [&](auto f) {
+    std::vector<Edge> out;
+    out.reserve(edges.size());
+    for (const Edge& e : edges) out.push_back(Edge{e.from, e.to, f(e.bound), e.tag});
+    return AnchoredEdges::of(out, n);
+  };
+  if (net.grid() != Fixed()) {
+    AnchoredEdges shape = network();
+    centre_loop<AnchoredEdges>(shape, nullptr, net, axis, order, boxes, notes);
+    return true;
+  }
+  std::optional<AnchoredEdges> admit = copy(on_finest_grid);
+  if (admit) {
+    AnchoredEdges shape = network();
+    centre_loop(shape, &*admit, net, axis, order, boxes, notes);
+    return true;
+  }
+  std::optional<AnchoredEdges> shape = copy(closed);
+  if (!shape) throw Error("internal error: the closure of a consistent axis is inconsistent");
+  centre_loop<AnchoredEdges>(*shape, nullptr, net, axis, order, boxes, notes);
+  return false;
+}
+
+bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
+                 std::vector<Box>& boxes, std::vector<std::string>& notes) {
+  return on_edges(net, axis) ? centre_on_edges(net, axis, order, boxes, notes)
+                             : centre_on_matrix(net, axis, order, boxes, notes);
+}
+
+// Every point of `stn` (nothing added yet) at its lower or upper bound, framed.
+template <class A>
+void extreme_axis(A stn, const Network& net, int a, bool lower, Solution& sol) {
+  const Frame f = frame_of(extent_of(stn));
+  if (f.needed) must_add(stn, frame_edges(net, a, f, &sol.notes));
+  for (std::size_t i = 0; i < net.object_count(); ++i) {
+    const ObjectId o = net.object(i);
+    for (Side side : {Side::start, Side::end}) {
+      const Range r = stn.range(net.point(o, a, side));
+      const Limit& l = lower ? r.lo : r.hi;
+      (side == Side::start ? sol.boxes[i].start : sol.boxes[i].end)[a] = l.value;
+      if (l.open) {
+        sol.exact = false;
+        sol.notes.push_back(point_name(net, o, a, side) + " = " + format_fixed(l.value) +
+                            " is the " + (lower ? "infimum" : "supremum") + " of " + r.to_string() +
+                            ", not attainable");
+      }
     }
   }
-  if (f.needed) {
-    const std::vector<Edge> edges = frame_edges(net, axis, f, &notes);
-    must_add(shape, edges);
-    if (admit) must_add(*admit, edges);
-  }
-  const AnchoredStn& chooser = admit ? *admit : shape;
-  for (ObjectId o : order) {
-    const PointId s = net.point(o, axis, Side::start), e = net.point(o, axis, Side::end);
-    const std::vector<Vertex> poly = polygon(window_of(shape, s, e));
-    const Centroid c = centroid(poly);
-    const Window g = window_of(chooser, s, e);
-    const IntRange gs = grid_values(g.start), ge = grid_values(g.end), gl = grid_values(g.length);
-    const Fixed s_lo = std::max(gs.lo, ge.lo - gl.hi), s_hi = std::min(gs.hi, ge.hi - gl.lo);
-    const Fixed sv = std::clamp(Fixed::from_millionths(std::llroundl(c.start)), s_lo, s_hi);
-    const Fixed e_lo = std::max(ge.lo, sv + gl.lo), e_hi = std::min(ge.hi, sv + gl.hi);
-    const Fixed ev = std::clamp(Fixed::from_millionths(std::llroundl(c.end)), e_lo, e_hi);
-    const std::array<Edge, 4> fix = fix_edges(original.origin(), s, sv, e, ev);
-    must_add(shape, fix);
-    if (admit) must_add(*admit, fix);
-    boxes[o.index()].start[axis] = sv;
-    boxes[o.index()].end[axis] = ev;
-  }
-  return on_grid_ok;
 }
 
 Wide cross(const Vertex& o, const Vertex& a, const Vertex& b) {
@@ -331,22 +424,11 @@ Solution solve(const Network& net, Method method) {
   }
   const bool lower = method == Method::lower;
   for (int a = 0; a < net.dimensions(); ++a) {
-    const Frame f = frame_of(extent_of(net.axis(a)));
-    AnchoredStn stn(net.axis(a));
-    if (f.needed) must_add(stn, frame_edges(net, a, f, &sol.notes));
-    for (std::size_t i = 0; i < net.object_count(); ++i) {
-      const ObjectId o = net.object(i);
-      for (Side side : {Side::start, Side::end}) {
-        const Range r = stn.range(net.point(o, a, side));
-        const Limit& l = lower ? r.lo : r.hi;
-        (side == Side::start ? sol.boxes[i].start : sol.boxes[i].end)[a] = l.value;
-        if (l.open) {
-          sol.exact = false;
-          sol.notes.push_back(point_name(net, o, a, side) + " = " + format_fixed(l.value) +
-                              " is the " + (lower ? "infimum" : "supremum") + " of " +
-                              r.to_string() + ", not attainable");
-        }
-      }
+    if (on_edges(net, a)) {
+      extreme_axis(AnchoredEdges(net.edges(a), net.potentials(a).size(), net.potentials(a)), net, a,
+                   lower, sol);
+    } else {
+      extreme_axis(AnchoredStn(net.axis(a)), net, a, lower, sol);
     }
   }
   return sol;
@@ -366,7 +448,8 @@ bool Window::bounded() const {
 }
 
 Window window(const Network& net, ObjectId o, int axis) {
-  return window_of(net.axis(axis), net.point(o, axis, Side::start), net.point(o, axis, Side::end));
+  return Window{net.range(o, axis, Side::start), net.range(o, axis, Side::end),
+                net.length(o, axis)};
 }
 
 namespace {

@@ -127,3 +127,88 @@ TEST(AnchoredStn, LevelsRestoreEveryBound) {
   EXPECT_GT(pops, 1000);
   EXPECT_GT(named, 100);
 }
+
+// AnchoredEdges against the closed Stn: the same origin edges added to both give
+// the same verdicts, ranges and pairwise distances, on bases of random edges
+// (some touching the origin, some strict) from tiny to a few hundred points,
+// chains among them so that an added bound runs far.
+TEST(AnchoredEdges, AgreesWithTheClosedStnOnRandomOriginEdges) {
+  int rejected = 0, accepted = 0, separations = 0;
+  for (unsigned seed = 0; seed < 400; ++seed) {
+    std::mt19937 rng(seed);
+    const int n =
+        seed % 10 == 0 ? 100 + static_cast<int>(rng() % 200) : 2 + static_cast<int>(rng() % 12);
+    Stn base;
+    for (int i = 0; i < n; ++i) base.add_point();
+    for (int k = 0; k < 3 * n; ++k) {
+      const bool chain = k < n - 1 && rng() % 2 == 0;
+      const PointId a = chain ? base.point(1 + k) : base.point(rng() % (n + 1));
+      const PointId b = chain ? base.point(2 + k) : base.point(rng() % (n + 1));
+      const Edge e{a, b, random_bound(rng, -3, 8), static_cast<std::uint32_t>(k)};
+      base.add(std::span(&e, 1));
+    }
+    std::optional<AnchoredEdges> sparse = AnchoredEdges::of(base.edges(), base.size());
+    ASSERT_TRUE(sparse) << "seed " << seed;
+    // The largest forced separation, by the matrix's every pair.
+    Fixed separation;
+    for (std::size_t q = 1; q < base.size(); ++q) {
+      for (std::size_t p = 1; p < base.size(); ++p) {
+        const Bound b = base.distance(base.point(q), base.point(p));
+        if (p != q && b.is_finite()) separation = std::max(separation, -b.value());
+      }
+    }
+    ASSERT_EQ(sparse->largest_separation(), separation) << "seed " << seed;
+    separations += separation > Fixed();
+    Stn full = base;
+    const int adds = n > 20 ? 12 : 2 * n;
+    for (int k = 0; k < adds; ++k) {
+      const PointId p = base.point(1 + rng() % n);
+      const bool into = rng() % 2 == 0;
+      const Edge e = into ? Edge{p, base.origin(), random_bound(rng, -10, 4), 100u}
+                          : Edge{base.origin(), p, random_bound(rng, -4, 10), 100u};
+      const bool ok = sparse->add(e);
+      ASSERT_EQ(ok, bool(full.add(std::span(&e, 1)))) << "seed " << seed;
+      ok ? ++accepted : ++rejected;
+      for (std::size_t i = 0; i < base.size(); ++i) {
+        ASSERT_EQ(sparse->range(base.point(i)), full.range(base.point(i))) << "seed " << seed;
+      }
+      for (int t = 0; t < 20; ++t) {
+        const PointId i = base.point(rng() % base.size()), j = base.point(rng() % base.size());
+        ASSERT_EQ(sparse->distance(i, j), full.distance(i, j))
+            << "seed " << seed << " pair " << i.index() << "," << j.index();
+      }
+    }
+  }
+  EXPECT_GT(accepted, 1500);
+  EXPECT_GT(rejected, 500);
+  EXPECT_GT(separations, 100);
+}
+
+TEST(AnchoredEdges, BatchIsAllOrNothing) {
+  Stn base;
+  const PointId a = base.add_point(), b = base.add_point();
+  const Edge gap{a, b, Bound::le(fixed_from_int(-2)), 0};  // x_b - x_a <= -2
+  std::optional<AnchoredEdges> s = AnchoredEdges::of(std::span(&gap, 1), 3);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->largest_separation(), fixed_from_int(2));
+  const std::array<Edge, 3> edges{Edge{base.origin(), a, Bound::le(fixed_from_int(5)), 1},
+                                  Edge{a, base.origin(), Bound::le(fixed_from_int(-5)), 1},
+                                  Edge{b, base.origin(), Bound::lt(fixed_from_int(-3)), 2}};
+  // x_a = 5 forces x_b <= 3, so x_b > 3 is impossible: nothing may be kept.
+  EXPECT_FALSE(s->add(edges));
+  EXPECT_EQ(s->range(a), Range::all());
+  EXPECT_EQ(s->range(b), Range::all());
+  EXPECT_TRUE(s->add(std::span(edges).first(2)));
+  EXPECT_EQ(s->range(a), Range::point(fixed_from_int(5)));
+  EXPECT_EQ(s->range(b).hi, Limit::closed(fixed_from_int(3)));
+  EXPECT_EQ(s->distance(a, b), Bound::le(fixed_from_int(-2)));
+  EXPECT_EQ(s->distance(b, a), Bound::infinity());
+}
+
+TEST(AnchoredEdges, InconsistentEdgesHaveNone) {
+  const std::array<Edge, 2> cycle{
+      Edge{PointId::at(1), PointId::at(2), Bound::le(fixed_from_int(3)), 0},
+      Edge{PointId::at(2), PointId::at(1), Bound::lt(fixed_from_int(-3)), 1}};
+  EXPECT_FALSE(AnchoredEdges::of(cycle, 3));
+  EXPECT_TRUE(AnchoredEdges::of(std::span(cycle).first(1), 3));
+}

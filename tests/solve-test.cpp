@@ -644,5 +644,100 @@ TEST(Random, CentredPointsLieInsideTheirWindows) {
   }
 }
 
+// A network large enough that `solve` works on its edges (johnson.h's rule), of
+// `n` objects: random relations between near neighbours (so chains form), sizes,
+// observations, some of them a few grid steps wide and strict, and sometimes a
+// strict chain of starts through them (the grid copy's cases), many objects
+// left unbounded (framed).
+Network large_network(Random& g, int n) {
+  const int dims = g.uniform(1, 3);
+  const int pick = g.uniform(1, 100);
+  Network net(dims, pick <= 85 ? Fixed() : pick <= 95 ? M(1) : U);
+  for (int i = 0; i < n; ++i) net.add_object(std::string("o").append(std::to_string(i)));
+  for (int i = 0; i < n; ++i) net.set_fixed(net.object(i), g.chance(20));
+  const Fixed near = g.value(-5, 20);
+  for (int k = 0; k < 3 * n / 2; ++k) {
+    const int i = g.uniform(0, n - 1);
+    const ObjectId a = net.object(i);
+    const int kind = g.uniform(1, 100);
+    if (kind <= 60) {
+      const int j = std::clamp(i + g.uniform(-5, 5), 0, n - 1);
+      if (j == i) continue;
+      BoxRelation r{a, net.object(j), {}};
+      for (int ax = 0; ax < dims; ++ax) {
+        if (g.chance(30)) {
+          std::array<Range, 3> slots{};
+          for (auto& sl : slots) sl = g.range(0, 5, 8);
+          r.axes[ax] = AxisRelation::atom(static_cast<Atom>(g.uniform(0, 12)), slots);
+        } else {
+          r.axes[ax] = AxisRelation::of(g.relation());
+        }
+      }
+      net.add(Constraint{r, {}});
+    } else if (kind <= 75) {
+      SizeConstraint sz{a, {}};
+      for (int ax = 0; ax < dims; ++ax) sz.length[ax] = g.range(0, 6, 6);
+      net.add(Constraint{sz, {}});
+    } else {
+      AtConstraint at{a, {}, {}};
+      const bool thin = g.chance(3);
+      for (int ax = 0; ax < dims; ++ax) {
+        const Fixed lo = thin ? near + M(g.uniform(0, 3)) : g.value(-5, 20);
+        const Fixed width = thin ? M(g.uniform(1, 6)) : g.value(20, 40);
+        at.start[ax] = Range{g.chance(50) ? Limit::opened(lo) : Limit::closed(lo),
+                             g.chance(50) ? Limit::opened(lo + width) : Limit::closed(lo + width)};
+        at.end[ax] = Range{Limit::closed(lo - U), Limit::closed(lo + width + 40 * U)};
+      }
+      net.add(Constraint{at, {}});
+    }
+  }
+  if (g.chance(30)) {
+    const Relation before = Relation(Atom::b) | Atom::m | Atom::o | Atom::fi | Atom::di;
+    for (int i = 0; i + 1 < 12; ++i) {
+      BoxRelation r{net.object(i), net.object(i + 1), {}};
+      r.axes[0] = AxisRelation::of(before);
+      net.add(Constraint{r, {}});
+    }
+  }
+  return net;
+}
+
+// The searches on the edges give what the closed matrix gives, placement for
+// placement, for every method; and they never build the matrix.
+TEST(Random, OnTheEdgesAsOnTheClosedMatrix) {
+  Random g{std::mt19937_64(2026)};
+  int framed = 0, exact = 0, inexact = 0, open = 0;
+  for (int round = 0; round < 50; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    const Network built = large_network(g, g.uniform(230, 270));
+    Network matrix = built;
+    for (int a = 0; a < matrix.dimensions(); ++a) (void)matrix.axis(a);
+    for (Method m : {Method::centered, Method::lower, Method::upper}) {
+      const Network edges = built;
+      const Solution x = solve(edges, m), y = solve(matrix, m);
+      for (int a = 0; a < edges.dimensions(); ++a) ASSERT_FALSE(edges.is_closed(a));
+      ASSERT_EQ(x.exact, y.exact);
+      ASSERT_EQ(x.notes, y.notes);
+      ASSERT_EQ(x.order, y.order);
+      for (std::size_t i = 0; i < built.object_count(); ++i) {
+        for (int a = 0; a < built.dimensions(); ++a) {
+          ASSERT_EQ(x.boxes[i].start[a], y.boxes[i].start[a]) << "object " << i << " axis " << a;
+          ASSERT_EQ(x.boxes[i].end[a], y.boxes[i].end[a]) << "object " << i << " axis " << a;
+        }
+      }
+      const bool has_frame = std::any_of(x.notes.begin(), x.notes.end(), [](const auto& n) {
+        return n.find("framed") != std::string::npos;
+      });
+      framed += has_frame;
+      if (m == Method::centered) (x.exact ? exact : inexact)++;
+      if (m != Method::centered) open += !x.exact;
+    }
+  }
+  EXPECT_GT(framed, 100);
+  EXPECT_GT(exact, 30);
+  EXPECT_GT(inexact, 2);
+  EXPECT_GT(open, 50);
+}
+
 }  // namespace
 }  // namespace araplus

@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
+#include "araplus/edges.h"
 #include "araplus/stn.h"
 
 namespace araplus {
@@ -49,6 +52,7 @@ class AnchoredStn {
   /// The admissible values of `x_p`.
   Range range(PointId p) const { return Range::from_bounds(down_[p.index()], up_[p.index()]); }
   const Stn& base() const { return *base_; }
+  std::size_t size() const { return up_.size(); }
 
   // --- Backtracking --------------------------------------------------------
   void push_level() { levels_.push_back(trail_.size()); }
@@ -75,6 +79,79 @@ class AnchoredStn {
   std::vector<std::uint32_t> up_tag_, down_tag_;
   std::vector<Change> trail_;
   std::vector<std::size_t> levels_;
+};
+
+/// The sparse twin of AnchoredStn, for axes too large to close: the same bounds
+/// against the origin added on top of the edges themselves instead of a closed
+/// matrix, with the same answers, in memory linear in the edges.
+///
+/// How: `up` and `down` of every point start as `origin_bounds` (two Dijkstras).
+/// An added edge `0 -> q` of weight `w` lowers `up[j]` to `w + d(q,j)` where
+/// that is lower: one Dijkstra from `q`, on weights reduced by potentials, that
+/// goes on only from the points it lowers. That suffices: `up` is closed
+/// (`up[k] <= up[i] + d(i,k)`), so a point it does not lower lowers nothing
+/// beyond it, and a shortest path to a lowered point runs through lowered
+/// points only. An edge `p -> 0` lowers `down` the same way, backwards. So an
+/// addition costs what it changes, not O(N). A distance is
+/// `min(d(i,j), down[i] + up[j])` (a path using an added edge passes the
+/// origin), `d` by one Dijkstra from `i` that stops once it cannot beat the
+/// second term. Not backtrackable; queries use scratch space, so one object
+/// must not be queried from two threads at once.
+class AnchoredEdges {
+ public:
+  /// Over `edges` (points below `n`, consistent, guarded as a Stn's) with
+  /// feasible potentials `h` (packed PathWeights, as IncrementalPotentials
+  /// keeps them).
+  AnchoredEdges(std::span<const Edge> edges, std::size_t n, std::span<const Wide> h);
+  /// Over `edges` alone, their potentials from one label-correcting pass;
+  /// nothing when they close a negative cycle.
+  static std::optional<AnchoredEdges> of(std::span<const Edge> edges, std::size_t n);
+
+  std::size_t size() const { return up_.size(); }
+  /// Adds `e`, which must start or end at the origin. Returns false, changing
+  /// nothing, when it would close a negative cycle.
+  bool add(const Edge& e);
+  /// Adds all edges or none.
+  bool add(std::span<const Edge> edges);
+
+  /// The tightest bound on `x_to - x_from`.
+  Bound distance(PointId from, PointId to) const;
+  /// The admissible values of `x_p`.
+  Range range(PointId p) const { return Range::from_bounds(down_[p.index()], up_[p.index()]); }
+  /// Of the edges given (nothing added): the largest lower bound they force on
+  /// `x_p - x_q` over two distinct points other than the origin, or zero when
+  /// none is positive. One Dijkstra from every point at once.
+  Fixed largest_separation() const;
+
+ private:
+  // Compressed rows of one direction, each arc with its reduced weight
+  // `w + h[u] - h[v]` (the same both ways round), never negative.
+  struct Rows {
+    std::vector<std::uint32_t> first, head;
+    std::vector<Wide> cost;
+  };
+  enum class Step { expand, skip, stop };
+  // Labels `p` with the key `key` (the search's distance to it, reduced).
+  void seed(std::uint32_t p, Wide key) const;
+  // Dijkstra over `rows` from the points seeded; `visit(u, key)` at each point
+  // settled says whether to go on from it. Leaves the scratch clear.
+  template <class Visit>
+  void settle(const Rows& rows, Visit visit) const;
+  // Lowers `up_[j]` (or `down_[j]`) to `b`, recording the old value.
+  void lower(bool up, std::uint32_t j, Bound b);
+
+  std::vector<Wide> h_;
+  Rows forward_, backward_;
+  std::vector<Bound> up_;                               // x_j - x_0 <= up_[j]
+  std::vector<Bound> down_;                             // x_0 - x_i <= down_[i]
+  std::vector<std::pair<std::uint32_t, Bound>> trail_;  // of `add(span)`; kUpBit set for up_
+  bool tracing_ = false;
+  static constexpr std::uint32_t kUpBit = 0x80000000u;
+  // Scratch of one search, per point: its key and whether it is labelled or settled.
+  mutable std::vector<Wide> key_;
+  mutable std::vector<char> state_;
+  mutable std::vector<std::uint32_t> touched_;
+  mutable std::vector<std::pair<Wide, std::uint32_t>> heap_;
 };
 
 }  // namespace araplus

@@ -245,6 +245,10 @@ class Network {
   /// The edges of an axis, in the order added: every object's positive length
   /// (tagged kInternal) when it was added, and each kept constraint's.
   std::span<const Edge> edges(int a) const { return axes_[a].potentials.edges(); }
+  /// Feasible potentials of an axis's edges, one per point: packed PathWeights
+  /// with `h[v] <= h[u] + w` for every edge `u -> v` of weight `w`, kept as
+  /// edges come (what `origin_bounds` and AnchoredEdges search with).
+  std::span<const Wide> potentials(int a) const { return axes_[a].potentials.potentials(); }
   /// The admissible values of one endpoint: the matrix's entry when built, else
   /// from the axis's bounds against the origin (two Dijkstras after a change,
   /// then O(1)). Throws InvalidConstraint for an object of another network or

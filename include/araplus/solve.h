@@ -93,6 +93,15 @@ std::vector<ObjectId> centering_order(const Network& net);
 /// `exact` is false and a note names the strict constraints met with equality.
 /// A network with `grid() > 0` is already on its grid: one copy suffices.
 ///
+/// Where it works: on an axis whose closed matrix is not built and would cost
+/// more than searching its edges (about N^3 against N (e + N) log2 N with the
+/// constant measured in bench/RESULTS.md, from about 330 points on the random
+/// family), every method works on the edges instead (AnchoredEdges): each
+/// window and fix by Dijkstra searches that visit what they change, the frame's
+/// separation by one search, the grid copy as edges with their own potentials.
+/// The answers are the same, value for value and note for note; the matrix is
+/// not built (`is_closed` stays false), so memory stays linear in the edges.
+///
 /// Throws RangeError when the frame or the fixes exceed the exact range of Stn
 /// (coordinates near 1e9 on hundreds of objects).
 Solution solve(const Network& net, Method method);
@@ -118,7 +127,8 @@ struct Window {
   bool bounded() const;
 };
 
-/// The window of `o` on `axis`, from the closure (no framing). O(1).
+/// The window of `o` on `axis`, from the closure (no framing): `Network::range`
+/// and `Network::length`, O(1) on a closed axis, else a few Dijkstras.
 Window window(const Network& net, ObjectId o, int axis);
 
 /// A vertex of a window's polygon, in the `(start, end)` plane.
