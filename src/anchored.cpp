@@ -5,7 +5,6 @@
 #include <cassert>
 #include <functional>
 
-#include "araplus/johnson.h"
 #include "araplus/potentials.h"
 
 namespace araplus {
@@ -106,18 +105,20 @@ void AnchoredStn::commit_level() {
 
 namespace {
 
-// The tightest bound of a path of packed weight `w` (a sum inside the guard's range).
-Bound bound_of(Wide w) { return Bound::from_raw(PathWeight::from_packed(w).raw()); }
+// No bound: above every path weight the guard allows.
+constexpr Wide kNone = static_cast<Wide>(1) << 120;
+
+// The tightest bound of a path of packed weight `w` (a sum inside the guard's
+// range), or infinity.
+Bound bound_of(Wide w) {
+  return w == kNone ? Bound::infinity() : Bound::from_raw(PathWeight::from_packed(w).raw());
+}
 
 }  // namespace
 
 AnchoredEdges::AnchoredEdges(std::span<const Edge> edges, std::size_t n, std::span<const Wide> h)
-    : h_(h.begin(), h.end()) {
-  assert(h.size() == n);
-  OriginBounds b = origin_bounds(edges, n, h);
-  if (!b.consistent) throw Error("internal error: anchored edges that are inconsistent");
-  up_ = std::move(b.up);
-  down_ = std::move(b.down);
+    : h_(h.begin(), h.end()), up_(n, kNone), down_(n, kNone) {
+  assert(h.size() == n && n > 0);
   for (Rows* rows : {&forward_, &backward_}) {
     rows->first.assign(n + 1, 0);
     const bool back = rows == &backward_;
@@ -126,18 +127,34 @@ AnchoredEdges::AnchoredEdges(std::span<const Edge> edges, std::size_t n, std::sp
     }
     for (std::size_t i = 0; i < n; ++i) rows->first[i + 1] += rows->first[i];
     rows->head.resize(rows->first[n]);
-    rows->cost.resize(rows->first[n]);
+    rows->weight.resize(rows->first[n]);
     std::vector<std::uint32_t> next(rows->first.begin(), rows->first.end() - 1);
     for (const Edge& e : edges) {
       if (e.bound.is_infinite() || e.from == e.to) continue;
       const std::uint32_t u = e.from.index(), v = e.to.index();
       const std::uint32_t k = next[back ? v : u]++;
       rows->head[k] = back ? u : v;
-      rows->cost[k] = PathWeight::of(e.bound).packed() + h_[u] - h_[v];
+      rows->weight[k] = PathWeight::of(e.bound).packed();
     }
   }
   key_.assign(n, 0);
   state_.assign(n, 0);
+  // The bounds of every point: one Dijkstra from the origin each way, on the
+  // weights reduced by `h` (keys d(0,u) - h[u] forward, d(u,0) + h[u] backward).
+  const auto by_h = [&](std::uint32_t u, std::uint32_t v, Wide w) { return w + h_[u] - h_[v]; };
+  const auto by_h_back = [&](std::uint32_t v, std::uint32_t u, Wide w) { return by_h(u, v, w); };
+  seed(0, -h_[0]);
+  settle(forward_, by_h, [&](std::uint32_t u, Wide key) {
+    up_[u] = key + h_[u];
+    return Step::expand;
+  });
+  seed(0, h_[0]);
+  settle(backward_, by_h_back, [&](std::uint32_t u, Wide key) {
+    down_[u] = key - h_[u];
+    return Step::expand;
+  });
+  if (up_[0] < 0 || down_[0] < 0)
+    throw Error("internal error: anchored edges that are inconsistent");
 }
 
 std::optional<AnchoredEdges> AnchoredEdges::of(std::span<const Edge> edges, std::size_t n) {
@@ -145,6 +162,10 @@ std::optional<AnchoredEdges> AnchoredEdges::of(std::span<const Edge> edges, std:
   std::vector<Wide> h;
   if (!detail::potentials(detail::Digraph(parts, n), h)) return std::nullopt;
   return AnchoredEdges(edges, n, h);
+}
+
+Range AnchoredEdges::range(PointId p) const {
+  return Range::from_bounds(bound_of(down_[p.index()]), bound_of(up_[p.index()]));
 }
 
 void AnchoredEdges::seed(std::uint32_t p, Wide key) const {
@@ -156,8 +177,8 @@ void AnchoredEdges::seed(std::uint32_t p, Wide key) const {
   std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
 }
 
-template <class Visit>
-void AnchoredEdges::settle(const Rows& rows, Visit visit) const {
+template <class Cost, class Visit>
+void AnchoredEdges::settle(const Rows& rows, Cost cost, Visit visit) const {
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
     const auto [key, u] = heap_.back();
@@ -169,7 +190,7 @@ void AnchoredEdges::settle(const Rows& rows, Visit visit) const {
     if (step == Step::skip) continue;
     for (std::uint32_t k = rows.first[u]; k < rows.first[u + 1]; ++k) {
       const std::uint32_t v = rows.head[k];
-      if (state_[v] != 2) seed(v, key + rows.cost[k]);
+      if (state_[v] != 2) seed(v, key + cost(u, v, rows.weight[k]));
     }
   }
   heap_.clear();
@@ -177,85 +198,119 @@ void AnchoredEdges::settle(const Rows& rows, Visit visit) const {
   touched_.clear();
 }
 
-void AnchoredEdges::lower(bool up, std::uint32_t j, Bound b) {
-  Bound& old = (up ? up_ : down_)[j];
+void AnchoredEdges::lower(bool up, std::uint32_t j, Wide w) {
+  Wide& old = (up ? up_ : down_)[j];
   if (tracing_) trail_.emplace_back(j | (up ? kUpBit : 0u), old);
-  old = b;
+  old = w;
 }
 
-bool AnchoredEdges::add(const Edge& e) {
-  assert(e.from.index() == 0 || e.to.index() == 0);
-  if (e.bound.is_infinite()) return true;
-  const Wide w = PathWeight::of(e.bound).packed();
-  if (e.from.index() == 0) {  // x_q - x_0 <= w: up[j] to w + d(q,j)
-    const std::uint32_t q = e.to.index();
-    if (e.bound + down_[q] < Bound::zero()) return false;
-    if (e.bound >= up_[q]) return true;
-    // Keys are d(q,u) - h[u] (reduced, shifted by h[q]).
-    seed(q, -h_[q]);
-    settle(forward_, [&](std::uint32_t u, Wide key) {
-      const Bound b = bound_of(w + key + h_[u]);
-      if (!(b < up_[u])) return Step::skip;
-      lower(true, u, b);
-      return Step::expand;
-    });
-  } else {  // x_0 - x_p <= w: down[i] to d(i,p) + w, backwards
-    const std::uint32_t p = e.from.index();
-    if (up_[p] + e.bound < Bound::zero()) return false;
-    if (e.bound >= down_[p]) return true;
-    // Keys are d(u,p) + h[u], the reversed graph's reduction.
-    seed(p, h_[p]);
-    settle(backward_, [&](std::uint32_t u, Wide key) {
-      const Bound b = bound_of(key - h_[u] + w);
-      if (!(b < down_[u])) return Step::skip;
-      lower(false, u, b);
-      return Step::expand;
-    });
+void AnchoredEdges::lower_from(bool up, std::span<const Edge> edges) {
+  // One search from every new edge's other end at once; keys are d - h[u]
+  // forward (d + h[u] backward), `d` the weight of the path from the origin (to
+  // it) over the new edge it starts (ends) with.
+  const std::vector<Wide>& bound = up ? up_ : down_;
+  bool any = false;
+  for (const Edge& e : edges) {
+    if (e.bound.is_infinite() || (e.from.index() == 0) != up || e.from == e.to) continue;
+    const std::uint32_t q = up ? e.to.index() : e.from.index();
+    const Wide w = PathWeight::of(e.bound).packed();
+    if (w >= bound[q]) continue;  // nothing beyond q can be lowered either
+    seed(q, up ? w - h_[q] : w + h_[q]);
+    any = true;
   }
-  return true;
+  if (!any) return;
+  if (up) {
+    settle(
+        forward_, [&](std::uint32_t u, std::uint32_t v, Wide x) { return x + h_[u] - h_[v]; },
+        [&](std::uint32_t u, Wide key) {
+          const Wide b = key + h_[u];
+          if (b >= up_[u]) return Step::skip;
+          lower(true, u, b);
+          return Step::expand;
+        });
+  } else {
+    settle(
+        backward_, [&](std::uint32_t v, std::uint32_t u, Wide x) { return x + h_[u] - h_[v]; },
+        [&](std::uint32_t u, Wide key) {
+          const Wide b = key - h_[u];
+          if (b >= down_[u]) return Step::skip;
+          lower(false, u, b);
+          return Step::expand;
+        });
+  }
 }
+
+bool AnchoredEdges::add(const Edge& e) { return add(std::span(&e, 1)); }
 
 bool AnchoredEdges::add(std::span<const Edge> edges) {
-  tracing_ = true;
+  // A negative cycle through the new edges passes the origin once: one edge out
+  // of it, one into it. So the edges out of the origin are checked against
+  // `down` (which they do not change) and added together, then those into it
+  // against the new `up`.
+  bool into = false;
   for (const Edge& e : edges) {
-    if (add(e)) continue;
-    for (auto it = trail_.rbegin(); it != trail_.rend(); ++it) {
-      (it->first & kUpBit ? up_ : down_)[it->first & ~kUpBit] = it->second;
+    assert(e.from.index() == 0 || e.to.index() == 0);
+    if (e.bound.is_infinite()) continue;
+    const Wide w = PathWeight::of(e.bound).packed();
+    if (e.from == e.to) {
+      if (w < 0) return false;
+    } else if (e.from.index() == 0) {
+      const Wide back = down_[e.to.index()];
+      if (back != kNone && w + back < 0) return false;
+    } else {
+      into = true;
     }
-    trail_.clear();
-    tracing_ = false;
-    return false;
+  }
+  tracing_ = into;  // an edge into the origin may still be refused
+  lower_from(true, edges);
+  for (const Edge& e : edges) {
+    if (!into || e.bound.is_infinite() || e.to.index() != 0 || e.from == e.to) continue;
+    const Wide there = up_[e.from.index()];
+    if (there != kNone && there + PathWeight::of(e.bound).packed() < 0) {
+      for (auto it = trail_.rbegin(); it != trail_.rend(); ++it) {
+        ((it->first & kUpBit) != 0 ? up_ : down_)[it->first & ~kUpBit] = it->second;
+      }
+      trail_.clear();
+      tracing_ = false;
+      return false;
+    }
   }
   trail_.clear();
   tracing_ = false;
+  lower_from(false, edges);
   return true;
 }
 
 Bound AnchoredEdges::distance(PointId from, PointId to) const {
   const std::uint32_t s = from.index(), t = to.index();
   if (s == t) return Bound::zero();
-  const Bound via = down_[s] + up_[t];
-  // d(s,t) >= key + h[t] for a key not yet settled: stop once that cannot beat `via`.
-  const Wide beat = via.is_finite() ? PathWeight::of(via).packed() : Wide{0};
-  Bound out = via;
+  const bool via_origin = down_[s] != kNone && up_[t] != kNone;
+  const Wide via = via_origin ? down_[s] + up_[t] : kNone;
+  Wide best = via;
+  // Keys d(s,u) - h[u] (shifted by h[s]): d(s,t) >= key + h[t] for a key not
+  // yet settled.
   seed(s, -h_[s]);
-  settle(forward_, [&](std::uint32_t u, Wide key) {
-    if (via.is_finite() && key + h_[t] >= beat) return Step::stop;
-    if (u != t) return Step::expand;
-    out = std::min(out, bound_of(key + h_[t]));
-    return Step::stop;
-  });
-  return out;
+  settle(
+      forward_, [&](std::uint32_t u, std::uint32_t v, Wide x) { return x + h_[u] - h_[v]; },
+      [&](std::uint32_t u, Wide key) {
+        if (via_origin && key + h_[t] >= via) return Step::stop;
+        if (u != t) return Step::expand;
+        best = std::min(best, key + h_[t]);
+        return Step::stop;
+      });
+  return bound_of(best);
 }
 
 Fixed AnchoredEdges::largest_separation() const {
   const std::size_t n = size();
   for (std::uint32_t p = 1; p < n; ++p) seed(p, -h_[p]);
   Wide least = 0;
-  settle(forward_, [&](std::uint32_t u, Wide key) {
-    if (u != 0) least = std::min(least, PathWeight::from_packed(key + h_[u]).sum());
-    return Step::expand;
-  });
+  settle(
+      forward_, [&](std::uint32_t u, std::uint32_t v, Wide x) { return x + h_[u] - h_[v]; },
+      [&](std::uint32_t u, Wide key) {
+        if (u != 0) least = std::min(least, PathWeight::from_packed(key + h_[u]).sum());
+        return Step::expand;
+      });
   return Fixed::from_millionths(static_cast<std::int64_t>(-least));
 }
 

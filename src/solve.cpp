@@ -148,11 +148,14 @@ std::vector<Edge> frame_edges(const Network& net, int axis, const Frame& f,
 
 // One edge at a time: a failure is an internal error, so the all-or-nothing
 // `add(span)` and its copy of the bounds are not needed.
-template <class A>
-void must_add(A& stn, std::span<const Edge> edges) {
+void must_add(AnchoredStn& stn, std::span<const Edge> edges) {
   for (const Edge& e : edges) {
     if (!stn.add(e)) throw Error("internal error: a placement the closure admits was rejected");
   }
+}
+// On the edges, a batch is one search (a frame over a chain: one pass, not one per point).
+void must_add(AnchoredEdges& stn, std::span<const Edge> edges) {
+  if (!stn.add(edges)) throw Error("internal error: a placement the closure admits was rejected");
 }
 
 // --- Centring one axis -----------------------------------------------------
@@ -273,18 +276,6 @@ void centre_loop(A& shape, A* admit, const Network& net, int axis, std::span<con
   }
 }
 
-// Whether an axis is worked on its edges rather than its closed matrix: when the
-// matrix is not built and closing it would cost more than the searches. The
-// closure costs about N^3, the searches about N (e + N) log2 N times a constant
-// measured with BM_SolveFresh (bench/RESULTS.md): 6, which on the random family
-// (e about 5.2 N) picks the edges from about 165 objects (330 points) on.
-bool on_edges(const Network& net, int axis) {
-  if (net.is_closed(axis)) return false;
-  const double n = static_cast<double>(net.potentials(axis).size());
-  const double e = static_cast<double>(net.edges(axis).size());
-  return 6 * (e + n) * std::log2(std::max(n, 2.0)) < n * n;
-}
-
 // Fixes the objects of `order` on `axis` at their window centroids, one after the
 // other; writes their coordinates into `boxes`. Returns false when the axis has no
 // placement on the grid (then the closed network is used; see `solve`).
@@ -350,8 +341,8 @@ bool centre_on_edges(const Network& net, int axis, std::span<const ObjectId> ord
 
 bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
                  std::vector<Box>& boxes, std::vector<std::string>& notes) {
-  return on_edges(net, axis) ? centre_on_edges(net, axis, order, boxes, notes)
-                             : centre_on_matrix(net, axis, order, boxes, notes);
+  return solves_on_edges(net, axis) ? centre_on_edges(net, axis, order, boxes, notes)
+                                    : centre_on_matrix(net, axis, order, boxes, notes);
 }
 
 // Every point of `stn` (nothing added yet) at its lower or upper bound, framed.
@@ -394,6 +385,17 @@ std::string to_string(Method m) {
   return "centered";
 }
 
+// The closure costs about N^3, the searches about N (e + N) log2 N times a constant
+// measured with BM_SolveFresh (bench/RESULTS.md): 6, which on the random family
+// (e about 5.2 N) picks the edges from about 165 objects (330 points) on.
+bool solves_on_edges(const Network& net, int axis) {
+  net.check_axis(axis);
+  if (net.is_closed(axis)) return false;
+  const double n = static_cast<double>(net.potentials(axis).size());
+  const double e = static_cast<double>(net.edges(axis).size());
+  return 6 * (e + n) * std::log2(std::max(n, 2.0)) < n * n;
+}
+
 std::vector<ObjectId> centering_order(const Network& net) {
   std::vector<ObjectId> order;
   for (bool fixed : {true, false}) {
@@ -424,7 +426,7 @@ Solution solve(const Network& net, Method method) {
   }
   const bool lower = method == Method::lower;
   for (int a = 0; a < net.dimensions(); ++a) {
-    if (on_edges(net, a)) {
+    if (solves_on_edges(net, a)) {
       extreme_axis(AnchoredEdges(net.edges(a), net.potentials(a).size(), net.potentials(a)), net, a,
                    lower, sol);
     } else {

@@ -162,12 +162,16 @@ TEST(AnchoredEdges, AgreesWithTheClosedStnOnRandomOriginEdges) {
     Stn full = base;
     const int adds = n > 20 ? 12 : 2 * n;
     for (int k = 0; k < adds; ++k) {
-      const PointId p = base.point(1 + rng() % n);
-      const bool into = rng() % 2 == 0;
-      const Edge e = into ? Edge{p, base.origin(), random_bound(rng, -10, 4), 100u}
-                          : Edge{base.origin(), p, random_bound(rng, -4, 10), 100u};
-      const bool ok = sparse->add(e);
-      ASSERT_EQ(ok, bool(full.add(std::span(&e, 1)))) << "seed " << seed;
+      // One edge, or a batch of a few (all or none), as the frames come.
+      std::vector<Edge> batch;
+      for (int b = rng() % 3 == 0 ? 2 + static_cast<int>(rng() % 3) : 1; b > 0; --b) {
+        const PointId p = base.point(1 + rng() % n);
+        const bool into = rng() % 2 == 0;
+        batch.push_back(into ? Edge{p, base.origin(), random_bound(rng, -10, 4), 100u}
+                             : Edge{base.origin(), p, random_bound(rng, -4, 10), 100u});
+      }
+      const bool ok = batch.size() == 1 ? sparse->add(batch[0]) : sparse->add(batch);
+      ASSERT_EQ(ok, bool(full.add(batch))) << "seed " << seed;
       ok ? ++accepted : ++rejected;
       for (std::size_t i = 0; i < base.size(); ++i) {
         ASSERT_EQ(sparse->range(base.point(i)), full.range(base.point(i))) << "seed " << seed;

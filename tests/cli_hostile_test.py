@@ -155,7 +155,7 @@ class Dense(Scene):
         n = 10000
         path = self.write(["dimensions 2", f"objects {', '.join(f'O{i}' for i in range(n))}"] +
                           [f"O{i} <b, b> O{i + 1}" for i in range(n - 1)])
-        for command, extra in (("solve", []), ("describe", []), ("recover", []), ("render", ["-o", "-"])):
+        for command, extra in (("describe", []), ("recover", []), ("render", ["-o", "-"])):
             r = run([command, path, *extra], timeout=60)
             self.assertEqual((r.status, r.out), (2, ""), (command, r))
             self.assertEqual(r.err, f"ara: {path}: {command} needs 12.8 GB of distance matrices for 10000 objects "
@@ -163,6 +163,15 @@ class Dense(Scene):
             self.assertLess(r.max_kb, 500 * MB, r)
         r = run(["check", path], timeout=60)
         self.assertEqual(r.status, 0, r)
+        # `solve` builds a matrix only where it is cheaper than the edges: on a
+        # scene with 80 edges a point per axis (every object equal to O0, over and
+        # over), past 1 GiB, it is refused.
+        dense = self.write(["dimensions 2", f"objects {', '.join(f'O{i}' for i in range(3000))}"] +
+                           [f"O0 <eq, eq> O{1 + k % 2999}" for k in range(120000)])
+        r = run(["solve", dense], timeout=60)
+        self.assertEqual((r.status, r.out), (2, ""), r)
+        self.assertEqual(r.err, f"ara: {dense}: solve needs 1.2 GB of distance matrices for 3000 objects "
+                                "(at most 1 GiB, 2895 objects in 2-D); ara check answers scenes of any size\n")
         # With a disjunction, the search closes each axis: refused up front too.
         with open(path, "a") as f:
             f.write("O0 apart O2\n")
@@ -171,6 +180,22 @@ class Dense(Scene):
         self.assertEqual(r.err, f"ara: {path}: check with disjunctions needs 12.8 GB of distance matrices for "
                                 "10000 objects (at most 1 GiB, 2895 objects in 2-D); without disjunctions, ara check "
                                 "answers scenes of any size\n")
+
+    def test_solve_answers_past_the_matrices_on_the_edges(self):
+        # 10000 objects in pairs, each pair side by side: no matrix (12.8 GB), the
+        # searches on the edges instead, in memory linear in the file.
+        n = 10000
+        path = self.write(["dimensions 2", f"objects {', '.join(f'O{i}' for i in range(n))}"] +
+                          [f"O{i} <b, b> O{i + 1}" for i in range(0, n, 2)])
+        r = run(["solve", path, "--json"], timeout=60)
+        self.assertEqual(r.status, 0, r)
+        j = json.loads(r.out)
+        self.assertEqual(len(j["placement"]), n)
+        for i in range(0, n, 2):
+            a, b = j["placement"][f"O{i}"], j["placement"][f"O{i + 1}"]
+            self.assertLess(a["x+"], b["x-"])
+            self.assertLess(a["y+"], b["y-"])
+        self.assertLess(r.max_kb, 500 * MB, r)
 
 
 if __name__ == "__main__":

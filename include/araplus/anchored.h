@@ -85,17 +85,18 @@ class AnchoredStn {
 /// against the origin added on top of the edges themselves instead of a closed
 /// matrix, with the same answers, in memory linear in the edges.
 ///
-/// How: `up` and `down` of every point start as `origin_bounds` (two Dijkstras).
-/// An added edge `0 -> q` of weight `w` lowers `up[j]` to `w + d(q,j)` where
-/// that is lower: one Dijkstra from `q`, on weights reduced by potentials, that
-/// goes on only from the points it lowers. That suffices: `up` is closed
-/// (`up[k] <= up[i] + d(i,k)`), so a point it does not lower lowers nothing
-/// beyond it, and a shortest path to a lowered point runs through lowered
-/// points only. An edge `p -> 0` lowers `down` the same way, backwards. So an
-/// addition costs what it changes, not O(N). A distance is
-/// `min(d(i,j), down[i] + up[j])` (a path using an added edge passes the
-/// origin), `d` by one Dijkstra from `i` that stops once it cannot beat the
-/// second term. Not backtrackable; queries use scratch space, so one object
+/// How: `up` and `down` of every point start from two Dijkstras, as exact path
+/// weights (PathWeight, strict edges counted). An added edge `0 -> q` of weight
+/// `w` lowers `up[j]` to `w + d(q,j)` where that is lower: one Dijkstra from
+/// `q`, on weights reduced by potentials, that goes on only from the points it
+/// lowers. That suffices: `up` is closed (`up[k] <= up[i] + d(i,k)`), so a
+/// point it does not lower lowers nothing beyond it, and a shortest path to a
+/// lowered point runs through lowered points only. An edge `p -> 0` lowers
+/// `down` the same way, backwards. So an addition costs what it changes, not
+/// O(N); a batch is one search from all its edges at once (a frame bounding a
+/// chain's every point is one pass, not one per point). A distance is `min(d(i,j), down[i] +
+/// up[j])` (a path using an added edge passes the origin), `d` by one Dijkstra from `i` that stops
+/// once it cannot beat the second term. Not backtrackable; queries use scratch space, so one object
 /// must not be queried from two threads at once.
 class AnchoredEdges {
  public:
@@ -117,34 +118,37 @@ class AnchoredEdges {
   /// The tightest bound on `x_to - x_from`.
   Bound distance(PointId from, PointId to) const;
   /// The admissible values of `x_p`.
-  Range range(PointId p) const { return Range::from_bounds(down_[p.index()], up_[p.index()]); }
+  Range range(PointId p) const;
   /// Of the edges given (nothing added): the largest lower bound they force on
   /// `x_p - x_q` over two distinct points other than the origin, or zero when
   /// none is positive. One Dijkstra from every point at once.
   Fixed largest_separation() const;
 
  private:
-  // Compressed rows of one direction, each arc with its reduced weight
-  // `w + h[u] - h[v]` (the same both ways round), never negative.
+  // Compressed rows of one direction, each arc with its edge's weight.
   struct Rows {
     std::vector<std::uint32_t> first, head;
-    std::vector<Wide> cost;
+    std::vector<Wide> weight;
   };
   enum class Step { expand, skip, stop };
   // Labels `p` with the key `key` (the search's distance to it, reduced).
   void seed(std::uint32_t p, Wide key) const;
-  // Dijkstra over `rows` from the points seeded; `visit(u, key)` at each point
-  // settled says whether to go on from it. Leaves the scratch clear.
-  template <class Visit>
-  void settle(const Rows& rows, Visit visit) const;
-  // Lowers `up_[j]` (or `down_[j]`) to `b`, recording the old value.
-  void lower(bool up, std::uint32_t j, Bound b);
+  // Dijkstra over `rows` from the points seeded, with the reduced weight
+  // `cost(u, v, w)` of an arc `u -> v` of weight `w` (never negative);
+  // `visit(u, key)` at each point settled says whether to go on from it.
+  // Leaves the scratch clear.
+  template <class Cost, class Visit>
+  void settle(const Rows& rows, Cost cost, Visit visit) const;
+  // Sets `up_[j]` (or `down_[j]`) to `w`, recording the old value when tracing.
+  void lower(bool up, std::uint32_t j, Wide w);
+  // Lowers `up_` (or `down_`) by the edges of `edges` out of (into) the origin.
+  void lower_from(bool up, std::span<const Edge> edges);
 
   std::vector<Wide> h_;
   Rows forward_, backward_;
-  std::vector<Bound> up_;                               // x_j - x_0 <= up_[j]
-  std::vector<Bound> down_;                             // x_0 - x_i <= down_[i]
-  std::vector<std::pair<std::uint32_t, Bound>> trail_;  // of `add(span)`; kUpBit set for up_
+  std::vector<Wide> up_;    // x_j - x_0 <= up_[j], packed; kNone: no bound
+  std::vector<Wide> down_;  // x_0 - x_i <= down_[i]
+  std::vector<std::pair<std::uint32_t, Wide>> trail_;  // while tracing; kUpBit set for up_
   bool tracing_ = false;
   static constexpr std::uint32_t kUpBit = 0x80000000u;
   // Scratch of one search, per point: its key and whether it is labelled or settled.

@@ -184,6 +184,8 @@ class Network {
   /// Throws InvalidConstraint unless `o` is an object of this network: an id of
   /// another network (another family), or beyond the objects, is refused.
   void check(ObjectId o) const;
+  /// Throws InvalidConstraint for an axis the network does not have.
+  void check_axis(int axis) const;
   const std::string& name(ObjectId o) const {
     check(o);
     return names_[o.index()];
@@ -261,7 +263,6 @@ class Network {
   bool is_exact(ObjectId o) const;
 
  private:
-  void check_axis(int axis) const;
   // The index of `id` among the kept constraints, or their count.
   std::size_t index_of(ConstraintId id) const;
   // Checks, numbers and adds the edges of `cs`; the caller keeps the

@@ -106,6 +106,12 @@ std::vector<ObjectId> centering_order(const Network& net);
 /// (coordinates near 1e9 on hundreds of objects).
 Solution solve(const Network& net, Method method);
 
+/// Whether `solve` works on the edges of axis `a` rather than its closed matrix:
+/// when the matrix is not built (`Network::is_closed`) and closing it would cost
+/// more than the searches (see `solve`). Memory is then linear in the edges.
+/// Throws InvalidConstraint for an axis the network does not have.
+bool solves_on_edges(const Network& net, int a);
+
 /// The admissible region of an object after closure: the ranges of its lower
 /// corner and of its upper corner on each axis, as an executive searches them.
 struct Region {

@@ -69,8 +69,8 @@ int solve(const SolveOptions& o, std::string& out) {
 
 int solve_answer(const Problem& p, const SolveOptions& o, std::string& out) {
   const Method method = method_named(o.method);
-  require_dense(p, o.in.file, "solve");
   if (!p.disjunctions.empty()) {
+    require_dense(p, o.in.file, "solve");  // the search closes each axis
     const std::optional<Decided> d = with_scenario(p, o.in.file, o.in.json, out);
     if (!d) return 1;
     const int status = solve_answer(*d->scenario, o, out);
@@ -88,6 +88,10 @@ int solve_answer(const Problem& p, const SolveOptions& o, std::string& out) {
   if (!r) {
     out = inconsistent(o.in.file, o.in.json, p, conflict_of(p, r));
     return 1;
+  }
+  // Large sparse axes are solved on their edges; only a matrix is bounded.
+  for (int a = 0; a < net.dimensions(); ++a) {
+    if (!solves_on_edges(net, a)) require_dense(p, o.in.file, "solve");
   }
   const Solution sol = araplus::solve(net, method);
   const int dims = p.dimensions;
