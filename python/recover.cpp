@@ -162,6 +162,27 @@ void bind_recover(py::module_& m) {
       },
       py::arg("network"), py::arg("more") = py::list(), py::arg("rigidity") = "pairwise",
       py::arg("grid") = 0, py::arg("max_candidates") = 1000, py::arg("timeout") = 0.0);
+  // Before the overload below, whose `rigidity` would take any second argument.
+  m.def(
+      "recommend_recovery",
+      [](const Problem& p, const AddResult& checked, py::handle rigidity, py::handle grid,
+         std::size_t max_candidates, double timeout) {
+        if (!p.disjunctions.empty()) {
+          throw InvalidConstraint(
+              "a problem with disjunctions is recovered on its own scenario: give no check");
+        }
+        const RecoverOptions o = options(rigidity, grid, max_candidates, timeout);
+        Recovery r;
+        {
+          py::gil_scoped_release unlocked;
+          r = recommend_recovery(p, checked, o);
+        }
+        return named(std::move(r), p);
+      },
+      py::arg("problem"), py::arg("checked"), py::arg("rigidity") = "pairwise", py::arg("grid") = 0,
+      py::arg("max_candidates") = 1000, py::arg("timeout") = 0.0,
+      "The same with the problem's check already made, "
+      "problem.network(grid).add_all(problem.constraints), so that it is not made twice.");
   m.def(
       "recommend_recovery",
       [](const Problem& p, py::handle rigidity, py::handle grid, std::size_t max_candidates,

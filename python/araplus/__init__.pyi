@@ -7,7 +7,7 @@ import decimal
 import enum
 import os
 from fractions import Fraction
-from typing import Any, Iterable, Iterator, Sequence, Union
+from typing import Any, Iterable, Iterator, Sequence, Union, overload
 
 Number = Union[int, float, Fraction, decimal.Decimal, str]
 """A value in the user's units: exact except a float (its nearest millionth)."""
@@ -469,8 +469,13 @@ class Recovery:
 
 def find_culprits(what: Source, more: Iterable[ConstraintLike] = ..., rigidity: Rigidity | str = ...,
                   grid: Number = ..., max_candidates: int = ..., timeout: float = ...) -> Culprits: ...
+@overload
 def recommend_recovery(what: Source, more: Iterable[ConstraintLike] = ...,
                        rigidity: Rigidity | str = ..., grid: Number = ..., max_candidates: int = ...,
+                       timeout: float = ...) -> Recovery: ...
+@overload
+def recommend_recovery(what: Problem, checked: AddResult, rigidity: Rigidity | str = ...,
+                       grid: Number = ..., max_candidates: int = ...,
                        timeout: float = ...) -> Recovery: ...
 
 # --- render.h ----------------------------------------------------------------

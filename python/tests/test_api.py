@@ -123,6 +123,25 @@ def test_the_transactional_add_names_the_conflict_with_source_lines(source):
     assert [round(rig, 6) for _, rig in r2.candidates] == [0.272078, 0.271767]
 
 
+def test_recovery_takes_the_callers_check(source):
+    p = araplus.read_file(str(source / "examples/table-setting.ara"))
+    checked = p.network().add_all(p.constraints)
+    assert not checked
+    r, alone = araplus.recommend_recovery(p, checked), araplus.recommend_recovery(p)
+    assert r.culprits == alone.culprits == ["knife"]
+    assert r.candidates == alone.candidates
+    assert r.moves[0]["to"] == alone.moves[0]["to"]
+    on_grid = araplus.recommend_recovery(p, p.network(1).add_all(p.constraints), "reference", 1)
+    assert [round(rig, 6) for _, rig in on_grid.candidates] == [0.272078, 0.271767]
+    # A check of another problem, or of a problem with disjunctions, is refused.
+    other = araplus.read_file(str(source / "examples/place-cup.ara"))
+    with pytest.raises(araplus.InvalidConstraint, match="the check given is of another problem"):
+        araplus.recommend_recovery(other, checked)
+    apart = araplus.read_file(str(source / "examples/cups-apart.ara"))
+    with pytest.raises(araplus.InvalidConstraint, match="recovered on its own scenario"):
+        araplus.recommend_recovery(apart, apart.network().add_all(apart.constraints))
+
+
 def test_solutions_iterate_over_objects_and_give_exact_boxes(source):
     p = araplus.read_file(str(source / "examples/place-cup.ara"))
     s = araplus.solve(p)
