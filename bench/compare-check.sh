@@ -6,7 +6,10 @@
 # and the peak resident set of each:
 #
 #     bench/compare-check.sh ROUNDS FILE BASELINE/ara build/ara
+#
+# ARA_COMMAND=solve (say) times that command instead of `check`.
 set -euo pipefail
+command=${ARA_COMMAND:-check}
 rounds=$1
 file=$2
 shift 2
@@ -15,7 +18,7 @@ trap 'rm -rf "$work"' EXIT
 for ((i = 0; i < rounds; i++)); do
   k=0
   for ara in "$@"; do
-    /usr/bin/time -f "%e %M %U %S" -o "$work/one" "$ara" check "$file" >/dev/null 2>&1 || true
+    /usr/bin/time -f "%e %M %U %S" -o "$work/one" "$ara" "$command" "$file" >/dev/null 2>&1 || true
     cat "$work/one" >>"$work/$k"
     k=$((k + 1))
   done

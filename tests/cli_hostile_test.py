@@ -195,7 +195,7 @@ class Dense(Scene):
             a, b = j["placement"][f"O{i}"], j["placement"][f"O{i + 1}"]
             self.assertLess(a["x+"], b["x-"])
             self.assertLess(a["y+"], b["y-"])
-        self.assertLess(r.max_kb, 500 * MB, r)
+        self.assertLess(r.max_kb, 1024 * MB, r)  # 27 MB in Release, 540 MB under ASan
 
 
 if __name__ == "__main__":
