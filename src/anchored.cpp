@@ -153,8 +153,6 @@ AnchoredEdges::AnchoredEdges(std::span<const Edge> edges, std::size_t n, std::sp
     down_[u] = key - h_[u];
     return Step::expand;
   });
-  if (up_[0] < 0 || down_[0] < 0)
-    throw Error("internal error: anchored edges that are inconsistent");
 }
 
 std::optional<AnchoredEdges> AnchoredEdges::of(std::span<const Edge> edges, std::size_t n) {

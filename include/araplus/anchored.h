@@ -94,9 +94,10 @@ class AnchoredStn {
 /// lowered point runs through lowered points only. An edge `p -> 0` lowers
 /// `down` the same way, backwards. So an addition costs what it changes, not
 /// O(N); a batch is one search from all its edges at once (a frame bounding a
-/// chain's every point is one pass, not one per point). A distance is `min(d(i,j), down[i] +
-/// up[j])` (a path using an added edge passes the origin), `d` by one Dijkstra from `i` that stops
-/// once it cannot beat the second term. Not backtrackable; queries use scratch space, so one object
+/// chain's every point is one pass, not one per point). A distance is
+/// `min(d(i,j), down[i] + up[j])` (a path using an added edge passes the
+/// origin), `d` by one Dijkstra from `i` that stops once it cannot beat the
+/// second term. Not backtrackable; queries use scratch space, so one object
 /// must not be queried from two threads at once.
 class AnchoredEdges {
  public:
@@ -146,7 +147,7 @@ class AnchoredEdges {
 
   std::vector<Wide> h_;
   Rows forward_, backward_;
-  std::vector<Wide> up_;    // x_j - x_0 <= up_[j], packed; kNone: no bound
+  std::vector<Wide> up_;    // x_j - x_0 <= up_[j], packed; 2^120: no bound
   std::vector<Wide> down_;  // x_0 - x_i <= down_[i]
   std::vector<std::pair<std::uint32_t, Wide>> trail_;  // while tracing; kUpBit set for up_
   bool tracing_ = false;
