@@ -59,22 +59,36 @@ TEST(AnchoredStn, AgreesWithIncrementalStnOnRandomOriginEdges) {
   EXPECT_GT(rejected, 200);
 }
 
-TEST(AnchoredStn, BatchIsAllOrNothing) {
-  Stn base;
-  const PointId a = base.add_point(), b = base.add_point();
-  const Edge gap{a, b, Bound::le(fixed_from_int(-2)), 0};  // x_b - x_a <= -2
-  ASSERT_TRUE(base.add(std::span(&gap, 1)));
-  AnchoredStn s(base);
-  const std::array<Edge, 3> edges{Edge{base.origin(), a, Bound::le(fixed_from_int(5)), 1},
-                                  Edge{a, base.origin(), Bound::le(fixed_from_int(-5)), 1},
-                                  Edge{b, base.origin(), Bound::lt(fixed_from_int(-3)), 2}};
-  // x_a = 5 forces x_b <= 3, so x_b > 3 is impossible: nothing may be kept.
+namespace {
+
+// The base of the batch tests: points a = 1 and b = 2 with x_b - x_a <= -2.
+const Edge kGap{PointId::at(1), PointId::at(2), Bound::le(fixed_from_int(-2)), 0};
+
+// On top of kGap: x_a = 5 forces x_b <= 3, so the batch that also asks x_b > 3
+// is refused whole; without its last edge it is kept.
+template <class A>
+void expect_batch_all_or_nothing(A& s) {
+  const PointId o = PointId::at(0), a = kGap.from, b = kGap.to;
+  const std::array<Edge, 3> edges{Edge{o, a, Bound::le(fixed_from_int(5)), 1},
+                                  Edge{a, o, Bound::le(fixed_from_int(-5)), 1},
+                                  Edge{b, o, Bound::lt(fixed_from_int(-3)), 2}};
   EXPECT_FALSE(s.add(edges));
   EXPECT_EQ(s.range(a), Range::all());
   EXPECT_EQ(s.range(b), Range::all());
   EXPECT_TRUE(s.add(std::span(edges).first(2)));
   EXPECT_EQ(s.range(a), Range::point(fixed_from_int(5)));
   EXPECT_EQ(s.range(b).hi, Limit::closed(fixed_from_int(3)));
+}
+
+}  // namespace
+
+TEST(AnchoredStn, BatchIsAllOrNothing) {
+  Stn base;
+  base.add_point();
+  base.add_point();
+  ASSERT_TRUE(base.add(std::span(&kGap, 1)));
+  AnchoredStn s(base);
+  expect_batch_all_or_nothing(s);
 }
 
 // Levels: random pushes, origin edges (accepted and rejected) and pops; each pop
@@ -189,24 +203,12 @@ TEST(AnchoredEdges, AgreesWithTheClosedStnOnRandomOriginEdges) {
 }
 
 TEST(AnchoredEdges, BatchIsAllOrNothing) {
-  Stn base;
-  const PointId a = base.add_point(), b = base.add_point();
-  const Edge gap{a, b, Bound::le(fixed_from_int(-2)), 0};  // x_b - x_a <= -2
-  std::optional<AnchoredEdges> s = AnchoredEdges::of(std::span(&gap, 1), 3);
+  std::optional<AnchoredEdges> s = AnchoredEdges::of(std::span(&kGap, 1), 3);
   ASSERT_TRUE(s);
   EXPECT_EQ(s->largest_separation(), fixed_from_int(2));
-  const std::array<Edge, 3> edges{Edge{base.origin(), a, Bound::le(fixed_from_int(5)), 1},
-                                  Edge{a, base.origin(), Bound::le(fixed_from_int(-5)), 1},
-                                  Edge{b, base.origin(), Bound::lt(fixed_from_int(-3)), 2}};
-  // x_a = 5 forces x_b <= 3, so x_b > 3 is impossible: nothing may be kept.
-  EXPECT_FALSE(s->add(edges));
-  EXPECT_EQ(s->range(a), Range::all());
-  EXPECT_EQ(s->range(b), Range::all());
-  EXPECT_TRUE(s->add(std::span(edges).first(2)));
-  EXPECT_EQ(s->range(a), Range::point(fixed_from_int(5)));
-  EXPECT_EQ(s->range(b).hi, Limit::closed(fixed_from_int(3)));
-  EXPECT_EQ(s->distance(a, b), Bound::le(fixed_from_int(-2)));
-  EXPECT_EQ(s->distance(b, a), Bound::infinity());
+  expect_batch_all_or_nothing(*s);
+  EXPECT_EQ(s->distance(kGap.from, kGap.to), Bound::le(fixed_from_int(-2)));
+  EXPECT_EQ(s->distance(kGap.to, kGap.from), Bound::infinity());
 }
 
 TEST(AnchoredEdges, InconsistentEdgesHaveNone) {
