@@ -215,6 +215,11 @@ void bind_solve(py::module_& m) {
       },
       py::arg("network"), py::arg("method") = "centered",
       "One placement of every object: centered (Section V), lower or upper.");
+  m.def(
+      "solves_on_edges",
+      [](const Network& net, py::handle axis) { return solves_on_edges(net, to_axis(axis)); },
+      py::arg("network"), py::arg("axis"),
+      "Whether solve works on the axis's edges (no matrix built) rather than its closed matrix.");
   m.def("centering_order", &centering_order, py::arg("network"));
   m.def(
       "region",

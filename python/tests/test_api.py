@@ -8,6 +8,7 @@ import decimal
 import math
 import random
 import runpy
+import subprocess
 from fractions import Fraction
 
 import pytest
@@ -121,6 +122,24 @@ def test_the_transactional_add_names_the_conflict_with_source_lines(source):
     r2 = araplus.recover(net, refused, rigidity="reference", grid=1)
     assert r2.culprits == ["knife"]
     assert [round(rig, 6) for _, rig in r2.candidates] == [0.272078, 0.271767]
+
+
+def test_large_axes_are_solved_on_their_edges(write_scene):
+    scene = subprocess.run([write_scene, "600", "1"], capture_output=True, text=True, check=True)
+    p = araplus.read(scene.stdout)
+    net = p.network()
+    assert net.add_all(p.constraints)
+    assert araplus.solves_on_edges(net, "x") and araplus.solves_on_edges(net, 1)
+    s = araplus.solve(net)
+    assert araplus.solves_on_edges(net, 0)  # no matrix was built
+    closed = p.network()
+    closed.add_all(p.constraints)
+    araplus.rigidity(closed)  # builds the matrices
+    assert not araplus.solves_on_edges(closed, 0)
+    t = araplus.solve(closed)
+    assert [s[n] for n in p.names] == [t[n] for n in p.names]
+    with pytest.raises(araplus.InvalidConstraint, match="no axis 2"):
+        araplus.solves_on_edges(net, 2)
 
 
 def test_recovery_takes_the_callers_check(source):
