@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <functional>
+#include <limits>
 
 #include "araplus/potentials.h"
 
@@ -108,10 +109,17 @@ namespace {
 // No bound: above every path weight the guard allows.
 constexpr Wide kNone = static_cast<Wide>(1) << 120;
 
-// The tightest bound of a path of packed weight `w` (a sum inside the guard's
-// range), or infinity.
+// The tightest bound of a path of packed weight `w`, or infinity. A sum past
+// a Bound's range (frames and fixes near 1e9 on many objects) throws, as
+// Bound's own addition does, rather than wrapping.
 Bound bound_of(Wide w) {
-  return w == kNone ? Bound::infinity() : Bound::from_raw(PathWeight::from_packed(w).raw());
+  if (w == kNone) return Bound::infinity();
+  const PathWeight p = PathWeight::from_packed(w);
+  constexpr Wide kMost = std::numeric_limits<std::int64_t>::max() / 2 - 1;
+  if (p.sum() > kMost || p.sum() < -kMost) {
+    throw RangeError("a sum of bounds exceeds the exact range");
+  }
+  return Bound::from_raw(p.raw());
 }
 
 }  // namespace
