@@ -152,13 +152,16 @@ AnchoredEdges::AnchoredEdges(std::span<const Edge> edges, std::size_t n, std::sp
   const auto by_h = [&](std::uint32_t u, std::uint32_t v, Wide w) { return w + h_[u] - h_[v]; };
   const auto by_h_back = [&](std::uint32_t v, std::uint32_t u, Wide w) { return by_h(u, v, w); };
   seed(0, -h_[0]);
+  unbounded_ = 2 * n;
   settle(forward_, by_h, [&](std::uint32_t u, Wide key) {
     up_[u] = key + h_[u];
+    --unbounded_;
     return Step::expand;
   });
   seed(0, h_[0]);
   settle(backward_, by_h_back, [&](std::uint32_t u, Wide key) {
     down_[u] = key - h_[u];
+    --unbounded_;
     return Step::expand;
   });
 }
@@ -207,6 +210,7 @@ void AnchoredEdges::settle(const Rows& rows, Cost cost, Visit visit) const {
 void AnchoredEdges::lower(bool up, std::uint32_t j, Wide w) {
   Wide& old = (up ? up_ : down_)[j];
   if (tracing_) trail_.emplace_back(j | (up ? kUpBit : 0u), old);
+  if (old == kNone) --unbounded_;
   old = w;
 }
 
@@ -274,7 +278,9 @@ bool AnchoredEdges::add(std::span<const Edge> edges) {
     const Wide there = up_[e.from.index()];
     if (there != kNone && there + PathWeight::of(e.bound).packed() < 0) {
       for (auto it = trail_.rbegin(); it != trail_.rend(); ++it) {
-        ((it->first & kUpBit) != 0 ? up_ : down_)[it->first & ~kUpBit] = it->second;
+        Wide& now = ((it->first & kUpBit) != 0 ? up_ : down_)[it->first & ~kUpBit];
+        if (it->second == kNone && now != kNone) ++unbounded_;
+        now = it->second;
       }
       trail_.clear();
       tracing_ = false;
@@ -293,6 +299,26 @@ Bound AnchoredEdges::distance(PointId from, PointId to) const {
   const bool via_origin = down_[s] != kNone && up_[t] != kNone;
   const Wide via = via_origin ? down_[s] + up_[t] : kNone;
   Wide best = via;
+  if (unbounded_ == 0) {
+    // Every point bounded both ways (a frame does that): A* toward t, with
+    // d(v,t) >= down[v] - down[t] and d(v,t) >= up[t] - up[v] (both bounds are
+    // closed), the larger of the two as the potential. Keys are
+    // d(s,v) + pi(v) - pi(s), pi(t) = 0, so d(s,t) >= key + pi(s) for a key
+    // not yet settled. Found 7x faster than the potentials h alone on 30,000
+    // objects (bench/RESULTS.md).
+    const auto pi = [&](std::uint32_t v) { return std::max(down_[v] - down_[t], up_[t] - up_[v]); };
+    const Wide shift = pi(s);
+    seed(s, 0);
+    settle(
+        forward_, [&](std::uint32_t u, std::uint32_t v, Wide x) { return x + pi(v) - pi(u); },
+        [&](std::uint32_t u, Wide key) {
+          if (key + shift >= via) return Step::stop;
+          if (u != t) return Step::expand;
+          best = std::min(best, key + shift);
+          return Step::stop;
+        });
+    return bound_of(best);
+  }
   // Keys d(s,u) - h[u] (shifted by h[s]): d(s,t) >= key + h[t] for a key not
   // yet settled.
   seed(s, -h_[s]);

@@ -386,14 +386,14 @@ std::string to_string(Method m) {
 }
 
 // The closure costs about N^3, the searches about N (e + N) log2 N times a constant
-// measured with BM_SolveFresh (bench/RESULTS.md): 6, which on the random family
-// (e about 5.2 N) picks the edges from about 165 objects (330 points) on.
+// measured with BM_SolveFresh (bench/RESULTS.md): 4, which on the random family
+// (e about 5.2 N) picks the edges from about 100 objects (200 points) on.
 bool solves_on_edges(const Network& net, int axis) {
   net.check_axis(axis);
   if (net.is_closed(axis)) return false;
   const double n = static_cast<double>(net.potentials(axis).size());
   const double e = static_cast<double>(net.edges(axis).size());
-  return 6 * (e + n) * std::log2(std::max(n, 2.0)) < n * n;
+  return 4 * (e + n) * std::log2(std::max(n, 2.0)) < n * n;
 }
 
 std::vector<ObjectId> centering_order(const Network& net) {

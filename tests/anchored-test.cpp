@@ -174,6 +174,17 @@ TEST(AnchoredEdges, AgreesWithTheClosedStnOnRandomOriginEdges) {
     ASSERT_EQ(sparse->largest_separation(), separation) << "seed " << seed;
     separations += separation > Fixed();
     Stn full = base;
+    // Every third base framed first (every point bounded both ways, far out),
+    // so that distances take the A* search; the others stay partly unbounded.
+    if (seed % 3 == 0) {
+      std::vector<Edge> frame;
+      for (std::size_t i = 1; i < base.size(); ++i) {
+        frame.push_back(Edge{base.origin(), base.point(i), Bound::le(fixed_from_int(100000)), 7u});
+        frame.push_back(Edge{base.point(i), base.origin(), Bound::le(fixed_from_int(100000)), 7u});
+      }
+      ASSERT_TRUE(sparse->add(frame));
+      ASSERT_TRUE(full.add(frame));
+    }
     const int adds = n > 20 ? 12 : 2 * n;
     for (int k = 0; k < adds; ++k) {
       // One edge, or a batch of a few (all or none), as the frames come.

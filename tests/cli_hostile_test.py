@@ -164,10 +164,10 @@ class Dense(Scene):
         r = run(["check", path], timeout=60)
         self.assertEqual(r.status, 0, r)
         # `solve` builds a matrix only where it is cheaper than the edges: on a
-        # scene with 80 edges a point per axis (every object equal to O0, over and
-        # over), past 1 GiB, it is refused.
+        # scene with 120 edges a point per axis (every object equal to O0, over
+        # and over), past 1 GiB, it is refused.
         dense = self.write(["dimensions 2", f"objects {', '.join(f'O{i}' for i in range(3000))}"] +
-                           [f"O0 <eq, eq> O{1 + k % 2999}" for k in range(120000)])
+                           [f"O0 <eq, eq> O{1 + k % 2999}" for k in range(180000)])
         r = run(["solve", dense], timeout=60)
         self.assertEqual((r.status, r.out), (2, ""), r)
         self.assertEqual(r.err, f"ara: {dense}: solve needs 1.2 GB of distance matrices for 3000 objects "

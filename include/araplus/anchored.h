@@ -96,9 +96,11 @@ class AnchoredStn {
 /// O(N); a batch is one search from all its edges at once (a frame bounding a
 /// chain's every point is one pass, not one per point). A distance is
 /// `min(d(i,j), down[i] + up[j])` (a path using an added edge passes the
-/// origin), `d` by one Dijkstra from `i` that stops once it cannot beat the
-/// second term. Not backtrackable; queries use scratch space, so one object
-/// must not be queried from two threads at once.
+/// origin), `d` by one search from `i` that stops once it cannot beat the
+/// second term: A* toward `j` once every point is bounded both ways (the
+/// bounds give `d(v,j) >= max(down[v] - down[j], up[j] - up[v])`), else
+/// Dijkstra. Not backtrackable; queries use scratch space, so one object must
+/// not be queried from two threads at once.
 class AnchoredEdges {
  public:
   /// Over `edges` (points below `n`, consistent, guarded as a Stn's) with
@@ -147,8 +149,9 @@ class AnchoredEdges {
 
   std::vector<Wide> h_;
   Rows forward_, backward_;
-  std::vector<Wide> up_;    // x_j - x_0 <= up_[j], packed; 2^120: no bound
-  std::vector<Wide> down_;  // x_0 - x_i <= down_[i]
+  std::vector<Wide> up_;       // x_j - x_0 <= up_[j], packed; 2^120: no bound
+  std::vector<Wide> down_;     // x_0 - x_i <= down_[i]
+  std::size_t unbounded_ = 0;  // entries of up_ and down_ without a bound
   std::vector<std::pair<std::uint32_t, Wide>> trail_;  // while tracing; kUpBit set for up_
   bool tracing_ = false;
   static constexpr std::uint32_t kUpBit = 0x80000000u;

@@ -95,7 +95,7 @@ std::vector<ObjectId> centering_order(const Network& net);
 ///
 /// Where it works: on an axis whose closed matrix is not built and would cost
 /// more than searching its edges (about N^3 against N (e + N) log2 N with the
-/// constant measured in bench/RESULTS.md, from about 330 points on the random
+/// constant measured in bench/RESULTS.md, from about 200 points on the random
 /// family), every method works on the edges instead (AnchoredEdges): each
 /// window and fix by Dijkstra searches that visit what they change, the frame's
 /// separation by one search, the grid copy as edges with their own potentials.
