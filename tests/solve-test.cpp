@@ -644,7 +644,7 @@ TEST(Random, CentredPointsLieInsideTheirWindows) {
   }
 }
 
-// A network large enough that `solve` works on its edges (johnson.h's rule), of
+// A network large enough that `solve` works on its edges (`solves_on_edges`), of
 // `n` objects: random relations between near neighbours (so chains form), sizes,
 // observations, some of them a few grid steps wide and strict, and sometimes a
 // strict chain of starts through them (the grid copy's cases), many objects
