@@ -125,26 +125,12 @@ Bound bound_of(Wide w) {
 }  // namespace
 
 AnchoredEdges::AnchoredEdges(std::span<const Edge> edges, std::size_t n, std::span<const Wide> h)
-    : h_(h.begin(), h.end()), up_(n, kNone), down_(n, kNone) {
+    : h_(h.begin(), h.end()),
+      forward_(std::span(&edges, 1), n),
+      backward_(std::span(&edges, 1), n, true),
+      up_(n, kNone),
+      down_(n, kNone) {
   assert(h.size() == n && n > 0);
-  for (Rows* rows : {&forward_, &backward_}) {
-    rows->first.assign(n + 1, 0);
-    const bool back = rows == &backward_;
-    for (const Edge& e : edges) {
-      if (e.bound.is_finite() && e.from != e.to) ++rows->first[(back ? e.to : e.from).index() + 1];
-    }
-    for (std::size_t i = 0; i < n; ++i) rows->first[i + 1] += rows->first[i];
-    rows->head.resize(rows->first[n]);
-    rows->weight.resize(rows->first[n]);
-    std::vector<std::uint32_t> next(rows->first.begin(), rows->first.end() - 1);
-    for (const Edge& e : edges) {
-      if (e.bound.is_infinite() || e.from == e.to) continue;
-      const std::uint32_t u = e.from.index(), v = e.to.index();
-      const std::uint32_t k = next[back ? v : u]++;
-      rows->head[k] = back ? u : v;
-      rows->weight[k] = PathWeight::of(e.bound).packed();
-    }
-  }
   key_.assign(n, 0);
   state_.assign(n, 0);
   // The bounds of every point: one Dijkstra from the origin each way, on the

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "araplus/edges.h"
+#include "araplus/potentials.h"
 #include "araplus/stn.h"
 
 namespace araplus {
@@ -128,11 +129,8 @@ class AnchoredEdges {
   Fixed largest_separation() const;
 
  private:
-  // Compressed rows of one direction, each arc with its edge's weight.
-  struct Rows {
-    std::vector<std::uint32_t> first, head;
-    std::vector<Wide> weight;
-  };
+  // The edges as rows of arcs, one direction each (potentials.h).
+  using Rows = detail::Digraph;
   enum class Step { expand, skip, stop };
   // Labels `p` with the key `key` (the search's distance to it, reduced).
   void seed(std::uint32_t p, Wide key) const;
