@@ -26,9 +26,8 @@ namespace {
 constexpr std::int64_t kBig = std::int64_t{3} << 60;
 constexpr std::int64_t kThreshold = std::int64_t{3} << 59;
 
-constexpr int kB = 32;                  // tile side
-constexpr std::size_t kVectorMin = 32;  // smaller matrices use the plain loop
-constexpr std::size_t kTiledMin = 64;   // smaller ones the direct vectorised loop
+constexpr int kB = 32;                 // tile side
+constexpr std::size_t kTiledMin = 64;  // smaller matrices are closed in one block (close_small)
 constexpr std::size_t kThreadMin = 256;
 
 // Vector types of the three levels (GCC vector extensions; the compiler lowers
@@ -162,39 +161,47 @@ ARAPLUS_INLINE void minplus_impl(std::int64_t* c, const std::int64_t* a, const s
   }
 }
 
-// Floyd-Warshall inside one diagonal tile, stand-in infinities, with the plain
-// loop's check of the diagonal after each k. False on a negative cycle.
+// Floyd-Warshall on the n x w row-major matrix `d` (w a whole number of
+// vectors; the columns from n on, stand-ins, are carried along unread), with
+// stand-in infinities and the plain loop's check of the diagonal after each k.
+// False on a negative cycle.
 template <class L>
-ARAPLUS_INLINE bool close_tile_impl(std::int64_t* d) {
+ARAPLUS_INLINE bool close_rows_impl(std::int64_t* d, std::size_t n, std::size_t w) {
   using S = typename L::S;
   using U = typename L::U;
   constexpr int W = L::W;
-  for (int k = 0; k < kB; ++k) {
-    const std::int64_t* bk = d + k * kB;
-    for (int i = 0; i < kB; ++i) {
-      const std::int64_t x = d[i * kB + k];
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int64_t* bk = d + k * w;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t x = d[i * w + k];
       if (x >= kThreshold) continue;
       U even;
       splat<L>(even, x & ~std::int64_t{1});
       U mask;
       splat<L>(mask, x | ~std::int64_t{1});
-      std::int64_t* ci = d + i * kB;
+      std::int64_t* ci = d + i * w;
 #pragma GCC unroll 16
-      for (int v = 0; v < kB / W; ++v) {
+      for (std::size_t j = 0; j < w; j += W) {
         U t;
         S cv;
-        std::memcpy(&t, bk + v * W, sizeof t);
-        std::memcpy(&cv, ci + v * W, sizeof cv);
+        std::memcpy(&t, bk + j, sizeof t);
+        std::memcpy(&cv, ci + j, sizeof cv);
         const S s = reinterpret_cast<S>((t & mask) + even);
         cv = s < cv ? s : cv;
-        std::memcpy(ci + v * W, &cv, sizeof cv);
+        std::memcpy(ci + j, &cv, sizeof cv);
       }
     }
-    for (int i = 0; i < kB; ++i) {
-      if (d[i * kB + i] < kRawZero) return false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (d[i * w + i] < kRawZero) return false;
     }
   }
   return true;
+}
+
+// One diagonal tile of the tiled kernel.
+template <class L>
+ARAPLUS_INLINE bool close_tile_impl(std::int64_t* d) {
+  return close_rows_impl<L>(d, kB, kB);
 }
 
 struct Kernels {
@@ -203,6 +210,7 @@ struct Kernels {
                                std::uint32_t*, std::int64_t*);
   void (*minplus)(std::int64_t*, const std::int64_t*, const std::int64_t*);
   bool (*close_tile)(std::int64_t*);
+  bool (*close_rows)(std::int64_t*, std::size_t, std::size_t);
   const char* name;
 };
 
@@ -275,6 +283,10 @@ std::size_t relax_row_log_base(std::int64_t* row, const std::int64_t* through, s
 [[gnu::target("arch=x86-64-v4")]] bool close_tile_v4(std::int64_t* d) {
   return close_tile_impl<Lanes8>(d);
 }
+[[gnu::target("arch=x86-64-v4")]] bool close_rows_v4(std::int64_t* d, std::size_t n,
+                                                     std::size_t w) {
+  return close_rows_impl<Lanes8>(d, n, w);
+}
 [[gnu::target("arch=x86-64-v3")]] void relax_row_v3(std::int64_t* r, const std::int64_t* t,
                                                     std::int64_t v, std::size_t n) {
   relax_row_impl<Lanes4>(r, t, v, n);
@@ -286,6 +298,10 @@ std::size_t relax_row_log_base(std::int64_t* row, const std::int64_t* through, s
 [[gnu::target("arch=x86-64-v3")]] bool close_tile_v3(std::int64_t* d) {
   return close_tile_impl<Lanes4>(d);
 }
+[[gnu::target("arch=x86-64-v3")]] bool close_rows_v3(std::int64_t* d, std::size_t n,
+                                                     std::size_t w) {
+  return close_rows_impl<Lanes4>(d, n, w);
+}
 void relax_row_base(std::int64_t* r, const std::int64_t* t, std::int64_t v, std::size_t n) {
   relax_row_impl<Lanes2>(r, t, v, n);
 }
@@ -293,11 +309,16 @@ void minplus_base(std::int64_t* c, const std::int64_t* a, const std::int64_t* b)
   minplus_impl<Lanes2, 1>(c, a, b);
 }
 bool close_tile_base(std::int64_t* d) { return close_tile_impl<Lanes2>(d); }
+bool close_rows_base(std::int64_t* d, std::size_t n, std::size_t w) {
+  return close_rows_impl<Lanes2>(d, n, w);
+}
 
-constexpr Kernels kV4{relax_row_v4, relax_row_log_v4, minplus_v4, close_tile_v4, "x86-64-v4"};
-constexpr Kernels kV3{relax_row_v3, relax_row_log_v3, minplus_v3, close_tile_v3, "x86-64-v3"};
-constexpr Kernels kBase{relax_row_base, relax_row_log_base, minplus_base, close_tile_base,
-                        "baseline"};
+constexpr Kernels kV4{relax_row_v4,  relax_row_log_v4, minplus_v4,
+                      close_tile_v4, close_rows_v4,    "x86-64-v4"};
+constexpr Kernels kV3{relax_row_v3,  relax_row_log_v3, minplus_v3,
+                      close_tile_v3, close_rows_v3,    "x86-64-v3"};
+constexpr Kernels kBase{relax_row_base,  relax_row_log_base, minplus_base,
+                        close_tile_base, close_rows_base,    "baseline"};
 
 bool supports(const char* isa) {
   __builtin_cpu_init();
@@ -365,20 +386,27 @@ bool all_infinite(const std::int64_t* t) {
   return true;
 }
 
-bool close_direct(std::int64_t* m, std::size_t n, std::size_t stride) {
-  const Kernels& ker = kernels();
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::int64_t* row_k = m + k * stride;
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::int64_t d_ik = m[i * stride + k];
-      if (d_ik == kRawInf) continue;
-      ker.relax_row(m + i * stride, row_k, d_ik, n);
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (m[i * stride + i] < kRawZero) return false;
+// A small matrix in one padded block on the stack, stand-ins for infinity: one
+// call into the kernel for the whole closure, where a call per row (or the
+// plain loop's tests per entry) cost more than the arithmetic at these sizes.
+bool close_small(const std::int64_t* in, std::int64_t* out, std::size_t n, std::size_t stride) {
+  constexpr std::size_t kLanes = 8;  // a multiple of every level's lanes
+  const std::size_t w = (n + kLanes - 1) / kLanes * kLanes;
+  alignas(64) std::int64_t d[kTiledMin * kTiledMin];
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < w; ++j) {
+      const std::int64_t v = j < n ? in[i * stride + j] : kRawInf;
+      d[i * w + j] = v == kRawInf ? kBig : v;
     }
   }
-  return true;
+  const bool ok = kernels().close_rows(d, n, w);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::int64_t v = d[i * w + j];
+      out[i * stride + j] = v >= kThreshold ? kRawInf : v;
+    }
+  }
+  return ok;
 }
 
 // Blocked Floyd-Warshall: per stage kb, close the diagonal tile (phase 1), then
@@ -457,15 +485,7 @@ bool close_matrix(std::int64_t* m, std::size_t n, std::size_t stride, ClosureOpt
 
 bool close_matrix(const std::int64_t* in, std::int64_t* out, std::size_t n, std::size_t stride,
                   ClosureOptions opt) {
-  if (n < kTiledMin) {
-    if (in != out) {
-      for (std::size_t i = 0; i < n; ++i) {
-        std::memcpy(out + i * stride, in + i * stride, n * sizeof(std::int64_t));
-      }
-    }
-    // A call per row costs more than the plain loop below kVectorMin.
-    return n < kVectorMin ? close_matrix_plain(out, n, stride) : close_direct(out, n, stride);
-  }
+  if (n < kTiledMin) return close_small(in, out, n, stride);
   const std::int64_t* m = in;
   Tiles t(n);
   const std::size_t nb = t.blocks();

@@ -91,7 +91,8 @@ void expect_same_closure(const Matrix& input, const std::string& what) {
 
 TEST(Closure, SameAsPlainLoopOnRandomMatrices) {
   bench::Rng rng(20240501);
-  const std::size_t sizes[] = {1, 2, 3, 7, 31, 32, 33, 63, 64, 65, 96, 127, 150, 257, 300};
+  const std::size_t sizes[] = {1,  2,  3,  4,  5,  7,  8,  9,   15,  16,  17, 31,
+                               32, 33, 40, 63, 64, 65, 96, 127, 150, 257, 300};
   int consistent = 0, inconsistent = 0;
   for (std::size_t n : sizes) {
     const int cases = n >= 200 ? 3 : 12;
@@ -114,8 +115,10 @@ TEST(Closure, SameAsPlainLoopAtTheEdgeOfTheRange) {
   // Edge magnitudes summing to just under 2^60 (the Stn invariant): the stand-in
   // infinity of the blocked kernel must stay apart from every finite sum.
   bench::Rng rng(7);
-  for (int c = 0; c < 6; ++c) {
-    const std::size_t n = 100 + static_cast<std::size_t>(c) * 7;
+  for (int c = 0; c < 9; ++c) {
+    // Small ones (one padded block) first, then the tiled kernel's sizes.
+    const std::size_t n =
+        c < 3 ? 5 + static_cast<std::size_t>(c) * 19 : 100 + static_cast<std::size_t>(c) * 7;
     Matrix m;
     m.n = n;
     m.stride = n;
