@@ -43,7 +43,12 @@ void Network::reserve(std::size_t objects) {
   names_.reserve(objects);
   fixed_.reserve(objects);
   for (int a = 0; a < dimensions_; ++a) {
-    if (axes_[a].closed) axes_[a].closed->reserve(point_count(objects));
+    Axis& ax = axes_[a];
+    if (ax.closed) ax.closed->reserve(point_count(objects));
+    ax.potentials.reserve_points(point_count(objects));
+    // Each new object's own edge (its positive length).
+    const std::size_t more = objects > names_.size() ? objects - names_.size() : 0;
+    ax.potentials.reserve(ax.potentials.edges().size() + more);
   }
 }
 
@@ -181,6 +186,7 @@ AddResult Network::add_all(std::span<const Constraint> cs) {
 
 namespace {
 constexpr std::size_t kSizedBatch = std::size_t{1} << 14;  // constraints; see commit
+constexpr std::size_t kEdgesGuess = 4;  // a constraint's edges on an axis, about (an At's 4)
 }  // namespace
 
 AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
@@ -199,6 +205,7 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
   auto translate_onto = [&](int a) {
     detail::IncrementalPotentials& list = axes_[a].potentials;
     std::vector<Edge> one;  // one constraint's
+    one.reserve(kEdgesGuess);
     if (batch && cs.size() >= kSizedBatch) {
       std::size_t count = kept[a];
       for (std::size_t i = 0; i < cs.size(); ++i) {
@@ -207,6 +214,8 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
         count += one.size();
       }
       list.reserve(count);
+    } else {
+      list.reserve(kept[a] + kEdgesGuess * cs.size());  // grown from there if short
     }
     for (std::size_t i = 0; i < cs.size(); ++i) {
       one.clear();

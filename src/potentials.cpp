@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <functional>
 #include <queue>
+#include <span>
 #include <utility>
 
 namespace araplus::detail {
@@ -79,19 +80,27 @@ struct Components {
   std::vector<std::uint32_t> members;
   std::vector<std::uint32_t> begin;
 
+  // Every buffer sized once: on the small graphs of a scene the allocations
+  // of growing ones cost more than the search.
   explicit Components(const Digraph& g) : of(g.n, kNone) {
     const std::size_t n = g.n;
-    std::vector<std::uint32_t> index(n, kNone), low(n, 0), stack;
-    std::vector<char> on_stack(n, 0);
+    members.reserve(n);
+    begin.reserve(n + 1);
+    std::vector<std::uint32_t> scratch(3 * n, kNone);
+    const std::span<std::uint32_t> index(scratch.data(), n), low(scratch.data() + n, n),
+        stack(scratch.data() + 2 * n, n);
+    std::size_t top = 0;
     struct Frame {
       std::uint32_t v, k;
     };
     std::vector<Frame> call;
+    call.reserve(n);
     std::uint32_t counter = 0;
+    // A point entered and not yet given its component is on the stack.
+    auto on_stack = [&](std::uint32_t w) { return of[w] == kNone; };
     auto enter = [&](std::uint32_t v) {
       index[v] = low[v] = counter++;
-      stack.push_back(v);
-      on_stack[v] = 1;
+      stack[top++] = v;
       call.push_back(Frame{v, g.first[v]});
     };
     for (std::uint32_t s = 0; s < n; ++s) {
@@ -103,7 +112,7 @@ struct Components {
           const std::uint32_t w = g.head[call.back().k++];
           if (index[w] == kNone) {
             enter(w);
-          } else if (on_stack[w]) {
+          } else if (on_stack(w)) {
             low[v] = std::min(low[v], index[w]);
           }
           continue;
@@ -115,9 +124,7 @@ struct Components {
         begin.push_back(static_cast<std::uint32_t>(members.size()));
         std::uint32_t x;
         do {
-          x = stack.back();
-          stack.pop_back();
-          on_stack[x] = 0;
+          x = stack[--top];
           of[x] = c;
           members.push_back(x);
         } while (x != v);
@@ -132,19 +139,23 @@ struct Components {
 class Solver {
  public:
   Solver(const Digraph& g, std::vector<Wide>& h)
-      : g_(g),
-        h_(h),
-        comps_(g),
-        parent_(g.n, kNone),
-        from_(g.n, kNone),
-        length_(g.n, 0),
-        via_(g.n, kNone),
-        dfs_(g.n, 0),
-        scanned_(g.n, 0),
-        moved_(g.n, 0),
-        queued_(g.n, 0),
-        on_path_(g.n, 0),
-        walk_(g.n, 0) {}
+      : g_(g), h_(h), comps_(g), points_(9 * g.n, 0), walk_(g.n, 0) {
+    std::size_t next = 0;
+    auto take = [&](std::uint32_t fill) {
+      const std::span<std::uint32_t> a(points_.data() + g.n * next++, g.n);
+      std::fill(a.begin(), a.end(), fill);
+      return a;
+    };
+    parent_ = take(kNone);
+    from_ = take(kNone);
+    length_ = take(0);
+    via_ = take(kNone);
+    dfs_ = take(0);
+    scanned_ = take(0);
+    moved_ = take(0);
+    queued_ = take(0);
+    on_path_ = take(0);
+  }
 
   // False on a negative cycle, its arcs then in `cycle_arcs`.
   bool run() {
@@ -184,11 +195,14 @@ class Solver {
   bool settle(std::uint32_t c, std::span<const std::uint32_t> nodes) {
     const std::size_t m = nodes.size();
     for (const std::uint32_t v : nodes) length_[v] = 0;
-    std::vector<std::uint32_t> changed(nodes.begin(), nodes.end()), roots, order, moved;
-    struct Frame {
-      std::uint32_t v, k;
-    };
-    std::vector<Frame> call;
+    auto& changed = changed_;
+    auto& roots = roots_;
+    auto& order = order_;
+    auto& moved = moved_list_;
+    auto& call = call_;
+    changed.assign(nodes.begin(), nodes.end());
+    for (auto* v : {&roots, &order, &moved}) v->reserve(m);
+    call.reserve(m);
     std::size_t passes = 0;
     for (std::uint32_t pass = ++stamp_; !changed.empty(); pass = ++stamp_) {
       if (++passes > m + 1) return bellman_ford(c, nodes);  // not expected; bounds the worst case
@@ -340,15 +354,23 @@ class Solver {
     return false;
   }
 
+  struct Frame {
+    std::uint32_t v, k;
+  };
+
   const Digraph& g_;
   std::vector<Wide>& h_;
   Components comps_;
+  // The per-point arrays below, in one block.
+  std::vector<std::uint32_t> points_;
   // Each point's parent arc and that arc's tail (kNone: none yet).
-  std::vector<std::uint32_t> parent_, from_, length_, via_;
+  std::span<std::uint32_t> parent_, from_, length_, via_;
   // Per-point pass stamps: reached by the pass's search, scanned, given a new
-  // parent, queued.
-  std::vector<std::uint32_t> dfs_, scanned_, moved_, queued_;
-  std::vector<char> on_path_;
+  // parent, queued; and whether on the search's path.
+  std::span<std::uint32_t> dfs_, scanned_, moved_, queued_, on_path_;
+  // settle's lists, kept from one component to the next.
+  std::vector<std::uint32_t> changed_, roots_, order_, moved_list_;
+  std::vector<Frame> call_;
   std::uint32_t stamp_ = 0;
   // parents_close: the walk that last reached each point (0: none), counted in
   // 64 bits, which no number of passes exhausts.
@@ -417,6 +439,12 @@ void IncrementalPotentials::reserve(std::size_t edges) {
   prev_.reserve(edges);
 }
 
+void IncrementalPotentials::reserve_points(std::size_t points) {
+  first_.reserve(points);
+  last_.reserve(points);
+  h_.reserve(points);
+}
+
 void IncrementalPotentials::add_point() {
   first_.push_back(kNone);
   last_.push_back(kNone);
@@ -478,9 +506,10 @@ bool IncrementalPotentials::add(std::size_t i) {
   // Points by how far their potential comes down, most first: each settled
   // point comes down by exactly that (reduced weights are non-negative, so the
   // amounts popped only grow); reaching u closes the cycle u -> v -> ... -> u.
-  using Item = std::pair<Wide, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  std::vector<std::pair<std::uint32_t, Wide>> log;  // old potentials, to undo
+  std::vector<Item>& heap = heap_;                          // a min-heap (std::greater)
+  std::vector<std::pair<std::uint32_t, Wide>>& log = log_;  // old potentials, to undo
+  heap.clear();
+  log.clear();
   auto reset = [&] {
     for (const std::uint32_t x : touched_) {
       done_[x] = 0;
@@ -493,11 +522,16 @@ bool IncrementalPotentials::add(std::size_t i) {
   best_[v] = start;
   parent_[v] = static_cast<std::uint32_t>(i);
   touched_.push_back(v);
-  heap.push({start, v});
+  auto push = [&](Wide g, std::uint32_t x) {
+    heap.push_back({g, x});
+    std::push_heap(heap.begin(), heap.end(), std::greater<>());
+  };
+  push(start, v);
   bool ok = true;
   while (!heap.empty() && ok) {
-    const auto [g, x] = heap.top();
-    heap.pop();
+    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+    const auto [g, x] = heap.back();
+    heap.pop_back();
     if (done_[x] || g != best_[x]) continue;
     done_[x] = 1;
     log.push_back({x, h_[x]});
@@ -521,7 +555,7 @@ bool IncrementalPotentials::add(std::size_t i) {
         ok = false;
         break;
       }
-      heap.push({c, y});
+      push(c, y);
     }
   }
   if (!ok) {
@@ -621,8 +655,10 @@ bool AllBut::make(std::span<const std::uint32_t> out) {
       waiting_.push_back(i);
     }
   }
-  std::vector<std::uint32_t> add;
-  std::vector<std::uint32_t> still;  // out now, wanted later
+  std::vector<std::uint32_t>& add = add_;
+  std::vector<std::uint32_t>& still = still_;  // out now, wanted later
+  add.clear();
+  still.clear();
   for (const std::uint32_t i : waiting_) {
     if (dropped_[i]) {
       pending_[i] = 0;
@@ -646,7 +682,7 @@ bool AllBut::make(std::span<const std::uint32_t> out) {
       }
     }
   }
-  waiting_ = std::move(still);
+  waiting_.swap(still);
   for (const std::uint32_t i : add) {
     if (p_.active(i)) {
       pending_[i] = 0;

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "araplus/edges.h"
@@ -84,6 +85,8 @@ class IncrementalPotentials {
   /// Makes room for `edges` edges in all, at least doubling the room when it
   /// grows (so a batch is appended without regrowth, and batches stay linear).
   void reserve(std::size_t edges);
+  /// Makes room for `points` points in all.
+  void reserve_points(std::size_t points);
   /// Appends `e` (inactive) and returns its index. Precondition: its points exist.
   std::uint32_t append(const Edge& e);
   /// Removes the last edge appended. Precondition: it is inactive.
@@ -123,6 +126,10 @@ class IncrementalPotentials {
   std::vector<Wide> best_;
   std::vector<std::uint32_t> parent_, touched_, cycle_;
   std::vector<char> done_;
+  // add's heap and undo log, kept from one call to the next.
+  using Item = std::pair<Wide, std::uint32_t>;
+  std::vector<Item> heap_;
+  std::vector<std::pair<std::uint32_t, Wide>> log_;
 };
 
 }  // namespace araplus::detail
@@ -153,7 +160,8 @@ class AllBut {
  private:
   IncrementalPotentials& p_;
   std::vector<char> pending_, dropped_;
-  std::vector<std::uint32_t> waiting_;  // maybe inactive and wanted
+  std::vector<std::uint32_t> waiting_;      // maybe inactive and wanted
+  std::vector<std::uint32_t> add_, still_;  // make's scratch, kept
 };
 
 }  // namespace araplus::detail
