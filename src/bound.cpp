@@ -67,62 +67,69 @@ std::string format_fixed(Fixed value) {
 }
 
 std::optional<Fixed> parse_fixed(std::string_view text, std::string* why) {
-  auto fail = [&](std::string message) -> std::optional<Fixed> {
-    if (why) *why = std::move(message);
+  // The messages are built only on failure: a scene's numbers parse without
+  // allocating.
+  const auto fail = [&](auto message) -> std::optional<Fixed> {
+    if (why) *why = message();
     return std::nullopt;
   };
-  const std::string shown(text);
+  const auto not_a_number = [&] { return "expected a number, found '" + std::string(text) + "'"; };
+  const auto is_digit = [&](std::size_t k) {
+    return k < text.size() && std::isdigit(static_cast<unsigned char>(text[k]));
+  };
   std::size_t i = 0;
   bool negative = false;
   if (i < text.size() && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
-  std::string digits;  // the significant digits, integer part then fraction
-  int fraction_digits = 0;
-  bool any_digit = false;
-  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
-    digits += text[i++];
-    any_digit = true;
-  }
+  const std::size_t int_begin = i;
+  while (is_digit(i)) ++i;
+  std::string_view integer = text.substr(int_begin, i - int_begin), fraction;
   if (i < text.size() && text[i] == '.') {
-    ++i;
-    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
-      digits += text[i++];
-      ++fraction_digits;
-      any_digit = true;
-    }
+    const std::size_t begin = ++i;
+    while (is_digit(i)) ++i;
+    fraction = text.substr(begin, i - begin);
   }
-  if (!any_digit) return fail("expected a number, found '" + shown + "'");
+  if (integer.empty() && fraction.empty()) return fail(not_a_number);
   long exponent = 0;
   if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
     ++i;
     bool exp_negative = false;
     if (i < text.size() && (text[i] == '+' || text[i] == '-')) exp_negative = text[i++] == '-';
-    bool any_exp = false;
-    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
+    if (!is_digit(i)) return fail(not_a_number);
+    for (; is_digit(i); ++i) {
       if (exponent < 100000) exponent = exponent * 10 + (text[i] - '0');
-      ++i;
-      any_exp = true;
     }
-    if (!any_exp) return fail("expected a number, found '" + shown + "'");
     if (exp_negative) exponent = -exponent;
   }
-  if (i != text.size()) return fail("expected a number, found '" + shown + "'");
+  if (i != text.size()) return fail(not_a_number);
 
-  // value = digits * 10^(exponent - fraction_digits); in units: * 10^kDecimals.
-  std::size_t first = digits.find_first_not_of('0');
-  if (first == std::string::npos) return Fixed();
-  digits.erase(0, first);
-  long shift = exponent - fraction_digits + kDecimals;
-  while (shift < 0 && !digits.empty() && digits.back() == '0') {
-    digits.pop_back();
+  // value = digits * 10^(exponent - fraction digits), the digits those of
+  // `integer` then `fraction`; in units: * 10^kDecimals.
+  long shift = exponent - static_cast<long>(fraction.size()) + kDecimals;
+  while (!integer.empty() && integer.front() == '0') integer.remove_prefix(1);
+  if (integer.empty()) {
+    while (!fraction.empty() && fraction.front() == '0') fraction.remove_prefix(1);
+  }
+  if (integer.empty() && fraction.empty()) return Fixed();
+  while (shift < 0) {  // trailing zeros, while they are below the resolution
+    std::string_view& last = fraction.empty() ? integer : fraction;
+    if (last.back() != '0') break;
+    last.remove_suffix(1);
     ++shift;
   }
   if (shift < 0) {
-    return fail(shown + " has more than " + std::to_string(kDecimals) +
-                " decimal places, the resolution of coordinates");
+    return fail([&] {
+      return std::string(text) + " has more than " + std::to_string(kDecimals) +
+             " decimal places, the resolution of coordinates";
+    });
   }
-  const std::string out_of_range = shown + " is out of range: numbers are at most 1e9 in magnitude";
-  if (static_cast<long>(digits.size()) + shift > 16) return fail(out_of_range);
-  unsigned long long units = std::stoull(digits);
+  const auto out_of_range = [&] {
+    return std::string(text) + " is out of range: numbers are at most 1e9 in magnitude";
+  };
+  if (static_cast<long>(integer.size() + fraction.size()) + shift > 16) return fail(out_of_range);
+  unsigned long long units = 0;  // at most 16 digits: no overflow
+  for (const std::string_view part : {integer, fraction}) {
+    for (const char c : part) units = units * 10 + static_cast<unsigned>(c - '0');
+  }
   for (long k = 0; k < shift; ++k) units *= 10;
   if (units > static_cast<unsigned long long>(kMaxMagnitude.millionths()))
     return fail(out_of_range);
