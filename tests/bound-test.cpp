@@ -237,6 +237,37 @@ TEST(Fixed, RoundTrips) {
   }
 }
 
+// Every writing of a value parses to it: its digits with the point moved by an
+// exponent, leading and trailing zeros added.
+TEST(Fixed, ParsesEveryWritingOfAValue) {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<std::int64_t> any(-kMaxMagnitude.millionths(),
+                                                  kMaxMagnitude.millionths());
+  std::uniform_int_distribution<int> shift(-9, 9), zeros(0, 4), coin(0, 1);
+  for (int n = 0; n < 20000; ++n) {
+    const std::int64_t m = n % 3 ? any(rng) : any(rng) % 1000;
+    const int e = shift(rng);  // the value is |m| * 10^-(6 + e) * 10^e
+    std::string digits = std::to_string(m < 0 ? -m : m);
+    const int places = 6 + e;  // digits after the point
+    if (places < 0) digits.append(static_cast<std::size_t>(-places), '0');
+    if (places > 0 && static_cast<int>(digits.size()) <= places) {
+      digits.insert(0, static_cast<std::size_t>(places + 1) - digits.size(), '0');
+    }
+    std::string text = std::string(static_cast<std::size_t>(zeros(rng)), '0') + digits;
+    if (places > 0) text.insert(text.size() - static_cast<std::size_t>(places), ".");
+    if (places > 0 || coin(rng)) {
+      if (places <= 0) text += '.';
+      text.append(static_cast<std::size_t>(zeros(rng)), '0');
+    }
+    if (e != 0 || coin(rng)) text += (coin(rng) ? "e" : "E") + std::to_string(e);
+    if (m < 0 || (m == 0 && coin(rng))) text.insert(0, "-");
+    std::string why;
+    const auto v = parse_fixed(text, &why);
+    ASSERT_TRUE(v) << text << ": " << why;
+    EXPECT_EQ(*v, M(m)) << text;
+  }
+}
+
 TEST(Fixed, FromDouble) {
   EXPECT_EQ(fixed_from_double(0.5), M(500000));
   EXPECT_EQ(fixed_from_double(-2.0), -2 * kUnit);
