@@ -135,17 +135,15 @@ AnchoredEdges::AnchoredEdges(std::span<const Edge> edges, std::size_t n, std::sp
   state_.assign(n, 0);
   // The bounds of every point: one Dijkstra from the origin each way, on the
   // weights reduced by `h` (keys d(0,u) - h[u] forward, d(u,0) + h[u] backward).
-  const auto by_h = [&](std::uint32_t u, std::uint32_t v, Wide w) { return w + h_[u] - h_[v]; };
-  const auto by_h_back = [&](std::uint32_t v, std::uint32_t u, Wide w) { return by_h(u, v, w); };
   seed(0, -h_[0]);
   unbounded_ = 2 * n;
-  settle(forward_, by_h, [&](std::uint32_t u, Wide key) {
+  settle(forward_, by_h(), [&](std::uint32_t u, Wide key) {
     up_[u] = key + h_[u];
     --unbounded_;
     return Step::expand;
   });
   seed(0, h_[0]);
-  settle(backward_, by_h_back, [&](std::uint32_t u, Wide key) {
+  settle(backward_, by_h_back(), [&](std::uint32_t u, Wide key) {
     down_[u] = key - h_[u];
     --unbounded_;
     return Step::expand;
@@ -216,23 +214,19 @@ void AnchoredEdges::lower_from(bool up, std::span<const Edge> edges) {
   }
   if (!any) return;
   if (up) {
-    settle(
-        forward_, [&](std::uint32_t u, std::uint32_t v, Wide x) { return x + h_[u] - h_[v]; },
-        [&](std::uint32_t u, Wide key) {
-          const Wide b = key + h_[u];
-          if (b >= up_[u]) return Step::skip;
-          lower(true, u, b);
-          return Step::expand;
-        });
+    settle(forward_, by_h(), [&](std::uint32_t u, Wide key) {
+      const Wide b = key + h_[u];
+      if (b >= up_[u]) return Step::skip;
+      lower(true, u, b);
+      return Step::expand;
+    });
   } else {
-    settle(
-        backward_, [&](std::uint32_t v, std::uint32_t u, Wide x) { return x + h_[u] - h_[v]; },
-        [&](std::uint32_t u, Wide key) {
-          const Wide b = key - h_[u];
-          if (b >= down_[u]) return Step::skip;
-          lower(false, u, b);
-          return Step::expand;
-        });
+    settle(backward_, by_h_back(), [&](std::uint32_t u, Wide key) {
+      const Wide b = key - h_[u];
+      if (b >= down_[u]) return Step::skip;
+      lower(false, u, b);
+      return Step::expand;
+    });
   }
 }
 
@@ -308,14 +302,12 @@ Bound AnchoredEdges::distance(PointId from, PointId to) const {
   // Keys d(s,u) - h[u] (shifted by h[s]): d(s,t) >= key + h[t] for a key not
   // yet settled.
   seed(s, -h_[s]);
-  settle(
-      forward_, [&](std::uint32_t u, std::uint32_t v, Wide x) { return x + h_[u] - h_[v]; },
-      [&](std::uint32_t u, Wide key) {
-        if (via_origin && key + h_[t] >= via) return Step::stop;
-        if (u != t) return Step::expand;
-        best = std::min(best, key + h_[t]);
-        return Step::stop;
-      });
+  settle(forward_, by_h(), [&](std::uint32_t u, Wide key) {
+    if (via_origin && key + h_[t] >= via) return Step::stop;
+    if (u != t) return Step::expand;
+    best = std::min(best, key + h_[t]);
+    return Step::stop;
+  });
   return bound_of(best);
 }
 
@@ -323,12 +315,10 @@ Fixed AnchoredEdges::largest_separation() const {
   const std::size_t n = size();
   for (std::uint32_t p = 1; p < n; ++p) seed(p, -h_[p]);
   Wide least = 0;
-  settle(
-      forward_, [&](std::uint32_t u, std::uint32_t v, Wide x) { return x + h_[u] - h_[v]; },
-      [&](std::uint32_t u, Wide key) {
-        if (u != 0) least = std::min(least, PathWeight::from_packed(key + h_[u]).sum());
-        return Step::expand;
-      });
+  settle(forward_, by_h(), [&](std::uint32_t u, Wide key) {
+    if (u != 0) least = std::min(least, PathWeight::from_packed(key + h_[u]).sum());
+    return Step::expand;
+  });
   return Fixed::from_millionths(static_cast<std::int64_t>(-least));
 }
 

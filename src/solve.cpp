@@ -122,8 +122,10 @@ bool fits(const Frame& f, const Extent& x) {
   return !x.needed || (f.lo < x.wlo && f.hi > x.whi && f.hi - f.lo > x.separation);
 }
 
-// The frame's edges for the unbounded points of `stn`, and a note naming them.
-std::vector<Edge> frame_edges(const Network& net, int axis, const Frame& f,
+// The frame's edges for the unbounded points of `stn` (axis `axis` of `net`,
+// nothing added yet), and a note naming them.
+template <class A>
+std::vector<Edge> frame_edges(const A& stn, const Network& net, int axis, const Frame& f,
                               std::vector<std::string>* notes) {
   std::vector<Edge> edges;
   std::string names;
@@ -132,7 +134,7 @@ std::vector<Edge> frame_edges(const Network& net, int axis, const Frame& f,
     const ObjectId o = net.object(i);
     for (Side side : {Side::start, Side::end}) {
       const PointId p = net.point(o, axis, side);
-      const Range r = net.range(o, axis, side);
+      const Range r = stn.range(p);
       if (!r.lo.infinite && !r.hi.infinite) continue;
       if (r.lo.infinite) edges.push_back(Edge{p, origin, Bound::le(-f.lo), Stn::kInternal});
       if (r.hi.infinite) edges.push_back(Edge{origin, p, Bound::le(f.hi), Stn::kInternal});
@@ -220,7 +222,7 @@ bool centre_on_network(A shape, const Network& net, int axis, std::span<const Ob
   if (shape.size() >= 1'000'000) return false;
   std::vector<std::string> framed;
   const Frame f = frame_of(extent_of(shape));
-  if (f.needed) must_add(shape, frame_edges(net, axis, f, &framed));
+  if (f.needed) must_add(shape, frame_edges(shape, net, axis, f, &framed));
   for (ObjectId o : order) {
     const PointId s = net.point(o, axis, Side::start), e = net.point(o, axis, Side::end);
     const Centroid c = centroid(polygon(window_of(shape, s, e)));
@@ -253,7 +255,7 @@ void centre_loop(A& shape, A* admit, const Network& net, int axis, std::span<con
     }
   }
   if (f.needed) {
-    const std::vector<Edge> edges = frame_edges(net, axis, f, &notes);
+    const std::vector<Edge> edges = frame_edges(shape, net, axis, f, &notes);
     must_add(shape, edges);
     if (admit) must_add(*admit, edges);
   }
@@ -349,7 +351,7 @@ bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
 template <class A>
 void extreme_axis(A stn, const Network& net, int a, bool lower, Solution& sol) {
   const Frame f = frame_of(extent_of(stn));
-  if (f.needed) must_add(stn, frame_edges(net, a, f, &sol.notes));
+  if (f.needed) must_add(stn, frame_edges(stn, net, a, f, &sol.notes));
   for (std::size_t i = 0; i < net.object_count(); ++i) {
     const ObjectId o = net.object(i);
     for (Side side : {Side::start, Side::end}) {

@@ -140,6 +140,15 @@ class AnchoredEdges {
   // Leaves the scratch clear.
   template <class Cost, class Visit>
   void settle(const Rows& rows, Cost cost, Visit visit) const;
+  // The cost of an arc for `settle`, its weight reduced by `h_` (never
+  // negative): of `u -> v` in `forward_`, and of `v -> u` in `backward_`
+  // (the arc `u -> v` reversed).
+  auto by_h() const {
+    return [this](std::uint32_t u, std::uint32_t v, Wide w) { return w + h_[u] - h_[v]; };
+  }
+  auto by_h_back() const {
+    return [this](std::uint32_t v, std::uint32_t u, Wide w) { return w + h_[u] - h_[v]; };
+  }
   // Sets `up_[j]` (or `down_[j]`) to `w`, recording the old value when tracing.
   void lower(bool up, std::uint32_t j, Wide w);
   // Lowers `up_` (or `down_`) by the edges of `edges` out of (into) the origin.
