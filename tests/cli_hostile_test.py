@@ -155,14 +155,21 @@ class Dense(Scene):
         n = 10000
         path = self.write(["dimensions 2", f"objects {', '.join(f'O{i}' for i in range(n))}"] +
                           [f"O{i} <b, b> O{i + 1}" for i in range(n - 1)])
-        for command, extra in (("describe", []), ("recover", []), ("render", ["-o", "-"])):
+        # The recovery's rigidity needs all pairs: refused up front.
+        for command, extra in (("recover", []), ("render", ["--recover", "-o", "-"])):
             r = run([command, path, *extra], timeout=60)
             self.assertEqual((r.status, r.out), (2, ""), (command, r))
             self.assertEqual(r.err, f"ara: {path}: {command} needs 12.8 GB of distance matrices for 10000 objects "
                                     "(at most 1 GiB, 2895 objects in 2-D); ara check answers scenes of any size\n")
             self.assertLess(r.max_kb, 500 * MB, r)
-        r = run(["check", path], timeout=60)
-        self.assertEqual(r.status, 0, r)
+        # The check, the picture of the regions and the relations between exact
+        # objects (none here) need no matrix: answered, in memory linear in the file.
+        for command, extra in (("check", []), ("describe", []), ("render", ["-o", "-"])):
+            r = run([command, path, *extra], timeout=60)
+            self.assertEqual((r.status, r.err), (0, ""), (command, r))
+            self.assertLess(r.max_kb, 500 * MB, r)
+        self.assertTrue(r.out.startswith("<?xml") or r.out.startswith("<svg"), r.out[:80])
+        self.assertIn(">O9999<", r.out)
         # `solve` builds a matrix only where it is cheaper than the edges: on a
         # scene with 120 edges a point per axis (every object equal to O0, over
         # and over), past 1 GiB, it is refused.
@@ -180,6 +187,21 @@ class Dense(Scene):
         self.assertEqual(r.err, f"ara: {path}: check with disjunctions needs 12.8 GB of distance matrices for "
                                 "10000 objects (at most 1 GiB, 2895 objects in 2-D); without disjunctions, ara check "
                                 "answers scenes of any size\n")
+
+    def test_describe_is_refused_when_its_answer_passes_1_gib(self):
+        # A line for each pair of exactly placed objects: 49,995,000 of them here,
+        # refused before any is listed.
+        n = 10000
+        path = self.write([f"objects {', '.join(f'O{i}' for i in range(n))}"] +
+                          [f"O{i} At[{i},{i}][0,0][{i + 1},{i + 1}][1,1]" for i in range(n)])
+        message = (f"{path}: describe would list 49995000 pairs of 10000 exactly placed objects, 3.7 GB "
+                   "(at most 1 GiB); ara check gives the bounds of every object")
+        r = run(["describe", path], timeout=60)
+        self.assertEqual((r.status, r.out, r.err), (2, "", f"ara: {message}\n"), r)
+        self.assertLess(r.max_kb, 500 * MB, r)
+        r = run(["describe", path, "--json"], timeout=60)
+        self.assertEqual(r.status, 2, r)
+        self.assertEqual(json.loads(r.out)["errors"][0]["message"], message)
 
     def test_solve_answers_past_the_matrices_on_the_edges(self):
         # 10000 objects in pairs, each pair side by side: no matrix (12.8 GB), the

@@ -177,7 +177,9 @@ int render(const RenderOptions& o, std::string& out) {
 
 int render_answer(const Problem& p, const RenderOptions& o, std::string& out) {
   check_options(o);  // before any search
-  require_dense(p, o.file, "render");
+  // The matrices bound what takes them: the search for a scenario, which
+  // closes each axis, and the recovery's rigidity (a placement: in draw).
+  if (o.recover || !p.disjunctions.empty()) require_dense(p, o.file, "render");
   if (p.disjunctions.empty()) return draw(p, o, nullptr, out);
   // The picture of the scenario found; of an inconsistent problem, of the
   // scenario its recovery is taken on (search.h), with the problem's conflict.
@@ -205,6 +207,10 @@ int draw(const Problem& p, const RenderOptions& o, const ScenarioDrawn* scenario
     d.network = &net;
     d.title = o.file + ": consistent";
     if (o.solve || o.recover) {
+      // Large sparse axes are placed on their edges; only a matrix is bounded.
+      for (int a = 0; a < net.dimensions(); ++a) {
+        if (!solves_on_edges(net, a)) require_dense(p, o.file, "render");
+      }
       placement = solve(net, Method::centered);
       d.placement = &placement;
       d.title += o.recover ? ", nothing to recover; centred placement" : ", centred placement";

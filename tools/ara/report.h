@@ -24,8 +24,9 @@ struct Conflict {
 /// The most memory the dense closed matrices of one command may take: 1 GiB.
 inline constexpr std::size_t kDenseBytes = std::size_t{1} << 30;
 
-/// Throws Error, before any matrix is allocated, when `command` (solve,
-/// describe, recover, render: they need the dense closure, two matrices of
+/// Throws Error, before any matrix is allocated, when `command` (recover,
+/// render --recover, any command on disjunctions, solve on an axis whose matrix
+/// is cheaper than its edges: they need the dense closure, two matrices of
 /// (2n + 1)^2 words per axis while closing) would take more than kDenseBytes on
 /// `p`: "FILE: solve needs 12.8 GB of distance matrices for 10000 objects (at
 /// most 1 GiB, 2895 objects in 2-D); ara check answers scenes of any size".

@@ -60,6 +60,26 @@ std::optional<Decided> with_scenario(const Problem& p, const std::string& file, 
   return std::nullopt;
 }
 
+// Throws Error when describe's answer, a line for every pair of the exactly
+// placed objects `exact`, would take more than kDenseBytes (its text, or its
+// JSON, and the pairs' list): the answer is quadratic in them, though the
+// check is linear.
+void require_pairs(const std::vector<std::string>& exact, int dims, const std::string& file) {
+  const double k = static_cast<double>(exact.size());
+  if (k < 2) return;
+  double names = 0;
+  for (const std::string& n : exact) names += static_cast<double>(n.size());
+  const double pairs = k * (k - 1) / 2;
+  // Each name is on k - 1 lines; a line's keys, relation and the pair's entry
+  // in the list take at most 48 + 8 per axis bytes besides.
+  const double need = (k - 1) * names + pairs * (48.0 + 8.0 * dims);
+  if (need <= static_cast<double>(kDenseBytes)) return;
+  throw Error(fmt::format(
+      "{}: describe would list {:.0f} pairs of {} exactly placed objects, {:.1f} GB (at most 1 "
+      "GiB); ara check gives the bounds of every object",
+      file, pairs, exact.size(), need / 1e9));
+}
+
 }  // namespace
 
 int solve(const SolveOptions& o, std::string& out) {
@@ -164,8 +184,8 @@ int describe(const Input& in, std::string& out) {
 }
 
 int describe_answer(const Problem& p, const Input& in, std::string& out) {
-  require_dense(p, in.file, "describe");
   if (!p.disjunctions.empty()) {
+    require_dense(p, in.file, "describe");  // the search closes each axis
     const std::optional<Decided> d = with_scenario(p, in.file, in.json, out);
     return d ? describe_answer(*d->scenario, in, out) : 1;
   }
@@ -175,11 +195,12 @@ int describe_answer(const Problem& p, const Input& in, std::string& out) {
     out = inconsistent(in.file, in.json, p, conflict_of(p, r));
     return 1;
   }
-  const std::vector<PairRelation> rels = araplus::describe(net);
   std::vector<std::string> exact;
   for (std::size_t i = 0; i < p.names.size(); ++i) {
     if (net.is_exact(p.id(i))) exact.push_back(p.names[i]);
   }
+  require_pairs(exact, p.dimensions, in.file);
+  const std::vector<PairRelation> rels = araplus::describe(net);
   if (in.json) {
     Json relations = Json::array();
     for (const PairRelation& rel : rels) {
