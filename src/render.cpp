@@ -4,9 +4,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string_view>
+#include <vector>
 
 #include "araplus/explain.h"
 
@@ -110,6 +113,95 @@ struct Px {
     const double dy = std::max({0.0, o.y0 - y1, y0 - o.y1});
     return std::hypot(dx, dy);
   }
+};
+
+// Rectangles bucketed by the cells of a grid over a frame, so that the
+// labeller asks about the few near a place, not every box of a large scene
+// (which made labelling quadratic: 15 s for 10,000 objects). Rectangles
+// past the frame fall in its border cells.
+class RectIndex {
+ public:
+  explicit RectIndex(const Px& frame, const std::vector<Px>& rects = {})
+      : frame_(frame), nx_(cells(frame.w())), ny_(cells(frame.h())), cells_(nx_ * ny_) {
+    for (const Px& r : rects) add(r);
+  }
+  void add(const Px& r) {
+    const auto k = static_cast<std::uint32_t>(rects_.size());
+    rects_.push_back(r);
+    seen_.push_back(0);
+    if (const auto c = cells_of(r, 0)) {
+      for (std::size_t j = c->j0; j <= c->j1; ++j) {
+        for (std::size_t i = c->i0; i <= c->i1; ++i) cells_[j * nx_ + i].push_back(k);
+      }
+    }
+  }
+  // Whether `q` meets a rectangle, with the padding of Px::meets.
+  bool meets_any(const Px& q, double pad) const {
+    bool any = false;
+    visit(q, pad, [&](std::uint32_t k) { return !(any = q.meets(rects_[k], pad)); });
+    return any;
+  }
+  // The area of `q` that the rectangles cover, counted with multiplicity and
+  // summed in the order they were added (so the sum is the one over all,
+  // bit for bit).
+  double overlap_sum(const Px& q) const {
+    found_.clear();
+    const std::uint64_t mark = ++mark_;
+    visit(q, 0, [&](std::uint32_t k) {
+      if (seen_[k] != mark && q.overlap(rects_[k]) > 0) found_.push_back(k);
+      seen_[k] = mark;
+      return true;
+    });
+    std::sort(found_.begin(), found_.end());
+    double sum = 0;
+    for (const std::uint32_t k : found_) sum += q.overlap(rects_[k]);
+    return sum;
+  }
+
+ private:
+  static constexpr double kCell = 32;  // pixels, about two labels' height
+  static std::size_t cells(double extent) {
+    return static_cast<std::size_t>(std::clamp(std::ceil(extent / kCell), 1.0, 512.0));
+  }
+  struct Cells {
+    std::size_t i0, i1, j0, j1;
+  };
+  // The cells of `r` grown by `pad`, clamped to the grid; none for a
+  // rectangle with a NaN, which meets nothing.
+  std::optional<Cells> cells_of(const Px& r, double pad) const {
+    if (std::isnan(r.x0) || std::isnan(r.x1) || std::isnan(r.y0) || std::isnan(r.y1)) return {};
+    auto cell = [&](double v, double lo, std::size_t n) {
+      return static_cast<std::size_t>(
+          std::clamp(std::floor((v - lo) / kCell), 0.0, static_cast<double>(n - 1)));
+    };
+    return Cells{cell(r.x0 - pad, frame_.x0, nx_), cell(r.x1 + pad, frame_.x0, nx_),
+                 cell(r.y0 - pad, frame_.y0, ny_), cell(r.y1 + pad, frame_.y0, ny_)};
+  }
+
+  // `f(k)` for each rectangle `k` in the cells of `q` grown by `pad` (some
+  // more than once), while it returns true.
+  template <class F>
+  void visit(const Px& q, double pad, F f) const {
+    const auto c = cells_of(q, pad);
+    if (!c) return;
+    for (std::size_t j = c->j0; j <= c->j1; ++j) {
+      for (std::size_t i = c->i0; i <= c->i1; ++i) {
+        for (const std::uint32_t k : cells_[j * nx_ + i]) {
+          if (!f(k)) return;
+        }
+      }
+    }
+  }
+
+  Px frame_;
+  std::size_t nx_, ny_;
+  std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<Px> rects_;
+  // overlap_sum's scratch: the query that last saw each rectangle, and the
+  // rectangles found.
+  mutable std::vector<std::uint64_t> seen_;
+  mutable std::uint64_t mark_ = 0;
+  mutable std::vector<std::uint32_t> found_;
 };
 
 // A box in network values, every axis.
@@ -691,7 +783,8 @@ class Svg {
       return a.anchor.w() * a.anchor.h() < b.anchor.w() * b.anchor.h();
     });
     const Px frame = v.frame();
-    std::vector<Px> taken;
+    RectIndex taken(frame);
+    const RectIndex conflicts(frame, obstacles), boxes(frame, shapes);
     std::string out;
     for (const Wanted& w : wanted) {
       const double lw = kCharWidth * static_cast<double>(w.text.size()) + 6, lh = kLabelHeight;
@@ -727,22 +820,13 @@ class Svg {
       }
       auto free = [&](const Px& p) {
         if (!p.inside(frame)) return false;
-        for (const Px& t : taken) {
-          if (p.meets(t, 1)) return false;
-        }
-        for (const Px& o : obstacles) {
-          if (p.meets(o, 2)) return false;
-        }
-        return true;
+        return !taken.meets_any(p, 1) && !conflicts.meets_any(p, 2);
       };
       double best_cost = HUGE_VAL;
       std::optional<std::pair<Px, double>> best;
       for (const auto& [p, d] : tries) {
         if (!free(p)) continue;
-        double hidden = 0;
-        for (const Px& sh : shapes) {
-          hidden += p.overlap(sh);
-        }
+        double hidden = boxes.overlap_sum(p);
         hidden -= p.overlap(a);  // its own box does not count
         // Uncluttered: in auto, a label hides at most a third of its area of other boxes.
         if (d_.labels == Drawing::Labels::automatic && hidden > lw * lh / 3) continue;
@@ -755,7 +839,7 @@ class Svg {
         continue;
       }
       const Px& p = best->first;
-      taken.push_back(p);
+      taken.add(p);
       std::string objects;
       for (const std::string& o : w.objects) objects += (objects.empty() ? "" : " ") + o;
       if (p.gap(a) > kBeside + 0.5) {
