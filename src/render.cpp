@@ -161,7 +161,8 @@ class RectIndex {
  private:
   static constexpr double kCell = 32;  // pixels, about two labels' height
   static std::size_t cells(double extent) {
-    return static_cast<std::size_t>(std::clamp(std::ceil(extent / kCell), 1.0, 512.0));
+    if (!(extent > kCell)) return 1;  // a NaN too
+    return static_cast<std::size_t>(std::min(std::ceil(extent / kCell), 512.0));
   }
   struct Cells {
     std::size_t i0, i1, j0, j1;
@@ -170,9 +171,10 @@ class RectIndex {
   // rectangle with a NaN, which meets nothing.
   std::optional<Cells> cells_of(const Px& r, double pad) const {
     if (std::isnan(r.x0) || std::isnan(r.x1) || std::isnan(r.y0) || std::isnan(r.y1)) return {};
-    auto cell = [&](double v, double lo, std::size_t n) {
-      return static_cast<std::size_t>(
-          std::clamp(std::floor((v - lo) / kCell), 0.0, static_cast<double>(n - 1)));
+    auto cell = [&](double v, double lo, std::size_t n) -> std::size_t {
+      const double c = std::floor((v - lo) / kCell);
+      if (!(c > 0)) return 0;  // a NaN too
+      return c >= static_cast<double>(n - 1) ? n - 1 : static_cast<std::size_t>(c);
     };
     return Cells{cell(r.x0 - pad, frame_.x0, nx_), cell(r.x1 + pad, frame_.x0, nx_),
                  cell(r.y0 - pad, frame_.y0, ny_), cell(r.y1 + pad, frame_.y0, ny_)};
