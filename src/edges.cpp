@@ -143,8 +143,12 @@ class ConflictEdges {
 
   ConflictEdges(const std::vector<std::uint32_t>& tags, std::span<const std::vector<Edge>> axes,
                 std::size_t points)
-      : tags_(tags), in_(tags.size(), 1), mark_(tags.size(), 0), edges_of_(tags.size()) {
+      : tags_(tags), in_(tags.size(), 1), mark_(tags.size(), 0), out_(axes.size()) {
     std::vector<std::uint32_t> slot(points, kNone), used;
+    struct Found {
+      std::uint32_t x, axis, edge;  // position, axis, index in the axis's list
+    };
+    std::vector<Found> found;
     potentials_.reserve(axes.size());  // the subsets keep references to the potentials
     subsets_.reserve(axes.size());
     position_.resize(axes.size());
@@ -162,7 +166,8 @@ class ConflictEdges {
       for (const Edge& e : axes[b]) {
         const std::uint32_t x = position(e.tag);
         if (x == kNone) continue;
-        edges_of_[x].push_back({b, static_cast<std::uint32_t>(list.size())});
+        found.push_back(
+            {x, static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(list.size())});
         position_[b].push_back(x);
         list.push_back(Edge{at(e.from), at(e.to), e.bound, e.tag});
       }
@@ -177,6 +182,13 @@ class ConflictEdges {
       used.clear();
       subsets_.emplace_back(potentials_.emplace_back(list, count), list.size());
     }
+    // Each position's edges together, in the order found (a counting sort).
+    first_edge_.assign(tags.size() + 1, 0);
+    for (const Found& f : found) ++first_edge_[f.x + 1];
+    for (std::size_t x = 0; x < tags.size(); ++x) first_edge_[x + 1] += first_edge_[x];
+    edges_.resize(found.size());
+    std::vector<std::uint32_t> next(first_edge_.begin(), first_edge_.end() - 1);
+    for (const Found& f : found) edges_[next[f.x]++] = {f.axis, f.edge};
   }
 
   std::uint32_t tag(std::uint32_t x) const { return tags_[x]; }
@@ -188,12 +200,12 @@ class ConflictEdges {
   // negative cycle among them, each once, in the cycle's order, and `axis` to
   // its axis.
   bool consistent_without(std::uint32_t x, std::vector<std::uint32_t>& cycle, int& axis) {
-    std::vector<std::vector<std::uint32_t>> out(potentials_.size());
+    for (auto& o : out_) o.clear();
     if (x != kNone) {
-      for (const auto& [b, i] : edges_of_[x]) out[b].push_back(i);
+      for (const auto& [b, i] : edges_of(x)) out_[b].push_back(i);
     }
     for (std::size_t b = 0; b < potentials_.size(); ++b) {
-      if (subsets_[b].make(out[b])) continue;
+      if (subsets_[b].make(out_[b])) continue;
       cycle.clear();
       for (const std::uint32_t k : potentials_[b].cycle()) {
         const std::uint32_t y = position_[b][k];
@@ -214,7 +226,7 @@ class ConflictEdges {
     for (std::size_t y = 0; y < tags_.size(); ++y) {
       if (!in_[y] || mark_[y]) continue;
       in_[y] = 0;
-      for (const auto& [b, i] : edges_of_[y]) subsets_[b].drop(i);
+      for (const auto& [b, i] : edges_of(y)) subsets_[b].drop(i);
     }
     for (const std::uint32_t y : kept) mark_[y] = 0;
   }
@@ -228,8 +240,15 @@ class ConflictEdges {
   std::vector<std::uint32_t> tags_;  // the first conflict, sorted
   std::vector<char> in_;             // per position: still in the conflict
   std::vector<char> mark_;           // per position: scratch, all 0 between calls
-  std::vector<std::vector<std::pair<std::size_t, std::uint32_t>>> edges_of_;  // (axis, edge)
+  // The edges of the constraint at position `x`: (axis, index in its list).
+  std::span<const std::pair<std::uint32_t, std::uint32_t>> edges_of(std::uint32_t x) const {
+    return std::span(edges_).subspan(first_edge_[x], first_edge_[x + 1] - first_edge_[x]);
+  }
+
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_;  // by position
+  std::vector<std::uint32_t> first_edge_;                       // per position, its first in edges_
   std::vector<std::vector<std::uint32_t>> position_;  // per axis and edge: its position, or kNone
+  std::vector<std::vector<std::uint32_t>> out_;       // consistent_without's, per axis
   std::vector<detail::IncrementalPotentials> potentials_;
   std::vector<detail::AllBut> subsets_;
 };
