@@ -143,15 +143,22 @@ class RectIndex {
   }
   // The area of `q` that the rectangles cover, counted with multiplicity and
   // summed in the order they were added (so the sum is the one over all,
-  // bit for bit).
-  double overlap_sum(const Px& q) const {
+  // bit for bit); or infinity as soon as the sum is sure to pass `above`
+  // (a crowded place, refused whatever its exact sum).
+  double overlap_sum(const Px& q, double above = HUGE_VAL) const {
     found_.clear();
     const std::uint64_t mark = ++mark_;
+    // A sum in another order differs by far less than this part of it.
+    const double sure = above * (1 + 1e-6);
+    double partial = 0;
     visit(q, 0, [&](std::uint32_t k) {
-      if (seen_[k] != mark && q.overlap(rects_[k]) > 0) found_.push_back(k);
+      if (seen_[k] == mark) return true;
       seen_[k] = mark;
-      return true;
+      const double o = q.overlap(rects_[k]);
+      if (o > 0) found_.push_back(k);
+      return (partial += o) <= sure;
     });
+    if (partial > sure) return HUGE_VAL;
     std::sort(found_.begin(), found_.end());
     double sum = 0;
     for (const std::uint32_t k : found_) sum += q.overlap(rects_[k]);
@@ -828,10 +835,12 @@ class Svg {
       std::optional<std::pair<Px, double>> best;
       for (const auto& [p, d] : tries) {
         if (!free(p)) continue;
-        double hidden = boxes.overlap_sum(p);
-        hidden -= p.overlap(a);  // its own box does not count
-        // Uncluttered: in auto, a label hides at most a third of its area of other boxes.
-        if (d_.labels == Drawing::Labels::automatic && hidden > lw * lh / 3) continue;
+        // Uncluttered: in auto, a label hides at most a third of its area of
+        // other boxes (its own box does not count).
+        const bool automatic = d_.labels == Drawing::Labels::automatic;
+        const double own = p.overlap(a), most = lw * lh / 3;
+        const double hidden = boxes.overlap_sum(p, automatic ? most + own : HUGE_VAL) - own;
+        if (automatic && hidden > most) continue;
         const double cost = std::max(hidden, 0.0) + 12 * d;
         if (cost < best_cost) best_cost = cost, best = {p, d};
       }
