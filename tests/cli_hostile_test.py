@@ -167,7 +167,7 @@ class Dense(Scene):
         for command, extra in (("check", []), ("describe", []), ("render", ["-o", "-"])):
             r = run([command, path, *extra], timeout=60)
             self.assertEqual((r.status, r.err), (0, ""), (command, r))
-            self.assertLess(r.max_kb, 500 * MB, r)
+            self.assertLess(r.max_kb, 1024 * MB, r)  # render: 66 MB in Release, 540 MB under ASan
         self.assertTrue(r.out.startswith("<?xml") or r.out.startswith("<svg"), r.out[:80])
         self.assertIn(">O9999<", r.out)
         # `solve` builds a matrix only where it is cheaper than the edges: on a
