@@ -194,14 +194,14 @@ class Dense(Scene):
         n = 10000
         path = self.write([f"objects {', '.join(f'O{i}' for i in range(n))}"] +
                           [f"O{i} At[{i},{i}][0,0][{i + 1},{i + 1}][1,1]" for i in range(n)])
-        message = (f"{path}: describe would list 49995000 pairs of 10000 exactly placed objects, 3.7 GB "
+        message = (f"{path}: describe would list 49995000 pairs of 10000 exactly placed objects, {{}} GB "
                    "(at most 1 GiB); ara check gives the bounds of every object")
         r = run(["describe", path], timeout=60)
-        self.assertEqual((r.status, r.out, r.err), (2, "", f"ara: {message}\n"), r)
+        self.assertEqual((r.status, r.out, r.err), (2, "", f"ara: {message.format('7.4')}\n"), r)
         self.assertLess(r.max_kb, 500 * MB, r)
-        r = run(["describe", path, "--json"], timeout=60)
+        r = run(["describe", path, "--json"], timeout=60)  # JSON's keys take more
         self.assertEqual(r.status, 2, r)
-        self.assertEqual(json.loads(r.out)["errors"][0]["message"], message)
+        self.assertEqual(json.loads(r.out)["errors"][0]["message"], message.format("11.4"))
 
     def test_solve_answers_past_the_matrices_on_the_edges(self):
         # 10000 objects in pairs, each pair side by side: no matrix (12.8 GB), the

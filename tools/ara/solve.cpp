@@ -61,18 +61,21 @@ std::optional<Decided> with_scenario(const Problem& p, const std::string& file, 
 }
 
 // Throws Error when describe's answer, a line for every pair of the exactly
-// placed objects `exact`, would take more than kDenseBytes (its text, or its
-// JSON, and the pairs' list): the answer is quadratic in them, though the
+// placed objects `exact`, would take more than kDenseBytes (its text or its
+// JSON tree, and the pairs' list): the answer is quadratic in them, though the
 // check is linear.
-void require_pairs(const std::vector<std::string>& exact, int dims, const std::string& file) {
+void require_pairs(const std::vector<std::string>& exact, int dims, bool json,
+                   const std::string& file) {
   const double k = static_cast<double>(exact.size());
   if (k < 2) return;
   double names = 0;
   for (const std::string& n : exact) names += static_cast<double>(n.size());
   const double pairs = k * (k - 1) / 2;
-  // Each name is on k - 1 lines; a line's keys, relation and the pair's entry
-  // in the list take at most 48 + 8 per axis bytes besides.
-  const double need = (k - 1) * names + pairs * (48.0 + 8.0 * dims);
+  // Each name is on k - 1 lines. Besides, a line's relation and the pair's
+  // entry in the list take at most 48 + 8 bytes per axis, and JSON's keys 40
+  // more; the answer's string may be twice its size while it grows.
+  const double line = (json ? 88.0 : 48.0) + 8.0 * dims;
+  const double need = 2 * ((k - 1) * names + pairs * line);
   if (need <= static_cast<double>(kDenseBytes)) return;
   throw Error(fmt::format(
       "{}: describe would list {:.0f} pairs of {} exactly placed objects, {:.1f} GB (at most 1 "
@@ -199,20 +202,21 @@ int describe_answer(const Problem& p, const Input& in, std::string& out) {
   for (std::size_t i = 0; i < p.names.size(); ++i) {
     if (net.is_exact(p.id(i))) exact.push_back(p.names[i]);
   }
-  require_pairs(exact, p.dimensions, in.file);
+  require_pairs(exact, p.dimensions, in.json, in.file);
   const std::vector<PairRelation> rels = araplus::describe(net);
   if (in.json) {
-    Json relations = Json::array();
-    for (const PairRelation& rel : rels) {
-      relations.push_back({{"a", p.names[rel.a.index()]},
-                           {"b", p.names[rel.b.index()]},
-                           {"relation", to_string(rel, p.dimensions)}});
+    // The relations, the last key, written one at a time: a tree of them took
+    // about 540 bytes a pair, ten times their text.
+    out = dump({{"consistent", true}, {"dimensions", p.dimensions}, {"exact", exact}});
+    out.pop_back();  // the closing brace
+    out += ", \"relations\": [";
+    for (std::size_t i = 0; i < rels.size(); ++i) {
+      if (i > 0) out += ", ";
+      out += dump({{"a", p.names[rels[i].a.index()]},
+                   {"b", p.names[rels[i].b.index()]},
+                   {"relation", to_string(rels[i], p.dimensions)}});
     }
-    out = dump({{"consistent", true},
-                {"dimensions", p.dimensions},
-                {"exact", exact},
-                {"relations", std::move(relations)}}) +
-          "\n";
+    out += "]}\n";
     return 0;
   }
   out.clear();
