@@ -197,11 +197,11 @@ class Dense(Scene):
         message = (f"{path}: describe would list 49995000 pairs of 10000 exactly placed objects, {{}} GB "
                    "(at most 1 GiB); ara check gives the bounds of every object")
         r = run(["describe", path], timeout=60)
-        self.assertEqual((r.status, r.out, r.err), (2, "", f"ara: {message.format('7.4')}\n"), r)
+        self.assertEqual((r.status, r.out, r.err), (2, "", f"ara: {message.format('3.7')}\n"), r)
         self.assertLess(r.max_kb, 500 * MB, r)
         r = run(["describe", path, "--json"], timeout=60)  # JSON's keys take more
         self.assertEqual(r.status, 2, r)
-        self.assertEqual(json.loads(r.out)["errors"][0]["message"], message.format("11.4"))
+        self.assertEqual(json.loads(r.out)["errors"][0]["message"], message.format("5.7"))
 
     def test_solve_answers_past_the_matrices_on_the_edges(self):
         # 10000 objects in pairs, each pair side by side: no matrix (12.8 GB), the

@@ -60,27 +60,29 @@ std::optional<Decided> with_scenario(const Problem& p, const std::string& file, 
   return std::nullopt;
 }
 
-// Throws Error when describe's answer, a line for every pair of the exactly
-// placed objects `exact`, would take more than kDenseBytes (its text or its
-// JSON tree, and the pairs' list): the answer is quadratic in them, though the
-// check is linear.
-void require_pairs(const std::vector<std::string>& exact, int dims, bool json,
-                   const std::string& file) {
+// The most bytes describe's answer can take for the exactly placed objects
+// `exact`: a line for every pair, the header and the list of names. Throws
+// Error when that and the pairs' list would take more than kDenseBytes: the
+// answer is quadratic in them, though the check is linear.
+std::size_t require_pairs(const std::vector<std::string>& exact, int dims, bool json,
+                          const std::string& file) {
   const double k = static_cast<double>(exact.size());
-  if (k < 2) return;
   double names = 0;
   for (const std::string& n : exact) names += static_cast<double>(n.size());
   const double pairs = k * (k - 1) / 2;
-  // Each name is on k - 1 lines. Besides, a line's relation and the pair's
-  // entry in the list take at most 48 + 8 bytes per axis, and JSON's keys 40
-  // more; the answer's string may be twice its size while it grows.
-  const double line = (json ? 88.0 : 48.0) + 8.0 * dims;
-  const double need = 2 * ((k - 1) * names + pairs * line);
-  if (need <= static_cast<double>(kDenseBytes)) return;
-  throw Error(fmt::format(
-      "{}: describe would list {:.0f} pairs of {} exactly placed objects, {:.1f} GB (at most 1 "
-      "GiB); ara check gives the bounds of every object",
-      file, pairs, exact.size(), need / 1e9));
+  // Each name is on k - 1 lines. Besides, a line's relation takes at most 4
+  // bytes an axis, and its separators (or JSON's keys) the rest of 24 (64);
+  // each pair's entry in the list about 24.
+  const double text = (k - 1) * names + pairs * ((json ? 64.0 : 24.0) + 8.0 * dims) +
+                      (names + 4 * k) + static_cast<double>(file.size()) + 256;
+  const double need = text + pairs * 24;
+  if (need > static_cast<double>(kDenseBytes)) {
+    throw Error(fmt::format(
+        "{}: describe would list {:.0f} pairs of {} exactly placed objects, {:.1f} GB (at most 1 "
+        "GiB); ara check gives the bounds of every object",
+        file, pairs, exact.size(), need / 1e9));
+  }
+  return static_cast<std::size_t>(text);
 }
 
 }  // namespace
@@ -202,12 +204,14 @@ int describe_answer(const Problem& p, const Input& in, std::string& out) {
   for (std::size_t i = 0; i < p.names.size(); ++i) {
     if (net.is_exact(p.id(i))) exact.push_back(p.names[i]);
   }
-  require_pairs(exact, p.dimensions, in.json, in.file);
+  const std::size_t most = require_pairs(exact, p.dimensions, in.json, in.file);
   const std::vector<PairRelation> rels = araplus::describe(net);
+  out.clear();
+  out.reserve(most);  // grown once, not doubled on the way
   if (in.json) {
     // The relations, the last key, written one at a time: a tree of them took
     // about 540 bytes a pair, ten times their text.
-    out = dump({{"consistent", true}, {"dimensions", p.dimensions}, {"exact", exact}});
+    out += dump({{"consistent", true}, {"dimensions", p.dimensions}, {"exact", exact}});
     out.pop_back();  // the closing brace
     out += ", \"relations\": [";
     for (std::size_t i = 0; i < rels.size(); ++i) {
@@ -219,7 +223,6 @@ int describe_answer(const Problem& p, const Input& in, std::string& out) {
     out += "]}\n";
     return 0;
   }
-  out.clear();
   if (p.dimensions != 2) out += fmt::format("dimensions {}\n", p.dimensions);
   out += fmt::format("# {}: the atomic relations between the {} exactly placed object{}\n", in.file,
                      exact.size(), exact.size() == 1 ? "" : "s");
