@@ -276,38 +276,36 @@ bool AnchoredEdges::add(std::span<const Edge> edges) {
 Bound AnchoredEdges::distance(PointId from, PointId to) const {
   const std::uint32_t s = from.index(), t = to.index();
   if (s == t) return Bound::zero();
-  const bool via_origin = down_[s] != kNone && up_[t] != kNone;
-  const Wide via = via_origin ? down_[s] + up_[t] : kNone;
-  Wide best = via;
+  // The path through the origin, kNone (2^120, above every path) when none.
+  Wide best = down_[s] != kNone && up_[t] != kNone ? down_[s] + up_[t] : kNone;
+  // The visit of a search toward t whose keys plus `shift` bound d(s,t) from
+  // below while t is not settled: it stops once it cannot beat `best`, or at t.
+  const auto toward_t = [&](Wide shift) {
+    return [&, shift](std::uint32_t u, Wide key) {
+      if (key + shift >= best) return Step::stop;
+      if (u == t) {
+        best = key + shift;
+        return Step::stop;
+      }
+      return Step::expand;
+    };
+  };
   if (unbounded_ == 0) {
     // Every point bounded both ways (a frame does that): A* toward t, with
     // d(v,t) >= down[v] - down[t] and d(v,t) >= up[t] - up[v] (both bounds are
     // closed), the larger of the two as the potential. Keys are
-    // d(s,v) + pi(v) - pi(s), pi(t) = 0, so d(s,t) >= key + pi(s) for a key
-    // not yet settled. Found 7x faster than the potentials h alone on 30,000
-    // objects (bench/RESULTS.md).
+    // d(s,v) + pi(v) - pi(s), pi(t) = 0, so d(s,t) >= key + pi(s). Found 7x
+    // faster than the potentials h alone on 30,000 objects (bench/RESULTS.md).
     const auto pi = [&](std::uint32_t v) { return std::max(down_[v] - down_[t], up_[t] - up_[v]); };
-    const Wide shift = pi(s);
     seed(s, 0);
     settle(
         forward_, [&](std::uint32_t u, std::uint32_t v, Wide x) { return x + pi(v) - pi(u); },
-        [&](std::uint32_t u, Wide key) {
-          if (key + shift >= via) return Step::stop;
-          if (u != t) return Step::expand;
-          best = std::min(best, key + shift);
-          return Step::stop;
-        });
-    return bound_of(best);
+        toward_t(pi(s)));
+  } else {
+    // Keys d(s,u) - h[u] (shifted by h[s]): d(s,t) >= key + h[t].
+    seed(s, -h_[s]);
+    settle(forward_, by_h(), toward_t(h_[t]));
   }
-  // Keys d(s,u) - h[u] (shifted by h[s]): d(s,t) >= key + h[t] for a key not
-  // yet settled.
-  seed(s, -h_[s]);
-  settle(forward_, by_h(), [&](std::uint32_t u, Wide key) {
-    if (via_origin && key + h_[t] >= via) return Step::stop;
-    if (u != t) return Step::expand;
-    best = std::min(best, key + h_[t]);
-    return Step::stop;
-  });
   return bound_of(best);
 }
 

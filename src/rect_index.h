@@ -81,13 +81,13 @@ class RectIndex {
       if (seen_[k] == mark) return true;
       seen_[k] = mark;
       const double o = q.overlap(rects_[k]);
-      if (o > 0) found_.push_back(k);
+      if (o > 0) found_.emplace_back(k, o);
       return (partial += o) <= sure;
     });
     if (partial > sure) return HUGE_VAL;
-    std::sort(found_.begin(), found_.end());
+    std::sort(found_.begin(), found_.end());  // by index
     double sum = 0;
-    for (const std::uint32_t k : found_) sum += q.overlap(rects_[k]);
+    for (const auto& [k, o] : found_) sum += o;
     return sum;
   }
 
@@ -138,10 +138,10 @@ class RectIndex {
   std::vector<Px> rects_;
   std::vector<std::uint32_t> unplaced_;  // the rectangles with a NaN
   // overlap_sum's scratch: the query that last saw each rectangle, and the
-  // rectangles found.
+  // rectangles found with their overlaps.
   mutable std::vector<std::uint64_t> seen_;
   mutable std::uint64_t mark_ = 0;
-  mutable std::vector<std::uint32_t> found_;
+  mutable std::vector<std::pair<std::uint32_t, double>> found_;
 };
 
 }  // namespace araplus::detail
