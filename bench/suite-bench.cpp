@@ -106,6 +106,40 @@ void lazy_and_dense_args(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Batch)->Apply(lazy_and_dense_args);
 BENCHMARK(BM_OneByOne)->Apply(lazy_and_dense_args);
 
+// A frame loop: the scene's knowledge kept in one network; each frame its
+// observations (the `At`s, one object in ten) are added as one batch, every
+// range is read, and the observations are taken back out. Arg 1: 0 takes them
+// out with remove_all, 1 one `remove` at a time, 2 (the baseline with no
+// removal) copies the knowledge's network afresh each frame instead.
+void BM_FrameLoop(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Problem& p = scene(n).problem;
+  std::vector<Constraint> knowledge, observed;
+  for (const Constraint& c : p.constraints) {
+    (std::holds_alternative<AtConstraint>(c.what) ? observed : knowledge).push_back(c);
+  }
+  Network base = p.network();
+  if (!base.add_all(knowledge)) throw Error("inconsistent");
+  (void)every_range(base);
+  Network net = base;
+  for (auto _ : state) {
+    if (state.range(1) == 2) net = base;
+    const AddResult r = net.add_all(observed);
+    if (!r) state.SkipWithError("inconsistent");
+    benchmark::DoNotOptimize(every_range(net));
+    if (state.range(1) == 0) net.remove_all(r.ids());
+    if (state.range(1) == 1) {
+      for (const ConstraintId id : r.ids()) net.remove(id);
+    }
+  }
+  state.counters["observed"] = static_cast<double>(observed.size());
+}
+BENCHMARK(BM_FrameLoop)
+    ->ArgsProduct({{100, 400, 2000}, {0, 1, 2}})
+    ->ArgNames({"n", "removal"})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
 // The centring loop: the centred solution of the closed network (each object
 // placed in turn, with propagation).
 void BM_Centring(benchmark::State& state) {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Fuzz target: random sequences of API operations, each checked against a
 // rebuild from scratch. The first byte chooses the layer:
-// - a Network: objects added, `add`, `add_all`, `remove`, copies; after each
+// - a Network: objects added, `add`, `add_all`, `remove`, `remove_all`, copies; after each
 //   operation the network must have the consistency and the bounds of a fresh
 //   network given the kept constraints in one `add_all`; a refusal changes
 //   nothing and names an irreducible conflict;
@@ -111,12 +111,24 @@ void networks(fuzz::Bytes& in) {
         add(t, cs, true);
         break;
       }
-      case 5: {
+      case 5: {  // one removal, or remove_all of a few (an id may repeat)
         const auto entries = t.net.constraints();
         if (entries.empty()) break;
-        const std::size_t k = in.below(static_cast<unsigned>(entries.size()));
-        t.net.remove(entries[k].id);
-        t.kept.erase(t.kept.begin() + static_cast<std::ptrdiff_t>(k));
+        std::vector<char> goes(entries.size(), 0);
+        std::vector<araplus::ConstraintId> gone;
+        for (unsigned k = in.flag() ? 1 + in.below(3) : 1; k > 0; --k) {
+          const std::size_t i = in.below(static_cast<unsigned>(entries.size()));
+          goes[i] = 1;
+          gone.push_back(entries[i].id);
+        }
+        if (gone.size() == 1) {
+          t.net.remove(gone[0]);
+        } else {
+          t.net.remove_all(gone);
+        }
+        for (std::size_t i = goes.size(); i-- > 0;) {
+          if (goes[i]) t.kept.erase(t.kept.begin() + static_cast<std::ptrdiff_t>(i));
+        }
         break;
       }
       case 6:

@@ -118,6 +118,14 @@ void bind_network(py::module_& m) {
           py::arg("constraints"), "Adds all the constraints or none.")
       .def("remove", &Network::remove, py::arg("id"))
       .def(
+          "remove_all",
+          [](Network& n, py::iterable ids) {
+            std::vector<ConstraintId> v;
+            for (py::handle id : ids) v.push_back(id.cast<ConstraintId>());
+            n.remove_all(v);
+          },
+          py::arg("ids"), "Removes all the constraints or none (a frame's observations, say).")
+      .def(
           "constraint",
           [](const Network& n, ConstraintId id) -> std::optional<Constraint> {
             const Constraint* c = n.find(id);

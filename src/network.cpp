@@ -390,36 +390,117 @@ std::vector<std::uint32_t> Network::irreducible(
   return araplus::irreducible(std::move(conflict), pools, point_count(names_.size()), axis);
 }
 
-void Network::remove(ConstraintId id) {
-  const std::size_t i = index_of(id);
-  if (i == kept_.size()) {
-    throw InvalidConstraint("no constraint " + std::to_string(id.value()) + " in the network");
+void Network::remove(ConstraintId id) { remove_all(std::span(&id, 1)); }
+
+void Network::remove_all(std::span<const ConstraintId> ids) {
+  std::vector<std::size_t> at;  // positions in kept_
+  at.reserve(ids.size());
+  for (const ConstraintId id : ids) {
+    const std::size_t i = index_of(id);
+    if (i == kept_.size()) {
+      throw InvalidConstraint("no constraint " + std::to_string(id.value()) + " in the network");
+    }
+    at.push_back(i);
   }
-  // Every axis rebuilt aside first. A subset of consistent edges is
-  // consistent, but not always within the exact range: where a pair loses its
-  // tightest edge, a looser one counts, of a larger magnitude. Then the
-  // removal is refused (ExactRangeError, naming the constraint's own line),
-  // changing nothing.
-  std::array<Axis, kMaxDimensions> rebuilt;
-  for (int a = 0; a < dimensions_; ++a) {
+  std::sort(at.begin(), at.end());
+  at.erase(std::unique(at.begin(), at.end()), at.end());
+  if (at.empty()) return;
+  std::vector<std::uint32_t> gone;  // their tags, ascending as the positions
+  gone.reserve(at.size());
+  for (const std::size_t i : at) gone.push_back(kept_ids_[i].value());
+  // Per axis, the indices of the edges that go. An axis's tags increase along
+  // its list (ids are given in the order added, internal edges aside), so one
+  // walk finds them; a tag below the one before restarts the walk by search.
+  auto going = [](std::span<const Edge> edges, std::span<const std::uint32_t> tags) {
+    std::vector<std::uint32_t> out;
+    std::size_t next = 0;  // the first of `tags` not below the last tag seen
+    std::uint32_t last = 0;
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      const std::uint32_t tag = edges[k].tag;
+      if (tag == kInternal) continue;
+      if (tag < last) next = 0;
+      last = tag;
+      while (next < tags.size() && tags[next] < tag) ++next;
+      if (next < tags.size() && tags[next] == tag) out.push_back(static_cast<std::uint32_t>(k));
+    }
+    return out;
+  };
+  std::array<std::vector<std::uint32_t>, kMaxDimensions> out;
+  for (int a = 0; a < dimensions_; ++a) out[a] = going(axes_[a].potentials.edges(), gone);
+  // The guards first, aside. A subset of consistent edges is consistent, but
+  // not always within the exact range: where a pair loses its tightest edge, a
+  // looser one counts, of a larger magnitude. Then the removal is refused,
+  // changing nothing. A guard on its plain sum only loses the edges' sum.
+  auto recount = [&](std::span<const std::uint32_t> tags) {
+    std::array<std::optional<LazyMagnitudeGuard>, kMaxDimensions> guards;
     std::vector<Edge> rest;
-    for (const Edge& e : axes_[a].potentials.edges()) {
-      if (e.tag != id.value()) rest.push_back(e);
+    for (int a = 0; a < dimensions_; ++a) {
+      if (!axes_[a].guard.exact()) continue;
+      const std::span<const Edge> edges = axes_[a].potentials.edges();
+      const std::vector<std::uint32_t> drop = going(edges, tags);
+      rest.clear();
+      std::size_t d = 0;
+      for (std::size_t k = 0; k < edges.size(); ++k) {
+        if (d < drop.size() && drop[d] == k) {
+          ++d;
+        } else {
+          rest.push_back(edges[k]);
+        }
+      }
+      guards[a].emplace().recount(rest);
     }
-    try {
-      rebuilt[a].guard.recount(rest);
-    } catch (const ExactRangeError&) {
-      throw_located(ExactRangeError(id.value()), std::span(&kept_[i], 1), id.value());
+    return guards;
+  };
+  std::array<std::optional<LazyMagnitudeGuard>, kMaxDimensions> guards;
+  try {
+    guards = recount(gone);
+  } catch (const ExactRangeError&) {
+    // Named: the first constraint, in the order given, whose removal with
+    // those before it is refused.
+    std::vector<std::uint32_t> prefix;
+    for (const ConstraintId id : ids) {
+      prefix.insert(std::upper_bound(prefix.begin(), prefix.end(), id.value()), id.value());
+      try {
+        recount(prefix);
+      } catch (const ExactRangeError&) {
+        const std::size_t i = index_of(id);
+        throw_located(ExactRangeError(id.value()), std::span(&kept_[i], 1), id.value());
+      }
     }
-    rebuilt[a].potentials = detail::IncrementalPotentials(rest, axes_[a].potentials.points());
-    std::vector<std::uint32_t> all(rest.size());
-    for (std::uint32_t k = 0; k < all.size(); ++k) all[k] = k;
-    [[maybe_unused]] const bool ok = rebuilt[a].potentials.add_all(all);
-    assert(ok);
+    throw;  // not reached: the whole set is refused
   }
-  kept_.erase(kept_.begin() + static_cast<std::ptrdiff_t>(i));
-  kept_ids_.erase(kept_ids_.begin() + static_cast<std::ptrdiff_t>(i));
-  for (int a = 0; a < dimensions_; ++a) axes_[a] = std::move(rebuilt[a]);
+  // The potentials stay: they satisfy every edge, so every edge left. The
+  // edges last added (a frame's observations) are popped; others relinked.
+  for (int a = 0; a < dimensions_; ++a) {
+    Axis& ax = axes_[a];
+    detail::IncrementalPotentials& list = ax.potentials;
+    for (const std::uint32_t k : out[a]) {
+      if (!guards[a]) ax.guard.uncount(list.edges()[k]);
+      list.remove(k);
+    }
+    if (guards[a]) ax.guard = std::move(*guards[a]);
+    if (!out[a].empty() && out[a].front() == list.edges().size() - out[a].size()) {
+      for (std::size_t k = 0; k < out[a].size(); ++k) list.pop_back();
+    } else if (!out[a].empty()) {
+      list.erase_inactive();
+    }
+    ax.bounds.reset();
+    ax.closed.reset();
+  }
+  std::size_t next = 0, kept = 0;
+  for (std::size_t i = 0; i < kept_.size(); ++i) {
+    if (next < at.size() && at[next] == i) {
+      ++next;
+      continue;
+    }
+    if (kept != i) {
+      kept_[kept] = std::move(kept_[i]);
+      kept_ids_[kept] = kept_ids_[i];
+    }
+    ++kept;
+  }
+  kept_.erase(kept_.begin() + static_cast<std::ptrdiff_t>(kept), kept_.end());
+  kept_ids_.erase(kept_ids_.begin() + static_cast<std::ptrdiff_t>(kept), kept_ids_.end());
 }
 
 std::size_t Network::index_of(ConstraintId id) const {

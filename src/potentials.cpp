@@ -455,14 +455,32 @@ std::uint32_t IncrementalPotentials::append(const Edge& e) {
   const auto i = static_cast<std::uint32_t>(edges_.size());
   edges_.push_back(e);
   active_.push_back(0);
-  // Linked behind the point's last out-edge: the lists keep the order of
-  // addition, and a copy of the whole is a few flat arrays.
-  const std::uint32_t u = e.from.index();
+  link(i);
+  return i;
+}
+
+void IncrementalPotentials::link(std::uint32_t i) {
+  // Behind the point's last out-edge: the lists keep the order of addition,
+  // and a copy of the whole is a few flat arrays.
+  const std::uint32_t u = edges_[i].from.index();
   next_.push_back(kNone);
   prev_.push_back(last_[u]);
   (last_[u] == kNone ? first_[u] : next_[last_[u]]) = i;
   last_[u] = i;
-  return i;
+}
+
+void IncrementalPotentials::erase_inactive() {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < edges_.size(); ++i) {
+    if (active_[i]) edges_[kept++] = edges_[i];
+  }
+  edges_.erase(edges_.begin() + static_cast<std::ptrdiff_t>(kept), edges_.end());
+  active_.assign(kept, 1);
+  std::fill(first_.begin(), first_.end(), kNone);
+  std::fill(last_.begin(), last_.end(), kNone);
+  next_.clear();
+  prev_.clear();
+  for (std::uint32_t i = 0; i < kept; ++i) link(i);
 }
 
 void IncrementalPotentials::pop_back() {

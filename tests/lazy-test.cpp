@@ -6,6 +6,9 @@
 // limit of issue 14.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -83,15 +86,27 @@ Network closed_network(const Problem& p, Fixed grid) {
   return net;
 }
 
+// An edge's tag as the place of its constraint among the network's kept ones
+// (kInternal as it is): the same in networks that keep the same constraints in
+// the same order, whatever their ids.
+std::uint32_t place_of(const Network& net, std::uint32_t tag) {
+  if (tag == kInternal) return tag;
+  const auto kept = net.constraints();
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    if (kept[i].id.value() == tag) return static_cast<std::uint32_t>(i);
+  }
+  return kInternal - 1;  // kept by no constraint: differs from every place
+}
+
 // The matrix of every axis rebuilt from the lazy network's edges by the
 // dense kernel, against the network's own answers.
 ::testing::AssertionResult same_as_matrix(const Network& lazy, const Network& closed) {
   for (int a = 0; a < lazy.dimensions(); ++a) {
     if (lazy.is_closed(a)) return ::testing::AssertionFailure() << "axis " << a << " was closed";
     if (!std::equal(lazy.edges(a).begin(), lazy.edges(a).end(), closed.axis(a).edges().begin(),
-                    closed.axis(a).edges().end(), [](const Edge& x, const Edge& y) {
+                    closed.axis(a).edges().end(), [&](const Edge& x, const Edge& y) {
                       return x.from == y.from && x.to == y.to && x.bound == y.bound &&
-                             x.tag == y.tag;
+                             place_of(lazy, x.tag) == place_of(closed, y.tag);
                     })) {
       return ::testing::AssertionFailure() << "edges differ on axis " << a;
     }
@@ -206,6 +221,98 @@ TEST(Lazy, QuestionsBetweenAdditionsAndRemovals) {
     }
     ASSERT_TRUE(same_as_matrix(lazy, closed)) << "round " << round;
   }
+}
+
+// Whether the network's potentials satisfy every edge it keeps.
+::testing::AssertionResult potentials_hold(const Network& net) {
+  for (int a = 0; a < net.dimensions(); ++a) {
+    const std::span<const Wide> h = net.potentials(a);
+    for (const Edge& e : net.edges(a)) {
+      if (e.bound.is_infinite()) continue;
+      if (h[e.to.index()] > h[e.from.index()] + PathWeight::of(e.bound).packed()) {
+        return ::testing::AssertionFailure() << "an edge of axis " << a << " is violated";
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+// A network built afresh from `net`'s kept constraints, one at a time, closed.
+Network rebuilt(const Problem& p, const Network& net) {
+  Network fresh = closed_network(p, Fixed());
+  for (const auto& e : net.constraints()) {
+    if (!fresh.add(e.constraint)) throw Error("a kept constraint is refused afresh");
+  }
+  return fresh;
+}
+
+// A frame loop: a base kept, each frame's batch added, asked about, and taken
+// back out by remove_all, which keeps the potentials (no pass). After every
+// step the answers are those of a network built afresh from what is kept and
+// closed, and the potentials still satisfy every edge kept; a later addition
+// is refused or taken as afresh.
+TEST(Lazy, FramesAddedAndRemovedAnswerAsAfresh) {
+  bench::Rng rng(23);
+  std::mt19937_64 shuffler(23);
+  int refused = 0, taken = 0;
+  for (int round = 0; round < 80; ++round) {
+    const std::size_t n = 3 + static_cast<std::size_t>(rng.uniform(0, 20));
+    const Problem p = random_problem(rng, n, 2, true, 1u << 20);
+    Network net = p.network();
+    const std::size_t half = p.constraints.size() / 2;
+    for (std::size_t k = 0; k < half; ++k) (void)net.add(p.constraints[k]);
+    for (int frame = 0; frame < 6; ++frame) {
+      std::vector<Constraint> batch;
+      for (std::size_t k = half; k < p.constraints.size(); ++k) {
+        if (rng.uniform(0, 2) == 0) batch.push_back(p.constraints[k]);
+      }
+      if (batch.empty()) batch.push_back(p.constraints.back());
+      // Even frames as one batch, odd ones one constraint.
+      const AddResult r = frame % 2 == 0 ? net.add_all(batch) : net.add(batch[0]);
+      (r ? taken : refused)++;
+      ASSERT_TRUE(same_as_matrix(net, rebuilt(p, net))) << "round " << round << " frame " << frame;
+      std::vector<ConstraintId> ids;
+      if (r) ids.assign(r.ids().begin(), r.ids().end());
+      // Sometimes a base constraint goes too, and an id given twice counts once.
+      if (rng.uniform(0, 3) == 0 && net.constraints().size() > ids.size()) {
+        ids.push_back(net.constraints()[0].id);
+        ids.push_back(net.constraints()[0].id);
+      }
+      std::shuffle(ids.begin(), ids.end(), shuffler);
+      const std::size_t before = net.constraints().size();
+      net.remove_all(ids);
+      std::sort(ids.begin(), ids.end());
+      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+      ASSERT_EQ(net.constraints().size(), before - ids.size());
+      for (const ConstraintId id : ids) ASSERT_EQ(net.find(id), nullptr);
+      ASSERT_TRUE(potentials_hold(net)) << "round " << round << " frame " << frame;
+      ASSERT_TRUE(same_as_matrix(net, rebuilt(p, net))) << "round " << round << " frame " << frame;
+    }
+  }
+  EXPECT_GT(taken, 100);
+  EXPECT_GT(refused, 50);
+}
+
+// remove_all refuses an id not kept, naming it, and changes nothing.
+TEST(Lazy, RemoveAllOfAnIdNotKeptChangesNothing) {
+  bench::Rng rng(5);
+  const Problem p = random_problem(rng, 10, 2, false, 1u << 20);
+  Network net = p.network();
+  const AddResult r = net.add_all(p.constraints);
+  ASSERT_TRUE(r);
+  const ConstraintId gone = r.ids()[3];
+  net.remove(gone);
+  const std::vector<ConstraintId> ids{r.ids()[1], gone, r.ids()[5]};
+  try {
+    net.remove_all(ids);
+    FAIL() << "no InvalidConstraint";
+  } catch (const InvalidConstraint& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "no constraint " + std::to_string(gone.value()) + " in the network");
+  }
+  EXPECT_EQ(net.constraints().size(), p.constraints.size() - 1);
+  ASSERT_NE(net.find(r.ids()[1]), nullptr);
+  ASSERT_TRUE(same_as_matrix(net, rebuilt(p, net)));
 }
 
 // Issue 14: 145 copies of one `At` line with every number at the format's limit

@@ -837,31 +837,70 @@ TEST(Network, Remove) {
 
 // Removing a pair's tightest edge makes its looser one count, of a larger
 // magnitude: near the exact range, the removal is refused and changes nothing.
-TEST(Network, RemovalPastTheExactRangeIsRefused) {
-  Network n(1, Fixed(), kFamily);
-  const Range wide = closed(-1000000000, 1000000000);
-  const Range below_max{Limit::unbounded(), Limit::closed(Fixed(1000000000))};
-  // 143 objects of four pairs of 2e15 + 1, four of one pair: 2^60 less 0.92e15.
-  for (int k = 0; k < 147; ++k) {
-    const ObjectId o = n.add_object(object_name(k));
-    ASSERT_TRUE(n.add(k < 143 ? at(o, {wide}, {wide}) : at(o, {below_max}, {})));
+// A 1-D network whose bounds sum to 2^60 less 0.92e15, and object A with two
+// upper bounds on its start: `tight` (0) and `loose` (1e9), which counts nothing
+// while `tight` is kept.
+struct NearTheRange {
+  Network n{1, Fixed(), kFamily};
+  ObjectId a = n.add_object("A");
+  ConstraintId tight, loose;
+  NearTheRange()
+      : tight(add(at(a, {Range{Limit::unbounded(), Limit::closed(Fixed())}}, {}))),
+        loose(add(at(a, {below_max()}, {}))) {
+    const Range wide = closed(-1000000000, 1000000000);
+    // 143 objects of four pairs of 2e15 + 1, four of one pair.
+    for (int k = 0; k < 147; ++k) {
+      const ObjectId o = n.add_object(object_name(k));
+      add(k < 143 ? at(o, {wide}, {wide}) : at(o, {below_max()}, {}));
+    }
   }
-  const ObjectId a = n.add_object("A");
-  const AddResult tight = n.add(at(a, {Range{Limit::unbounded(), Limit::closed(Fixed())}}, {}));
-  ASSERT_TRUE(tight);
-  const AddResult loose = n.add(at(a, {below_max}, {}));  // the same pair: counts nothing
-  ASSERT_TRUE(loose);
+  static Range below_max() { return {Limit::unbounded(), Limit::closed(Fixed(1000000000))}; }
+  ConstraintId add(Constraint c) {
+    const AddResult r = n.add(std::move(c));
+    if (!r) throw Error("refused");
+    return r.ids()[0];
+  }
+};
+
+TEST(Network, RemovalPastTheExactRangeIsRefused) {
+  NearTheRange s;
+  Network& n = s.n;
+  const ObjectId a = s.a;
+  const ConstraintId tight = s.tight, loose = s.loose;
   const std::vector<std::int64_t> before = snapshot(n);
-  EXPECT_THROW_MSG(n.remove(tight.ids()[0]), RangeError,
-                   "constraint " + std::to_string(tight.ids()[0].value()) +
+  EXPECT_THROW_MSG(n.remove(tight), RangeError,
+                   "constraint " + std::to_string(tight.value()) +
                        ": the bounds of the network sum past the exact range (2^60 millionths)");
   EXPECT_EQ(snapshot(n), before);
   EXPECT_EQ(n.constraints().size(), 149u);
   EXPECT_EQ(n.range(a, 0, Side::start).hi, Limit::closed(Fixed()));
   // The looser one goes: the pair keeps its tightest.
-  n.remove(loose.ids()[0]);
+  n.remove(loose);
   EXPECT_EQ(n.constraints().size(), 148u);
   EXPECT_EQ(snapshot(n), before);
+}
+
+// A removal of several is all or none. Refused, it names the first constraint,
+// in the order given, whose removal with those before it is refused, and changes
+// nothing; a pair that loses every bound at once counts none, and goes.
+TEST(Network, BatchRemovalPastTheExactRangeIsRefused) {
+  NearTheRange s;
+  Network& n = s.n;
+  const ObjectId b = n.add_object("B");
+  const ConstraintId small = s.add(at(b, {closed(0, 1)}, {}));
+  const std::vector<std::int64_t> before = snapshot(n);
+  const std::string refused =
+      ": the bounds of the network sum past the exact range (2^60 millionths)";
+  for (const auto& ids : {std::vector{small, s.tight}, std::vector{s.tight, small}}) {
+    EXPECT_THROW_MSG(n.remove_all(ids), RangeError,
+                     "constraint " + std::to_string(s.tight.value()) + refused);
+    EXPECT_EQ(snapshot(n), before);
+    EXPECT_EQ(n.constraints().size(), 150u);
+  }
+  n.remove_all(std::vector{s.tight, small, s.loose});
+  EXPECT_EQ(n.constraints().size(), 147u);
+  EXPECT_EQ(n.range(s.a, 0, Side::start), (Range{Limit::unbounded(), Limit::unbounded()}));
+  EXPECT_EQ(n.range(b, 0, Side::start), (Range{Limit::unbounded(), Limit::unbounded()}));
 }
 
 TEST(Network, RemovedConstraintFreesItsBounds) {

@@ -162,6 +162,10 @@ class LazyMagnitudeGuard {
   void recount(std::span<const Edge> edges);
   /// Whether the table of pairs is built (the plain sum passed the range).
   bool exact() const { return exact_.has_value(); }
+  /// Takes `e`, counted before, out of the plain sum, which stays within the
+  /// range (so what is left passes). Precondition: `!exact()`; with the table
+  /// built, a pair that loses its tightest edge counts its next one: `recount`.
+  void uncount(const Edge& e) { plain_ -= magnitude(e.bound); }
 
  private:
   std::uint64_t plain_ = 0;

@@ -216,12 +216,19 @@ class Network {
   /// The same, copying each constraint kept (none when refused). (The vector
   /// overload keeps the vector itself when the network keeps none yet: no copy.)
   AddResult add_all(std::span<const Constraint> cs);
-  /// Removes a kept constraint: one label-correcting pass per axis, and the
-  /// closed matrices dropped (built again when asked). Throws InvalidConstraint
-  /// when `id` is not kept, and RangeError (naming it), changing nothing, when
-  /// the bounds left would sum past the exact range: a pair that loses its
-  /// tightest bound counts its next one, which may be larger in magnitude.
+  /// Removes a kept constraint: O(edges) per axis (the potentials stay valid;
+  /// no pass), and the closed matrices dropped (built again when asked).
+  /// Throws InvalidConstraint when `id` is not kept, and RangeError (naming
+  /// it), changing nothing, when the bounds left would sum past the exact
+  /// range: a pair that loses its tightest bound counts its next one, which
+  /// may be larger in magnitude.
   void remove(ConstraintId id);
+  /// Removes all of `ids` or none, at the cost of one `remove` (a frame's
+  /// observations taken back out, say); an id given twice counts once. Throws
+  /// as `remove` does, changing nothing: InvalidConstraint naming the first id
+  /// not kept, RangeError naming the first id, in the order given, whose
+  /// removal with those before it passes the range.
+  void remove_all(std::span<const ConstraintId> ids);
   /// The constraint kept under `id` (its `source` says where it was written), or
   /// nullptr when the network does not keep it (refused constraints travel in
   /// their AddResult: `AddResult::find`).

@@ -99,6 +99,10 @@ class IncrementalPotentials {
 
   bool active(std::size_t i) const { return active_[i] != 0; }
   void remove(std::size_t i) { active_[i] = 0; }
+  /// Drops every inactive edge from the list, the active ones kept in order
+  /// (their indices renumbered) with the potentials as they are: a subset of
+  /// edges is satisfied by the same potentials. O(points + edges), no pass.
+  void erase_inactive();
   /// Activates edge `i`; returns false, changing nothing, when it would close a
   /// negative cycle, whose edge indices are then in `cycle()`, in walk order.
   bool add(std::size_t i);
@@ -117,6 +121,7 @@ class IncrementalPotentials {
   // The out-edges of each point as a list through the edges, in order: per
   // point its first and last, per edge the next and previous of its point.
   std::vector<std::uint32_t> first_, last_, next_, prev_;
+  void link(std::uint32_t i);  // edge i at the end of its point's list
   std::vector<Wide> h_;
   // The weight of finite edge `i`, from its bound (not kept: 16 bytes an edge).
   Wide weight(std::size_t i) const { return PathWeight::of(edges_[i].bound).packed(); }

@@ -124,6 +124,29 @@ def test_the_transactional_add_names_the_conflict_with_source_lines(source):
     assert [round(rig, 6) for _, rig in r2.candidates] == [0.272078, 0.271767]
 
 
+def test_a_frame_of_observations_is_added_and_taken_back_out(source):
+    p = araplus.read_file(str(source / "examples/table-setting.ara"))
+    net = p.network()
+
+    def observes(c, name):
+        return isinstance(c.what, AtConstraint) and net.name(c.what.object) == name
+
+    assert net.add_all([c for c in p.constraints if not observes(c, "fork")])
+    knife = next(e.id for e in net.constraints() if observes(e.constraint, "knife"))
+    net.remove(knife)
+    ranges = lambda: [net.range(o, a, s) for o in net for a in "xy" for s in ("start", "end")]
+    before, kept = ranges(), len(net.constraints())
+    frame = net.add_all([c for c in p.constraints if observes(c, "fork")])
+    assert frame and len(net.constraints()) == kept + 1
+    assert net.range("Fork", "x", "start") == Range(31, 31)
+    with pytest.raises(araplus.InvalidConstraint,
+                       match=f"no constraint {knife.value} in the network"):
+        net.remove_all(frame.ids + [knife])
+    assert len(net.constraints()) == kept + 1
+    net.remove_all(frame.ids)
+    assert len(net.constraints()) == kept and ranges() == before
+
+
 def test_large_axes_are_solved_on_their_edges(write_scene):
     scene = subprocess.run([write_scene, "600", "1"], capture_output=True, text=True, check=True)
     p = araplus.read(scene.stdout)
