@@ -11,11 +11,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <iterator>
 #include <memory>
 #include <optional>
 #include <set>
+#include <string>
 #include <string_view>
 #include <unordered_map>
 #include <utility>
@@ -24,9 +26,11 @@
 namespace araplus {
 namespace {
 
+// A view into its line, or, for a word with the UTF-8 infinity spelled out,
+// into its lexer's copy: tokens live no longer than the line's parser.
 struct Token {
   enum Kind { word, punct, end } kind = end;
-  std::string text;         // a word, or the one punctuation character
+  std::string_view text;    // a word, or the one punctuation character
   std::int64_t column = 0;  // 1-based, in characters
 };
 
@@ -204,17 +208,21 @@ class Lexer {
   bool at(std::string_view s) const { return line_.compare(i_, s.size(), s) == 0; }
 
   Token symbol(std::string_view text, std::size_t bytes) {
-    Token t{Token::punct, std::string(text), column_};
+    Token t{Token::punct, text, column_};
     i_ += bytes, ++column_;
     return t;
   }
 
   Token word() {
-    Token t{Token::word, "", column_};
-    std::size_t run = i_;  // start of the bytes not yet copied into t.text
+    const Token::Kind kind = Token::word;
+    const std::int64_t column = column_;
+    const std::size_t from = i_;
+    std::string* spelled = nullptr;  // the word with each infinity as "inf", once one is met
+    std::size_t run = i_;            // start of the bytes not yet copied into it
     while (i_ < line_.size()) {
       if (byte(i_) == 0xe2 && at("\u221e")) {
-        t.text.append(line_.substr(run, i_ - run)).append("inf");
+        if (!spelled) spelled = &spelled_.emplace_back();
+        spelled->append(line_.substr(run, i_ - run)).append("inf");
         i_ += 3, ++column_;
         run = i_;
       } else if (is_word_byte(byte(i_))) {
@@ -223,11 +231,13 @@ class Lexer {
         break;
       }
     }
-    t.text.append(line_.substr(run, i_ - run));
-    return t;
+    if (!spelled) return {kind, line_.substr(from, i_ - from), column};
+    spelled->append(line_.substr(run, i_ - run));
+    return {kind, *spelled, column};
   }
 
   std::string_view line_;
+  std::deque<std::string> spelled_;  // stable: tokens view them
   std::size_t i_ = 0;
   std::int64_t column_ = 1;
 };
@@ -319,10 +329,10 @@ class LineParser {
     std::string why;
     auto v = parse_fixed(t.text, &why);
     if (!v) {
-      std::string lower = t.text.size() <= 4 ? t.text : "";
+      std::string lower(t.text.size() <= 4 ? t.text : "");
       for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
       if (lower == "nan" || lower == "+nan" || lower == "-nan") {
-        fail(t, "expected a number, found '" + t.text + "': NaN is not a bound");
+        fail(t, "expected a number, found '" + std::string(t.text) + "': NaN is not a bound");
       }
       // parse_fixed quotes the whole text; a message shows it cut.
       if (const std::size_t at = why.find(t.text); at != std::string::npos && t.text.size() > 40) {
@@ -376,7 +386,7 @@ class LineParser {
     const int slots = info(a).slot_count;
     if (static_cast<int>(rs.size()) != slots) {
       fail(first_bound,
-           "relation " + name.text + " takes " +
+           "relation " + std::string(name.text) + " takes " +
                (slots == 0 ? std::string("no bounds")
                            : std::to_string(slots) + (slots == 1 ? " bound" : " bounds")) +
                ", found " + std::to_string(rs.size()));
@@ -647,11 +657,11 @@ class LineParser {
     const Token first = peek();
     Ranges rs = ranges();
     if (rs.size() != want) {
-      fail(rs.empty() ? first : keyword, keyword.text + " takes " + std::to_string(want) +
-                                             (want == 1 ? " range in " : " ranges in ") +
-                                             std::to_string(dims_) +
-                                             (dims_ == 1 ? " dimension" : " dimensions") +
-                                             ", found " + std::to_string(rs.size()));
+      fail(rs.empty() ? first : keyword,
+           std::string(keyword.text) + " takes " + std::to_string(want) +
+               (want == 1 ? " range in " : " ranges in ") + std::to_string(dims_) +
+               (dims_ == 1 ? " dimension" : " dimensions") + ", found " +
+               std::to_string(rs.size()));
     }
     return rs;
   }
@@ -799,7 +809,7 @@ class Reader {
                                      ", the limit of a problem"};
     }
     index_.insert(t.text, static_cast<std::uint32_t>(problem_.names.size()));
-    problem_.names.push_back(t.text);
+    problem_.names.emplace_back(t.text);
     problem_.fixed.push_back(false);
     uses_.push_back({number, t.column, objects_first_line_ == 0 ? 1u : 0u});
     return problem_.id(problem_.names.size() - 1);
@@ -843,8 +853,8 @@ class Reader {
     if (first.kind == Token::word && (first.text == "objects" || first.text == "axis") &&
         is_keyword_statement(p)) {
       if (seen_body_) {
-        throw LineError{first.column,
-                        "'" + first.text + "' must come before the first constraint or 'fixed'"};
+        throw LineError{first.column, "'" + std::string(first.text) +
+                                          "' must come before the first constraint or 'fixed'"};
       }
       if (first.text == "objects") {
         objects_statement(p, number);
@@ -926,7 +936,7 @@ class Reader {
         p.fail(t, "object '" + clip(t.text) + "' is already declared at line " +
                       std::to_string(uses_[i].line));
       }
-      if (!here.insert(t.text).second) {
+      if (!here.emplace(t.text).second) {
         p.fail(t, "object '" + clip(t.text) + "' is already declared at line " +
                       std::to_string(number));
       }

@@ -193,6 +193,17 @@ TEST(Reader, BracketsAndInfinities) {
   EXPECT_EQ(slot("(-inf,+inf)"), Range::all());
 }
 
+// The UTF-8 infinity inside a word reads as "inf" there, wherever it falls: in
+// a number (then quoted so), twice in one word, in a name.
+TEST(Reader, AnInfinityInsideAWordIsSpelledOut) {
+  EXPECT_EQ(error("A <b[1\u221e\u221e,2], *> C"),
+            "t.ara:1:6: error: expected a number, found '1infinf'");
+  EXPECT_EQ(error("A <b[5,+\u221ex), *> C"), "t.ara:1:8: error: expected a number, found '+infx'");
+  const Problem p = read("A\u221eB <b, *> C\u221e\nAinfB <m, *> Cinf\n");
+  EXPECT_EQ(p.names, (std::vector<std::string>{"AinfB", "Cinf"}));
+  EXPECT_EQ(p.constraints.size(), 2u);
+}
+
 TEST(Reader, NumbersAreExactDecimals) {
   auto lo = [](const std::string& n) { return axis_of("A <b[" + n + ",2000], *> B").slots[0].lo; };
   EXPECT_EQ(lo("-2"), Limit::closed(-2 * U));
