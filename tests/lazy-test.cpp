@@ -15,6 +15,7 @@
 #include "../bench/generator.h"
 #include "araplus/network.h"
 #include "araplus/reader.h"
+#include "araplus/solve.h"
 #include "araplus/stn.h"
 #include "units.h"
 
@@ -237,12 +238,12 @@ TEST(Lazy, QuestionsBetweenAdditionsAndRemovals) {
   return ::testing::AssertionSuccess();
 }
 
-// A network built afresh from `net`'s kept constraints, one at a time, closed.
+// A network built afresh from `net`'s kept constraints, closed.
 Network rebuilt(const Problem& p, const Network& net) {
   Network fresh = closed_network(p, Fixed());
-  for (const auto& e : net.constraints()) {
-    if (!fresh.add(e.constraint)) throw Error("a kept constraint is refused afresh");
-  }
+  std::vector<Constraint> kept;
+  for (const auto& e : net.constraints()) kept.push_back(e.constraint);
+  if (!fresh.add_all(std::move(kept))) throw Error("a kept constraint is refused afresh");
   return fresh;
 }
 
@@ -254,14 +255,15 @@ Network rebuilt(const Problem& p, const Network& net) {
 TEST(Lazy, FramesAddedAndRemovedAnswerAsAfresh) {
   bench::Rng rng(23);
   std::mt19937_64 shuffler(23);
-  int refused = 0, taken = 0;
+  int refused = 0, taken = 0, on_edges = 0;
   for (int round = 0; round < 80; ++round) {
-    const std::size_t n = 3 + static_cast<std::size_t>(rng.uniform(0, 20));
+    // One round in twenty large enough that solve searches the edges.
+    const std::size_t n = round % 20 == 0 ? 200 : 3 + static_cast<std::size_t>(rng.uniform(0, 20));
     const Problem p = random_problem(rng, n, 2, true, 1u << 20);
     Network net = p.network();
     const std::size_t half = p.constraints.size() / 2;
     for (std::size_t k = 0; k < half; ++k) (void)net.add(p.constraints[k]);
-    for (int frame = 0; frame < 6; ++frame) {
+    for (int frame = 0; frame < (n > 100 ? 3 : 6); ++frame) {
       std::vector<Constraint> batch;
       for (std::size_t k = half; k < p.constraints.size(); ++k) {
         if (rng.uniform(0, 2) == 0) batch.push_back(p.constraints[k]);
@@ -287,10 +289,25 @@ TEST(Lazy, FramesAddedAndRemovedAnswerAsAfresh) {
       for (const ConstraintId id : ids) ASSERT_EQ(net.find(id), nullptr);
       ASSERT_TRUE(potentials_hold(net)) << "round " << round << " frame " << frame;
       ASSERT_TRUE(same_as_matrix(net, rebuilt(p, net))) << "round " << round << " frame " << frame;
+      // The placements too, which search on the potentials kept (on a copy:
+      // solve may close a small network's axes).
+      Network fresh = p.network();
+      for (const auto& e : net.constraints()) ASSERT_TRUE(fresh.add(e.constraint));  // lazily
+      on_edges += solves_on_edges(net, 0);
+      for (const Method m : {Method::lower, Method::centered}) {
+        const Solution x = solve(Network(net), m), y = solve(fresh, m);
+        ASSERT_EQ(x.boxes.size(), y.boxes.size());
+        for (std::size_t i = 0; i < x.boxes.size(); ++i) {
+          ASSERT_EQ(x.boxes[i].start, y.boxes[i].start) << "round " << round << " frame " << frame;
+          ASSERT_EQ(x.boxes[i].end, y.boxes[i].end) << "round " << round << " frame " << frame;
+        }
+        ASSERT_EQ(x.notes, y.notes) << "round " << round << " frame " << frame;
+      }
     }
   }
   EXPECT_GT(taken, 100);
   EXPECT_GT(refused, 50);
+  EXPECT_GE(on_edges, 10);
 }
 
 // remove_all refuses an id not kept, naming it, and changes nothing.
