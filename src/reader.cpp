@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <deque>
 #include <filesystem>
+#include <forward_list>
 #include <iterator>
 #include <memory>
 #include <optional>
@@ -95,31 +95,24 @@ class NameTable {
 };
 
 // ASCII only, whatever the C locale says (the format is ASCII outside comments).
-bool is_ascii_alnum(unsigned char c) {
+constexpr bool is_ascii_alnum(unsigned char c) {
   return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
 }
 
-bool is_word_byte(unsigned char c) {
-  return is_ascii_alnum(c) || c == '_' || c == '.' || c == '-' || c == '+';
-}
-
-bool is_punct_byte(unsigned char c) {
-  switch (c) {
-    case '<':
-    case '>':
-    case '{':
-    case '}':
-    case '[':
-    case ']':
-    case '(':
-    case ')':
-    case ',':
-    case '*':
-      return true;
-    default:
-      return false;
+// What the lexer makes of each byte, looked up once.
+enum ByteClass : unsigned char { kOther, kWord, kPunct, kBlank };
+constexpr std::array<ByteClass, 256> kByteClass = [] {
+  std::array<ByteClass, 256> t{};
+  for (int c = 0; c < 256; ++c) {
+    if (is_ascii_alnum(static_cast<unsigned char>(c))) t[c] = kWord;
   }
-}
+  for (const char c : std::string_view("_.-+")) t[static_cast<unsigned char>(c)] = kWord;
+  for (const char c : std::string_view("<>{}[](),*")) t[static_cast<unsigned char>(c)] = kPunct;
+  for (const char c : std::string_view(" \t\r")) t[static_cast<unsigned char>(c)] = kBlank;
+  return t;
+}();
+
+bool is_word_byte(unsigned char c) { return kByteClass[c] == kWord; }
 
 // The length of the well-formed UTF-8 sequence at the start of `s` (2 to 4
 // bytes, no overlong forms, no surrogates), or 0.
@@ -185,13 +178,18 @@ class Lexer {
   Token next() {
     while (i_ < line_.size()) {
       const unsigned char c = byte(i_);
-      if (c == ' ' || c == '\t' || c == '\r') {
-        ++i_, ++column_;
-        continue;
+      switch (kByteClass[c]) {
+        case kBlank:
+          ++i_, ++column_;
+          continue;
+        case kPunct:
+          return symbol(line_.substr(i_, 1), 1);
+        case kWord:
+          return word();
+        case kOther:
+          break;
       }
       if (c == '#') break;
-      if (is_punct_byte(c)) return symbol(line_.substr(i_, 1), 1);
-      if (is_word_byte(c)) return word();
       // The UTF-8 forms all start with 0xe2.
       if (c == 0xe2) {
         if (at("\u27e8") || at("\u2329")) return symbol("<", 3);
@@ -219,17 +217,15 @@ class Lexer {
     const std::size_t from = i_;
     std::string* spelled = nullptr;  // the word with each infinity as "inf", once one is met
     std::size_t run = i_;            // start of the bytes not yet copied into it
-    while (i_ < line_.size()) {
-      if (byte(i_) == 0xe2 && at("\u221e")) {
-        if (!spelled) spelled = &spelled_.emplace_back();
-        spelled->append(line_.substr(run, i_ - run)).append("inf");
-        i_ += 3, ++column_;
-        run = i_;
-      } else if (is_word_byte(byte(i_))) {
-        ++i_, ++column_;
-      } else {
-        break;
-      }
+    for (;;) {
+      const std::size_t start = i_;
+      while (i_ < line_.size() && is_word_byte(byte(i_))) ++i_;
+      column_ += static_cast<std::int64_t>(i_ - start);  // ASCII: a byte a column
+      if (i_ == line_.size() || byte(i_) != 0xe2 || !at("\u221e")) break;
+      if (!spelled) spelled = &spelled_.emplace_front();
+      spelled->append(line_.substr(run, i_ - run)).append("inf");
+      i_ += 3, ++column_;
+      run = i_;
     }
     if (!spelled) return {kind, line_.substr(from, i_ - from), column};
     spelled->append(line_.substr(run, i_ - run));
@@ -237,7 +233,7 @@ class Lexer {
   }
 
   std::string_view line_;
-  std::deque<std::string> spelled_;  // stable: tokens view them
+  std::forward_list<std::string> spelled_;  // stable, and empty costs nothing: tokens view them
   std::size_t i_ = 0;
   std::int64_t column_ = 1;
 };
