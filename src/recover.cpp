@@ -463,15 +463,16 @@ void search(const Problem& p, const RecoverOptions& o, Prelude& pre) {
   for (const auto& g : groups) {
     for (std::size_t j : g) grouped[j] = 1;
   }
-  Network loose = pre.net;
   std::vector<Constraint> kept;
   for (std::size_t j = 0; j < edges.size(); ++j) {
     if (grouped[j]) continue;
     for (std::size_t i : pre.ats[j]) kept.push_back(p.constraints[i]);
   }
-  if (!loose.add_all(std::move(kept))) {
+  std::optional<Network> more;  // the base with them, when there are any
+  if (!kept.empty() && !more.emplace(pre.net).add_all(std::move(kept))) {
     throw Error("internal error: the candidates in no conflict are inconsistent");
   }
+  const Network& loose = more ? *more : pre.net;
   for (const auto& g : groups) {
     CulpritGroup out;
     std::vector<std::vector<AxisEdge>> mine;
