@@ -118,12 +118,7 @@ void bind_network(py::module_& m) {
           py::arg("constraints"), "Adds all the constraints or none.")
       .def("remove", &Network::remove, py::arg("id"))
       .def(
-          "remove_all",
-          [](Network& n, py::iterable ids) {
-            std::vector<ConstraintId> v;
-            for (py::handle id : ids) v.push_back(id.cast<ConstraintId>());
-            n.remove_all(v);
-          },
+          "remove_all", [](Network& n, const std::vector<ConstraintId>& ids) { n.remove_all(ids); },
           py::arg("ids"), "Removes all the constraints or none (a frame's observations, say).")
       .def(
           "constraint",

@@ -143,6 +143,8 @@ def test_a_frame_of_observations_is_added_and_taken_back_out(source):
                        match=f"no constraint {knife.value} in the network"):
         net.remove_all(frame.ids + [knife])
     assert len(net.constraints()) == kept + 1
+    with pytest.raises(TypeError):
+        net.remove_all([1, 2])
     net.remove_all(frame.ids)
     assert len(net.constraints()) == kept and ranges() == before
 
