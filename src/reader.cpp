@@ -212,7 +212,6 @@ class Lexer {
   }
 
   Token word() {
-    const Token::Kind kind = Token::word;
     const std::int64_t column = column_;
     const std::size_t from = i_;
     std::string* spelled = nullptr;  // the word with each infinity as "inf", once one is met
@@ -227,9 +226,9 @@ class Lexer {
       i_ += 3, ++column_;
       run = i_;
     }
-    if (!spelled) return {kind, line_.substr(from, i_ - from), column};
+    if (!spelled) return {Token::word, line_.substr(from, i_ - from), column};
     spelled->append(line_.substr(run, i_ - run));
-    return {kind, *spelled, column};
+    return {Token::word, *spelled, column};
   }
 
   std::string_view line_;
