@@ -31,6 +31,7 @@ endif()
 add_library(araplus
   src/relation.cpp
   src/bound.cpp
+  src/names.cpp
   src/edges.cpp
   src/potentials.cpp
   src/stn.cpp

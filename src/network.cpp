@@ -70,7 +70,7 @@ ObjectId Network::add_object(std::string name) {
       throw;
     }
   }
-  index_.emplace(name, o.index());
+  index_.insert(name, o.index());
   names_.push_back(std::move(name));
   fixed_.push_back(false);
   for (int a = 0; a < dimensions_; ++a) {
@@ -90,9 +90,9 @@ ObjectId Network::add_object(std::string name) {
 }
 
 std::optional<ObjectId> Network::find(std::string_view name) const {
-  auto it = index_.find(std::string(name));
-  if (it == index_.end()) return std::nullopt;
-  return object(it->second);
+  const std::uint32_t i = index_.find(name, names_);
+  if (i == detail::NameTable::kNone) return std::nullopt;
+  return object(i);
 }
 
 ObjectId Network::object(std::size_t index) const {

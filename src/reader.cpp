@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
@@ -23,6 +22,8 @@
 #include <utility>
 #include <vector>
 
+#include "araplus/names.h"
+
 namespace araplus {
 namespace {
 
@@ -39,59 +40,6 @@ struct Token {
 struct LineError {
   std::int64_t column;
   std::string message;
-};
-
-// The objects' names to their indices in the problem's list: a flat table of
-// (hash, index) slots, linear probing, at most half full. A scene names two
-// objects a line, and a table of nodes cost a cache miss or two more a name.
-class NameTable {
- public:
-  static constexpr std::uint32_t kNone = 0xffffffffu;
-
-  // The index of `name` in `names`, or kNone.
-  std::uint32_t find(std::string_view name, const std::vector<std::string>& names) const {
-    if (slots_.empty()) return kNone;
-    const std::uint64_t h = std::hash<std::string_view>{}(name);
-    for (std::size_t i = home(h);; i = (i + 1) & (slots_.size() - 1)) {
-      const Slot& s = slots_[i];
-      if (s.index == kNone) return kNone;
-      if (s.hash == static_cast<std::uint32_t>(h) && names[s.index] == name) return s.index;
-    }
-  }
-  // Records that `names[index]` is `name`. Precondition: no other index has it.
-  void insert(std::string_view name, std::uint32_t index) {
-    if (2 * (used_ + 1) > slots_.size()) grow();
-    place(Slot{static_cast<std::uint32_t>(std::hash<std::string_view>{}(name)), index});
-    ++used_;
-  }
-
- private:
-  struct Slot {
-    std::uint32_t hash = 0;  // the low half of the name's hash
-    std::uint32_t index = kNone;
-  };
-  std::size_t home(std::uint64_t hash) const {
-    // The high bits of a multiplicative spread: std::hash may be weak in the low ones.
-    return static_cast<std::size_t>((static_cast<std::uint32_t>(hash) * 0x9e3779b97f4a7c15ull) >>
-                                    shift_);
-  }
-  void place(const Slot& s) {
-    std::size_t i = home(s.hash);
-    while (slots_[i].index != kNone) i = (i + 1) & (slots_.size() - 1);
-    slots_[i] = s;
-  }
-  void grow() {
-    std::vector<Slot> old = std::move(slots_);
-    slots_.assign(old.empty() ? 64 : 2 * old.size(), Slot{});
-    shift_ = 64 - std::countr_zero(slots_.size());
-    for (const Slot& s : old) {
-      if (s.index != kNone) place(s);
-    }
-  }
-
-  std::vector<Slot> slots_;  // a power of two in size, or empty
-  std::size_t used_ = 0;
-  int shift_ = 64;
 };
 
 // ASCII only, whatever the C locale says (the format is ASCII outside comments).
@@ -787,7 +735,8 @@ class Reader {
     if (t.kind != Token::word || !is_name(t.text)) {
       throw LineError{t.column, "expected an object name, found " + shown(t)};
     }
-    if (const std::uint32_t i = index_.find(t.text, problem_.names); i != NameTable::kNone) {
+    if (const std::uint32_t i = index_.find(t.text, problem_.names);
+        i != detail::NameTable::kNone) {
       ++uses_[i].count;
       return problem_.id(i);
     }
@@ -927,7 +876,8 @@ class Reader {
       Token t = p.next();
       if (t.kind != Token::word || !is_name(t.text))
         p.fail(t, "expected an object name, found " + shown(t));
-      if (const std::uint32_t i = index_.find(t.text, problem_.names); i != NameTable::kNone) {
+      if (const std::uint32_t i = index_.find(t.text, problem_.names);
+          i != detail::NameTable::kNone) {
         p.fail(t, "object '" + clip(t.text) + "' is already declared at line " +
                       std::to_string(uses_[i].line));
       }
@@ -1020,7 +970,7 @@ class Reader {
   std::string file_;
   const ReadOptions& options_;
   Problem problem_;
-  NameTable index_;
+  detail::NameTable index_;
   std::vector<Use> uses_;  // by object index
   std::vector<Diagnostic> errors_;
   bool seen_statement_ = false;  // any statement: `dimensions` comes first

@@ -915,6 +915,34 @@ TEST(Network, RemovedConstraintFreesItsBounds) {
                    "no constraint " + std::to_string(m.ids()[0].value()) + " in the network");
 }
 
+// Objects by name, through the table's growth: every name found, in the network
+// and in its copy, and names one character off (or a prefix) are not.
+TEST(Network, FindsEveryObjectByName) {
+  std::mt19937_64 rng(3);
+  Network n(1, Fixed(), kFamily);
+  std::vector<std::string> names;
+  for (int k = 0; k < 2000; ++k) {
+    std::string name(1, static_cast<char>('a' + rng() % 26));
+    for (std::size_t len = rng() % 12; len > 0; --len) name += static_cast<char>('a' + rng() % 26);
+    name += std::to_string(k);
+    names.push_back(name);
+    ASSERT_EQ(n.add_object(name).index(), static_cast<std::uint32_t>(k));
+  }
+  const Network copy = n;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    for (const Network* net : {static_cast<const Network*>(&n), &copy}) {
+      const std::optional<ObjectId> o = net->find(names[k]);
+      ASSERT_TRUE(o) << names[k];
+      EXPECT_EQ(o->index(), k);
+      EXPECT_FALSE(net->find(names[k] + "_"));
+      EXPECT_FALSE(net->find(names[k].substr(0, names[k].size() - 1) + "_"));
+    }
+  }
+  EXPECT_FALSE(n.find(""));
+  EXPECT_THROW_MSG(n.add_object(names[7]), InvalidConstraint,
+                   "object " + names[7] + " exists already");
+}
+
 TEST(Network, CopiesAreIndependent) {
   Network n(2, Fixed(), kFamily);
   const ObjectId a = n.add_object("A"), b = n.add_object("B");

@@ -11,11 +11,11 @@
 #include <span>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "araplus/constraint.h"
 #include "araplus/johnson.h"
+#include "araplus/names.h"
 #include "araplus/potentials.h"
 #include "araplus/stn.h"
 
@@ -321,7 +321,7 @@ class Network {
 
   std::array<Axis, kMaxDimensions> axes_;
   std::vector<std::string> names_;
-  std::unordered_map<std::string, std::uint32_t> index_;
+  detail::NameTable index_;  // names_ by name
   std::vector<bool> fixed_;
   // The kept constraints and their ids, in the order added (ids increase).
   std::vector<Constraint> kept_;
