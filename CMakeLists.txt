@@ -16,6 +16,13 @@ option(ARAPLUS_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(ARAPLUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARAPLUS_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; implies the sanitizers)" OFF)
 
+# GCC 12 (Debian 12's) warns -Wrestrict, wrongly, where std::string's operator+
+# and insert are inlined (GCC bug 105329), in tests/, bench/, fuzz/ and the
+# Python module's link. Off for that compiler only; every other warning stays on.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(ARAPLUS_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "ARAPLUS_FUZZ needs clang++ (libFuzzer): configure with CXX=clang++")
 endif()

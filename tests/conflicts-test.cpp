@@ -11,12 +11,6 @@
 
 #include "araplus/reader.h"
 
-// GCC 12 warns falsely about `"A" + std::to_string(g)` (its bug 105329); clang
-// has no such warning (and would warn about the unknown name).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
-
 using namespace araplus;
 
 namespace {
