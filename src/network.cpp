@@ -425,23 +425,24 @@ void Network::remove_all(std::span<const ConstraintId> ids) {
     }
     return out;
   };
-  std::array<std::vector<std::uint32_t>, kMaxDimensions> out;
+  using Drops = std::array<std::vector<std::uint32_t>, kMaxDimensions>;  // per axis, ascending
+  Drops out;
   for (int a = 0; a < dimensions_; ++a) out[a] = going(axes_[a].potentials.edges(), gone);
   // The guards first, aside. A subset of consistent edges is consistent, but
   // not always within the exact range: where a pair loses its tightest edge, a
   // looser one counts, of a larger magnitude. Then the removal is refused,
-  // changing nothing. A guard on its plain sum only loses the edges' sum.
-  auto recount = [&](std::span<const std::uint32_t> tags) {
+  // changing nothing. A guard on its plain sum only loses the edges' sum; one
+  // with its table counts the rest again, without the edges `drop[a]`.
+  auto recount = [&](const Drops& drop) {
     std::array<std::optional<LazyMagnitudeGuard>, kMaxDimensions> guards;
     std::vector<Edge> rest;
     for (int a = 0; a < dimensions_; ++a) {
       if (!axes_[a].guard.exact()) continue;
       const std::span<const Edge> edges = axes_[a].potentials.edges();
-      const std::vector<std::uint32_t> drop = going(edges, tags);
       rest.clear();
       std::size_t d = 0;
       for (std::size_t k = 0; k < edges.size(); ++k) {
-        if (d < drop.size() && drop[d] == k) {
+        if (d < drop[a].size() && drop[a][d] == k) {
           ++d;
         } else {
           rest.push_back(edges[k]);
@@ -453,15 +454,17 @@ void Network::remove_all(std::span<const ConstraintId> ids) {
   };
   std::array<std::optional<LazyMagnitudeGuard>, kMaxDimensions> guards;
   try {
-    guards = recount(gone);
+    guards = recount(out);
   } catch (const ExactRangeError&) {
     // Named: the first constraint, in the order given, whose removal with
     // those before it is refused.
     std::vector<std::uint32_t> prefix;
+    Drops drop;
     for (const ConstraintId id : ids) {
       prefix.insert(std::upper_bound(prefix.begin(), prefix.end(), id.value()), id.value());
+      for (int a = 0; a < dimensions_; ++a) drop[a] = going(axes_[a].potentials.edges(), prefix);
       try {
-        recount(prefix);
+        recount(drop);
       } catch (const ExactRangeError&) {
         const std::size_t i = index_of(id);
         throw_located(ExactRangeError(id.value()), std::span(&kept_[i], 1), id.value());

@@ -10,6 +10,7 @@
 #include <random>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "../bench/generator.h"
@@ -87,27 +88,29 @@ Network closed_network(const Problem& p, Fixed grid) {
   return net;
 }
 
-// An edge's tag as the place of its constraint among the network's kept ones
+// Each kept constraint's tag to its place among the network's kept ones
 // (kInternal as it is): the same in networks that keep the same constraints in
 // the same order, whatever their ids.
-std::uint32_t place_of(const Network& net, std::uint32_t tag) {
-  if (tag == kInternal) return tag;
+std::unordered_map<std::uint32_t, std::uint32_t> places(const Network& net) {
+  std::unordered_map<std::uint32_t, std::uint32_t> out{{kInternal, kInternal}};
   const auto kept = net.constraints();
   for (std::size_t i = 0; i < kept.size(); ++i) {
-    if (kept[i].id.value() == tag) return static_cast<std::uint32_t>(i);
+    out.emplace(kept[i].id.value(), static_cast<std::uint32_t>(i));
   }
-  return kInternal - 1;  // kept by no constraint: differs from every place
+  return out;
 }
 
 // The matrix of every axis rebuilt from the lazy network's edges by the
 // dense kernel, against the network's own answers.
 ::testing::AssertionResult same_as_matrix(const Network& lazy, const Network& closed) {
+  const auto lazy_places = places(lazy), closed_places = places(closed);
   for (int a = 0; a < lazy.dimensions(); ++a) {
     if (lazy.is_closed(a)) return ::testing::AssertionFailure() << "axis " << a << " was closed";
     if (!std::equal(lazy.edges(a).begin(), lazy.edges(a).end(), closed.axis(a).edges().begin(),
                     closed.axis(a).edges().end(), [&](const Edge& x, const Edge& y) {
+                      // .at: an edge kept by no constraint fails the test by throwing.
                       return x.from == y.from && x.to == y.to && x.bound == y.bound &&
-                             place_of(lazy, x.tag) == place_of(closed, y.tag);
+                             lazy_places.at(x.tag) == closed_places.at(y.tag);
                     })) {
       return ::testing::AssertionFailure() << "edges differ on axis " << a;
     }
