@@ -120,6 +120,11 @@ std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size
   std::vector<Wide> h;
   std::vector<std::uint32_t> cycle;
   if (detail::potentials(g, h, &cycle)) return {};
+  return cycle_tags(edges, cycle);
+}
+
+std::vector<std::uint32_t> cycle_tags(std::span<const Edge> edges,
+                                      std::span<const std::uint32_t> cycle) {
   std::vector<std::uint32_t> tags;
   for (const std::uint32_t i : cycle) {
     if (edges[i].tag != kInternal) tags.push_back(edges[i].tag);

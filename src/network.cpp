@@ -309,6 +309,14 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       // up to the first refused (all of a batch that a Stn would close). After
       // one pass, the first refused is the shortest inconsistent prefix.
       std::vector<Edge> searched(ax.potentials.edges().begin(), ax.potentials.edges().end());
+      // A pass ran on exactly the list (every kept edge is active, the new ones
+      // follow), from zero labels, as `negative_cycle` on it would: its cycle
+      // is that one, when the prefix is the whole list.
+      std::vector<std::uint32_t> first_cycle;
+      if (r.pass) {
+        for (std::size_t i = 0; i < kept[a]; ++i) assert(ax.potentials.active(i));
+        first_cycle = cycle_tags(searched, ax.potentials.cycle());
+      }
       abandon(dimensions_ - 1, kept, counted);
       if (r.pass && !stn_batch(added)) {
         std::size_t lo = 0, hi = added;  // prefixes: of lo consistent, of hi not
@@ -319,8 +327,11 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
         }
         used = hi;
       }
-      searched.erase(searched.begin() + static_cast<std::ptrdiff_t>(kept[a] + used),
-                     searched.end());
+      if (!r.pass || used < added) {
+        searched.erase(searched.begin() + static_cast<std::ptrdiff_t>(kept[a] + used),
+                       searched.end());
+        first_cycle = negative_cycle(searched, points);
+      }
       // The new edges of every axis again, for the deletion filter.
       std::array<std::vector<Edge>, kMaxDimensions> edges;
       for (std::size_t i = 0; i < cs.size(); ++i) {
@@ -328,7 +339,7 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       }
       int axis = a;  // the shrunk conflict's cycle may lie on another axis
       std::vector<ConstraintId> conflict;
-      for (std::uint32_t tag : irreducible(axis, negative_cycle(searched, points), edges)) {
+      for (std::uint32_t tag : irreducible(axis, std::move(first_cycle), edges)) {
         conflict.push_back(ConstraintId::from_tag(tag));
       }
       std::vector<ConstraintEntry> entries = conflicting(cs, first, conflict);

@@ -229,6 +229,10 @@ class PathWeight {
 /// The label-correcting pass of src/potentials.h on the edges themselves, with
 /// PathWeight order: O(points * edges) at worst, one pass on a chain or tree.
 std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size_t points);
+/// The tags of the edges `cycle` (indices into `edges`) as `negative_cycle`
+/// gives them: internal tags left out, sorted, each once.
+std::vector<std::uint32_t> cycle_tags(std::span<const Edge> edges,
+                                      std::span<const std::uint32_t> cycle);
 
 /// Shrinks `conflict`, the tags of an inconsistent set of edges, to an
 /// irreducible one: without any one of its tags the rest is consistent.
