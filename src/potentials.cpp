@@ -2,7 +2,10 @@
 #include "araplus/potentials.h"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <functional>
+#include <memory_resource>
 #include <queue>
 #include <span>
 #include <utility>
@@ -24,22 +27,34 @@ Digraph::Digraph(std::span<const std::span<const Edge>> parts, std::size_t point
       ++first[(reversed ? e.to : e.from).index() + 1];
     }
   }
-  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
-  head.resize(first[n]);
-  weight.resize(first[n]);
-  edge.resize(first[n]);
-  std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+  size_arcs();
   index = 0;
   for (const auto part : parts) {
     for (const Edge& e : part) {
       const std::uint32_t i = index++;
       if (e.bound.is_infinite() || e.from == e.to) continue;
-      const std::uint32_t k = next[(reversed ? e.to : e.from).index()]++;
+      const std::uint32_t k = first[(reversed ? e.to : e.from).index()]++;
       head[k] = (reversed ? e.from : e.to).index();
       weight[k] = PathWeight::of(e.bound).packed();
       edge[k] = i;
     }
   }
+  restore_first();
+}
+
+void Digraph::size_arcs() {
+  // The counts, in `first[u + 1]`, summed: `first[u]` is where u's arcs start,
+  // and placing them counts it up to where they end (no second array).
+  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+  head.resize(first[n]);
+  weight.resize(first[n]);
+  edge.resize(first[n]);
+}
+
+void Digraph::restore_first() {
+  // Placing moved each point's offset to its end, the next point's start.
+  std::copy_backward(first.begin(), first.end() - 1, first.end());
+  first[0] = 0;
 }
 
 Digraph::Digraph(std::span<const Arc> arcs, std::size_t points) : n(points) {
@@ -52,19 +67,16 @@ Digraph::Digraph(std::span<const Arc> arcs, std::size_t points) : n(points) {
     }
     ++first[a.from + 1];
   }
-  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
-  head.resize(first[n]);
-  weight.resize(first[n]);
-  edge.resize(first[n]);
-  std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+  size_arcs();
   for (std::size_t i = 0; i < arcs.size(); ++i) {
     const Arc& a = arcs[i];
     if (a.from == a.to) continue;
-    const std::uint32_t k = next[a.from]++;
+    const std::uint32_t k = first[a.from]++;
     head[k] = a.to;
     weight[k] = a.weight;
     edge[k] = static_cast<std::uint32_t>(i);
   }
+  restore_first();
 }
 
 namespace {
@@ -76,24 +88,25 @@ constexpr std::uint32_t kNone = Digraph::kNone;
 // [begin[c], begin[c + 1]), in reverse topological order (every arc leaving
 // component c enters one of a lower number).
 struct Components {
-  std::vector<std::uint32_t> of;  // the component of each point
-  std::vector<std::uint32_t> members;
-  std::vector<std::uint32_t> begin;
+  std::pmr::vector<std::uint32_t> of;  // the component of each point
+  std::pmr::vector<std::uint32_t> members;
+  std::pmr::vector<std::uint32_t> begin;
 
   // Every buffer sized once: on the small graphs of a scene the allocations
   // of growing ones cost more than the search.
-  explicit Components(const Digraph& g) : of(g.n, kNone) {
+  Components(const Digraph& g, std::pmr::memory_resource* memory)
+      : of(g.n, kNone, memory), members(memory), begin(memory) {
     const std::size_t n = g.n;
     members.reserve(n);
     begin.reserve(n + 1);
-    std::vector<std::uint32_t> scratch(3 * n, kNone);
+    std::pmr::vector<std::uint32_t> scratch(3 * n, kNone, memory);
     const std::span<std::uint32_t> index(scratch.data(), n), low(scratch.data() + n, n),
         stack(scratch.data() + 2 * n, n);
     std::size_t top = 0;
     struct Frame {
       std::uint32_t v, k;
     };
-    std::vector<Frame> call;
+    std::pmr::vector<Frame> call(memory);
     call.reserve(n);
     std::uint32_t counter = 0;
     // A point entered and not yet given its component is on the stack.
@@ -138,8 +151,17 @@ struct Components {
 // The label-correcting pass itself, one component at a time.
 class Solver {
  public:
-  Solver(const Digraph& g, std::vector<Wide>& h)
-      : g_(g), h_(h), comps_(g), points_(9 * g.n, 0), walk_(g.n, 0) {
+  Solver(const Digraph& g, std::vector<Wide>& h, std::pmr::memory_resource* memory)
+      : g_(g),
+        h_(h),
+        comps_(g, memory),
+        points_(9 * g.n, 0, memory),
+        changed_(memory),
+        roots_(memory),
+        order_(memory),
+        moved_list_(memory),
+        call_(memory),
+        walk_(g.n, 0, memory) {
     std::size_t next = 0;
     auto take = [&](std::uint32_t fill) {
       const std::span<std::uint32_t> a(points_.data() + g.n * next++, g.n);
@@ -362,19 +384,19 @@ class Solver {
   std::vector<Wide>& h_;
   Components comps_;
   // The per-point arrays below, in one block.
-  std::vector<std::uint32_t> points_;
+  std::pmr::vector<std::uint32_t> points_;
   // Each point's parent arc and that arc's tail (kNone: none yet).
   std::span<std::uint32_t> parent_, from_, length_, via_;
   // Per-point pass stamps: reached by the pass's search, scanned, given a new
   // parent, queued; and whether on the search's path.
   std::span<std::uint32_t> dfs_, scanned_, moved_, queued_, on_path_;
   // settle's lists, kept from one component to the next.
-  std::vector<std::uint32_t> changed_, roots_, order_, moved_list_;
-  std::vector<Frame> call_;
+  std::pmr::vector<std::uint32_t> changed_, roots_, order_, moved_list_;
+  std::pmr::vector<Frame> call_;
   std::uint32_t stamp_ = 0;
   // parents_close: the walk that last reached each point (0: none), counted in
   // 64 bits, which no number of passes exhausts.
-  std::vector<std::uint64_t> walk_;
+  std::pmr::vector<std::uint64_t> walk_;
   std::uint64_t walk_counter_ = 0;
 };
 
@@ -385,7 +407,12 @@ bool potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_
     if (cycle) cycle->assign({g.negative_loop});
     return false;
   }
-  Solver s(g, h);
+  // The solver's scratch, from one buffer: a scene's axes (tens of points)
+  // fit in it whole, where a dozen arrays from the heap cost more than the
+  // pass. Larger graphs take the rest from the heap, freed on return.
+  std::array<std::byte, 8192> buffer;
+  std::pmr::monotonic_buffer_resource memory(buffer.data(), buffer.size());
+  Solver s(g, h, &memory);
   if (s.run()) return true;
   if (cycle) {
     cycle->clear();

@@ -46,7 +46,9 @@ struct Prelude {
     // First, as given; this also rejects a malformed constraint before anything
     // else. A refusal the caller already has is taken as it is.
     std::optional<Network> full;
-    const AddResult whole = checked ? *checked : (full.emplace(net), full->add_all(p.constraints));
+    std::optional<AddResult> tested;  // when the caller has none
+    if (!checked) tested = full.emplace(net).add_all(p.constraints);
+    const AddResult& whole = checked ? *checked : *tested;
 
     std::vector<char> has_at(p.names.size(), 0);
     for (const Constraint& c : p.constraints) {

@@ -45,6 +45,12 @@ struct Digraph {
     Wide weight;
   };
   Digraph(std::span<const Arc> arcs, std::size_t points);
+
+ private:
+  // The arrays sized from the counts in `first`; then `first` put back after
+  // the arcs are placed through it.
+  void size_arcs();
+  void restore_first();
 };
 
 /// Potentials `h` with `h[v] <= h[u] + w` for every arc (shortest distances
