@@ -149,6 +149,9 @@ class Lexer {
     return {Token::end, "", column_};
   }
 
+  // The bytes not lexed yet.
+  std::string_view rest() const { return line_.substr(i_); }
+
  private:
   unsigned char byte(std::size_t k) const { return static_cast<unsigned char>(line_[k]); }
   bool at(std::string_view s) const { return line_.compare(i_, s.size(), s) == 0; }
@@ -209,6 +212,11 @@ constexpr const char* kAtomList = "b, bi, m, mi, o, oi, s, si, d, di, f, fi, eq"
 // into unbounded memory (the contract's Limits).
 constexpr std::size_t kMaxDisjuncts = 4096;
 
+// Room made at once for the names of an `objects` line, or for the constraints
+// of a text, at most: a hint, not a limit, so a hostile input reserves little.
+constexpr std::size_t kNamesReservedAtMost = 1024;
+constexpr std::size_t kConstraintsReservedAtMost = 256;
+
 // The parser of one line.
 class LineParser {
  public:
@@ -227,6 +235,8 @@ class LineParser {
     return current_;
   }
   bool at_punct(char c) { return peek().kind == Token::punct && peek().text[0] == c; }
+  // The bytes after the current token (after the last one given, if none is current).
+  std::string_view rest() const { return lexer_.rest(); }
   [[noreturn]] void fail(const Token& t, std::string message) const {
     throw LineError{t.column, std::move(message)};
   }
@@ -341,7 +351,9 @@ class LineParser {
   }
 
   // `*`, `{b,m,o}`, `{b[2,inf), bi[2,inf)}`, or an atom with optional bounds.
-  Alternatives axis_relation() {
+  // Into `out`, which is cleared first.
+  void axis_relation(Alternatives& out) {
+    out.clear();
     if (at_punct('*')) {
       next();
       if (at_punct('[') || at_punct('(')) {
@@ -349,36 +361,38 @@ class LineParser {
              "bounds on the universal relation * are not allowed; bounds go on a single atomic "
              "relation");
       }
-      return {AxisRelation::of(Relation::all())};
+      out.push_back(AxisRelation::of(Relation::all()));
+      return;
     }
-    if (!at_punct('{')) return {atom_relation()};
+    if (!at_punct('{')) {
+      out.push_back(atom_relation());
+      return;
+    }
     const Token open = next();
     Relation plain, all;
-    Alternatives bounded;
-    do {
+    do {  // the bounded atoms go into `out` now, the cover of the plain ones before them at the end
       const AxisRelation ar = atom_relation();
       all = all | ar.relation;
       if (!ar.bounded) {
         plain = plain | ar.relation;
-      } else if (bounded.size() < kMaxDisjuncts) {
-        bounded.push_back(ar);
+      } else if (out.size() < kMaxDisjuncts) {
+        out.push_back(ar);
       } else {
         fail(open, too_many_disjuncts());
       }
     } while (at_punct(',') && (next(), true));
     expect('}', "to close the set of relations");
     if (at_punct('[') || at_punct('(')) {
-      if (all.is_atomic() && bounded.empty()) {
+      if (all.is_atomic() && out.empty()) {
         fail(peek(), "bounds on the set {" + all.to_string() + "} are not allowed; write " +
                          all.to_string() + "[...] without braces");
       }
       fail(peek(), "bounds on the disjunction " + all.to_string() +
                        " are not allowed; bounds go on a single atomic relation");
     }
-    Alternatives out;
-    for (Relation piece : plain.convex_cover()) out.push_back(AxisRelation::of(piece));
-    out.insert(out.end(), bounded.begin(), bounded.end());
-    return out;
+    Alternatives cover;
+    for (Relation piece : plain.convex_cover()) cover.push_back(AxisRelation::of(piece));
+    out.insert(out.begin(), cover.begin(), cover.end());
   }
 
   static std::string too_many_disjuncts() {
@@ -386,14 +400,17 @@ class LineParser {
            " disjuncts, the limit of a constraint";
   }
 
-  // One relation per axis, `<rx, ry>`, each with its alternatives.
-  std::array<Alternatives, kMaxDimensions> tuple_alternatives(const char* in = "the relation") {
+  using Axes = std::array<Alternatives, kMaxDimensions>;
+
+  // One relation per axis, `<rx, ry>`, each with its alternatives, into `axes`
+  // (a caller's buffers, reused from line to line).
+  void tuple_alternatives(Axes& axes, const char* in = "the relation") {
     const Token open = next();
-    std::array<Alternatives, kMaxDimensions> axes{};
+    for (Alternatives& a : axes) a.clear();
+    Alternatives extra;  // an axis past the last is read, then refused
     int n = 0;
     for (;;) {
-      Alternatives ar = axis_relation();
-      if (n < kMaxDimensions) axes[n] = std::move(ar);
+      axis_relation(n < kMaxDimensions ? axes[n] : extra);
       ++n;
       if (at_punct(',')) {
         next();
@@ -404,32 +421,36 @@ class LineParser {
     }
     next();
     check_axes(n, open);
-    return axes;
   }
 
-  // Every choice of one alternative per axis: the disjuncts of a relation
-  // whose axes are disjunctions (a conjunction of disjunctions, multiplied out).
-  std::vector<Disjunct> product(const std::array<Alternatives, kMaxDimensions>& axes,
-                                const Token& at) const {
+  // Every choice of one alternative per axis, into `out`: the disjuncts of a
+  // relation whose axes are disjunctions (a conjunction of disjunctions,
+  // multiplied out).
+  void product(const Axes& axes, const Token& at, std::vector<Disjunct>& out) const {
     std::size_t count = 1;
     for (int a = 0; a < dims_; ++a) {
       count *= axes[a].size();
       if (count > kMaxDisjuncts) fail(at, too_many_disjuncts());
     }
-    std::vector<Disjunct> out(count);
+    out.assign(count, Disjunct{});
     std::size_t stride = count;
     for (int a = 0; a < dims_; ++a) {
       stride /= axes[a].size();
       for (std::size_t k = 0; k < count; ++k) out[k][a] = axes[a][(k / stride) % axes[a].size()];
     }
+  }
+  std::vector<Disjunct> product(const Axes& axes, const Token& at) const {
+    std::vector<Disjunct> out;
+    product(axes, at, out);
     return out;
   }
 
   // `<rx, ry>`: its disjuncts (one, of the convex kind, unless an axis is a
-  // disjunction).
-  std::vector<Disjunct> tuple_relation() {
+  // disjunction) into `out`; `axes` is room for the axes' alternatives.
+  void tuple_relation(Axes& axes, std::vector<Disjunct>& out) {
     const Token open = peek();
-    return product(tuple_alternatives(), open);
+    tuple_alternatives(axes);
+    product(axes, open, out);
   }
 
   void check_axes(int n, const Token& at) {
@@ -446,15 +467,15 @@ class LineParser {
   // product (a convex relation when each axis is, as before); any other set is
   // the disjunction of its elements, with elements that differ on one axis
   // merged where their union there is convex.
-  std::vector<Disjunct> set_relation() {
+  void set_relation(std::vector<Disjunct>& out) {
     const Token open = next();
-    std::vector<std::array<Alternatives, kMaxDimensions>> elements;
+    std::vector<Axes> elements;
     bool plain_atoms = true;  // every element a tuple of atoms without bounds
     std::set<std::array<int, kMaxDimensions>> seen;
     do {
-      std::array<Alternatives, kMaxDimensions> element{};
+      Axes element{};
       if (at_punct('<')) {
-        element = tuple_alternatives("the atom");
+        tuple_alternatives(element, "the atom");
       } else if (dims_ == 1) {
         element[0] = {atom_relation()};
       } else {
@@ -487,15 +508,16 @@ class LineParser {
       std::size_t product_size = 1;
       for (int a = 0; a < dims_; ++a) product_size *= static_cast<std::size_t>(per_axis[a].size());
       if (tuples.size() == product_size) {
-        std::array<Alternatives, kMaxDimensions> axes{};
+        Axes axes{};
         for (int a = 0; a < dims_; ++a) {
           for (Relation piece : per_axis[a].convex_cover())
             axes[a].push_back(AxisRelation::of(piece));
         }
-        return product(axes, open);
+        product(axes, open, out);
+        return;
       }
     }
-    std::vector<Disjunct> out;
+    out.clear();
     for (const auto& e : elements) {
       for (Disjunct& d : product(e, open)) {
         if (std::none_of(out.begin(), out.end(), [&](const Disjunct& o) { return same(o, d); })) {
@@ -505,7 +527,6 @@ class LineParser {
       }
     }
     merge(out);
-    return out;
   }
 
   bool same(const Disjunct& x, const Disjunct& y) const {
@@ -560,7 +581,7 @@ class LineParser {
 
   // `apart` or `apart[d]`, after the keyword: on some axis one box is before the
   // other or meets it (`apart`), or before it by a gap of at least d.
-  std::vector<Disjunct> apart() {
+  void apart(std::vector<Disjunct>& out) {
     std::optional<Fixed> gap;
     if (at_punct('[') || at_punct('(')) {
       if (!at_punct('[')) fail(peek(), "expected '[' to give the gap of apart, found '('");
@@ -573,7 +594,7 @@ class LineParser {
       expect(']', "after the gap of apart");
       gap = l.value;
     }
-    std::vector<Disjunct> out;
+    out.clear();
     for (int a = 0; a < dims_; ++a) {
       for (Atom side : {Atom::b, Atom::bi}) {
         Disjunct d{};
@@ -587,7 +608,6 @@ class LineParser {
         out.push_back(d);
       }
     }
-    return out;
   }
 
   std::array<Range, kMaxDimensions> take(const Ranges& rs, std::size_t from) const {
@@ -685,6 +705,12 @@ class Reader {
     }
   }
 
+  // Room for `n` constraints, as many as a text's statement lines at most: the
+  // vector grows once, not a doubling at a time with every constraint moved.
+  void expect_constraints(std::size_t n) {
+    problem_.constraints.reserve(std::min(n, kConstraintsReservedAtMost));
+  }
+
   // Records an error at that place and stops the read.
   [[noreturn]] void refuse(std::int64_t number, std::int64_t column, std::string message) {
     errors_.push_back({file_, number, column, std::move(message)});
@@ -744,18 +770,18 @@ class Reader {
       throw LineError{
           t.column, "object '" + clip(t.text) + "' is not declared in the " + objects_statements()};
     }
-    return declare(t, number);
+    return declare(std::string(t.text), t.column, number);
   }
 
-  ObjectId declare(const Token& t, std::int64_t number) {
+  ObjectId declare(std::string name, std::int64_t column, std::int64_t number) {
     if (problem_.names.size() >= options_.limits.objects) {
-      throw LimitError{t.column, "more than " + counted(options_.limits.objects, "object") +
-                                     ", the limit of a problem"};
+      throw LimitError{column, "more than " + counted(options_.limits.objects, "object") +
+                                   ", the limit of a problem"};
     }
-    index_.insert(t.text, static_cast<std::uint32_t>(problem_.names.size()));
-    problem_.names.emplace_back(t.text);
+    index_.insert(name, static_cast<std::uint32_t>(problem_.names.size()));
+    problem_.names.push_back(std::move(name));
     problem_.fixed.push_back(false);
-    uses_.push_back({number, t.column, objects_first_line_ == 0 ? 1u : 0u});
+    uses_.push_back({number, column, objects_first_line_ == 0 ? 1u : 0u});
     return problem_.id(problem_.names.size() - 1);
   }
 
@@ -813,7 +839,12 @@ class Reader {
     const Token second = p.peek();
     auto where = [&] { return SourceLocation{file_, number, first.column, trimmed(line)}; };
     if (p.at_punct('<') || p.at_punct('{')) {
-      relation(p, first, p.at_punct('<') ? p.tuple_relation() : p.set_relation(), number, where());
+      if (p.at_punct('<')) {
+        p.tuple_relation(axes_, disjuncts_);
+      } else {
+        p.set_relation(disjuncts_);
+      }
+      relation(p, first, number, line);
       return;
     }
     if (!is_name(first.text) || first.kind != Token::word) {
@@ -822,7 +853,8 @@ class Reader {
     }
     const Token keyword = p.next();
     if (keyword.kind == Token::word && keyword.text == "apart") {
-      relation(p, first, p.apart(), number, where());
+      p.apart(disjuncts_);
+      relation(p, first, number, line);
       return;
     }
     if (keyword.kind == Token::word && keyword.text == "fixed") {
@@ -846,10 +878,11 @@ class Reader {
                        ", found " + shown(keyword));
   }
 
-  // The rest of `A RELATION B`, after the relation's disjuncts: one disjunct is
-  // a convex relation (the paper's kind), more a Disjunction.
-  void relation(LineParser& p, const Token& first, std::vector<Disjunct> ds, std::int64_t number,
-                SourceLocation where) {
+  // The rest of `A RELATION B`, after the relation's disjuncts (in
+  // `disjuncts_`): one disjunct is a convex relation (the paper's kind), more a
+  // Disjunction.
+  void relation(LineParser& p, const Token& first, std::int64_t number, std::string_view line) {
+    const std::vector<Disjunct>& ds = disjuncts_;
     const Token b = p.next();
     if (b.kind != Token::word || !is_name(b.text)) {
       p.fail(b, "expected an object name after the relation, found " + shown(b));
@@ -861,17 +894,21 @@ class Reader {
                                          counted(options_.limits.constraints, "constraint") +
                                          ", the limit of a problem"};
     }
+    SourceLocation where{file_, number, first.column, trimmed(line)};
     if (ds.size() == 1) {
       problem_.constraints.push_back({BoxRelation{oa, ob, ds[0]}, std::move(where)});
     } else {
-      problem_.disjunctions.push_back({oa, ob, std::move(ds), std::move(where)});
+      problem_.disjunctions.push_back({oa, ob, ds, std::move(where)});  // a copy of its size
     }
   }
 
   // `objects A, B, C`: the objects in that order; no other name may be used.
   void objects_statement(LineParser& p, std::int64_t number) {
-    std::vector<Token> names;
-    std::set<std::string> here;
+    // The names of this line and their columns, declared once the whole line
+    // is read; a table of its own finds a name given twice in it.
+    std::vector<std::string> names;
+    std::vector<std::int64_t> columns;
+    detail::NameTable here;
     for (;;) {
       Token t = p.next();
       if (t.kind != Token::word || !is_name(t.text))
@@ -881,11 +918,19 @@ class Reader {
         p.fail(t, "object '" + clip(t.text) + "' is already declared at line " +
                       std::to_string(uses_[i].line));
       }
-      if (!here.emplace(t.text).second) {
+      if (here.find(t.text, names) != detail::NameTable::kNone) {
         p.fail(t, "object '" + clip(t.text) + "' is already declared at line " +
                       std::to_string(number));
       }
-      names.push_back(std::move(t));
+      if (names.empty()) {  // room for the names the commas promise, within reason
+        const auto commas =
+            static_cast<std::size_t>(std::count(p.rest().begin(), p.rest().end(), ','));
+        names.reserve(std::min<std::size_t>(commas + 1, kNamesReservedAtMost));
+        columns.reserve(names.capacity());
+      }
+      here.insert(t.text, static_cast<std::uint32_t>(names.size()));
+      names.emplace_back(t.text);
+      columns.push_back(t.column);
       if (p.peek().kind == Token::end) break;
       if (!p.at_punct(','))
         p.fail(p.peek(),
@@ -894,7 +939,11 @@ class Reader {
     }
     if (objects_first_line_ == 0) objects_first_line_ = number;
     objects_last_line_ = number;
-    for (const Token& t : names) declare(t, number);
+    const std::size_t room = problem_.names.size() + names.size();
+    problem_.names.reserve(room);
+    problem_.fixed.reserve(room);
+    uses_.reserve(room);
+    for (std::size_t k = 0; k < names.size(); ++k) declare(std::move(names[k]), columns[k], number);
   }
 
   // `axis t`: the name of a 1-D network's axis.
@@ -969,6 +1018,10 @@ class Reader {
 
   std::string file_;
   const ReadOptions& options_;
+  // A relation's alternatives and disjuncts, kept from line to line so that
+  // after the first relation one costs no allocation.
+  LineParser::Axes axes_{};
+  std::vector<Disjunct> disjuncts_;
   Problem problem_;
   detail::NameTable index_;
   std::vector<Use> uses_;  // by object index
@@ -1100,8 +1153,24 @@ void feed_stream(std::FILE* in, const std::string& what, LineCutter& lines) {
 
 }  // namespace
 
+// The lines of `text` that are not blank or a comment: at most one constraint each.
+std::size_t statement_lines(std::string_view text) {
+  std::size_t n = 0;
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  while (p != end) {
+    while (p != end && (kByteClass[static_cast<unsigned char>(*p)] == kBlank || *p == '\n')) ++p;
+    if (p == end) break;
+    if (*p != '#') ++n;
+    p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    if (!p) break;
+  }
+  return n;
+}
+
 Problem read_problem(std::string_view text, std::string_view file, const ReadOptions& options) {
   Reader reader(file, options);
+  reader.expect_constraints(statement_lines(text));
   LineCutter lines(reader, options.limits);
   try {
     lines.feed(text);
