@@ -131,7 +131,7 @@ class Lexer {
           ++i_, ++column_;
           continue;
         case kPunct:
-          return symbol(line_.substr(i_, 1), 1);
+          return symbol(std::string_view(line_.data() + i_, 1), 1);
         case kWord:
           return word();
         case kOther:
@@ -177,7 +177,7 @@ class Lexer {
       i_ += 3, ++column_;
       run = i_;
     }
-    if (!spelled) return {Token::word, line_.substr(from, i_ - from), column};
+    if (!spelled) return {Token::word, std::string_view(line_.data() + from, i_ - from), column};
     spelled->append(line_.substr(run, i_ - run));
     return {Token::word, *spelled, column};
   }
@@ -188,10 +188,28 @@ class Lexer {
   std::int64_t column_ = 1;
 };
 
+// ASCII, not std::isalnum: a word holds only the lexer's word bytes, and the
+// locale's calls cost more than the whole test.
+constexpr bool is_ascii_alpha(unsigned char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+// A number of at most 9 digits, as parse_fixed reads it, without its general
+// path: most of a scene's bounds are such numbers.
+std::optional<Fixed> whole_number(std::string_view w) {
+  if (w.empty() || w.size() > 9) return std::nullopt;
+  std::int64_t n = 0;
+  for (const char c : w) {
+    if (c < '0' || c > '9') return std::nullopt;
+    n = n * 10 + (c - '0');
+  }
+  return Fixed::from_millionths(n * 1'000'000);
+}
+
 bool is_name(std::string_view w) {
-  if (w.empty() || !(std::isalpha(static_cast<unsigned char>(w[0])) || w[0] == '_')) return false;
+  if (w.empty() || !(is_ascii_alpha(static_cast<unsigned char>(w[0])) || w[0] == '_')) return false;
   for (char c : w) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-')) {
+    if (!(is_ascii_alnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-')) {
       return false;
     }
   }
@@ -234,7 +252,10 @@ class LineParser {
     if (current_.kind != Token::end) lexed_ = false;
     return current_;
   }
-  bool at_punct(char c) { return peek().kind == Token::punct && peek().text[0] == c; }
+  bool at_punct(char c) {
+    const Token& t = peek();
+    return t.kind == Token::punct && t.text[0] == c;
+  }
   // The bytes after the current token (after the last one given, if none is current).
   std::string_view rest() const { return lexer_.rest(); }
   [[noreturn]] void fail(const Token& t, std::string message) const {
@@ -279,6 +300,7 @@ class LineParser {
   Limit limit(const Token& t, bool open) {
     if (t.kind != Token::word) fail(t, "expected a number, found " + shown(t));
     if (t.text == "inf" || t.text == "+inf" || t.text == "-inf") return Limit::unbounded();
+    if (const auto v = whole_number(t.text)) return {*v, open, false};
     std::string why;
     auto v = parse_fixed(t.text, &why);
     if (!v) {
