@@ -206,6 +206,12 @@ std::optional<Fixed> whole_number(std::string_view w) {
   return Fixed::from_millionths(n * 1'000'000);
 }
 
+// `inf`, `+inf` or `-inf`.
+bool is_infinity(std::string_view w) {
+  if (w.size() == 4 && (w[0] == '+' || w[0] == '-')) w.remove_prefix(1);
+  return w.size() == 3 && w[0] == 'i' && w[1] == 'n' && w[2] == 'f';
+}
+
 bool is_name(std::string_view w) {
   if (w.empty() || !(is_ascii_alpha(static_cast<unsigned char>(w[0])) || w[0] == '_')) return false;
   for (char c : w) {
@@ -272,8 +278,8 @@ class LineParser {
 
   // `[l,u]`, `(l,u)`, ...; infinities are open whatever the bracket.
   Range range() {
-    const Token& open = next();
-    const bool lo_open = open.text == "(";
+    const Token& open = next();  // '[' or '(', as ranges() saw
+    const bool lo_open = open.text[0] == '(';
     const Token& lo_tok = next();
     const Limit lo = limit(lo_tok, lo_open);
     if (!at_punct(','))
@@ -285,7 +291,7 @@ class LineParser {
       hi = limit(hi_tok, false);
       fail(peek(), "expected ']' or ')' after " + clip(hi_tok.text) + ", found " + shown(peek()));
     }
-    hi = limit(hi_tok, next().text == ")");
+    hi = limit(hi_tok, next().text[0] == ')');
     const bool lo_pos_inf = lo.infinite && lo_tok.text.find('-') == std::string::npos;
     const bool hi_neg_inf = hi.infinite && hi_tok.text.find('-') != std::string::npos;
     if (lo_pos_inf || hi_neg_inf || (!lo.infinite && !hi.infinite && lo.value > hi.value)) {
@@ -299,8 +305,8 @@ class LineParser {
 
   Limit limit(const Token& t, bool open) {
     if (t.kind != Token::word) fail(t, "expected a number, found " + shown(t));
-    if (t.text == "inf" || t.text == "+inf" || t.text == "-inf") return Limit::unbounded();
     if (const auto v = whole_number(t.text)) return {*v, open, false};
+    if (is_infinity(t.text)) return Limit::unbounded();
     std::string why;
     auto v = parse_fixed(t.text, &why);
     if (!v) {
