@@ -214,10 +214,8 @@ bool is_infinity(std::string_view w) {
 
 bool is_name(std::string_view w) {
   if (w.empty() || !(is_ascii_alpha(static_cast<unsigned char>(w[0])) || w[0] == '_')) return false;
-  for (char c : w) {
-    if (!(is_ascii_alnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-')) {
-      return false;
-    }
+  for (char c : w) {  // the word bytes but '+': letters, digits, '_', '.', '-'
+    if (kByteClass[static_cast<unsigned char>(c)] != kWord || c == '+') return false;
   }
   return true;
 }
@@ -711,6 +709,7 @@ bool is_keyword_statement(LineParser p) {
 // into the Problem, what is wrong with it into the diagnostics.
 class Reader {
  public:
+  // `file` outlives the reader.
   Reader(std::string_view file, const ReadOptions& options) : file_(file), options_(options) {}
 
   // Line `number` (without its newline).
@@ -727,7 +726,7 @@ class Reader {
                "more than " + counted(options_.limits.errors, "error") +
                    "; the rest of the input is not read");
       }
-      errors_.push_back({file_, number, e.column, e.message});
+      errors_.push_back({std::string(file_), number, e.column, e.message});
     } catch (const LimitError& e) {
       refuse(number, e.column, e.message);
     }
@@ -741,7 +740,7 @@ class Reader {
 
   // Records an error at that place and stops the read.
   [[noreturn]] void refuse(std::int64_t number, std::int64_t column, std::string message) {
-    errors_.push_back({file_, number, column, std::move(message)});
+    errors_.push_back({std::string(file_), number, column, std::move(message)});
     stopped_ = true;
     throw Stop{};
   }
@@ -764,7 +763,7 @@ class Reader {
       if (all.size() > options_.limits.errors) {
         const Diagnostic past = all[options_.limits.errors];
         all.resize(options_.limits.errors);
-        all.push_back({file_, past.line, past.column,
+        all.push_back({std::string(file_), past.line, past.column,
                        "more than " + counted(options_.limits.errors, "error") +
                            "; the rest of the input is not read"});
       }
@@ -865,7 +864,9 @@ class Reader {
     const int dims = problem_.dimensions;
     // Declare objects only once the statement is known to be well formed.
     const Token second = p.peek();
-    auto where = [&] { return SourceLocation{file_, number, first.column, trimmed(line)}; };
+    auto where = [&] {
+      return SourceLocation{std::string(file_), number, first.column, trimmed(line)};
+    };
     if (p.at_punct('<') || p.at_punct('{')) {
       if (p.at_punct('<')) {
         p.tuple_relation(axes_, disjuncts_);
@@ -922,7 +923,7 @@ class Reader {
                                          counted(options_.limits.constraints, "constraint") +
                                          ", the limit of a problem"};
     }
-    SourceLocation where{file_, number, first.column, trimmed(line)};
+    SourceLocation where{std::string(file_), number, first.column, trimmed(line)};
     if (ds.size() == 1) {
       problem_.constraints.push_back({BoxRelation{oa, ob, ds[0]}, std::move(where)});
     } else {
@@ -1019,14 +1020,14 @@ class Reader {
         continue;
       }
       if (out.size() < options_.limits.warnings) {
-        out.push_back(
-            {file_, uses_[i].line, uses_[i].column, std::move(message), Severity::warning});
+        out.push_back({std::string(file_), uses_[i].line, uses_[i].column, std::move(message),
+                       Severity::warning});
       } else if (left_out++ == 0) {
         first_left_out = &uses_[i];
       }
     }
     if (left_out > 0) {
-      out.push_back({file_, first_left_out->line, first_left_out->column,
+      out.push_back({std::string(file_), first_left_out->line, first_left_out->column,
                      counted(left_out, "more warning") + " not shown (at most " +
                          std::to_string(options_.limits.warnings) + " are reported)",
                      Severity::warning});
@@ -1044,7 +1045,7 @@ class Reader {
     return std::string(line);
   }
 
-  std::string file_;
+  std::string_view file_;  // the caller's: no copy of its own
   const ReadOptions& options_;
   // A relation's alternatives and disjuncts, kept from line to line so that
   // after the first relation one costs no allocation.
@@ -1210,7 +1211,7 @@ Problem read_problem(std::string_view text, std::string_view file, const ReadOpt
 
 Problem read_problem_file(const std::string& path, const ReadOptions& options) {
   const bool standard_input = path == "-";
-  Reader reader(standard_input ? "<stdin>" : path, options);
+  Reader reader(standard_input ? std::string_view("<stdin>") : std::string_view(path), options);
   LineCutter lines(reader, options.limits);
   try {
     if (standard_input) {
