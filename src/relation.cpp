@@ -129,6 +129,15 @@ std::string_view to_string(Endpoint e) {
 
 std::optional<Atom> atom_named(std::string_view name) {
   if (name == "a") return Atom::bi;
+  // The short names, which a file mostly uses, by their characters first: a
+  // view's comparison is a call.
+  if (name.size() <= 2) {
+    for (int i = 0; i < kAtomCount; ++i) {
+      const std::string_view s = kAtoms[i].short_name;
+      if (s.size() == name.size() && s[0] == name[0] && (s.size() == 1 || s[1] == name[1]))
+        return static_cast<Atom>(i);
+    }
+  }
   for (int i = 0; i < kAtomCount; ++i) {
     if (kAtoms[i].short_name == name || kAtoms[i].long_name == name) return static_cast<Atom>(i);
   }
