@@ -151,6 +151,8 @@ class Lexer {
 
   // The bytes not lexed yet.
   std::string_view rest() const { return line_.substr(i_); }
+  // Past `n` bytes of `rest()` that are ASCII and one token or more.
+  void skip(std::size_t n) { i_ += n, column_ += static_cast<std::int64_t>(n); }
 
  private:
   unsigned char byte(std::size_t k) const { return static_cast<unsigned char>(line_[k]); }
@@ -276,6 +278,7 @@ class LineParser {
 
   // `[l,u]`, `(l,u)`, ...; infinities are open whatever the bracket.
   Range range() {
+    if (const std::optional<Range> r = plain_range()) return *r;
     const Token& open = next();  // '[' or '(', as ranges() saw
     const bool lo_open = open.text[0] == '(';
     const Token& lo_tok = next();
@@ -298,6 +301,37 @@ class LineParser {
     }
     Range r{lo, hi};
     if (r.empty()) fail(open, "range " + r.to_string() + " is empty");
+    return r;
+  }
+
+  // The common range, `[5,20]`, `[5,inf)`: whole numbers (at most 9 digits,
+  // as whole_number reads them) or an upper `inf`, nothing between the tokens,
+  // and well ordered; read from the bytes after the current bracket without a
+  // token each. Anything else is left as it is, to range().
+  std::optional<Range> plain_range() {
+    const std::string_view s = lexer_.rest();
+    const auto digits = [&](std::size_t k) {  // the end of a run of digits at k
+      while (k < s.size() && s[k] >= '0' && s[k] <= '9') ++k;
+      return k;
+    };
+    const std::size_t lo_end = digits(0);
+    if (lo_end == 0 || lo_end > 9 || lo_end == s.size() || s[lo_end] != ',') return std::nullopt;
+    const std::size_t hi_begin = lo_end + 1;
+    std::size_t hi_end = digits(hi_begin);
+    const bool hi_infinite = hi_end == hi_begin && s.substr(hi_begin, 3) == "inf";
+    if (hi_infinite) hi_end = hi_begin + 3;
+    if (hi_end == hi_begin || hi_end - hi_begin > 9 || hi_end == s.size() ||
+        (s[hi_end] != ']' && s[hi_end] != ')')) {
+      return std::nullopt;
+    }
+    const Limit lo{*whole_number(s.substr(0, lo_end)), current_.text[0] == '(', false};
+    const Limit hi = hi_infinite ? Limit::unbounded()
+                                 : Limit{*whole_number(s.substr(hi_begin, hi_end - hi_begin)),
+                                         s[hi_end] == ')', false};
+    const Range r{lo, hi};
+    if ((!hi.infinite && lo.value > hi.value) || r.empty()) return std::nullopt;
+    lexer_.skip(hi_end + 1);
+    lexed_ = false;
     return r;
   }
 
