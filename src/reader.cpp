@@ -310,27 +310,34 @@ class LineParser {
   // token each. Anything else is left as it is, to range().
   std::optional<Range> plain_range() {
     const std::string_view s = lexer_.rest();
-    const auto digits = [&](std::size_t k) {  // the end of a run of digits at k
-      while (k < s.size() && s[k] >= '0' && s[k] <= '9') ++k;
-      return k;
+    std::size_t k = 0;
+    // A whole number at k, as whole_number reads it, into `v`; k past its digits.
+    const auto number = [&](std::int64_t& v) {
+      const std::size_t from = k;
+      v = 0;
+      for (; k < s.size() && s[k] >= '0' && s[k] <= '9'; ++k) {
+        if (k - from < 9) v = v * 10 + (s[k] - '0');
+      }
+      return k > from && k - from <= 9;
     };
-    const std::size_t lo_end = digits(0);
-    if (lo_end == 0 || lo_end > 9 || lo_end == s.size() || s[lo_end] != ',') return std::nullopt;
-    const std::size_t hi_begin = lo_end + 1;
-    std::size_t hi_end = digits(hi_begin);
-    const bool hi_infinite = hi_end == hi_begin && s.substr(hi_begin, 3) == "inf";
-    if (hi_infinite) hi_end = hi_begin + 3;
-    if (hi_end == hi_begin || hi_end - hi_begin > 9 || hi_end == s.size() ||
-        (s[hi_end] != ']' && s[hi_end] != ')')) {
+    const auto at = [&](char c) { return k < s.size() && s[k] == c; };
+    std::int64_t lo_units = 0, hi_units = 0;
+    if (!number(lo_units) || !at(',')) return std::nullopt;
+    ++k;
+    const bool hi_infinite = at('i') && s.size() - k >= 3 && s[k + 1] == 'n' && s[k + 2] == 'f';
+    if (hi_infinite) {
+      k += 3;
+    } else if (!number(hi_units)) {
       return std::nullopt;
     }
-    const Limit lo{*whole_number(s.substr(0, lo_end)), current_.text[0] == '(', false};
-    const Limit hi = hi_infinite ? Limit::unbounded()
-                                 : Limit{*whole_number(s.substr(hi_begin, hi_end - hi_begin)),
-                                         s[hi_end] == ')', false};
+    if (!at(']') && !at(')')) return std::nullopt;
+    const Limit lo{Fixed::from_millionths(lo_units * 1'000'000), current_.text[0] == '(', false};
+    const Limit hi = hi_infinite
+                         ? Limit::unbounded()
+                         : Limit{Fixed::from_millionths(hi_units * 1'000'000), at(')'), false};
     const Range r{lo, hi};
     if ((!hi.infinite && lo.value > hi.value) || r.empty()) return std::nullopt;
-    lexer_.skip(hi_end + 1);
+    lexer_.skip(k + 1);
     lexed_ = false;
     return r;
   }
