@@ -135,18 +135,11 @@ class Lexer {
         case kWord:
           return word();
         case kOther:
-          break;
+          if (c == '#') return end();
+          return other(c);
       }
-      if (c == '#') break;
-      // The UTF-8 forms all start with 0xe2.
-      if (c == 0xe2) {
-        if (at("\u27e8") || at("\u2329")) return symbol("<", 3);
-        if (at("\u27e9") || at("\u232a")) return symbol(">", 3);
-        if (at("\u221e")) return word();
-      }
-      throw LineError{column_, describe_stray(line_.substr(i_))};
     }
-    return {Token::end, "", column_};
+    return end();
   }
 
   // The bytes not lexed yet.
@@ -158,30 +151,55 @@ class Lexer {
   unsigned char byte(std::size_t k) const { return static_cast<unsigned char>(line_[k]); }
   bool at(std::string_view s) const { return line_.compare(i_, s.size(), s) == 0; }
 
+  Token end() const { return {Token::end, "", column_}; }
+
+  // A UTF-8 form or a stray byte: apart, as spelled_word.
+  [[gnu::noinline]] Token other(unsigned char c) {
+    // The UTF-8 forms all start with 0xe2.
+    if (c == 0xe2) {
+      if (at("\u27e8") || at("\u2329")) return symbol("<", 3);
+      if (at("\u27e9") || at("\u232a")) return symbol(">", 3);
+      if (at("\u221e")) return word();
+    }
+    throw LineError{column_, describe_stray(line_.substr(i_))};
+  }
+
   Token symbol(std::string_view text, std::size_t bytes) {
     Token t{Token::punct, text, column_};
     i_ += bytes, ++column_;
     return t;
   }
 
+  // Past a run of word bytes (ASCII: a byte a column).
+  void skip_word_bytes() {
+    const std::size_t start = i_;
+    while (i_ < line_.size() && is_word_byte(byte(i_))) ++i_;
+    column_ += static_cast<std::int64_t>(i_ - start);
+  }
+  bool at_infinity() const { return i_ < line_.size() && byte(i_) == 0xe2 && at("\u221e"); }
+
   Token word() {
     const std::int64_t column = column_;
     const std::size_t from = i_;
-    std::string* spelled = nullptr;  // the word with each infinity as "inf", once one is met
-    std::size_t run = i_;            // start of the bytes not yet copied into it
-    for (;;) {
-      const std::size_t start = i_;
-      while (i_ < line_.size() && is_word_byte(byte(i_))) ++i_;
-      column_ += static_cast<std::int64_t>(i_ - start);  // ASCII: a byte a column
-      if (i_ == line_.size() || byte(i_) != 0xe2 || !at("\u221e")) break;
-      if (!spelled) spelled = &spelled_.emplace_front();
-      spelled->append(line_.substr(run, i_ - run)).append("inf");
+    skip_word_bytes();
+    if (at_infinity()) return spelled_word(from, column);
+    return {Token::word, std::string_view(line_.data() + from, i_ - from), column};
+  }
+
+  // The rest of the word that started at `from`, at an infinity: a copy, with
+  // each infinity as "inf". Apart (and rare), so the common path saves few
+  // registers.
+  [[gnu::noinline]] Token spelled_word(std::size_t from, std::int64_t column) {
+    std::string& spelled = spelled_.emplace_front();
+    std::size_t run = from;  // start of the bytes not yet copied
+    do {
+      spelled.append(line_.substr(run, i_ - run)).append("inf");
       i_ += 3, ++column_;
       run = i_;
-    }
-    if (!spelled) return {Token::word, std::string_view(line_.data() + from, i_ - from), column};
-    spelled->append(line_.substr(run, i_ - run));
-    return {Token::word, *spelled, column};
+      skip_word_bytes();
+    } while (at_infinity());
+    spelled.append(line_.substr(run, i_ - run));
+    return {Token::word, spelled, column};
   }
 
   std::string_view line_;
