@@ -114,6 +114,50 @@ void LazyMagnitudeGuard::recount(std::span<const Edge> edges) {
   count({}, edges, nullptr);
 }
 
+void TrailedMagnitudeGuard::count(std::span<const Edge> counted, std::span<const Edge> fresh,
+                                  std::vector<Change>* trail) {
+  if (!exact_) {
+    std::uint64_t sum = 0;  // at most 2^60 + 2^63 before the test stops it: no overflow
+    bool within = true;
+    for (const Edge& e : fresh) {
+      sum += magnitude(e.bound);
+      if (sum > kMaxMagnitudeSum - plain_) {
+        within = false;
+        break;
+      }
+    }
+    if (within) {
+      plain_ += sum;
+      if (trail && sum != 0) trail->push_back(Change{kPlain, static_cast<std::int64_t>(sum)});
+      return;
+    }
+    // Each pair once from now on; the edges counted so far are within range,
+    // since even their plain sum is.
+    for (const Edge& e : counted) table_.count(e, nullptr);
+    exact_ = true;
+    if (trail) trail->push_back(Change{kBuilt, 0});
+  }
+  for (const Edge& e : fresh) table_.count(e, trail);
+}
+
+void TrailedMagnitudeGuard::revert(const Change& c) {
+  if (c.pair == kPlain) {
+    plain_ -= static_cast<std::uint64_t>(c.old);
+  } else if (c.pair == kBuilt) {
+    table_.clear();
+    exact_ = false;
+  } else {
+    table_.revert(c);
+  }
+}
+
+std::uint64_t TrailedMagnitudeGuard::total(std::span<const Edge> counted) const {
+  if (exact_) return table_.total();
+  MagnitudeGuard aside;
+  for (const Edge& e : counted) aside.count(e, nullptr);
+  return aside.total();
+}
+
 std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size_t points) {
   const std::span<const Edge> parts[1] = {edges};
   const detail::Digraph g(parts, points);

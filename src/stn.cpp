@@ -144,11 +144,11 @@ void Stn::settle() {
 }
 
 void Stn::count_magnitudes(std::span<const Edge> edges, const Mark& m) {
+  for ([[maybe_unused]] const Edge& e : edges) {
+    assert(e.from.index() < size_ && e.to.index() < size_);
+  }
   try {
-    for (const Edge& e : edges) {
-      assert(e.from.index() < size_ && e.to.index() < size_);
-      guard_.count(e, guard_trail_);
-    }
+    guard_.count(edges_, edges, &guard_trail_);
   } catch (...) {
     rewind(m);
     throw;
@@ -283,8 +283,8 @@ void Stn::remove(std::uint32_t tag) {
   // Counted aside first: a pair that loses its tightest edge counts its next,
   // which may be larger in magnitude, so the rest can pass the exact range;
   // then the removal throws having changed nothing.
-  MagnitudeGuard guard;
-  for (const Edge& e : rest) guard.count(e, nullptr);
+  TrailedMagnitudeGuard guard;
+  guard.count({}, rest, nullptr);
   edges_ = std::move(rest);
   guard_ = std::move(guard);
   guard_trail_.clear();

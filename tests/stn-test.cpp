@@ -644,6 +644,112 @@ TEST(Stn, RemovalPastTheExactRangeChangesNothing) {
   EXPECT_EQ(s.magnitude(), 3 * ((std::uint64_t{1} << 58) + 1) + 1);
 }
 
+// The guard's verdicts near the range: random sequences of additions (one by
+// one and in batches), pushes, pops, commits and removals on a few points, with
+// bounds of 2^60 / 2 to / 8 in magnitude and many repeated pairs, so that the
+// plain sum of the edges' magnitudes passes 2^60 long before the exact total
+// does. Each refusal (and its tag) and each magnitude must be those of an
+// exact MagnitudeGuard over the same edges, kept here with its own trail.
+TEST(Stn, GuardNearTheRangeMatchesTheExactGuard) {
+  std::mt19937_64 rng(29);
+  struct Exact {
+    MagnitudeGuard guard;
+    std::vector<MagnitudeGuard::Change> trail;
+    std::vector<std::size_t> levels;
+    void rewind(std::size_t to) {
+      while (trail.size() > to) {
+        guard.revert(trail.back());
+        trail.pop_back();
+      }
+    }
+  };
+  int refused = 0, past_plain = 0, removals = 0, pops = 0;
+  std::uint32_t next_tag = 0;
+  for (int round = 0; round < 400; ++round) {
+    const std::size_t n = 2 + round % 5;
+    Stn s = with_points(n);
+    Exact x;
+    std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+    auto edge = [&] {
+      if (!s.edges().empty() && rng() % 3 == 0) {  // a pair again, as tight or looser
+        Edge e = s.edges()[rng() % s.edges().size()];
+        if (e.bound.is_finite() && rng() % 2 == 0) e.bound = e.bound + Bound::le(M(rng() % 3));
+        e.tag = next_tag++;
+        return e;
+      }
+      const std::int64_t big = (std::int64_t{1} << 59) / static_cast<std::int64_t>(2 + rng() % 7);
+      const std::int64_t v =
+          rng() % 5 == 0 ? -big / 64 : big - static_cast<std::int64_t>(rng() % 3);
+      return make(s, pick(rng), pick(rng), Bound::of(M(v), rng() % 2 == 0), next_tag++);
+    };
+    for (int step = 0; step < 40; ++step) {
+      const int what = static_cast<int>(rng() % 10);
+      if (what == 0) {
+        s.push_level();
+        x.levels.push_back(x.trail.size());
+      } else if (what == 1 && s.levels() > 0) {
+        s.pop_level();
+        x.rewind(x.levels.back());
+        x.levels.pop_back();
+        ++pops;
+      } else if (what == 2 && s.levels() > 0) {
+        s.commit_level();
+        x.levels.pop_back();
+      } else if (what == 3 && s.levels() == 0 && !s.edges().empty()) {
+        const std::uint32_t tag = s.edges()[rng() % s.edges().size()].tag;
+        MagnitudeGuard rest;
+        std::optional<std::uint32_t> expected;
+        try {
+          for (const Edge& e : s.edges()) {
+            if (e.tag != tag) rest.count(e, nullptr);
+          }
+        } catch (const ExactRangeError& e) {
+          expected = e.tag();
+        }
+        std::optional<std::uint32_t> got;
+        try {
+          s.remove(tag);
+        } catch (const ExactRangeError& e) {
+          got = e.tag();
+        }
+        ASSERT_EQ(got, expected) << "round " << round << " step " << step;
+        if (!expected) x.guard = rest;
+        x.trail.clear();
+        ++removals;
+      } else {
+        std::vector<Edge> batch;
+        for (std::size_t k = 1 + rng() % 4; k > 0; --k) batch.push_back(edge());
+        const std::size_t start = x.trail.size();
+        std::optional<std::uint32_t> expected;
+        try {
+          for (const Edge& e : batch) x.guard.count(e, x.trail);
+        } catch (const ExactRangeError& e) {
+          expected = e.tag();
+        }
+        std::optional<std::uint32_t> got;
+        bool ok = false;
+        try {
+          ok = static_cast<bool>(rng() % 2 == 0 ? s.add(batch) : s.add_batch(batch));
+        } catch (const ExactRangeError& e) {
+          got = e.tag();
+        }
+        ASSERT_EQ(got, expected) << "round " << round << " step " << step;
+        if (expected || !ok) x.rewind(start);
+        refused += expected ? 1 : 0;
+      }
+      ASSERT_EQ(s.magnitude(), x.guard.total()) << "round " << round << " step " << step;
+      std::uint64_t plain = 0;
+      for (const Edge& e : s.edges()) plain += magnitude(e.bound);
+      past_plain += plain > kMaxMagnitudeSum ? 1 : 0;
+    }
+  }
+  // Every case is met often.
+  EXPECT_GT(refused, 200);
+  EXPECT_GT(past_plain, 2000);
+  EXPECT_GT(removals, 200);
+  EXPECT_GT(pops, 200);
+}
+
 TEST(Stn, CopiesAreDeep) {
   Stn s = with_points(3);
   const Edge e = make(s, 0, 1, Bound::le(M(3)), 1);

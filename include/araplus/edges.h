@@ -172,6 +172,39 @@ class LazyMagnitudeGuard {
   std::optional<MagnitudeGuard> exact_;
 };
 
+/// MagnitudeGuard's verdicts and total for a list of edges that backtracks (a
+/// Stn's), as LazyMagnitudeGuard gives them: the plain sum of the edges'
+/// magnitudes first, the guard's table of pairs only from the first batch whose
+/// plain sum would pass kMaxMagnitudeSum. Each change is one MagnitudeGuard::Change
+/// on a flat trail, so that a caller keeps one trail for any number of levels.
+class TrailedMagnitudeGuard {
+ public:
+  using Change = MagnitudeGuard::Change;
+
+  /// Counts `fresh`, the edges joining `counted` (those counted so far, in
+  /// order). Throws ExactRangeError as MagnitudeGuard does, with the same edge's
+  /// tag; what was counted before it is on `trail` (when given) for `revert`.
+  void count(std::span<const Edge> counted, std::span<const Edge> fresh,
+             std::vector<Change>* trail);
+  /// Reverts one Change of the trail (the latest first).
+  void revert(const Change& c);
+  /// MagnitudeGuard's total for `counted`, the edges counted: O(1) once the
+  /// table is built, else counted aside in O(edges).
+  std::uint64_t total(std::span<const Edge> counted) const;
+  /// Whether the table of pairs is built (the plain sum passed the range).
+  bool exact() const { return exact_; }
+
+ private:
+  // Trail entries of the plain sum, apart from the table's (whose pairs are
+  // below 2^63: no point has index 2^32 - 1).
+  static constexpr std::uint64_t kPlain = ~std::uint64_t{0};  // the sum grew by `old`
+  static constexpr std::uint64_t kBuilt = kPlain - 1;         // the table was built
+
+  std::uint64_t plain_ = 0;  // while !exact_
+  bool exact_ = false;
+  MagnitudeGuard table_;  // while exact_
+};
+
 /// Grid semantics: with `grid > 0` a strict `x < c` reads `x <= c - grid` (an
 /// implementation on integer coordinates); otherwise `b` unchanged.
 inline Bound on_grid(Bound b, Fixed grid) {

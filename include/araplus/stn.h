@@ -75,7 +75,9 @@ class Status {
 /// Exactness and range: bounds are exact integers. The edges pass a
 /// MagnitudeGuard (edges.h: each (from, to) pair counted once with its tightest
 /// finite edge, at most 2^60 in all); an edge that would pass it is refused with
-/// ExactRangeError naming its tag. Every matrix entry is a simple-path sum, so
+/// ExactRangeError naming its tag. The table of pairs is built only once the
+/// plain sum of the edges' magnitudes would pass the range (TrailedMagnitudeGuard),
+/// with the same verdicts. Every matrix entry is a simple-path sum, so
 /// no entry exceeds the total and no sum of three entries can overflow: the
 /// closure loops add without checks.
 class Stn {
@@ -147,8 +149,9 @@ class Stn {
     return Range::from_bounds(distance(p, origin()), distance(origin(), p));
   }
   std::span<const Edge> edges() const { return edges_; }
-  /// The magnitude guard's total (edges.h): at most 2^60.
-  std::uint64_t magnitude() const { return guard_.total(); }
+  /// The magnitude guard's total (edges.h): at most 2^60. O(1) once the guard
+  /// has built its table, else O(edges) (counted aside).
+  std::uint64_t magnitude() const { return guard_.total(edges_); }
 
  private:
   using Matrix = std::vector<std::int64_t, detail::MatrixAllocator<std::int64_t>>;
@@ -190,7 +193,7 @@ class Stn {
   std::size_t stride_ = 0;
   Matrix matrix_;  // raw bounds, row-major, `stride_` wide
   std::vector<Edge> edges_;
-  MagnitudeGuard guard_;
+  TrailedMagnitudeGuard guard_;
 
   std::vector<Change> trail_;
   std::vector<MagnitudeGuard::Change> guard_trail_;
