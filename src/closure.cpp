@@ -198,6 +198,69 @@ ARAPLUS_INLINE bool close_rows_impl(std::int64_t* d, std::size_t n, std::size_t 
   return true;
 }
 
+// A matrix of fewer than kTiledMin points, closed in one padded block on the
+// stack with stand-ins for infinity: one call into the kernel for the whole
+// closure, where a call per row (or the plain loop's tests per entry) cost more
+// than the arithmetic at these sizes. The rows are copied in and out a vector at
+// a time, the last vector of a row overlapping the one before (so that no access
+// leaves the row), and the kernel's row width is fixed for 8 and 16 columns.
+template <class L>
+ARAPLUS_INLINE bool close_small_impl(const std::int64_t* in, std::int64_t* out, std::size_t n,
+                                     std::size_t stride) {
+  using S = typename L::S;
+  using U = typename L::U;
+  constexpr std::size_t W = L::W;
+  constexpr std::size_t kLanes = 8;  // a multiple of every level's lanes
+  const std::size_t w = (n + kLanes - 1) / kLanes * kLanes;
+  alignas(64) std::int64_t d[kTiledMin * kTiledMin];
+  U inf_u, big_u, threshold_u;
+  splat<L>(inf_u, kRawInf);
+  splat<L>(big_u, kBig);
+  splat<L>(threshold_u, kThreshold);
+  const S inf = reinterpret_cast<S>(inf_u), big = reinterpret_cast<S>(big_u),
+          threshold = reinterpret_cast<S>(threshold_u);
+  auto copy_in = [&](const std::int64_t* src, std::int64_t* dst) {
+    S v;
+    std::memcpy(&v, src, sizeof v);
+    v = v == inf ? big : v;
+    std::memcpy(dst, &v, sizeof v);
+  };
+  auto copy_out = [&](const std::int64_t* src, std::int64_t* dst) {
+    S v;
+    std::memcpy(&v, src, sizeof v);
+    v = v >= threshold ? inf : v;
+    std::memcpy(dst, &v, sizeof v);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t* src = in + i * stride;
+    std::int64_t* dst = d + i * w;
+    for (std::size_t j = n / W * W; j < w; j += W) std::memcpy(dst + j, &big, sizeof big);
+    if (n < W) {
+      for (std::size_t j = 0; j < n; ++j) dst[j] = src[j] == kRawInf ? kBig : src[j];
+      continue;
+    }
+    std::size_t j = 0;
+    for (; j + W <= n; j += W) copy_in(src + j, dst + j);
+    if (j < n) copy_in(src + n - W, dst + n - W);
+  }
+  const bool ok = w == 8    ? close_rows_impl<L>(d, n, 8)
+                  : w == 16 ? close_rows_impl<L>(d, n, 16)
+                            : close_rows_impl<L>(d, n, w);
+  if (!ok) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t* src = d + i * w;
+    std::int64_t* dst = out + i * stride;
+    if (n < W) {
+      for (std::size_t j = 0; j < n; ++j) dst[j] = src[j] >= kThreshold ? kRawInf : src[j];
+      continue;
+    }
+    std::size_t j = 0;
+    for (; j + W <= n; j += W) copy_out(src + j, dst + j);
+    if (j < n) copy_out(src + n - W, dst + n - W);
+  }
+  return true;
+}
+
 // One diagonal tile of the tiled kernel.
 template <class L>
 ARAPLUS_INLINE bool close_tile_impl(std::int64_t* d) {
@@ -210,7 +273,7 @@ struct Kernels {
                                std::uint32_t*, std::int64_t*);
   void (*minplus)(std::int64_t*, const std::int64_t*, const std::int64_t*);
   bool (*close_tile)(std::int64_t*);
-  bool (*close_rows)(std::int64_t*, std::size_t, std::size_t);
+  bool (*close_small)(const std::int64_t*, std::int64_t*, std::size_t, std::size_t);
   const char* name;
 };
 
@@ -283,9 +346,9 @@ std::size_t relax_row_log_base(std::int64_t* row, const std::int64_t* through, s
 [[gnu::target("arch=x86-64-v4")]] bool close_tile_v4(std::int64_t* d) {
   return close_tile_impl<Lanes8>(d);
 }
-[[gnu::target("arch=x86-64-v4")]] bool close_rows_v4(std::int64_t* d, std::size_t n,
-                                                     std::size_t w) {
-  return close_rows_impl<Lanes8>(d, n, w);
+[[gnu::target("arch=x86-64-v4")]] bool close_small_v4(const std::int64_t* in, std::int64_t* out,
+                                                      std::size_t n, std::size_t stride) {
+  return close_small_impl<Lanes8>(in, out, n, stride);
 }
 [[gnu::target("arch=x86-64-v3")]] void relax_row_v3(std::int64_t* r, const std::int64_t* t,
                                                     std::int64_t v, std::size_t n) {
@@ -298,9 +361,9 @@ std::size_t relax_row_log_base(std::int64_t* row, const std::int64_t* through, s
 [[gnu::target("arch=x86-64-v3")]] bool close_tile_v3(std::int64_t* d) {
   return close_tile_impl<Lanes4>(d);
 }
-[[gnu::target("arch=x86-64-v3")]] bool close_rows_v3(std::int64_t* d, std::size_t n,
-                                                     std::size_t w) {
-  return close_rows_impl<Lanes4>(d, n, w);
+[[gnu::target("arch=x86-64-v3")]] bool close_small_v3(const std::int64_t* in, std::int64_t* out,
+                                                      std::size_t n, std::size_t stride) {
+  return close_small_impl<Lanes4>(in, out, n, stride);
 }
 void relax_row_base(std::int64_t* r, const std::int64_t* t, std::int64_t v, std::size_t n) {
   relax_row_impl<Lanes2>(r, t, v, n);
@@ -309,16 +372,17 @@ void minplus_base(std::int64_t* c, const std::int64_t* a, const std::int64_t* b)
   minplus_impl<Lanes2, 1>(c, a, b);
 }
 bool close_tile_base(std::int64_t* d) { return close_tile_impl<Lanes2>(d); }
-bool close_rows_base(std::int64_t* d, std::size_t n, std::size_t w) {
-  return close_rows_impl<Lanes2>(d, n, w);
+bool close_small_base(const std::int64_t* in, std::int64_t* out, std::size_t n,
+                      std::size_t stride) {
+  return close_small_impl<Lanes2>(in, out, n, stride);
 }
 
 constexpr Kernels kV4{relax_row_v4,  relax_row_log_v4, minplus_v4,
-                      close_tile_v4, close_rows_v4,    "x86-64-v4"};
+                      close_tile_v4, close_small_v4,   "x86-64-v4"};
 constexpr Kernels kV3{relax_row_v3,  relax_row_log_v3, minplus_v3,
-                      close_tile_v3, close_rows_v3,    "x86-64-v3"};
+                      close_tile_v3, close_small_v3,   "x86-64-v3"};
 constexpr Kernels kBase{relax_row_base,  relax_row_log_base, minplus_base,
-                        close_tile_base, close_rows_base,    "baseline"};
+                        close_tile_base, close_small_base,   "baseline"};
 
 bool supports(const char* isa) {
   __builtin_cpu_init();
@@ -384,29 +448,6 @@ bool all_infinite(const std::int64_t* t) {
     if (t[i] < kThreshold) return false;
   }
   return true;
-}
-
-// A small matrix in one padded block on the stack, stand-ins for infinity: one
-// call into the kernel for the whole closure, where a call per row (or the
-// plain loop's tests per entry) cost more than the arithmetic at these sizes.
-bool close_small(const std::int64_t* in, std::int64_t* out, std::size_t n, std::size_t stride) {
-  constexpr std::size_t kLanes = 8;  // a multiple of every level's lanes
-  const std::size_t w = (n + kLanes - 1) / kLanes * kLanes;
-  alignas(64) std::int64_t d[kTiledMin * kTiledMin];
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < w; ++j) {
-      const std::int64_t v = j < n ? in[i * stride + j] : kRawInf;
-      d[i * w + j] = v == kRawInf ? kBig : v;
-    }
-  }
-  const bool ok = kernels().close_rows(d, n, w);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::int64_t v = d[i * w + j];
-      out[i * stride + j] = v >= kThreshold ? kRawInf : v;
-    }
-  }
-  return ok;
 }
 
 // Blocked Floyd-Warshall: per stage kb, close the diagonal tile (phase 1), then
@@ -485,7 +526,7 @@ bool close_matrix(std::int64_t* m, std::size_t n, std::size_t stride, ClosureOpt
 
 bool close_matrix(const std::int64_t* in, std::int64_t* out, std::size_t n, std::size_t stride,
                   ClosureOptions opt) {
-  if (n < kTiledMin) return close_small(in, out, n, stride);
+  if (n < kTiledMin) return kernels().close_small(in, out, n, stride);
   const std::int64_t* m = in;
   Tiles t(n);
   const std::size_t nb = t.blocks();

@@ -227,18 +227,44 @@ bool Stn::close() {
   return close_matrix(matrix_.data(), size_, stride_);
 }
 
+bool Stn::close_fresh(std::span<const Edge> edges) {
+  assert(edges_.empty() && levels_.empty());
+  for (const Edge& e : edges) {
+    std::int64_t& d = at(e.from.index(), e.to.index());
+    d = std::min(d, e.bound.raw());
+  }
+  if (close()) return true;
+  // No edge before: the matrix was the identity.
+  for (std::size_t i = 0; i < size_; ++i) {
+    std::fill_n(&at(i, 0), size_, kRawInf);
+    at(i, i) = kRawZero;
+  }
+  return false;
+}
+
 Status Stn::add_batch(std::span<const Edge> edges) {
   const Mark m = mark();
   count_magnitudes(edges, m);
-  // The closure goes to `spare_`; `matrix_` stays as it was, to be kept whole on
-  // the trail (or reused as scratch when no level needs it).
-  spare_.resize(matrix_.size());
   std::size_t finite = 0;
   for (const std::span<const Edge> part : {std::span<const Edge>(edges_), edges}) {
     for (const Edge& e : part) finite += e.bound.is_finite() ? 1 : 0;
   }
   bool ok;
-  if (prefer_sparse_closure(size_, finite)) {
+  const bool sparse = prefer_sparse_closure(size_, finite);
+  if (!sparse && edges_.empty() && levels_.empty()) {
+    if (!close_fresh(edges)) {
+      rewind(m);
+      settle();
+      return reject(edges);
+    }
+    edges_.insert(edges_.end(), edges.begin(), edges.end());
+    settle();
+    return {};
+  }
+  // The closure goes to `spare_`; `matrix_` stays as it was, to be kept whole on
+  // the trail (or reused as scratch when no level needs it).
+  spare_.resize(matrix_.size());
+  if (sparse) {
     ok = close_sparse(edges_, edges, size_, spare_.data(), stride_);
   } else {
     // The new edges go into `matrix_` for the copy-in only, and out again.

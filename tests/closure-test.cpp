@@ -217,6 +217,37 @@ TEST(Closure, OutOfPlaceEqualsInPlace) {
   }
 }
 
+// The small kernel copies rows a vector at a time, the last vector of a row
+// overlapping the one before: the columns from n to the stride, another
+// caller's memory, must stay as they were, at every level and size.
+TEST(Closure, LeavesTheColumnsPastTheMatrixAlone) {
+  bench::Rng rng(41);
+  constexpr std::int64_t kSentinel = -12345;
+  for (const std::string& isa : levels()) {
+    ASSERT_TRUE(set_closure_isa(isa.c_str()));
+    for (std::size_t n = 1; n < 70; ++n) {
+      Matrix m = random_matrix(rng, n, 60, false, 1000);
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = n; j < m.stride; ++j) m.data[i * m.stride + j] = kSentinel;
+      }
+      Matrix plain = m;
+      ASSERT_TRUE(close_matrix_plain(plain.data.data(), n, plain.stride));
+      std::vector<std::int64_t> out(m.data.size(), kSentinel);
+      ASSERT_TRUE(close_matrix(m.data.data(), out.data(), n, m.stride));
+      ASSERT_TRUE(close_matrix(m.data.data(), n, m.stride));
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = 0; j < m.stride; ++j) {
+          const std::size_t k = i * m.stride + j;
+          const std::int64_t want = j < n ? plain.data[k] : kSentinel;
+          ASSERT_EQ(m.data[k], want) << isa << " n=" << n << " entry " << i << "," << j;
+          ASSERT_EQ(out[k], want) << isa << " n=" << n << " entry " << i << "," << j;
+        }
+      }
+    }
+  }
+  levels();  // back to the best level
+}
+
 TEST(Closure, BestLevelIsReported) {
   const std::string isa = closure_isa();
   EXPECT_TRUE(isa == "x86-64-v4" || isa == "x86-64-v3" || isa == "baseline") << isa;

@@ -187,6 +187,9 @@ class Stn {
   // (nothing changed) on a negative cycle.
   bool propagate(const Edge& e);
   bool close();  // Floyd-Warshall; false on a negative cycle
+  // The dense batch of a network with no edge and no level, closed in place:
+  // nothing to keep, and on a negative cycle the matrix is the identity again.
+  bool close_fresh(std::span<const Edge> edges);
   Status reject(std::span<const Edge> added) const;
 
   std::size_t size_ = 0;
