@@ -308,7 +308,13 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       // The cycle a Stn would report: among the kept edges and the new ones
       // up to the first refused (all of a batch that a Stn would close). After
       // one pass, the first refused is the shortest inconsistent prefix.
-      std::vector<Edge> searched(ax.potentials.edges().begin(), ax.potentials.edges().end());
+      // Every axis's edges, the kept ones and all the new: where the cycle is
+      // sought, and the deletion filter's pools.
+      std::vector<std::vector<Edge>> pools(static_cast<std::size_t>(dimensions_));
+      for (int b = 0; b < dimensions_; ++b) {
+        pools[b].assign(axes_[b].potentials.edges().begin(), axes_[b].potentials.edges().end());
+      }
+      const std::span<const Edge> searched = pools[a];
       // A pass ran on exactly the list (every kept edge is active, the new ones
       // follow), from zero labels, as `negative_cycle` on it would: its cycle
       // is that one, when the prefix is the whole list.
@@ -322,24 +328,15 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
         std::size_t lo = 0, hi = added;  // prefixes: of lo consistent, of hi not
         while (hi - lo > 1) {
           const std::size_t mid = lo + (hi - lo) / 2;
-          const auto prefix = std::span<const Edge>(searched).first(kept[a] + mid);
-          (edges_consistent(prefix, points) ? lo : hi) = mid;
+          (edges_consistent(searched.first(kept[a] + mid), points) ? lo : hi) = mid;
         }
         used = hi;
       }
-      if (!r.pass || used < added) {
-        searched.erase(searched.begin() + static_cast<std::ptrdiff_t>(kept[a] + used),
-                       searched.end());
-        first_cycle = negative_cycle(searched, points);
-      }
-      // The new edges of every axis again, for the deletion filter.
-      std::array<std::vector<Edge>, kMaxDimensions> edges;
-      for (std::size_t i = 0; i < cs.size(); ++i) {
-        translate(cs[i], dimensions_, grid_, ids[i].value(), edges);
-      }
+      if (!r.pass || used < added)
+        first_cycle = negative_cycle(searched.first(kept[a] + used), points);
       int axis = a;  // the shrunk conflict's cycle may lie on another axis
       std::vector<ConstraintId> conflict;
-      for (std::uint32_t tag : irreducible(axis, std::move(first_cycle), edges)) {
+      for (std::uint32_t tag : irreducible(std::move(first_cycle), pools, points, axis)) {
         conflict.push_back(ConstraintId::from_tag(tag));
       }
       std::vector<ConstraintEntry> entries = conflicting(cs, first, conflict);
@@ -388,17 +385,6 @@ std::vector<ConstraintEntry> Network::conflicting(std::span<const Constraint> ad
     out.push_back(ConstraintEntry{id, kept ? *kept : added[id.value() - first]});
   }
   return out;
-}
-
-std::vector<std::uint32_t> Network::irreducible(
-    int& axis, std::vector<std::uint32_t> conflict,
-    const std::array<std::vector<Edge>, kMaxDimensions>& added) const {
-  std::vector<std::vector<Edge>> pools(static_cast<std::size_t>(dimensions_));
-  for (int b = 0; b < dimensions_; ++b) {
-    pools[b].assign(edges(b).begin(), edges(b).end());
-    pools[b].insert(pools[b].end(), added[b].begin(), added[b].end());
-  }
-  return araplus::irreducible(std::move(conflict), pools, point_count(names_.size()), axis);
 }
 
 void Network::remove(ConstraintId id) { remove_all(std::span(&id, 1)); }

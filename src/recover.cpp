@@ -912,13 +912,9 @@ Recovery recover(const Problem& problem, const RecoverOptions& options, const Ad
             Range::point(Fixed::from_millionths(static_cast<std::int64_t>(v[2 * i + 1])));
       }
     }
-    Network pinned = out.repaired;
-    std::vector<Constraint> cs;
-    for (const AtConstraint& at : pins) cs.push_back(Constraint{at, std::nullopt});
-    if (!pinned.add_all(std::move(cs))) {
-      throw Error("internal error: the nearest placement is inconsistent");
-    }
-    out.solution = solve(pinned, Method::centered);
+    std::optional<Solution> pinned = detail::solve_pinned(out.repaired, pins);
+    if (!pinned) throw Error("internal error: the nearest placement is inconsistent");
+    out.solution = std::move(*pinned);
     for (int a : beyond) {
       out.solution.notes.push_back(std::string(1, axis_name(a)) +
                                    " axis: the nearest placement lies beyond 1e9 in magnitude, "

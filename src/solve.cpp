@@ -2,6 +2,7 @@
 #include "araplus/solve.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -78,13 +79,14 @@ struct Extent {
   Fixed separation;
 };
 
-// S by every pair of the closed matrix, or by one search on the edges.
+// S by every pair of the closed matrix (with the bounds added on top: pins),
+// or by one search on the edges.
 Fixed separation_of(const AnchoredStn& a) {
   const Stn& stn = a.base();
   Fixed s;
   for (std::size_t q = 1; q < stn.size(); ++q) {  // row by row: the matrix's order
     for (std::size_t p = 1; p < stn.size(); ++p) {
-      const Bound b = stn.distance(stn.point(q), stn.point(p));  // x_p - x_q <= b
+      const Bound b = a.distance(stn.point(q), stn.point(p));  // x_p - x_q <= b
       if (p != q && b.is_finite()) s = std::max(s, -b.value());
     }
   }
@@ -281,29 +283,38 @@ void centre_loop(A& shape, A* admit, const Network& net, int axis, std::span<con
 // Fixes the objects of `order` on `axis` at their window centroids, one after the
 // other; writes their coordinates into `boxes`. Returns false when the axis has no
 // placement on the grid (then the closed network is used; see `solve`).
+// `pins`: bounds against the origin (non-strict, admitted by the closed axis)
+// added first, on every copy, as if they were edges of the network.
 bool centre_on_matrix(const Network& net, int axis, std::span<const ObjectId> order,
-                      std::vector<Box>& boxes, std::vector<std::string>& notes) {
+                      std::vector<Box>& boxes, std::vector<std::string>& notes,
+                      std::span<const Edge> pins) {
   const Stn& original = net.axis(axis);
+  auto anchored = [&](const Stn& base) {
+    AnchoredStn out(base);
+    must_add(out, pins);
+    return out;
+  };
   if (net.grid() == Fixed() &&
-      centre_on_network(AnchoredStn(original), net, axis, order, boxes, notes)) {
+      centre_on_network(anchored(original), net, axis, order, boxes, notes)) {
     return true;
   }
   // Both copies are closed once; frames and fixes are added on top in O(N)
   // each (AnchoredStn), so the loop costs O(n N) after the closures.
   std::optional<Stn> admit_base, closed_base;
+  std::optional<AnchoredStn> admit;
   const Stn* shape_base = &original;
   bool on_grid_ok = true;
   if (net.grid() == Fixed()) {
     admit_base = rebuild(original, on_finest_grid);
-    if (!admit_base) {
+    // The grid copy of the network with the pins: none when they leave it no room.
+    if (admit_base && !admit.emplace(*admit_base).add(pins)) admit.reset();
+    if (!admit) {
       on_grid_ok = false;
       closed_base = rebuild(original, closed);
       shape_base = &*closed_base;
     }
   }
-  AnchoredStn shape(*shape_base);
-  std::optional<AnchoredStn> admit;
-  if (admit_base) admit.emplace(*admit_base);
+  AnchoredStn shape = anchored(*shape_base);
   centre_loop(shape, admit ? &*admit : nullptr, net, axis, order, boxes, notes);
   return on_grid_ok;
 }
@@ -341,10 +352,33 @@ bool centre_on_edges(const Network& net, int axis, std::span<const ObjectId> ord
   return false;
 }
 
+// `pins` as centre_on_matrix takes them: only on an axis whose matrix is built.
 bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
-                 std::vector<Box>& boxes, std::vector<std::string>& notes) {
-  return solves_on_edges(net, axis) ? centre_on_edges(net, axis, order, boxes, notes)
-                                    : centre_on_matrix(net, axis, order, boxes, notes);
+                 std::vector<Box>& boxes, std::vector<std::string>& notes,
+                 std::span<const Edge> pins = {}) {
+  if (!solves_on_edges(net, axis)) return centre_on_matrix(net, axis, order, boxes, notes, pins);
+  assert(pins.empty());
+  return centre_on_edges(net, axis, order, boxes, notes);
+}
+
+// The centred placement of `solve`, each axis with its `pins` (none: empty).
+Solution centred(const Network& net, std::span<const std::vector<Edge>> pins) {
+  Solution sol;
+  sol.method = Method::centered;
+  sol.boxes.resize(net.object_count());
+  sol.order = centering_order(net);
+  for (int a = 0; a < net.dimensions(); ++a) {
+    const std::span<const Edge> mine = pins.empty() ? std::span<const Edge>() : pins[a];
+    if (!centre_axis(net, a, sol.order, sol.boxes, sol.notes, mine)) {
+      sol.exact = false;
+      sol.notes.push_back(std::string(1, axis_name(a)) +
+                          " axis: no placement on the 1e-6 grid satisfies every strict "
+                          "constraint (a gap must be positive but below 1e-6); centred on the "
+                          "closed network instead, meeting with equality: " +
+                          strict_ties(net, a, sol.boxes));
+    }
+  }
+  return sol;
 }
 
 // Every point of `stn` (nothing added yet) at its lower or upper bound, framed.
@@ -409,23 +443,10 @@ std::vector<ObjectId> centering_order(const Network& net) {
 }
 
 Solution solve(const Network& net, Method method) {
+  if (method == Method::centered) return centred(net, {});
   Solution sol;
   sol.method = method;
   sol.boxes.resize(net.object_count());
-  if (method == Method::centered) {
-    sol.order = centering_order(net);
-    for (int a = 0; a < net.dimensions(); ++a) {
-      if (!centre_axis(net, a, sol.order, sol.boxes, sol.notes)) {
-        sol.exact = false;
-        sol.notes.push_back(std::string(1, axis_name(a)) +
-                            " axis: no placement on the 1e-6 grid satisfies every strict "
-                            "constraint (a gap must be positive but below 1e-6); centred on the "
-                            "closed network instead, meeting with equality: " +
-                            strict_ties(net, a, sol.boxes));
-      }
-    }
-    return sol;
-  }
   const bool lower = method == Method::lower;
   for (int a = 0; a < net.dimensions(); ++a) {
     if (solves_on_edges(net, a)) {
@@ -569,6 +590,21 @@ Centroid centroid(std::span<const Vertex> v) {
   }
   const long double a3 = 3 * static_cast<long double>(area2);
   return {o.start.millionths() + sx / a3, o.end.millionths() + sy / a3};
+}
+
+std::optional<Solution> detail::solve_pinned(const Network& net,
+                                             std::span<const AtConstraint> pins) {
+  std::vector<std::vector<Edge>> edges(static_cast<std::size_t>(net.dimensions()));
+  for (const AtConstraint& at : pins) {
+    const auto metric = net.metric(Constraint{at, std::nullopt});
+    for (int a = 0; a < net.dimensions(); ++a) {
+      edges[a].insert(edges[a].end(), metric[a].begin(), metric[a].end());
+    }
+  }
+  for (int a = 0; a < net.dimensions(); ++a) {
+    if (!AnchoredStn(net.axis(a)).add(edges[a])) return std::nullopt;
+  }
+  return centred(net, edges);
 }
 
 Placement instantiate(const Network& net, ObjectId o) {

@@ -210,6 +210,34 @@ TEST(Grid, ThinnerThanTheGridIsReportedNotHidden) {
   EXPECT_EQ(sol.boxes[0].start[0], M(1));  // the centroid 0.5e-6 of [0,1e-6], rounded away from 0
 }
 
+TEST(Grid, PinsThatLeaveTheGridNoRoomAreReportedAsTheNetworkWithThem) {
+  // Z between X and Y, Y at most 3e-6 past X: on the grid Z fits (X.x+ = 0,
+  // Z = [1e-6, 2e-6], Y.x- = 3e-6); pinned at X.x+ = 0 and Y.x- = 1e-6, Z fits
+  // over the reals only.
+  const Problem p = read_problem(
+      "dimensions 1\nobjects X, Y, Z\nX <b(0,0.000003]> Y\nX <b> Z\nZ <b> Y\n", "pins.ara");
+  Network net = p.network();
+  ASSERT_TRUE(net.add_all(p.constraints));
+  (void)net.axis(0);
+  ASSERT_TRUE(solve(net, Method::centered).exact);
+  AtConstraint x{p.id(0), {}, {}}, y{p.id(1), {}, {}};
+  x.end[0] = closed(0, 0);
+  y.start[0] = Range::point(M(1));
+  const std::vector<AtConstraint> pins{x, y};
+  const std::optional<Solution> pinned = detail::solve_pinned(net, pins);
+  ASSERT_TRUE(pinned);
+  Network with = net;
+  ASSERT_TRUE(with.add_all(std::vector<Constraint>{{x, std::nullopt}, {y, std::nullopt}}));
+  const Solution expected = solve(with, Method::centered);
+  EXPECT_FALSE(expected.exact);
+  EXPECT_EQ(pinned->exact, expected.exact);
+  EXPECT_EQ(pinned->notes, expected.notes);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(pinned->boxes[i].start[0], expected.boxes[i].start[0]) << i;
+    EXPECT_EQ(pinned->boxes[i].end[0], expected.boxes[i].end[0]) << i;
+  }
+}
+
 TEST(Grid, GridNetworkNeedsNoSecondCopy) {
   Network net(1, M(1));  // strict x < y read as x + 1e-6 <= y
   const ObjectId x = net.add_object("X");
@@ -700,6 +728,58 @@ Network large_network(Random& g, int n) {
     }
   }
   return net;
+}
+
+// solve_pinned gives what solve gives on the network with the pins added,
+// placement for placement and note for note, and refuses exactly the pins that
+// network refuses. Pins at the corners of the lower and upper placements meet
+// open bounds (refused) and thin strict windows (no grid placement left).
+TEST(Random, PinnedAsTheNetworkWithThePins) {
+  Random g{std::mt19937_64(18122026)};
+  int refused = 0, solved = 0;
+  for (int round = 0; round < 1500; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    Network net = random_network(g);
+    for (int a = 0; a < net.dimensions(); ++a) (void)net.axis(a);
+    const Method from = g.chance(50)   ? Method::centered
+                        : g.chance(50) ? Method::lower
+                                       : Method::upper;
+    const Solution where = solve(net, from);
+    std::vector<AtConstraint> pins;
+    for (std::size_t i = 0; i < net.object_count(); ++i) {
+      if (!g.chance(40)) continue;
+      AtConstraint at{net.object(i), {}, {}};
+      for (int a = 0; a < net.dimensions(); ++a) {
+        if (g.chance(20)) continue;  // an axis left free
+        at.start[a] = Range::point(where.boxes[i].start[a]);
+        at.end[a] = Range::point(where.boxes[i].end[a]);
+      }
+      pins.push_back(at);
+    }
+    Network with = net;
+    std::vector<Constraint> cs;
+    for (const AtConstraint& at : pins) cs.push_back(Constraint{at, std::nullopt});
+    const bool fits = bool(with.add_all(std::move(cs)));
+    const std::optional<Solution> x = detail::solve_pinned(net, pins);
+    ASSERT_EQ(x.has_value(), fits);
+    if (!fits) {
+      ++refused;
+      continue;
+    }
+    const Solution y = solve(with, Method::centered);
+    ASSERT_EQ(x->exact, y.exact);
+    ASSERT_EQ(x->notes, y.notes);
+    ASSERT_EQ(x->order, y.order);
+    for (std::size_t i = 0; i < net.object_count(); ++i) {
+      for (int a = 0; a < net.dimensions(); ++a) {
+        ASSERT_EQ(x->boxes[i].start[a], y.boxes[i].start[a]) << "object " << i << " axis " << a;
+        ASSERT_EQ(x->boxes[i].end[a], y.boxes[i].end[a]) << "object " << i << " axis " << a;
+      }
+    }
+    ++solved;
+  }
+  EXPECT_GT(refused, 50);
+  EXPECT_GT(solved, 500);
 }
 
 // The searches on the edges give what the closed matrix gives, placement for

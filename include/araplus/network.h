@@ -281,12 +281,6 @@ class Network {
   // ids start at `first`.
   std::vector<ConstraintEntry> conflicting(std::span<const Constraint> added, std::uint32_t first,
                                            const std::vector<ConstraintId>& conflict) const;
-  // Shrinks the tags of a negative cycle on `axis` (among the kept edges and
-  // `added`) to an irreducible inconsistent set: without any one, the rest holds
-  // on every axis. Sets `axis` to the axis of the final set's cycle.
-  std::vector<std::uint32_t> irreducible(
-      int& axis, std::vector<std::uint32_t> conflict,
-      const std::array<std::vector<Edge>, kMaxDimensions>& added) const;
 
   int dimensions_;
   Fixed grid_;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -105,6 +106,17 @@ std::vector<ObjectId> centering_order(const Network& net);
 /// Throws RangeError when the frame or the fixes exceed the exact range of Stn
 /// (coordinates near 1e9 on hundreds of objects).
 Solution solve(const Network& net, Method method);
+
+namespace detail {
+/// `solve(net, centered)` of `net` with the `At` constraints `pins` added,
+/// without making that network (the culprits' nearest places in
+/// `recommend_recovery`): each pin is bounds against the origin, put on top of
+/// the closed axes (AnchoredStn, O(N) a bound) before the centring, so the
+/// answer is that network's, value for value and note for note. Builds every
+/// axis's matrix (`Network::axis`). Returns nothing when the pins do not fit
+/// the network; throws InvalidConstraint for a malformed one (`metric`).
+std::optional<Solution> solve_pinned(const Network& net, std::span<const AtConstraint> pins);
+}  // namespace detail
 
 /// Whether `solve` works on the edges of axis `a` rather than its closed matrix:
 /// when the matrix is not built (`Network::is_closed`) and closing it would cost
