@@ -2,8 +2,11 @@
 #include "araplus/edges.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
+#include <cstddef>
 #include <cstdlib>
+#include <memory_resource>
 #include <string>
 
 #include "araplus/potentials.h"
@@ -190,19 +193,24 @@ class ConflictEdges {
  public:
   static constexpr std::uint32_t kNone = 0xffffffffu;
 
-  ConflictEdges(const std::vector<std::uint32_t>& tags, std::span<const std::vector<Edge>> axes,
+  ConflictEdges(std::vector<std::uint32_t> tags, std::span<const std::vector<Edge>> axes,
                 std::size_t points)
-      : tags_(tags), in_(tags.size(), 1), mark_(tags.size(), 0), out_(axes.size()) {
-    std::vector<std::uint32_t> slot(points, kNone), used;
+      : tags_(std::move(tags)), in_(tags_.size(), 1), mark_(tags_.size(), 0), out_(axes.size()) {
+    // The lists only the construction needs, from one buffer: a scene's
+    // conflict fits in it whole; a larger one takes the rest from the heap,
+    // freed on return.
+    std::array<std::byte, 4096> buffer;
+    std::pmr::monotonic_buffer_resource memory(buffer.data(), buffer.size());
+    std::pmr::vector<std::uint32_t> slot(points, kNone, &memory), used(&memory);
     struct Found {
       std::uint32_t x, axis, edge;  // position, axis, index in the axis's list
     };
-    std::vector<Found> found;
+    std::pmr::vector<Found> found(&memory);
+    std::pmr::vector<Edge> list(&memory);
     potentials_.reserve(axes.size());  // the subsets keep references to the potentials
     subsets_.reserve(axes.size());
-    position_.resize(axes.size());
     for (std::size_t b = 0; b < axes.size(); ++b) {
-      std::vector<Edge> list;
+      list.clear();
       std::uint32_t count = 0;
       auto at = [&](PointId p) {
         std::uint32_t& s = slot[p.index()];
@@ -217,14 +225,12 @@ class ConflictEdges {
         if (x == kNone) continue;
         found.push_back(
             {x, static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(list.size())});
-        position_[b].push_back(x);
         list.push_back(Edge{at(e.from), at(e.to), e.bound, e.tag});
       }
       for (const Edge& e : axes[b]) {
         if (e.tag != kInternal || slot[e.from.index()] == kNone || slot[e.to.index()] == kNone) {
           continue;
         }
-        position_[b].push_back(kNone);
         list.push_back(Edge{at(e.from), at(e.to), e.bound, e.tag});
       }
       for (const std::uint32_t p : used) slot[p] = kNone;
@@ -232,11 +238,11 @@ class ConflictEdges {
       subsets_.emplace_back(potentials_.emplace_back(list, count), list.size());
     }
     // Each position's edges together, in the order found (a counting sort).
-    first_edge_.assign(tags.size() + 1, 0);
+    first_edge_.assign(tags_.size() + 1, 0);
     for (const Found& f : found) ++first_edge_[f.x + 1];
-    for (std::size_t x = 0; x < tags.size(); ++x) first_edge_[x + 1] += first_edge_[x];
+    for (std::size_t x = 0; x < tags_.size(); ++x) first_edge_[x + 1] += first_edge_[x];
     edges_.resize(found.size());
-    std::vector<std::uint32_t> next(first_edge_.begin(), first_edge_.end() - 1);
+    std::pmr::vector<std::uint32_t> next(first_edge_.begin(), first_edge_.end() - 1, &memory);
     for (const Found& f : found) edges_[next[f.x]++] = {f.axis, f.edge};
   }
 
@@ -256,8 +262,9 @@ class ConflictEdges {
     for (std::size_t b = 0; b < potentials_.size(); ++b) {
       if (subsets_[b].make(out_[b])) continue;
       cycle.clear();
+      const std::span<const Edge> edges = potentials_[b].edges();
       for (const std::uint32_t k : potentials_[b].cycle()) {
-        const std::uint32_t y = position_[b][k];
+        const std::uint32_t y = position(edges[k].tag);  // kNone: an internal edge
         if (y == kNone || mark_[y]) continue;
         mark_[y] = 1;
         cycle.push_back(y);
@@ -280,7 +287,11 @@ class ConflictEdges {
     for (const std::uint32_t y : kept) mark_[y] = 0;
   }
 
+  // Every position's tag, sorted.
+  const std::vector<std::uint32_t>& tags() const { return tags_; }
+
  private:
+  // The position of `tag` among the conflict's, or kNone (kInternal among them).
   std::uint32_t position(std::uint32_t tag) const {
     const auto it = std::lower_bound(tags_.begin(), tags_.end(), tag);
     return it != tags_.end() && *it == tag ? static_cast<std::uint32_t>(it - tags_.begin()) : kNone;
@@ -296,8 +307,7 @@ class ConflictEdges {
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_;  // by position
   std::vector<std::uint32_t> first_edge_;                       // per position, its first in edges_
-  std::vector<std::vector<std::uint32_t>> position_;  // per axis and edge: its position, or kNone
-  std::vector<std::vector<std::uint32_t>> out_;       // consistent_without's, per axis
+  std::vector<std::vector<std::uint32_t>> out_;                 // consistent_without's, per axis
   std::vector<detail::IncrementalPotentials> potentials_;
   std::vector<detail::AllBut> subsets_;
 };
@@ -309,7 +319,7 @@ std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
                                        int& axis) {
   std::sort(conflict.begin(), conflict.end());
   conflict.erase(std::unique(conflict.begin(), conflict.end()), conflict.end());
-  ConflictEdges edges(conflict, axes, points);
+  ConflictEdges edges(std::move(conflict), axes, points);
   // A constraint whose removal leaves the rest consistent is needed, and stays
   // needed in every inconsistent subset; any other one goes, and the cycle left
   // without it (a subset that keeps every needed one) replaces the conflict.
@@ -318,7 +328,7 @@ std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
   // ordered, the needed ones are always a prefix of `order`, and each new
   // cycle is `order` filtered (in O(conflict), not sorted again).
   std::vector<std::uint32_t> cycle;
-  if (edges.consistent_without(ConflictEdges::kNone, cycle, axis)) return conflict;
+  if (edges.consistent_without(ConflictEdges::kNone, cycle, axis)) return edges.tags();
   std::vector<std::uint32_t> order = cycle;  // positions, in the first cycle's order
   edges.keep_only(order);
   for (std::size_t needed = 0; needed < order.size();) {

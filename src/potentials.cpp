@@ -12,34 +12,50 @@
 
 namespace araplus::detail {
 
+template <class ForEach>
+void Digraph::place(ForEach for_each, bool reversed) {
+  first.assign(n + 1, 0);
+  for_each([&](std::uint32_t i, const Edge& e) {
+    if (e.bound.is_infinite()) return;
+    if (e.from == e.to) {
+      if (e.bound.raw() < kRawZero && negative_loop == kNone) negative_loop = i;
+      return;
+    }
+    ++first[(reversed ? e.to : e.from).index() + 1];
+  });
+  size_arcs();
+  for_each([&](std::uint32_t i, const Edge& e) {
+    if (e.bound.is_infinite() || e.from == e.to) return;
+    const std::uint32_t k = first[(reversed ? e.to : e.from).index()]++;
+    head[k] = (reversed ? e.from : e.to).index();
+    weight[k] = PathWeight::of(e.bound).packed();
+    edge[k] = i;
+  });
+  restore_first();
+}
+
 Digraph::Digraph(std::span<const std::span<const Edge>> parts, std::size_t points, bool reversed)
     : n(points) {
-  first.assign(n + 1, 0);
-  std::uint32_t index = 0;
-  for (const auto part : parts) {
-    for (const Edge& e : part) {
-      const std::uint32_t i = index++;
-      if (e.bound.is_infinite()) continue;
-      if (e.from == e.to) {
-        if (e.bound.raw() < kRawZero && negative_loop == kNone) negative_loop = i;
-        continue;
-      }
-      ++first[(reversed ? e.to : e.from).index() + 1];
-    }
-  }
-  size_arcs();
-  index = 0;
-  for (const auto part : parts) {
-    for (const Edge& e : part) {
-      const std::uint32_t i = index++;
-      if (e.bound.is_infinite() || e.from == e.to) continue;
-      const std::uint32_t k = first[(reversed ? e.to : e.from).index()]++;
-      head[k] = (reversed ? e.from : e.to).index();
-      weight[k] = PathWeight::of(e.bound).packed();
-      edge[k] = i;
-    }
-  }
-  restore_first();
+  place(
+      [&](auto&& visit) {
+        std::uint32_t index = 0;
+        for (const auto part : parts) {
+          for (const Edge& e : part) visit(index++, e);
+        }
+      },
+      reversed);
+}
+
+Digraph::Digraph(std::span<const Edge> edges, std::span<const std::uint32_t> pick,
+                 std::size_t points)
+    : n(points) {
+  place(
+      [&](auto&& visit) {
+        for (std::size_t k = 0; k < pick.size(); ++k) {
+          visit(static_cast<std::uint32_t>(k), edges[pick[k]]);
+        }
+      },
+      false);
 }
 
 void Digraph::size_arcs() {
@@ -152,7 +168,8 @@ struct Components {
 class Solver {
  public:
   Solver(const Digraph& g, std::vector<Wide>& h, std::pmr::memory_resource* memory)
-      : g_(g),
+      : cycle_arcs(memory),
+        g_(g),
         h_(h),
         comps_(g, memory),
         points_(9 * g.n, 0, memory),
@@ -203,7 +220,7 @@ class Solver {
     return true;
   }
 
-  std::vector<std::uint32_t> cycle_arcs;
+  std::pmr::vector<std::uint32_t> cycle_arcs;
 
  private:
   // Whether arc k, out of u, lowers its head's label.
@@ -428,16 +445,10 @@ bool potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_
 namespace araplus::detail {
 
 IncrementalPotentials::IncrementalPotentials(std::size_t points)
-    : first_(points, kNone), last_(points, kNone), h_(points, 0) {}
+    : ends_(points, Ends{kNone, kNone}), h_(points, 0) {}
 
 IncrementalPotentials::IncrementalPotentials(const IncrementalPotentials& o)
-    : edges_(o.edges_),
-      first_(o.first_),
-      last_(o.last_),
-      next_(o.next_),
-      prev_(o.prev_),
-      h_(o.h_),
-      active_(o.active_) {}
+    : edges_(o.edges_), links_(o.links_), ends_(o.ends_), h_(o.h_) {}
 
 IncrementalPotentials& IncrementalPotentials::operator=(const IncrementalPotentials& o) {
   if (this != &o) *this = IncrementalPotentials(o);
@@ -445,9 +456,19 @@ IncrementalPotentials& IncrementalPotentials::operator=(const IncrementalPotenti
 }
 
 void IncrementalPotentials::size_scratch() {
-  best_.resize(h_.size(), 0);
-  parent_.resize(h_.size(), kNone);
-  done_.resize(h_.size(), 0);
+  const std::size_t n = h_.size();
+  if (marks_.size() == n) return;
+  marks_.resize(n, Mark{0, kNone, 0});
+  // A propagation touches each point once and logs a path of them; its heap
+  // rarely holds more entries than there are points.
+  touched_.reserve(n);
+  cycle_.reserve(n);
+  heap_.reserve(n);
+}
+
+void IncrementalPotentials::clear_marks() {
+  for (const std::uint32_t x : touched_) marks_[x] = Mark{0, kNone, 0};
+  touched_.clear();
 }
 
 IncrementalPotentials::IncrementalPotentials(std::span<const Edge> edges, std::size_t points)
@@ -461,75 +482,73 @@ void IncrementalPotentials::reserve(std::size_t edges) {
   // Geometric, as appending would grow: batches one after another stay linear.
   edges = std::max(edges, 2 * edges_.capacity());
   edges_.reserve(edges);
-  active_.reserve(edges);
-  next_.reserve(edges);
-  prev_.reserve(edges);
+  links_.reserve(edges);
 }
 
 void IncrementalPotentials::reserve_points(std::size_t points) {
-  first_.reserve(points);
-  last_.reserve(points);
+  ends_.reserve(points);
   h_.reserve(points);
 }
 
 void IncrementalPotentials::add_point() {
-  first_.push_back(kNone);
-  last_.push_back(kNone);
+  ends_.push_back(Ends{kNone, kNone});
   h_.push_back(0);
 }
 
 std::uint32_t IncrementalPotentials::append(const Edge& e) {
   const auto i = static_cast<std::uint32_t>(edges_.size());
   edges_.push_back(e);
-  active_.push_back(0);
   link(i);
   return i;
 }
 
 void IncrementalPotentials::link(std::uint32_t i) {
   // Behind the point's last out-edge: the lists keep the order of addition,
-  // and a copy of the whole is a few flat arrays.
-  const std::uint32_t u = edges_[i].from.index();
-  next_.push_back(kNone);
-  prev_.push_back(last_[u]);
-  (last_[u] == kNone ? first_[u] : next_[last_[u]]) = i;
-  last_[u] = i;
+  // and a copy of the whole is a few flat arrays. Inactive.
+  Ends& ends = ends_[edges_[i].from.index()];
+  links_.push_back(Link{kNone, ends.last, 0});
+  (ends.last == kNone ? ends.first : links_[ends.last].next) = i;
+  ends.last = i;
 }
 
 void IncrementalPotentials::erase_inactive() {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < edges_.size(); ++i) {
-    if (active_[i]) edges_[kept++] = edges_[i];
+    if (links_[i].active) edges_[kept++] = edges_[i];
   }
   edges_.erase(edges_.begin() + static_cast<std::ptrdiff_t>(kept), edges_.end());
-  active_.assign(kept, 1);
-  std::fill(first_.begin(), first_.end(), kNone);
-  std::fill(last_.begin(), last_.end(), kNone);
-  next_.clear();
-  prev_.clear();
+  std::fill(ends_.begin(), ends_.end(), Ends{kNone, kNone});
+  links_.clear();
   for (std::uint32_t i = 0; i < kept; ++i) link(i);
+  for (Link& l : links_) l.active = 1;
 }
 
 void IncrementalPotentials::pop_back() {
-  const std::uint32_t u = edges_.back().from.index(), p = prev_.back();
-  (p == kNone ? first_[u] : next_[p]) = kNone;
-  last_[u] = p;
-  next_.pop_back();
-  prev_.pop_back();
+  const std::uint32_t p = links_.back().prev;
+  Ends& ends = ends_[edges_.back().from.index()];
+  (p == kNone ? ends.first : links_[p].next) = kNone;
+  ends.last = p;
+  links_.pop_back();
   edges_.pop_back();
-  active_.pop_back();
+}
+
+bool IncrementalPotentials::leaf(std::uint32_t v) const {
+  for (std::uint32_t j = ends_[v].first; j != kNone; j = links_[j].next) {
+    if (links_[j].active && !edges_[j].bound.is_infinite()) return false;
+  }
+  return true;
 }
 
 bool IncrementalPotentials::add(std::size_t i) {
   const Edge& e = edges_[i];
   if (e.bound.is_infinite()) {
-    active_[i] = 1;
+    links_[i].active = 1;
     return true;
   }
   const std::uint32_t u = e.from.index(), v = e.to.index();
   const Wide start = h_[u] + weight(i) - h_[v];  // how much v must come down
   if (start >= 0) {
-    active_[i] = 1;
+    links_[i].active = 1;
     return true;
   }
   if (u == v) {
@@ -539,33 +558,20 @@ bool IncrementalPotentials::add(std::size_t i) {
   // A head without active out-edges (a new object's end point) comes down
   // alone and closes no cycle: what the propagation below would do, without
   // its scratch space.
-  bool leaf = true;
-  for (std::uint32_t j = first_[v]; j != kNone && leaf; j = next_[j]) {
-    leaf = !active_[j] || edges_[j].bound.is_infinite();
-  }
-  if (leaf) {
+  if (leaf(v)) {
     h_[v] += start;
-    active_[i] = 1;
+    links_[i].active = 1;
     return true;
   }
   // Points by how far their potential comes down, most first: each settled
   // point comes down by exactly that (reduced weights are non-negative, so the
   // amounts popped only grow); reaching u closes the cycle u -> v -> ... -> u.
-  std::vector<Item>& heap = heap_;                          // a min-heap (std::greater)
-  std::vector<std::pair<std::uint32_t, Wide>>& log = log_;  // old potentials, to undo
-  heap.clear();
-  log.clear();
-  auto reset = [&] {
-    for (const std::uint32_t x : touched_) {
-      done_[x] = 0;
-      best_[x] = 0;
-      parent_[x] = kNone;
-    }
-    touched_.clear();
-  };
+  // A settled point's mark keeps the amount, which undoes it.
   size_scratch();
-  best_[v] = start;
-  parent_[v] = static_cast<std::uint32_t>(i);
+  std::vector<Item>& heap = heap_;
+  heap.clear();
+  marks_[v].best = start;
+  marks_[v].parent = static_cast<std::uint32_t>(i);
   touched_.push_back(v);
   auto push = [&](Wide g, std::uint32_t x) {
     heap.push_back({g, x});
@@ -577,23 +583,24 @@ bool IncrementalPotentials::add(std::size_t i) {
     std::pop_heap(heap.begin(), heap.end(), std::greater<>());
     const auto [g, x] = heap.back();
     heap.pop_back();
-    if (done_[x] || g != best_[x]) continue;
-    done_[x] = 1;
-    log.push_back({x, h_[x]});
+    Mark& mx = marks_[x];
+    if (mx.done || g != mx.best) continue;
+    mx.done = 1;
     h_[x] += g;
-    for (std::uint32_t j = first_[x]; j != kNone; j = next_[j]) {
-      if (!active_[j] || edges_[j].bound.is_infinite()) continue;
+    for (std::uint32_t j = ends_[x].first; j != kNone; j = links_[j].next) {
+      if (!links_[j].active || edges_[j].bound.is_infinite()) continue;
       const std::uint32_t y = edges_[j].to.index();
-      if (done_[y]) continue;
+      Mark& my = marks_[y];
+      if (my.done) continue;
       const Wide c = h_[x] + weight(j) - h_[y];
-      if (c >= 0 || c >= best_[y]) continue;
-      if (best_[y] == 0 && parent_[y] == kNone) touched_.push_back(y);
-      best_[y] = c;
-      parent_[y] = j;
+      if (c >= 0 || c >= my.best) continue;
+      if (my.best == 0 && my.parent == kNone) touched_.push_back(y);
+      my.best = c;
+      my.parent = j;
       if (y == u) {  // u itself would come down: the new edge closes a negative cycle
         cycle_.clear();
-        for (std::uint32_t z = u; z != v; z = edges_[parent_[z]].from.index()) {
-          cycle_.push_back(parent_[z]);
+        for (std::uint32_t z = u; z != v; z = edges_[marks_[z].parent].from.index()) {
+          cycle_.push_back(marks_[z].parent);
         }
         cycle_.push_back(static_cast<std::uint32_t>(i));
         std::reverse(cycle_.begin(), cycle_.end());  // in the order of the walk
@@ -604,87 +611,85 @@ bool IncrementalPotentials::add(std::size_t i) {
     }
   }
   if (!ok) {
-    for (auto it = log.rbegin(); it != log.rend(); ++it) h_[it->first] = it->second;
+    for (const std::uint32_t x : touched_) {
+      if (marks_[x].done) h_[x] -= marks_[x].best;
+    }
   } else {
-    active_[i] = 1;
+    links_[i].active = 1;
   }
-  reset();
+  clear_marks();
   return ok;
 }
 
 bool IncrementalPotentials::add_all(std::span<const std::uint32_t> which) {
   // The pass runs on the active edges in order, then `which`. When those are
   // every edge in order (a batch just appended to active edges, the Network's
-  // case), the list itself serves, uncopied.
+  // case), the list itself serves; else the edges are picked, uncopied.
   const std::size_t first = edges_.size() - std::min(which.size(), edges_.size());
   bool whole = which.size() <= edges_.size();
   for (std::size_t k = 0; whole && k < which.size(); ++k) whole = which[k] == first + k;
-  for (std::size_t i = 0; whole && i < first; ++i) whole = active_[i] != 0;
-  std::vector<Edge> edges;
-  std::vector<std::uint32_t> index;
+  for (std::size_t i = 0; whole && i < first; ++i) whole = links_[i].active != 0;
+  std::vector<std::uint32_t> pick;
   if (!whole) {
+    pick.reserve(edges_.size() + which.size());
     for (std::uint32_t i = 0; i < edges_.size(); ++i) {
-      if (active_[i]) {
-        edges.push_back(edges_[i]);
-        index.push_back(i);
-      }
+      if (links_[i].active) pick.push_back(i);
     }
-    for (const std::uint32_t i : which) {
-      edges.push_back(edges_[i]);
-      index.push_back(i);
-    }
+    pick.insert(pick.end(), which.begin(), which.end());
   }
-  const std::span<const Edge> parts[1] = {whole ? std::span<const Edge>(edges_) : edges};
-  const Digraph g(parts, h_.size());
+  const std::span<const Edge> parts[1] = {edges_};
+  const Digraph g = whole ? Digraph(parts, h_.size()) : Digraph(edges_, pick, h_.size());
   std::vector<Wide> h;
-  std::vector<std::uint32_t> cycle;
-  if (!detail::potentials(g, h, &cycle)) {
-    cycle_.clear();
-    for (const std::uint32_t k : cycle) cycle_.push_back(whole ? k : index[k]);
+  if (!detail::potentials(g, h, &cycle_)) {
+    if (!whole) {
+      for (std::uint32_t& k : cycle_) k = pick[k];
+    }
     return false;
   }
-  h_ = std::move(h);
-  for (const std::uint32_t i : which) active_[i] = 1;
+  h_.swap(h);
+  for (const std::uint32_t i : which) links_[i].active = 1;
   return true;
 }
 
 bool IncrementalPotentials::distance(std::uint32_t s, std::uint32_t t, Wide& out) {
-  using Item = std::pair<Wide, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  // best_ holds reduced distances here, parent_ marks the points reached.
+  // marks_ hold reduced distances here; a parent marks the points reached.
   size_scratch();
-  best_[s] = 0;
-  parent_[s] = s;
+  std::vector<Item>& heap = heap_;  // as a std::priority_queue keeps it
+  heap.clear();
+  auto push = [&](Wide d, std::uint32_t x) {
+    heap.push_back({d, x});
+    std::push_heap(heap.begin(), heap.end(), std::greater<>());
+  };
+  marks_[s].best = 0;
+  marks_[s].parent = s;
   touched_.push_back(s);
-  heap.push({0, s});
+  push(0, s);
   bool found = false;
   while (!heap.empty()) {
-    const auto [d, x] = heap.top();
-    heap.pop();
-    if (done_[x] || d != best_[x]) continue;
-    done_[x] = 1;
+    const auto [d, x] = heap.front();
+    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+    heap.pop_back();
+    Mark& mx = marks_[x];
+    if (mx.done || d != mx.best) continue;
+    mx.done = 1;
     if (x == t) {
       found = true;
       out = d - h_[s] + h_[t];
       break;
     }
-    for (std::uint32_t j = first_[x]; j != kNone; j = next_[j]) {
-      if (!active_[j] || edges_[j].bound.is_infinite()) continue;
+    for (std::uint32_t j = ends_[x].first; j != kNone; j = links_[j].next) {
+      if (!links_[j].active || edges_[j].bound.is_infinite()) continue;
       const std::uint32_t y = edges_[j].to.index();
+      Mark& my = marks_[y];
       const Wide c = d + weight(j) + h_[x] - h_[y];
-      if (parent_[y] != kNone && c >= best_[y]) continue;
-      if (parent_[y] == kNone) touched_.push_back(y);
-      best_[y] = c;
-      parent_[y] = x;
-      heap.push({c, y});
+      if (my.parent != kNone && c >= my.best) continue;
+      if (my.parent == kNone) touched_.push_back(y);
+      my.best = c;
+      my.parent = x;
+      push(c, y);
     }
   }
-  for (const std::uint32_t x : touched_) {
-    done_[x] = 0;
-    best_[x] = 0;
-    parent_[x] = kNone;
-  }
-  touched_.clear();
+  clear_marks();
   return found;
 }
 
@@ -692,11 +697,18 @@ bool IncrementalPotentials::distance(std::uint32_t s, std::uint32_t t, Wide& out
 
 namespace araplus::detail {
 
+AllBut::AllBut(IncrementalPotentials& p, std::size_t edges)
+    : p_(p), state_(edges, kPending), waiting_(edges) {
+  for (std::uint32_t i = 0; i < edges; ++i) waiting_[i] = i;
+  add_.reserve(edges);
+  still_.reserve(edges);
+}
+
 bool AllBut::make(std::span<const std::uint32_t> out) {
   for (const std::uint32_t i : out) {
     p_.remove(i);
-    if (!pending_[i]) {
-      pending_[i] = 1;
+    if (!(state_[i] & kPending)) {
+      state_[i] |= kPending;
       waiting_.push_back(i);
     }
   }
@@ -705,14 +717,14 @@ bool AllBut::make(std::span<const std::uint32_t> out) {
   add.clear();
   still.clear();
   for (const std::uint32_t i : waiting_) {
-    if (dropped_[i]) {
-      pending_[i] = 0;
+    if (state_[i] & kDropped) {
+      state_[i] &= ~kPending;
     } else if (std::find(out.begin(), out.end(), i) != out.end()) {
       still.push_back(i);
     } else if (!p_.active(i)) {
       add.push_back(i);
     } else {
-      pending_[i] = 0;
+      state_[i] &= ~kPending;
     }
   }
   // Many at once (the first call) in one batch pass, a few by propagation.
@@ -730,7 +742,7 @@ bool AllBut::make(std::span<const std::uint32_t> out) {
   waiting_.swap(still);
   for (const std::uint32_t i : add) {
     if (p_.active(i)) {
-      pending_[i] = 0;
+      state_[i] &= ~kPending;
     } else {
       waiting_.push_back(i);
     }

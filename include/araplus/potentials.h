@@ -46,7 +46,15 @@ struct Digraph {
   };
   Digraph(std::span<const Arc> arcs, std::size_t points);
 
+  /// The edges `edges[pick[k]]`, in the order of `pick` (their `edge` is k),
+  /// with no copy of them.
+  Digraph(std::span<const Edge> edges, std::span<const std::uint32_t> pick, std::size_t points);
+
  private:
+  // Counts and then places the arcs of the edges that `for_each` visits (it
+  // calls its argument with each edge's index and the edge, in order).
+  template <class ForEach>
+  void place(ForEach for_each, bool reversed);
   // The arrays sized from the counts in `first`; then `first` put back after
   // the arcs are placed through it.
   void size_arcs();
@@ -103,8 +111,8 @@ class IncrementalPotentials {
   /// edge `u -> v` of weight `w`.
   std::span<const Wide> potentials() const { return h_; }
 
-  bool active(std::size_t i) const { return active_[i] != 0; }
-  void remove(std::size_t i) { active_[i] = 0; }
+  bool active(std::size_t i) const { return links_[i].active != 0; }
+  void remove(std::size_t i) { links_[i].active = 0; }
   /// Drops every inactive edge from the list, the active ones kept in order
   /// (their indices renumbered) with the potentials as they are: a subset of
   /// edges is satisfied by the same potentials. O(points + edges), no pass.
@@ -124,23 +132,41 @@ class IncrementalPotentials {
 
  private:
   std::vector<Edge> edges_;
-  // The out-edges of each point as a list through the edges, in order: per
-  // point its first and last, per edge the next and previous of its point.
-  std::vector<std::uint32_t> first_, last_, next_, prev_;
+  // Per edge: the next and previous out-edge of its point (each point's
+  // out-edges a list through the edges, in the order appended), and whether it
+  // is active; one array, so that a scan of a point's list reads one place.
+  struct Link {
+    std::uint32_t next, prev;
+    char active;
+  };
+  std::vector<Link> links_;
+  // Per point: the first and last of its out-edges.
+  struct Ends {
+    std::uint32_t first, last;
+  };
+  std::vector<Ends> ends_;
   void link(std::uint32_t i);  // edge i at the end of its point's list
   std::vector<Wide> h_;
   // The weight of finite edge `i`, from its bound (not kept: 16 bytes an edge).
   Wide weight(std::size_t i) const { return PathWeight::of(edges_[i].bound).packed(); }
-  std::vector<char> active_;
-  // Scratch of one propagation or Dijkstra, per point; sized on use.
+  // Whether point `v` has no active finite out-edge.
+  bool leaf(std::uint32_t v) const;
+
+  // Scratch of one propagation or Dijkstra, per point, all clear between
+  // calls; sized on use, with the lists' room, so that a call allocates only
+  // when its heap outgrows the points.
   void size_scratch();
-  std::vector<Wide> best_;
-  std::vector<std::uint32_t> parent_, touched_, cycle_;
-  std::vector<char> done_;
-  // add's heap and undo log, kept from one call to the next.
+  struct Mark {
+    Wide best;  // how far the point comes down (add), its reduced distance (distance)
+    std::uint32_t parent;
+    char done;
+  };
+  std::vector<Mark> marks_;
+  std::vector<std::uint32_t> touched_, cycle_;
+  // Clears the marks of the points touched.
+  void clear_marks();
   using Item = std::pair<Wide, std::uint32_t>;
-  std::vector<Item> heap_;
-  std::vector<std::pair<std::uint32_t, Wide>> log_;
+  std::vector<Item> heap_;  // a min-heap (std::greater), kept from one call to the next
 };
 
 }  // namespace araplus::detail
@@ -154,23 +180,23 @@ namespace araplus::detail {
 class AllBut {
  public:
   /// Over every edge of `p` (all inactive at first).
-  explicit AllBut(IncrementalPotentials& p, std::size_t edges)
-      : p_(p), pending_(edges, 1), dropped_(edges, 0) {
-    for (std::uint32_t i = 0; i < edges; ++i) waiting_.push_back(i);
-  }
+  AllBut(IncrementalPotentials& p, std::size_t edges);
   /// Makes the active edges every edge not dropped and not in `out`; false when
   /// those have a negative cycle (`potentials().cycle()`), some then still out.
   bool make(std::span<const std::uint32_t> out);
   /// Takes edge `i` out for good.
   void drop(std::uint32_t i) {
-    dropped_[i] = 1;
+    state_[i] |= kDropped;
     p_.remove(i);
   }
   IncrementalPotentials& potentials() { return p_; }
 
  private:
   IncrementalPotentials& p_;
-  std::vector<char> pending_, dropped_;
+  // Per edge: whether it is in `waiting_` (kPending), taken out for good.
+  static constexpr char kPending = 1, kDropped = 2;
+  std::vector<char> state_;
+  // Each holds an edge at most once, so all are sized once, for every edge.
   std::vector<std::uint32_t> waiting_;      // maybe inactive and wanted
   std::vector<std::uint32_t> add_, still_;  // make's scratch, kept
 };
