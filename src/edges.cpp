@@ -195,7 +195,7 @@ class ConflictEdges {
 
   ConflictEdges(std::vector<std::uint32_t> tags, std::span<const std::vector<Edge>> axes,
                 std::size_t points)
-      : tags_(std::move(tags)), in_(tags_.size(), 1), mark_(tags_.size(), 0), out_(axes.size()) {
+      : tags_(std::move(tags)), state_(tags_.size(), kIn) {
     // The lists only the construction needs, from one buffer: a scene's
     // conflict fits in it whole; a larger one takes the rest from the heap,
     // freed on return.
@@ -207,8 +207,7 @@ class ConflictEdges {
     };
     std::pmr::vector<Found> found(&memory);
     std::pmr::vector<Edge> list(&memory);
-    potentials_.reserve(axes.size());  // the subsets keep references to the potentials
-    subsets_.reserve(axes.size());
+    axes_.reserve(axes.size());  // never moved: the subsets keep references to the potentials
     for (std::size_t b = 0; b < axes.size(); ++b) {
       list.clear();
       std::uint32_t count = 0;
@@ -220,8 +219,13 @@ class ConflictEdges {
         }
         return PointId::at(s);
       };
+      // A constraint's edges come together: its position looked up once.
+      std::uint32_t last_tag = kInternal, x = position(kInternal);
       for (const Edge& e : axes[b]) {
-        const std::uint32_t x = position(e.tag);
+        if (e.tag != last_tag) {
+          last_tag = e.tag;
+          x = position(e.tag);
+        }
         if (x == kNone) continue;
         found.push_back(
             {x, static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(list.size())});
@@ -235,7 +239,7 @@ class ConflictEdges {
       }
       for (const std::uint32_t p : used) slot[p] = kNone;
       used.clear();
-      subsets_.emplace_back(potentials_.emplace_back(list, count), list.size());
+      axes_.emplace_back(list, count);
     }
     // Each position's edges together, in the order found (a counting sort).
     first_edge_.assign(tags_.size() + 1, 0);
@@ -248,28 +252,29 @@ class ConflictEdges {
 
   std::uint32_t tag(std::uint32_t x) const { return tags_[x]; }
   // Whether the constraint at position `x` is still in the conflict.
-  bool in(std::uint32_t x) const { return in_[x] != 0; }
+  bool in(std::uint32_t x) const { return (state_[x] & kIn) != 0; }
 
   // Whether the constraints still in but the one at position `x` (kNone: all
   // of them) hold together; if not, sets `cycle` to the positions of a
   // negative cycle among them, each once, in the cycle's order, and `axis` to
   // its axis.
   bool consistent_without(std::uint32_t x, std::vector<std::uint32_t>& cycle, int& axis) {
-    for (auto& o : out_) o.clear();
+    for (Axis& a : axes_) a.out.clear();
     if (x != kNone) {
-      for (const auto& [b, i] : edges_of(x)) out_[b].push_back(i);
+      for (const auto& [b, i] : edges_of(x)) axes_[b].out.push_back(i);
     }
-    for (std::size_t b = 0; b < potentials_.size(); ++b) {
-      if (subsets_[b].make(out_[b])) continue;
+    for (std::size_t b = 0; b < axes_.size(); ++b) {
+      Axis& a = axes_[b];
+      if (a.subset.make(a.out)) continue;
       cycle.clear();
-      const std::span<const Edge> edges = potentials_[b].edges();
-      for (const std::uint32_t k : potentials_[b].cycle()) {
+      const std::span<const Edge> edges = a.potentials.edges();
+      for (const std::uint32_t k : a.potentials.cycle()) {
         const std::uint32_t y = position(edges[k].tag);  // kNone: an internal edge
-        if (y == kNone || mark_[y]) continue;
-        mark_[y] = 1;
+        if (y == kNone || (state_[y] & kMark)) continue;
+        state_[y] |= kMark;
         cycle.push_back(y);
       }
-      for (const std::uint32_t y : cycle) mark_[y] = 0;
+      for (const std::uint32_t y : cycle) state_[y] &= ~kMark;
       axis = static_cast<int>(b);
       return false;
     }
@@ -278,13 +283,13 @@ class ConflictEdges {
 
   // Takes every constraint not at the positions `kept` out for good.
   void keep_only(std::span<const std::uint32_t> kept) {
-    for (const std::uint32_t y : kept) mark_[y] = 1;
+    for (const std::uint32_t y : kept) state_[y] |= kMark;
     for (std::size_t y = 0; y < tags_.size(); ++y) {
-      if (!in_[y] || mark_[y]) continue;
-      in_[y] = 0;
-      for (const auto& [b, i] : edges_of(y)) subsets_[b].drop(i);
+      if (state_[y] != kIn) continue;  // out already, or kept
+      state_[y] = 0;
+      for (const auto& [b, i] : edges_of(y)) axes_[b].subset.drop(i);
     }
-    for (const std::uint32_t y : kept) mark_[y] = 0;
+    for (const std::uint32_t y : kept) state_[y] &= ~kMark;
   }
 
   // Every position's tag, sorted.
@@ -298,8 +303,9 @@ class ConflictEdges {
   }
 
   std::vector<std::uint32_t> tags_;  // the first conflict, sorted
-  std::vector<char> in_;             // per position: still in the conflict
-  std::vector<char> mark_;           // per position: scratch, all 0 between calls
+  // Per position: still in the conflict (kIn); kMark, scratch, clear between calls.
+  static constexpr char kIn = 1, kMark = 2;
+  std::vector<char> state_;
   // The edges of the constraint at position `x`: (axis, index in its list).
   std::span<const std::pair<std::uint32_t, std::uint32_t>> edges_of(std::uint32_t x) const {
     return std::span(edges_).subspan(first_edge_[x], first_edge_[x + 1] - first_edge_[x]);
@@ -307,9 +313,15 @@ class ConflictEdges {
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_;  // by position
   std::vector<std::uint32_t> first_edge_;                       // per position, its first in edges_
-  std::vector<std::vector<std::uint32_t>> out_;                 // consistent_without's, per axis
-  std::vector<detail::IncrementalPotentials> potentials_;
-  std::vector<detail::AllBut> subsets_;
+  // One axis's edges, renumbered, and the subsets of them tried.
+  struct Axis {
+    Axis(std::span<const Edge> edges, std::size_t points)
+        : potentials(edges, points), subset(potentials, edges.size()) {}
+    detail::IncrementalPotentials potentials;
+    detail::AllBut subset;
+    std::vector<std::uint32_t> out;  // consistent_without's
+  };
+  std::vector<Axis> axes_;
 };
 
 }  // namespace
@@ -328,6 +340,7 @@ std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
   // ordered, the needed ones are always a prefix of `order`, and each new
   // cycle is `order` filtered (in O(conflict), not sorted again).
   std::vector<std::uint32_t> cycle;
+  cycle.reserve(edges.tags().size());  // positions, each once
   if (edges.consistent_without(ConflictEdges::kNone, cycle, axis)) return edges.tags();
   std::vector<std::uint32_t> order = cycle;  // positions, in the first cycle's order
   edges.keep_only(order);

@@ -458,17 +458,17 @@ IncrementalPotentials& IncrementalPotentials::operator=(const IncrementalPotenti
 void IncrementalPotentials::size_scratch() {
   const std::size_t n = h_.size();
   if (marks_.size() == n) return;
-  marks_.resize(n, Mark{0, kNone, 0});
-  // A propagation touches each point once and logs a path of them; its heap
-  // rarely holds more entries than there are points.
-  touched_.reserve(n);
-  cycle_.reserve(n);
-  heap_.reserve(n);
+  marks_.resize(n, Mark{0, kNone, kNone, 0});
+  heap_.reserve(n);  // it rarely holds more entries than there are points
 }
 
 void IncrementalPotentials::clear_marks() {
-  for (const std::uint32_t x : touched_) marks_[x] = Mark{0, kNone, 0};
-  touched_.clear();
+  for (std::uint32_t x = touched_; x != kNone;) {
+    const std::uint32_t before = marks_[x].touched;
+    marks_[x] = Mark{0, kNone, kNone, 0};
+    x = before;
+  }
+  touched_ = kNone;
 }
 
 IncrementalPotentials::IncrementalPotentials(std::span<const Edge> edges, std::size_t points)
@@ -572,7 +572,7 @@ bool IncrementalPotentials::add(std::size_t i) {
   heap.clear();
   marks_[v].best = start;
   marks_[v].parent = static_cast<std::uint32_t>(i);
-  touched_.push_back(v);
+  touch(v);
   auto push = [&](Wide g, std::uint32_t x) {
     heap.push_back({g, x});
     std::push_heap(heap.begin(), heap.end(), std::greater<>());
@@ -594,11 +594,12 @@ bool IncrementalPotentials::add(std::size_t i) {
       if (my.done) continue;
       const Wide c = h_[x] + weight(j) - h_[y];
       if (c >= 0 || c >= my.best) continue;
-      if (my.best == 0 && my.parent == kNone) touched_.push_back(y);
+      if (my.best == 0 && my.parent == kNone) touch(y);
       my.best = c;
       my.parent = j;
       if (y == u) {  // u itself would come down: the new edge closes a negative cycle
         cycle_.clear();
+        cycle_.reserve(h_.size());  // a path of points: room for any, once
         for (std::uint32_t z = u; z != v; z = edges_[marks_[z].parent].from.index()) {
           cycle_.push_back(marks_[z].parent);
         }
@@ -611,7 +612,7 @@ bool IncrementalPotentials::add(std::size_t i) {
     }
   }
   if (!ok) {
-    for (const std::uint32_t x : touched_) {
+    for (std::uint32_t x = touched_; x != kNone; x = marks_[x].touched) {
       if (marks_[x].done) h_[x] -= marks_[x].best;
     }
   } else {
@@ -662,7 +663,7 @@ bool IncrementalPotentials::distance(std::uint32_t s, std::uint32_t t, Wide& out
   };
   marks_[s].best = 0;
   marks_[s].parent = s;
-  touched_.push_back(s);
+  touch(s);
   push(0, s);
   bool found = false;
   while (!heap.empty()) {
@@ -683,7 +684,7 @@ bool IncrementalPotentials::distance(std::uint32_t s, std::uint32_t t, Wide& out
       Mark& my = marks_[y];
       const Wide c = d + weight(j) + h_[x] - h_[y];
       if (my.parent != kNone && c >= my.best) continue;
-      if (my.parent == kNone) touched_.push_back(y);
+      if (my.parent == kNone) touch(y);
       my.best = c;
       my.parent = x;
       push(c, y);

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <random>
+#include <span>
 #include <vector>
 
 namespace araplus::detail {
@@ -115,6 +116,34 @@ TEST(Potentials, ChainsAndBoundedChainsSettle) {
   std::vector<std::uint32_t> cycle;
   ASSERT_FALSE(potentials(Digraph(closed, n), h, &cycle));
   expect_negative_cycle(edges, cycle);
+}
+
+TEST(Digraph, PickedEdgesAsTheirCopy) {
+  // The edges picked in place give the graph of the picked edges copied: the
+  // same arcs in the same order, the same potentials, the same cycle.
+  std::mt19937 rng(17);
+  for (int round = 0; round < 300; ++round) {
+    const std::size_t n = 2 + rng() % 10, m = 1 + rng() % (3 * n);
+    const std::vector<Edge> edges = random_edges(rng, n, m);
+    std::vector<std::uint32_t> pick;
+    for (std::size_t k = 0; k < 2 * m; ++k) {
+      if (rng() % 3 == 0) pick.push_back(static_cast<std::uint32_t>(rng() % m));
+    }
+    std::vector<Edge> copied;
+    for (const std::uint32_t i : pick) copied.push_back(edges[i]);
+    const std::span<const Edge> parts[1] = {copied};
+    const Digraph a(parts, n), b(edges, pick, n);
+    EXPECT_EQ(a.first, b.first);
+    EXPECT_EQ(a.head, b.head);
+    EXPECT_TRUE(a.weight == b.weight);
+    EXPECT_EQ(a.edge, b.edge);
+    EXPECT_EQ(a.negative_loop, b.negative_loop);
+    std::vector<Wide> ha, hb;
+    std::vector<std::uint32_t> ca, cb;
+    ASSERT_EQ(potentials(a, ha, &ca), potentials(b, hb, &cb));
+    EXPECT_TRUE(ha == hb);
+    EXPECT_EQ(ca, cb);
+  }
 }
 
 TEST(IncrementalPotentials, AgreeWithARebuildOnRandomSequences) {

@@ -153,18 +153,25 @@ class IncrementalPotentials {
   bool leaf(std::uint32_t v) const;
 
   // Scratch of one propagation or Dijkstra, per point, all clear between
-  // calls; sized on use, with the lists' room, so that a call allocates only
+  // calls; sized on use, with the heap's room, so that a call allocates only
   // when its heap outgrows the points.
   void size_scratch();
   struct Mark {
     Wide best;  // how far the point comes down (add), its reduced distance (distance)
     std::uint32_t parent;
+    std::uint32_t touched;  // the point touched before this one (a list through the marks)
     char done;
   };
   std::vector<Mark> marks_;
-  std::vector<std::uint32_t> touched_, cycle_;
+  std::uint32_t touched_ = Digraph::kNone;  // the point touched last
+  // Marks point `x` touched (once per call).
+  void touch(std::uint32_t x) {
+    marks_[x].touched = touched_;
+    touched_ = x;
+  }
   // Clears the marks of the points touched.
   void clear_marks();
+  std::vector<std::uint32_t> cycle_;
   using Item = std::pair<Wide, std::uint32_t>;
   std::vector<Item> heap_;  // a min-heap (std::greater), kept from one call to the next
 };
