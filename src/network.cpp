@@ -115,10 +115,7 @@ const Stn& Network::axis(int a) const {
   check_axis(a);
   const Axis& ax = axes_[a];
   if (!ax.closed) {
-    Stn stn;
-    const std::size_t points = ax.potentials.points();
-    stn.reserve(points);
-    for (std::size_t p = 1; p < points; ++p) stn.add_point();
+    Stn stn(ax.potentials.points());
     [[maybe_unused]] const Status s = stn.add_batch(ax.potentials.edges());
     assert(s);  // the potentials say the edges are consistent
     ax.closed = std::move(stn);

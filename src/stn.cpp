@@ -4,6 +4,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cstdlib>
 #include <cstring>
@@ -39,6 +40,13 @@ Stn::Stn() {
   at(0, 0) = kRawZero;
 }
 
+Stn::Stn(std::size_t points) {
+  const std::size_t n = std::max<std::size_t>(points, 1);  // the origin at least
+  grow(n);                                                 // all infinite
+  size_ = n;
+  for (std::size_t i = 0; i < size_; ++i) at(i, i) = kRawZero;
+}
+
 Stn::Stn(const Stn& other)
     : size_(other.size_),
       stride_(other.stride_),
@@ -46,6 +54,7 @@ Stn::Stn(const Stn& other)
       edges_(other.edges_),
       guard_(other.guard_),
       trail_(other.trail_),
+      rows_(other.rows_),
       guard_trail_(other.guard_trail_),
       saved_(other.saved_),
       levels_(other.levels_) {}
@@ -58,6 +67,7 @@ Stn& Stn::operator=(const Stn& other) {
     edges_ = other.edges_;
     guard_ = other.guard_;
     trail_ = other.trail_;
+    rows_ = other.rows_;
     guard_trail_ = other.guard_trail_;
     saved_ = other.saved_;
     levels_ = other.levels_;
@@ -120,6 +130,10 @@ void Stn::rewind(const Mark& m) {
       if (spare_.size() != matrix_.size()) spare_ = {};
     } else if (c.i == kPointMark) {
       --size_;
+    } else if (c.i == kRowMark) {
+      const auto from = static_cast<std::size_t>(c.old);
+      std::memcpy(&matrix_[c.j * stride_], &rows_[from], size_ * sizeof(std::int64_t));
+      rows_.resize(from);
     } else {
       matrix_[c.i * stride_ + c.j] = c.old;
     }
@@ -135,6 +149,7 @@ void Stn::rewind(const Mark& m) {
 void Stn::settle() {
   if (!levels_.empty()) return;
   trail_.clear();  // keeps its capacity
+  rows_.clear();
   guard_trail_.clear();
   if (!saved_.empty()) {
     // The oldest replaced matrix becomes scratch for the next batch.
@@ -155,7 +170,28 @@ void Stn::count_magnitudes(std::span<const Edge> edges, const Mark& m) {
   }
 }
 
-bool Stn::propagate(const Edge& e) {
+namespace {
+// Makes room for `more` entries past the end of `v`, at least `first` in all:
+// a trail that starts (its Stn is often a fresh copy) grows in one step rather
+// than one entry, then one row, at a time.
+template <class V>
+void make_room(V& v, std::size_t more, std::size_t first) {
+  if (v.capacity() - v.size() >= more) return;
+  v.reserve(std::max({2 * v.capacity(), v.size() + more, first}));
+}
+}  // namespace
+
+void Stn::save_row(std::size_t i) {
+  // Room for a few rows per row, up to 64 rows (a matrix's worth when small).
+  make_room(rows_, size_, size_ * std::min<std::size_t>(2 * size_, 64));
+  make_room(trail_, 1, 4 * size_);
+  const std::int64_t* row = &matrix_[i * stride_];
+  trail_.push_back(
+      Change{kRowMark, static_cast<std::uint32_t>(i), static_cast<std::int64_t>(rows_.size())});
+  rows_.insert(rows_.end(), row, row + size_);
+}
+
+bool Stn::propagate(const Edge& e, bool log) {
   const std::size_t u = e.from.index(), v = e.to.index();
   const std::int64_t w = e.bound.raw();
   if (w == kRawInf) return true;
@@ -168,37 +204,36 @@ bool Stn::propagate(const Edge& e) {
   // row u are visited, in a list when they are few.
   const std::int64_t* row_u = &matrix_[u * stride_];
   const std::int64_t* row_v = &matrix_[v * stride_];
-  thread_local std::vector<std::uint32_t> columns;
-  columns.clear();
+  // On the stack when few (a fresh copy of a small Stn then allocates nothing).
+  std::array<std::uint32_t, 64> few;
+  if (size_ > few.size() && columns_.size() < size_) columns_.resize(size_);
+  std::uint32_t* const columns = size_ <= few.size() ? few.data() : columns_.data();
+  std::size_t count = 0;
   for (std::size_t j = 0; j < size_; ++j) {
-    if (row_v[j] != kRawInf && add_raw(w, row_v[j]) < row_u[j]) {
-      columns.push_back(static_cast<std::uint32_t>(j));
-    }
+    columns[count] = static_cast<std::uint32_t>(j);  // kept only when it improves
+    const bool improves = row_v[j] != kRawInf && add_raw(w, row_v[j]) < row_u[j];
+    count += improves ? 1 : 0;
   }
-  const bool dense = columns.size() * 4 > size_;
-  thread_local std::vector<std::uint32_t> changed;
-  thread_local std::vector<std::int64_t> old;
-  if (dense && changed.size() < size_) {
-    changed.resize(size_);
-    old.resize(size_);
-  }
+  // Many columns: the whole row relaxed at once, kept whole first.
+  const bool dense = count * 4 > size_;
   for (std::size_t i = 0; i < size_; ++i) {
     const std::int64_t d_iu = at(i, u);
     if (d_iu == kRawInf) continue;
     const std::int64_t via = add_raw(d_iu, w);  // the new bound on x_v - x_i
     if (via >= at(i, v)) continue;              // then no entry of row i improves
-    const auto row = static_cast<std::uint32_t>(i);
     std::int64_t* row_i = &matrix_[i * stride_];
     if (dense) {
-      const std::size_t k = relax_row_log(row_i, row_v, via, size_, changed.data(), old.data());
-      for (std::size_t t = 0; t < k; ++t) trail_.push_back(Change{row, changed[t], old[t]});
-    } else {
-      for (const std::uint32_t j : columns) {
-        const std::int64_t s = add_raw(via, row_v[j]);
-        if (s < row_i[j]) {
-          trail_.push_back(Change{row, j, row_i[j]});
-          row_i[j] = s;
-        }
+      if (log) save_row(i);
+      relax_row(row_i, row_v, via, size_);
+      continue;
+    }
+    if (log) make_room(trail_, count, 4 * size_);
+    for (std::size_t t = 0; t < count; ++t) {
+      const std::uint32_t j = columns[t];
+      const std::int64_t s = add_raw(via, row_v[j]);
+      if (s < row_i[j]) {
+        if (log) trail_.push_back(Change{static_cast<std::uint32_t>(i), j, row_i[j]});
+        row_i[j] = s;
       }
     }
   }
@@ -208,8 +243,10 @@ bool Stn::propagate(const Edge& e) {
 Status Stn::add(std::span<const Edge> edges) {
   const Mark m = mark();
   count_magnitudes(edges, m);
+  // With no level open only a later edge's cycle can undo an edge's changes.
+  const bool keep_all = !levels_.empty();
   for (std::size_t k = 0; k < edges.size(); ++k) {
-    if (!propagate(edges[k])) {
+    if (!propagate(edges[k], keep_all || k + 1 < edges.size())) {
       rewind(m);
       settle();
       return reject(edges.first(k + 1));

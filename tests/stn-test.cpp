@@ -305,6 +305,76 @@ TEST(Stn, RejectedAddLeavesNoTrace) {
   EXPECT_GT(checked, 500);
 }
 
+// With no level open, groups of edges added one group at a time: a group
+// refused part way (its last edges unrecorded, earlier rows kept whole or entry
+// by entry) leaves every distance as it was, and each answer is the oracle's,
+// the conflict that of a fresh network given the same edges.
+TEST(Stn, GroupsWithNoLevelRewindExactly) {
+  std::mt19937_64 rng(17);
+  int rejected = 0, accepted = 0;
+  for (int round = 0; round < 1500; ++round) {
+    const std::size_t n = 1 + round % 14;
+    const Graph g = random_graph(rng, n);
+    Stn s(n);
+    std::vector<Edge> kept;
+    std::size_t k = 0;
+    while (k < g.edges.size()) {
+      const std::size_t m = std::min<std::size_t>(1 + rng() % 6, g.edges.size() - k);
+      const std::vector<Edge> group(g.edges.begin() + k, g.edges.begin() + k + m);
+      k += m;
+      std::vector<Edge> trial = kept;
+      trial.insert(trial.end(), group.begin(), group.end());
+      const std::vector<std::int64_t> before = snapshot(s);
+      const Status st = s.add(group);
+      ASSERT_EQ(static_cast<bool>(st), naive_closure(n, trial).consistent) << "round " << round;
+      if (st) {
+        kept = trial;
+        ++accepted;
+      } else {
+        ++rejected;
+        ASSERT_EQ(snapshot(s), before) << "round " << round;
+        Stn fresh(n);
+        const Status expected = fresh.add(trial);
+        ASSERT_FALSE(expected);
+        ASSERT_EQ(st.conflict(), expected.conflict()) << "round " << round;
+      }
+      ASSERT_TRUE(matches(s, kept)) << "round " << round;
+      ASSERT_EQ(s.edges().size(), kept.size());
+      ASSERT_EQ(s.levels(), 0u);
+    }
+  }
+  EXPECT_GT(rejected, 1000);
+  EXPECT_GT(accepted, 3000);
+}
+
+// `Stn(n)` is `Stn()` grown to n points: the same distances, and the same
+// answers to whatever follows, new points included.
+TEST(Stn, SizedConstructorIsGrownDefault) {
+  std::mt19937_64 rng(19);
+  for (int round = 0; round < 400; ++round) {
+    const std::size_t n = round % 20;
+    Stn sized(n);
+    Stn grown;
+    grown.reserve(n);
+    while (grown.size() < n) grown.add_point();
+    ASSERT_EQ(sized.size(), std::max<std::size_t>(n, 1));
+    ASSERT_EQ(snapshot(sized), snapshot(grown)) << "round " << round;
+    const Graph g = random_graph(rng, sized.size());
+    const std::size_t half = g.edges.size() / 2;
+    const std::span<const Edge> all(g.edges);
+    for (const std::span<const Edge> part : {all.first(half), all.subspan(half)}) {
+      const bool batch = rng() % 2 == 0;
+      const Status a = batch ? sized.add_batch(part) : sized.add(part);
+      const Status b = batch ? grown.add_batch(part) : grown.add(part);
+      ASSERT_EQ(static_cast<bool>(a), static_cast<bool>(b)) << "round " << round;
+      ASSERT_EQ(a.conflict(), b.conflict()) << "round " << round;
+    }
+    sized.add_point();
+    grown.add_point();
+    ASSERT_EQ(snapshot(sized), snapshot(grown)) << "round " << round;
+  }
+}
+
 // Long sequences of small groups of edges, mixing add, add_batch and undo, so
 // that rejected groups have changed rows before their cycle shows up.
 TEST(Stn, RandomSequencesOfGroups) {

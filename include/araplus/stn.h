@@ -62,7 +62,8 @@ class Status {
 /// trail and its levels) and cost O(N^2) per matrix held.
 ///
 /// Backtracking: every change is recorded on a trail, in order: each matrix entry
-/// `add` lowers (position and old value), each matrix a batch closure replaced
+/// `add` lowers (position and old value), or each row it lowers in many places
+/// (kept whole, which is cheaper than entry by entry), each matrix a batch closure replaced
 /// (kept whole, so the batch costs no copy), each point added; and, apart, each
 /// change of the magnitude guard and the length of the edge list. `push_level()`
 /// marks the trail; `pop_level()` replays it back to the mark in reverse, which
@@ -70,7 +71,9 @@ class Status {
 /// as at the matching push, in O(changes since the push); `commit_level()` keeps
 /// the changes and drops the mark. Levels nest to any depth. With no level open
 /// the trail is emptied after each addition, so a network that never pushes
-/// keeps no history. A rejected addition rewinds to where it started itself.
+/// keeps no history. A rejected addition rewinds to where it started itself;
+/// with no level open, the last edge of an `add` records nothing (its cycle test
+/// comes before any change, and nothing after it can fail).
 ///
 /// Exactness and range: bounds are exact integers. The edges pass a
 /// MagnitudeGuard (edges.h: each (from, to) pair counted once with its tightest
@@ -87,6 +90,10 @@ class Stn {
 
   /// The network of the origin alone.
   Stn();
+  /// The network of `points` unconstrained points, the origin among them (so
+  /// at least one), with room for exactly that many: the distances of `Stn()`,
+  /// `reserve` and `points - 1` calls of `add_point`, in one allocation.
+  explicit Stn(std::size_t points);
   /// Deep copy, levels and trail included (scratch space is not copied).
   Stn(const Stn& other);
   Stn& operator=(const Stn& other);
@@ -155,9 +162,10 @@ class Stn {
 
  private:
   using Matrix = std::vector<std::int64_t, detail::MatrixAllocator<std::int64_t>>;
-  // One trail entry: entry (i, j) had `old`; or, with i == kMatrixMark, the
-  // matrix was replaced and the old one is `saved_.back()`; or, with i ==
-  // kPointMark, a point was added.
+  // One trail entry: entry (i, j) had `old`; or, with i == kRowMark, row j
+  // (its first `size_` entries) was kept whole at `rows_[old]` on; or, with i ==
+  // kMatrixMark, the matrix was replaced and the old one is `saved_.back()`; or,
+  // with i == kPointMark, a point was added.
   struct Change {
     std::uint32_t i;
     std::uint32_t j;
@@ -165,6 +173,7 @@ class Stn {
   };
   static constexpr std::uint32_t kMatrixMark = 0xffffffffu;
   static constexpr std::uint32_t kPointMark = 0xfffffffeu;
+  static constexpr std::uint32_t kRowMark = 0xfffffffdu;
   struct Saved {
     Matrix matrix;
     std::size_t stride;
@@ -183,9 +192,11 @@ class Stn {
   // Forgets the trails when no level needs them.
   void settle();
   void count_magnitudes(std::span<const Edge> edges, const Mark& m);
-  // Relaxes the matrix through one edge, recording what it lowers; false
-  // (nothing changed) on a negative cycle.
-  bool propagate(const Edge& e);
+  // Relaxes the matrix through one edge, recording what it lowers when `log`;
+  // false (nothing changed) on a negative cycle.
+  bool propagate(const Edge& e, bool log);
+  // Keeps row i whole on the trail before a change.
+  void save_row(std::size_t i);
   bool close();  // Floyd-Warshall; false on a negative cycle
   // The dense batch of a network with no edge and no level, closed in place:
   // nothing to keep, and on a negative cycle the matrix is the identity again.
@@ -199,11 +210,14 @@ class Stn {
   TrailedMagnitudeGuard guard_;
 
   std::vector<Change> trail_;
+  std::vector<std::int64_t> rows_;  // the rows kept whole by the trail, in order
   std::vector<MagnitudeGuard::Change> guard_trail_;
   std::vector<Saved> saved_;  // the matrices replaced by batch closures, in order
   std::vector<Mark> levels_;
   Matrix spare_;                 // scratch: the other matrix of add_batch
   std::vector<Change> scratch_;  // scratch: the new edges written for a dense batch
+  std::vector<std::uint32_t>
+      columns_;  // scratch of propagate past 64 points: the columns that can improve
 };
 
 }  // namespace araplus
