@@ -12,24 +12,35 @@ namespace araplus {
 
 AnchoredStn::AnchoredStn(const Stn& base) : base_(&base) {
   const std::size_t n = base.size();
-  up_.resize(n);
-  down_.resize(n);
-  up_tag_.assign(n, kInternal);
-  down_tag_.assign(n, kInternal);
+  ends_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    up_[i] = base.distance(base.origin(), base.point(i));
-    down_[i] = base.distance(base.point(i), base.origin());
+    const PointId p = base.point(i);
+    ends_.push_back(End{base.distance(base.origin(), p), base.distance(p, base.origin()), kInternal,
+                        kInternal});
   }
 }
 
-void AnchoredStn::lower(bool up, std::size_t j, Bound b, std::uint32_t tag) {
-  std::vector<Bound>& bound = up ? up_ : down_;
-  std::vector<std::uint32_t>& by = up ? up_tag_ : down_tag_;
-  if (!levels_.empty()) {
-    trail_.push_back(Change{static_cast<std::uint32_t>(j) | (up ? kUpBit : 0u), by[j], bound[j]});
+void AnchoredStn::lower_through(const Edge& e, bool up) {
+  const std::size_t n = ends_.size();
+  const bool trace = !levels_.empty();
+  // Room for a change per point: then no entry below reallocates.
+  if (trace && trail_.capacity() - trail_.size() < n) {
+    trail_.reserve(std::max(2 * trail_.capacity(), trail_.size() + 2 * n));
   }
-  bound[j] = b;
-  by[j] = tag;
+  for (std::size_t j = 0; j < n; ++j) {
+    const PointId pj = base_->point(j);
+    End& end = ends_[j];
+    Bound& bound = up ? end.up : end.down;
+    std::uint32_t& by = up ? end.up_tag : end.down_tag;
+    const Bound b =
+        up ? e.bound + base_->distance(e.to, pj) : base_->distance(pj, e.from) + e.bound;
+    if (b >= bound) continue;
+    if (trace) {
+      trail_.push_back(Change{static_cast<std::uint32_t>(j) | (up ? kUpBit : 0u), by, bound});
+    }
+    bound = b;
+    by = e.tag;
+  }
 }
 
 bool AnchoredStn::add(const Edge& e, std::uint32_t* blocker) {
@@ -38,29 +49,22 @@ bool AnchoredStn::add(const Edge& e, std::uint32_t* blocker) {
   const PointId origin = base_->origin();
   assert(e.from == origin || e.to == origin);
   if (e.bound.is_infinite()) return true;
-  const std::size_t n = base_->size();
   if (e.from == origin) {  // x_q - x_0 <= w: a path 0 -> q -> j
-    const std::size_t q = e.to.index();
-    if (e.bound + down_[q] < Bound::zero()) {
-      if (blocker) *blocker = down_tag_[q];
+    const End& q = ends_[e.to.index()];
+    if (e.bound + q.down < Bound::zero()) {
+      if (blocker) *blocker = q.down_tag;
       return false;
     }
-    if (e.bound >= up_[q]) return true;
-    for (std::size_t j = 0; j < n; ++j) {
-      const Bound b = e.bound + base_->distance(e.to, base_->point(j));
-      if (b < up_[j]) lower(true, j, b, e.tag);
-    }
+    if (e.bound >= q.up) return true;
+    lower_through(e, true);
   } else {  // x_0 - x_p <= w: a path i -> p -> 0
-    const std::size_t p = e.from.index();
-    if (up_[p] + e.bound < Bound::zero()) {
-      if (blocker) *blocker = up_tag_[p];
+    const End& p = ends_[e.from.index()];
+    if (p.up + e.bound < Bound::zero()) {
+      if (blocker) *blocker = p.up_tag;
       return false;
     }
-    if (e.bound >= down_[p]) return true;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Bound b = base_->distance(base_->point(i), e.from) + e.bound;
-      if (b < down_[i]) lower(false, i, b, e.tag);
-    }
+    if (e.bound >= p.down) return true;
+    lower_through(e, false);
   }
   return true;
 }
@@ -84,12 +88,13 @@ void AnchoredStn::pop_level() {
   while (trail_.size() > mark) {
     const Change& c = trail_.back();
     const std::size_t j = c.index & ~kUpBit;
+    End& end = ends_[j];
     if (c.index & kUpBit) {
-      up_[j] = c.old;
-      up_tag_[j] = c.tag;
+      end.up = c.old;
+      end.up_tag = c.tag;
     } else {
-      down_[j] = c.old;
-      down_tag_[j] = c.tag;
+      end.down = c.old;
+      end.down_tag = c.tag;
     }
     trail_.pop_back();
   }

@@ -48,12 +48,14 @@ class AnchoredStn {
 
   /// The tightest bound on `x_to - x_from`.
   Bound distance(PointId from, PointId to) const {
-    return std::min(base_->distance(from, to), down_[from.index()] + up_[to.index()]);
+    return std::min(base_->distance(from, to), ends_[from.index()].down + ends_[to.index()].up);
   }
   /// The admissible values of `x_p`.
-  Range range(PointId p) const { return Range::from_bounds(down_[p.index()], up_[p.index()]); }
+  Range range(PointId p) const {
+    return Range::from_bounds(ends_[p.index()].down, ends_[p.index()].up);
+  }
   const Stn& base() const { return *base_; }
-  std::size_t size() const { return up_.size(); }
+  std::size_t size() const { return ends_.size(); }
 
   // --- Backtracking --------------------------------------------------------
   void push_level() { levels_.push_back(trail_.size()); }
@@ -64,8 +66,17 @@ class AnchoredStn {
   std::size_t levels() const { return levels_.size(); }
 
  private:
-  // Lowers up_[j] (or down_[j]) to `b`, set by `tag`, recording the old values.
-  void lower(bool up, std::size_t j, Bound b, std::uint32_t tag);
+  // The bounds of one point against the origin, with the tags that set them:
+  // one vector of these, so that a new AnchoredStn allocates once.
+  struct End {
+    Bound up;    // x_j - x_0 <= up
+    Bound down;  // x_0 - x_j <= down
+    std::uint32_t up_tag;
+    std::uint32_t down_tag;
+  };
+  // Lowers the bound of every point the path through `e` tightens: `up` of each
+  // j to `e.bound + d(q, j)` (`up`), else `down` of each i to `d(i, p) + e.bound`.
+  void lower_through(const Edge& e, bool up);
 
   struct Change {
     std::uint32_t index;  // the point, with kUpBit set for up_
@@ -75,9 +86,7 @@ class AnchoredStn {
   static constexpr std::uint32_t kUpBit = 0x80000000u;
 
   const Stn* base_;
-  std::vector<Bound> up_;    // x_j - x_0 <= up_[j]
-  std::vector<Bound> down_;  // x_0 - x_i <= down_[i]
-  std::vector<std::uint32_t> up_tag_, down_tag_;
+  std::vector<End> ends_;  // per point
   std::vector<Change> trail_;
   std::vector<std::size_t> levels_;
 };
