@@ -79,19 +79,25 @@ void MagnitudeGuard::erase(std::size_t i) {
   --used_;
 }
 
+namespace {
+
+// Sums the magnitudes of `fresh` into `sum` while `plain + sum` stays within
+// the exact range; false once it would not (a guard's table is then needed).
+bool plain_sum_within(std::span<const Edge> fresh, std::uint64_t plain, std::uint64_t& sum) {
+  for (const Edge& e : fresh) {
+    sum += magnitude(e.bound);  // at most 2^60 + 2^63 before the test stops it: no overflow
+    if (sum > kMaxMagnitudeSum - plain) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void LazyMagnitudeGuard::count(std::span<const Edge> counted, std::span<const Edge> fresh,
                                Change* change) {
   if (!exact_) {
-    std::uint64_t sum = 0;  // at most 2^60 + 2^63 before the test stops it: no overflow
-    bool within = true;
-    for (const Edge& e : fresh) {
-      sum += magnitude(e.bound);
-      if (sum > kMaxMagnitudeSum - plain_) {
-        within = false;
-        break;
-      }
-    }
-    if (within) {
+    std::uint64_t sum = 0;
+    if (plain_sum_within(fresh, plain_, sum)) {
       plain_ += sum;
       if (change) change->plain += sum;
       return;
@@ -120,16 +126,8 @@ void LazyMagnitudeGuard::recount(std::span<const Edge> edges) {
 void TrailedMagnitudeGuard::count(std::span<const Edge> counted, std::span<const Edge> fresh,
                                   std::vector<Change>* trail) {
   if (!exact_) {
-    std::uint64_t sum = 0;  // at most 2^60 + 2^63 before the test stops it: no overflow
-    bool within = true;
-    for (const Edge& e : fresh) {
-      sum += magnitude(e.bound);
-      if (sum > kMaxMagnitudeSum - plain_) {
-        within = false;
-        break;
-      }
-    }
-    if (within) {
+    std::uint64_t sum = 0;
+    if (plain_sum_within(fresh, plain_, sum)) {
       plain_ += sum;
       if (trail && sum != 0) trail->push_back(Change{kPlain, static_cast<std::int64_t>(sum)});
       return;
