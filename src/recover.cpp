@@ -738,9 +738,7 @@ std::vector<Wide> nearest_on_axis(const Stn& stn, std::span<const ObjectId> obje
 std::optional<Stn> grid_axis(const Network& net, int axis) {
   const Stn& src = net.axis(axis);
   if (net.grid() > Fixed()) return src;
-  Stn out;
-  out.reserve(src.size());
-  for (std::size_t i = 1; i < src.size(); ++i) out.add_point();
+  Stn out(src.size());
   std::vector<Edge> edges;
   edges.reserve(src.edges().size());
   for (const Edge& e : src.edges()) {

@@ -27,9 +27,7 @@ __extension__ typedef __int128 Wide;
 // A copy of `src` with every bound passed through `f` (same points, same tags).
 template <class F>
 std::optional<Stn> rebuild(const Stn& src, F f) {
-  Stn out;
-  out.reserve(src.size());
-  for (std::size_t i = 1; i < src.size(); ++i) out.add_point();
+  Stn out(src.size());
   std::vector<Edge> edges;
   edges.reserve(src.edges().size());
   for (const Edge& e : src.edges()) edges.push_back(Edge{e.from, e.to, f(e.bound), e.tag});
