@@ -4,6 +4,9 @@
 // against a plain triple-loop Floyd-Warshall on the same matrices, and the
 // paper's scene end to end. Run: build/bench/suite-bench (see bench/RESULTS.md).
 #include <benchmark/benchmark.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <limits>
@@ -62,6 +65,21 @@ Fixed every_range(const Network& net) {
   return sum;
 }
 
+// The process's minor page faults so far: pages the kernel maps afresh, as when
+// the allocator grows its heap again after giving pages back (glibc trims the
+// heap's top when a free leaves more than its threshold there).
+long minor_faults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+
+// The faults per iteration since `before` (the machine's cost of one: BM_FreshPages).
+void count_faults(benchmark::State& state, long before) {
+  state.counters["faults"] = benchmark::Counter(static_cast<double>(minor_faults() - before),
+                                                benchmark::Counter::kAvgIterations);
+}
+
 // A network whose matrices are closed before the constraints come (and kept
 // closed): the dense baseline of the lazy network, in the same binary.
 Network network_of(const Problem& p, bool closed) {
@@ -75,12 +93,14 @@ Network network_of(const Problem& p, bool closed) {
 void BM_Batch(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Problem& p = scene(n).problem;
+  const long faults = minor_faults();
   for (auto _ : state) {
     Network net = network_of(p, state.range(1) != 0);
     const AddResult r = net.add_all(p.constraints);
     if (!r) state.SkipWithError("inconsistent");
     benchmark::DoNotOptimize(every_range(net));
   }
+  count_faults(state, faults);
   state.counters["constraints"] = static_cast<double>(p.constraints.size());
 }
 
@@ -88,6 +108,7 @@ void BM_Batch(benchmark::State& state) {
 void BM_OneByOne(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Problem& p = scene(n).problem;
+  const long faults = minor_faults();
   for (auto _ : state) {
     Network net = network_of(p, state.range(1) != 0);
     for (const Constraint& c : p.constraints) {
@@ -95,6 +116,7 @@ void BM_OneByOne(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(every_range(net));
   }
+  count_faults(state, faults);
 }
 
 void lazy_and_dense_args(benchmark::internal::Benchmark* b) {
@@ -105,6 +127,25 @@ void lazy_and_dense_args(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_Batch)->Apply(lazy_and_dense_args);
 BENCHMARK(BM_OneByOne)->Apply(lazy_and_dense_args);
+
+// The machine's cost of a fault: map fresh pages, write a byte in each, unmap.
+// The baseline for the `faults` counters above (in a virtual machine a fault can
+// cost as much as thousands of relaxations).
+void BM_FreshPages(benchmark::State& state) {
+  const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  const std::size_t size = static_cast<std::size_t>(state.range(0)) * page;
+  for (auto _ : state) {
+    void* p = mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) {
+      state.SkipWithError("mmap failed");
+      break;
+    }
+    for (std::size_t k = 0; k < size; k += page) static_cast<volatile char*>(p)[k] = 1;
+    munmap(p, size);
+  }
+  state.counters["pages"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_FreshPages)->Arg(64)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // A frame loop: the scene's knowledge kept in one network; each frame its
 // observations (the `At`s, one object in ten) are added as one batch, every
@@ -122,6 +163,7 @@ void BM_FrameLoop(benchmark::State& state) {
   if (!base.add_all(knowledge)) throw Error("inconsistent");
   (void)every_range(base);
   Network net = base;
+  const long faults = minor_faults();
   for (auto _ : state) {
     if (state.range(1) == 2) net = base;
     const AddResult r = net.add_all(observed);
@@ -132,6 +174,7 @@ void BM_FrameLoop(benchmark::State& state) {
       for (const ConstraintId id : r.ids()) net.remove(id);
     }
   }
+  count_faults(state, faults);
   state.counters["observed"] = static_cast<double>(observed.size());
 }
 BENCHMARK(BM_FrameLoop)
