@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
 #include "units.h"
@@ -140,6 +141,43 @@ TEST(AnchoredStn, LevelsRestoreEveryBound) {
   }
   EXPECT_GT(pops, 1000);
   EXPECT_GT(named, 100);
+}
+
+// A refused edge names the bound it ran into: an upper bound refused by a lower
+// one gives the lower one's tag and the other way round, for bounds of edges
+// added earlier (at a level, and after it through another point) and of the
+// base (kInternal), while the other bound of the same point has another tag.
+TEST(AnchoredStn, RefusalNamesTheBoundItRanInto) {
+  const PointId o = PointId::at(0), a = kGap.from, b = kGap.to;
+  const auto le = [](int v) { return Bound::le(fixed_from_int(v)); };
+  Stn base;
+  base.add_point();
+  base.add_point();
+  // x_b - x_a <= -2, x_a >= 1, x_b >= -50, x_b <= 50.
+  const std::array<Edge, 4> edges{kGap, Edge{a, o, le(-1), 0}, Edge{b, o, le(50), 0},
+                                  Edge{o, b, le(50), 0}};
+  ASSERT_TRUE(base.add(edges));
+  AnchoredStn s(base);
+  // The tag the refusal of `e` names; 12345 when `e` is accepted.
+  const auto blocker_of = [&s](const Edge& e) {
+    std::uint32_t blocker = 12345;
+    return s.add(e, &blocker) ? 12345u : blocker;
+  };
+
+  s.push_level();
+  ASSERT_TRUE(s.add(Edge{o, a, le(5), 1}));          // x_a <= 5, so x_b <= 3
+  EXPECT_EQ(blocker_of(Edge{b, o, le(-4), 2}), 1u);  // x_b >= 4: by x_b <= 3 (from tag 1)
+  ASSERT_TRUE(s.add(Edge{a, o, le(-3), 3}));         // x_a >= 3
+  EXPECT_EQ(blocker_of(Edge{o, a, le(2), 4}), 3u);   // x_a <= 2: by x_a >= 3
+  EXPECT_EQ(blocker_of(Edge{a, o, le(-6), 5}), 1u);  // x_a >= 6: by x_a <= 5
+  s.pop_level();
+
+  ASSERT_TRUE(s.add(Edge{o, a, le(40), 6}));                 // x_a <= 40, so x_b <= 38
+  EXPECT_EQ(blocker_of(Edge{o, a, le(0), 7}), kInternal);    // x_a <= 0: by the base's x_a >= 1
+  EXPECT_EQ(blocker_of(Edge{b, o, le(-39), 8}), 6u);         // x_b >= 39: by x_b <= 38 (tag 6)
+  EXPECT_EQ(blocker_of(Edge{o, b, le(-60), 9}), kInternal);  // x_b <= -60: by x_b >= -50
+  ASSERT_TRUE(s.add(Edge{b, o, le(-30), 10}));               // x_b >= 30
+  EXPECT_EQ(blocker_of(Edge{o, b, le(20), 11}), 10u);        // x_b <= 20: by x_b >= 30
 }
 
 // AnchoredEdges against the closed Stn: the same origin edges added to both give
