@@ -11,41 +11,72 @@
 namespace araplus {
 
 AnchoredStn::AnchoredStn(const Stn& base) : base_(&base) {
-  const std::size_t n = base.size();
-  ends_.reserve(n);
+  const std::size_t n = base.size(), stride = base.raw_stride();
+  const std::int64_t* from_origin = base.raw_row(base.origin());
+  ends_.resize(n);
+  End* const ends = ends_.data();
   for (std::size_t i = 0; i < n; ++i) {
-    const PointId p = base.point(i);
-    ends_.push_back(End{base.distance(base.origin(), p), base.distance(p, base.origin()), kInternal,
-                        kInternal});
+    ends[i] = End{Bound::from_raw(from_origin[i]), Bound::from_raw(from_origin[i * stride]),
+                  kInternal, kInternal};
   }
 }
 
-void AnchoredStn::lower_through(const Edge& e, bool up) {
+namespace {
+
+// An added bound at most this in magnitude (raw) sums with any base distance
+// (at most 2^60: the Stn's magnitude guard) to below 2^62: no overflow, and
+// never the word of infinity.
+constexpr std::uint64_t kPlainAddend = std::uint64_t{1} << 61;
+
+}  // namespace
+
+template <bool Up>
+void AnchoredStn::lower_through(const Edge& e) {
   const std::size_t n = ends_.size();
   const bool trace = !levels_.empty();
   // Room for a change per point: then no entry below reallocates.
   if (trace && trail_.capacity() - trail_.size() < n) {
     trail_.reserve(std::max(2 * trail_.capacity(), trail_.size() + 2 * n));
   }
-  for (std::size_t j = 0; j < n; ++j) {
-    const PointId pj = base_->point(j);
-    End& end = ends_[j];
-    Bound& bound = up ? end.up : end.down;
-    std::uint32_t& by = up ? end.up_tag : end.down_tag;
-    const Bound b =
-        up ? e.bound + base_->distance(e.to, pj) : base_->distance(pj, e.from) + e.bound;
-    if (b >= bound) continue;
-    if (trace) {
-      trail_.push_back(Change{static_cast<std::uint32_t>(j) | (up ? kUpBit : 0u), by, bound});
+  // d(q, j) along row q (Up), else d(i, p) down column p.
+  const std::size_t stride = base_->raw_stride();
+  const std::int64_t* d =
+      Up ? base_->raw_row(e.to) : base_->raw_row(base_->origin()) + e.from.index();
+  const std::size_t step = Up ? 1 : stride;
+  const std::uint32_t bit = Up ? kUpBit : 0u;
+  // Lowers each bound to its path through `e`: `sum(x)` is the raw bound of
+  // `e` plus the base's distance of raw word `x` (finite).
+  const auto sweep = [&](auto sum) {
+    End* const ends = ends_.data();
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::int64_t x = d[j * step];
+      if (x == kRawInf) continue;  // no path, no bound
+      const std::int64_t b = sum(x);
+      Bound& bound = Up ? ends[j].up : ends[j].down;
+      if (b >= bound.raw()) continue;
+      std::uint32_t& by = Up ? ends[j].up_tag : ends[j].down_tag;
+      if (trace) trail_.push_back(Change{static_cast<std::uint32_t>(j) | bit, by, bound});
+      bound = Bound::from_raw(b);
+      by = e.tag;
     }
-    bound = b;
-    by = e.tag;
+  };
+  // Bound's sum, its checks dropped when they cannot fail (`e` is finite, and
+  // kPlainAddend keeps the sum in range); its strict bit folded into `w`:
+  // `w + x - ((w | x) & 1)` is `(w - 1) + x` for a weak `w`, `w + (x & ~1)`
+  // for a strict one.
+  const std::int64_t w = e.bound.raw();
+  if (magnitude(e.bound) > kPlainAddend) {
+    sweep([&e](std::int64_t x) { return (e.bound + Bound::from_raw(x)).raw(); });
+  } else if (!e.bound.strict()) {
+    sweep([w](std::int64_t x) { return (w - 1) + x; });
+  } else {
+    sweep([w](std::int64_t x) { return w + (x & ~std::int64_t{1}); });
   }
 }
 
 bool AnchoredStn::add(const Edge& e, std::uint32_t* blocker) {
-  // Sums below are of two simple-path bounds of the base and the added edges,
-  // both inside the magnitude budget the base guarantees (Bound's + checks).
+  // The tests below add two bounds against the origin, each of an added edge
+  // and a base distance, so they keep Bound's checked sum.
   const PointId origin = base_->origin();
   assert(e.from == origin || e.to == origin);
   if (e.bound.is_infinite()) return true;
@@ -56,7 +87,7 @@ bool AnchoredStn::add(const Edge& e, std::uint32_t* blocker) {
       return false;
     }
     if (e.bound >= q.up) return true;
-    lower_through(e, true);
+    lower_through<true>(e);
   } else {  // x_0 - x_p <= w: a path i -> p -> 0
     const End& p = ends_[e.from.index()];
     if (p.up + e.bound < Bound::zero()) {
@@ -64,7 +95,7 @@ bool AnchoredStn::add(const Edge& e, std::uint32_t* blocker) {
       return false;
     }
     if (e.bound >= p.down) return true;
-    lower_through(e, false);
+    lower_through<false>(e);
   }
   return true;
 }
@@ -85,10 +116,10 @@ void AnchoredStn::pop_level() {
   assert(!levels_.empty());
   const std::size_t mark = levels_.back();
   levels_.pop_back();
-  while (trail_.size() > mark) {
-    const Change& c = trail_.back();
-    const std::size_t j = c.index & ~kUpBit;
-    End& end = ends_[j];
+  End* const ends = ends_.data();
+  for (std::size_t k = trail_.size(); k > mark;) {
+    const Change& c = trail_[--k];
+    End& end = ends[c.index & ~kUpBit];
     if (c.index & kUpBit) {
       end.up = c.old;
       end.up_tag = c.tag;
@@ -96,9 +127,8 @@ void AnchoredStn::pop_level() {
       end.down = c.old;
       end.down_tag = c.tag;
     }
-    trail_.pop_back();
   }
-  if (levels_.empty()) trail_.clear();
+  trail_.resize(levels_.empty() ? 0 : mark);
 }
 
 void AnchoredStn::commit_level() {

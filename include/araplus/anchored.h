@@ -74,9 +74,11 @@ class AnchoredStn {
     std::uint32_t up_tag;
     std::uint32_t down_tag;
   };
-  // Lowers the bound of every point the path through `e` tightens: `up` of each
-  // j to `e.bound + d(q, j)` (`up`), else `down` of each i to `d(i, p) + e.bound`.
-  void lower_through(const Edge& e, bool up);
+  // Lowers the bound of every point the path through `e` (finite) tightens:
+  // `up` of each j to `e.bound + d(q, j)` (Up), else `down` of each i to
+  // `d(i, p) + e.bound`.
+  template <bool Up>
+  void lower_through(const Edge& e);
 
   struct Change {
     std::uint32_t index;  // the point, with kUpBit set for up_

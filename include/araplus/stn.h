@@ -151,6 +151,11 @@ class Stn {
   Bound distance(PointId from, PointId to) const {
     return Bound::from_raw(matrix_[from.index() * stride_ + to.index()]);
   }
+  /// For loops over a row or a column: `raw_row(from)[q]` is the raw word
+  /// (Bound::raw) of `distance(from, q)`, and the next point's row starts
+  /// `raw_stride()` words further on. Valid until the network changes.
+  const std::int64_t* raw_row(PointId from) const { return &matrix_[from.index() * stride_]; }
+  std::size_t raw_stride() const { return stride_; }
   /// The admissible values of `x_p` (relative to the origin).
   Range range(PointId p) const {
     return Range::from_bounds(distance(p, origin()), distance(origin(), p));
