@@ -10,14 +10,13 @@
 
 namespace araplus {
 
-AnchoredStn::AnchoredStn(const Stn& base) : base_(&base) {
-  const std::size_t n = base.size(), stride = base.raw_stride();
+AnchoredStn::AnchoredStn(const Stn& base) : base_(&base), ends_(base.size()) {
+  const std::size_t n = ends_.size(), stride = base.raw_stride();
   const std::int64_t* from_origin = base.raw_row(base.origin());
-  ends_.resize(n);
   End* const ends = ends_.data();
   for (std::size_t i = 0; i < n; ++i) {
-    ends[i] = End{Bound::from_raw(from_origin[i]), Bound::from_raw(from_origin[i * stride]),
-                  kInternal, kInternal};
+    ends[i] = End{{Bound::from_raw(from_origin[i * stride]), Bound::from_raw(from_origin[i])},
+                  {kInternal, kInternal}};
   }
 }
 
@@ -34,16 +33,18 @@ template <bool Up>
 void AnchoredStn::lower_through(const Edge& e) {
   const std::size_t n = ends_.size();
   const bool trace = !levels_.empty();
-  // Room for a change per point: then no entry below reallocates.
-  if (trace && trail_.capacity() - trail_.size() < n) {
-    trail_.reserve(std::max(2 * trail_.capacity(), trail_.size() + 2 * n));
+  // Room for a change per point past the trail's end.
+  if (trace && trail_.size() - trail_size_ < n) {
+    trail_.resize(std::max(2 * trail_.size(), trail_size_ + 2 * n));
   }
+  Change* out = trail_.data() + trail_size_;
   // d(q, j) along row q (Up), else d(i, p) down column p.
   const std::size_t stride = base_->raw_stride();
   const std::int64_t* d =
       Up ? base_->raw_row(e.to) : base_->raw_row(base_->origin()) + e.from.index();
   const std::size_t step = Up ? 1 : stride;
-  const std::uint32_t bit = Up ? kUpBit : 0u;
+  constexpr int side = Up ? kUp : kDown;
+  const std::uint32_t bit = Up ? kUpBit : 0u, tag = e.tag;
   // Lowers each bound to its path through `e`: `sum(x)` is the raw bound of
   // `e` plus the base's distance of raw word `x` (finite).
   const auto sweep = [&](auto sum) {
@@ -52,12 +53,12 @@ void AnchoredStn::lower_through(const Edge& e) {
       const std::int64_t x = d[j * step];
       if (x == kRawInf) continue;  // no path, no bound
       const std::int64_t b = sum(x);
-      Bound& bound = Up ? ends[j].up : ends[j].down;
+      Bound& bound = ends[j].bound[side];
       if (b >= bound.raw()) continue;
-      std::uint32_t& by = Up ? ends[j].up_tag : ends[j].down_tag;
-      if (trace) trail_.push_back(Change{static_cast<std::uint32_t>(j) | bit, by, bound});
+      std::uint32_t& by = ends[j].tag[side];
+      if (trace) *out++ = Change{static_cast<std::uint32_t>(j) | bit, by, bound};
       bound = Bound::from_raw(b);
-      by = e.tag;
+      by = tag;
     }
   };
   // Bound's sum, its checks dropped when they cannot fail (`e` is finite, and
@@ -72,6 +73,7 @@ void AnchoredStn::lower_through(const Edge& e) {
   } else {
     sweep([w](std::int64_t x) { return w + (x & ~std::int64_t{1}); });
   }
+  if (trace) trail_size_ = static_cast<std::size_t>(out - trail_.data());
 }
 
 bool AnchoredStn::add(const Edge& e, std::uint32_t* blocker) {
@@ -82,19 +84,19 @@ bool AnchoredStn::add(const Edge& e, std::uint32_t* blocker) {
   if (e.bound.is_infinite()) return true;
   if (e.from == origin) {  // x_q - x_0 <= w: a path 0 -> q -> j
     const End& q = ends_[e.to.index()];
-    if (e.bound + q.down < Bound::zero()) {
-      if (blocker) *blocker = q.down_tag;
+    if (e.bound + q.bound[kDown] < Bound::zero()) {
+      if (blocker) *blocker = q.tag[kDown];
       return false;
     }
-    if (e.bound >= q.up) return true;
+    if (e.bound >= q.bound[kUp]) return true;
     lower_through<true>(e);
   } else {  // x_0 - x_p <= w: a path i -> p -> 0
     const End& p = ends_[e.from.index()];
-    if (p.up + e.bound < Bound::zero()) {
-      if (blocker) *blocker = p.up_tag;
+    if (p.bound[kUp] + e.bound < Bound::zero()) {
+      if (blocker) *blocker = p.tag[kUp];
       return false;
     }
-    if (e.bound >= p.down) return true;
+    if (e.bound >= p.bound[kDown]) return true;
     lower_through<false>(e);
   }
   return true;
@@ -117,24 +119,21 @@ void AnchoredStn::pop_level() {
   const std::size_t mark = levels_.back();
   levels_.pop_back();
   End* const ends = ends_.data();
-  for (std::size_t k = trail_.size(); k > mark;) {
-    const Change& c = trail_[--k];
+  const Change* const trail = trail_.data();
+  for (std::size_t k = trail_size_; k > mark;) {
+    const Change& c = trail[--k];
     End& end = ends[c.index & ~kUpBit];
-    if (c.index & kUpBit) {
-      end.up = c.old;
-      end.up_tag = c.tag;
-    } else {
-      end.down = c.old;
-      end.down_tag = c.tag;
-    }
+    const int side = (c.index & kUpBit) != 0 ? kUp : kDown;
+    end.bound[side] = c.old;
+    end.tag[side] = c.tag;
   }
-  trail_.resize(levels_.empty() ? 0 : mark);
+  trail_size_ = mark;
 }
 
 void AnchoredStn::commit_level() {
   assert(!levels_.empty());
   levels_.pop_back();
-  if (levels_.empty()) trail_.clear();
+  if (levels_.empty()) trail_size_ = 0;
 }
 
 // --- AnchoredEdges ------------------------------------------------------------------

@@ -48,17 +48,18 @@ class AnchoredStn {
 
   /// The tightest bound on `x_to - x_from`.
   Bound distance(PointId from, PointId to) const {
-    return std::min(base_->distance(from, to), ends_[from.index()].down + ends_[to.index()].up);
+    return std::min(base_->distance(from, to),
+                    ends_[from.index()].bound[kDown] + ends_[to.index()].bound[kUp]);
   }
   /// The admissible values of `x_p`.
   Range range(PointId p) const {
-    return Range::from_bounds(ends_[p.index()].down, ends_[p.index()].up);
+    return Range::from_bounds(ends_[p.index()].bound[kDown], ends_[p.index()].bound[kUp]);
   }
   const Stn& base() const { return *base_; }
   std::size_t size() const { return ends_.size(); }
 
   // --- Backtracking --------------------------------------------------------
-  void push_level() { levels_.push_back(trail_.size()); }
+  void push_level() { levels_.push_back(trail_size_); }
   /// Precondition: `levels() > 0`.
   void pop_level();
   /// Keeps the changes since the matching push. Precondition: `levels() > 0`.
@@ -66,13 +67,13 @@ class AnchoredStn {
   std::size_t levels() const { return levels_.size(); }
 
  private:
-  // The bounds of one point against the origin, with the tags that set them:
-  // one vector of these, so that a new AnchoredStn allocates once.
+  // The bounds of one point against the origin, `bound[kUp]` on `x_j - x_0`
+  // and `bound[kDown]` on `x_0 - x_j`, with the tags that set them: one vector
+  // of these, so that a new AnchoredStn allocates once.
+  static constexpr int kDown = 0, kUp = 1;
   struct End {
-    Bound up;    // x_j - x_0 <= up
-    Bound down;  // x_0 - x_j <= down
-    std::uint32_t up_tag;
-    std::uint32_t down_tag;
+    Bound bound[2];
+    std::uint32_t tag[2];
   };
   // Lowers the bound of every point the path through `e` (finite) tightens:
   // `up` of each j to `e.bound + d(q, j)` (Up), else `down` of each i to
@@ -81,7 +82,7 @@ class AnchoredStn {
   void lower_through(const Edge& e);
 
   struct Change {
-    std::uint32_t index;  // the point, with kUpBit set for up_
+    std::uint32_t index;  // the point, with kUpBit set for bound[kUp]
     std::uint32_t tag;
     Bound old;
   };
@@ -89,7 +90,10 @@ class AnchoredStn {
 
   const Stn* base_;
   std::vector<End> ends_;  // per point
+  // The changes since the first open level are the first `trail_size_`
+  // entries; the rest is room, so that lower_through writes through a pointer.
   std::vector<Change> trail_;
+  std::size_t trail_size_ = 0;
   std::vector<std::size_t> levels_;
 };
 
