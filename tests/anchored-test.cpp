@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <limits>
 #include <random>
 
 #include "units.h"
@@ -178,6 +179,29 @@ TEST(AnchoredStn, RefusalNamesTheBoundItRanInto) {
   EXPECT_EQ(blocker_of(Edge{o, b, le(-60), 9}), kInternal);  // x_b <= -60: by x_b >= -50
   ASSERT_TRUE(s.add(Edge{b, o, le(-30), 10}));               // x_b >= 30
   EXPECT_EQ(blocker_of(Edge{o, b, le(20), 11}), 10u);        // x_b <= 20: by x_b >= 30
+}
+
+// Bounds too large for the unchecked sum (past 2^61 raw) take Bound's checked
+// one: the same bounds, and a RangeError where the sum does not fit.
+TEST(AnchoredStn, FarBoundsTakeTheCheckedSum) {
+  const PointId o = PointId::at(0), a = kGap.from, b = kGap.to;
+  Stn base;
+  base.add_point();
+  base.add_point();
+  ASSERT_TRUE(base.add(std::span(&kGap, 1)));
+  const Fixed far = Fixed::from_millionths(std::int64_t{1} << 61);  // raw 2^62 + 1
+  AnchoredStn s(base);
+  ASSERT_TRUE(s.add(Edge{o, a, Bound::le(far), 1}));
+  EXPECT_EQ(s.range(a).hi, Limit::closed(far));
+  EXPECT_EQ(s.range(b).hi, Limit::closed(far - fixed_from_int(2)));
+  ASSERT_TRUE(s.add(Edge{b, o, Bound::lt(far), 2}));  // x_b > -far
+  EXPECT_EQ(s.range(a).lo, Limit::opened(-far + fixed_from_int(2)));
+  // The largest finite bound plus d(b, a) = 5 does not fit.
+  const Edge back{b, a, Bound::le(fixed_from_int(5)), 0};
+  ASSERT_TRUE(base.add(std::span(&back, 1)));
+  AnchoredStn t(base);
+  const Bound largest = Bound::from_raw(std::numeric_limits<std::int64_t>::max() - 1);
+  EXPECT_THROW(t.add(Edge{o, b, largest, 3}), RangeError);
 }
 
 // AnchoredEdges against the closed Stn: the same origin edges added to both give
