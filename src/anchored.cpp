@@ -191,10 +191,6 @@ std::optional<AnchoredEdges> AnchoredEdges::of(std::span<const Edge> edges, std:
   return AnchoredEdges(edges, n, h);
 }
 
-Range AnchoredEdges::range(PointId p) const {
-  return Range::from_bounds(bound_of(down_[p.index()]), bound_of(up_[p.index()]));
-}
-
 void AnchoredEdges::seed(std::uint32_t p, Wide key) const {
   if (state_[p] == 0) touched_.push_back(p);
   if (state_[p] != 0 && key_[p] <= key) return;
@@ -264,9 +260,107 @@ void AnchoredEdges::lower_from(bool up, std::span<const Edge> edges) {
   }
 }
 
+void AnchoredEdges::relabel(bool up, std::uint32_t u, Wide w) const {
+  Wide& label = (up ? up_ : down_)[u];
+  if (label == kNone) --unbounded_;
+  label = w;
+  Queue& q = up ? queue_up_ : queue_down_;
+  q.emplace_back(key_of(up, u), u);
+  std::push_heap(q.begin(), q.end(), std::greater<>());
+}
+
+void AnchoredEdges::resolve(bool up, std::uint32_t u) const {
+  // Pinned (the two bounds meet): no consistent addition lowers either.
+  if (up_[u] != kNone && down_[u] != kNone && up_[u] + down_[u] == 0) return;
+  Queue& q = up ? queue_up_ : queue_down_;
+  const Rows& rows = up ? forward_ : backward_;
+  std::vector<Wide>& label = up ? up_ : down_;
+  // A queued label below u's key may still lower it; none at or above can,
+  // through arcs of non-negative reduced weight.
+  while (!q.empty() && q.front().first < key_of(up, u)) {
+    std::pop_heap(q.begin(), q.end(), std::greater<>());
+    const auto [key, x] = q.back();
+    q.pop_back();
+    if (key != key_of(up, x)) continue;  // lowered again since
+    for (std::uint32_t k = rows.first[x]; k < rows.first[x + 1]; ++k) {
+      const std::uint32_t y = rows.head[k];
+      const Wide w = label[x] + rows.weight[k];
+      if (w < label[y]) relabel(up, y, w);
+    }
+  }
+}
+
+void AnchoredEdges::flush(bool up) const {
+  Queue& q = up ? queue_up_ : queue_down_;
+  const Rows& rows = up ? forward_ : backward_;
+  std::vector<Wide>& label = up ? up_ : down_;
+  while (!q.empty()) {
+    std::pop_heap(q.begin(), q.end(), std::greater<>());
+    const auto [key, x] = q.back();
+    q.pop_back();
+    if (key != key_of(up, x)) continue;
+    for (std::uint32_t k = rows.first[x]; k < rows.first[x + 1]; ++k) {
+      const std::uint32_t y = rows.head[k];
+      const Wide w = label[x] + rows.weight[k];
+      if (w < label[y]) relabel(up, y, w);
+    }
+  }
+}
+
 bool AnchoredEdges::add(const Edge& e) { return add(std::span(&e, 1)); }
 
 bool AnchoredEdges::add(std::span<const Edge> edges) {
+  // A negative cycle through the new edges passes the origin once: an edge out
+  // of it (to q) and one into it (from p), closed by the old bounds (down[q],
+  // up[p]) or by a path q -> p. Checked pair by pair for a few edges (a fix:
+  // four); a larger batch (a frame: one edge per point) eagerly.
+  std::size_t out = 0, into = 0;
+  for (const Edge& e : edges) {
+    assert(e.from.index() == 0 || e.to.index() == 0);
+    if (e.bound.is_infinite() || e.from == e.to) continue;
+    ++(e.from.index() == 0 ? out : into);
+  }
+  if (out * into > 16) return add_eager(edges);
+  for (const Edge& e : edges) {
+    if (e.bound.is_infinite()) continue;
+    const Wide w = PathWeight::of(e.bound).packed();
+    if (e.from == e.to) {
+      if (w < 0) return false;
+    } else if (e.from.index() == 0) {
+      const std::uint32_t q = e.to.index();
+      resolve(false, q);
+      if (down_[q] != kNone && w + down_[q] < 0) return false;
+    } else {
+      const std::uint32_t p = e.from.index();
+      resolve(true, p);
+      if (up_[p] != kNone && up_[p] + w < 0) return false;
+    }
+  }
+  for (const Edge& e : edges) {
+    if (e.bound.is_infinite() || e.from == e.to || e.from.index() != 0) continue;
+    const std::uint32_t q = e.to.index();
+    const Wide w = PathWeight::of(e.bound).packed();
+    for (const Edge& f : edges) {
+      if (f.bound.is_infinite() || f.from == f.to || f.to.index() != 0) continue;
+      const std::uint32_t p = f.from.index();
+      const Wide d = p == q ? 0 : packed_distance(q, p);
+      if (d != kNone && w + d + PathWeight::of(f.bound).packed() < 0) return false;
+    }
+  }
+  for (const Edge& e : edges) {
+    if (e.bound.is_infinite() || e.from == e.to) continue;
+    const bool up = e.from.index() == 0;
+    const std::uint32_t u = up ? e.to.index() : e.from.index();
+    const Wide w = PathWeight::of(e.bound).packed();
+    if (w < (up ? up_ : down_)[u]) relabel(up, u, w);
+  }
+  return true;
+}
+
+bool AnchoredEdges::add_eager(std::span<const Edge> edges) {
+  // The eager search needs closed bounds; it leaves them closed.
+  flush(true);
+  flush(false);
   // A negative cycle through the new edges passes the origin once: one edge out
   // of it, one into it. So the edges out of the origin are checked against
   // `down` (which they do not change) and added together, then those into it
@@ -307,9 +401,19 @@ bool AnchoredEdges::add(std::span<const Edge> edges) {
   return true;
 }
 
+Range AnchoredEdges::range(PointId p) const {
+  resolve(p.index());
+  return Range::from_bounds(bound_of(down_[p.index()]), bound_of(up_[p.index()]));
+}
+
 Bound AnchoredEdges::distance(PointId from, PointId to) const {
-  const std::uint32_t s = from.index(), t = to.index();
-  if (s == t) return Bound::zero();
+  return bound_of(packed_distance(from.index(), to.index()));
+}
+
+Wide AnchoredEdges::packed_distance(std::uint32_t s, std::uint32_t t) const {
+  if (s == t) return 0;
+  resolve(s);
+  resolve(t);
   // The path through the origin, kNone (2^120, above every path) when none.
   Wide best = down_[s] != kNone && up_[t] != kNone ? down_[s] + up_[t] : kNone;
   // The visit of a search toward t whose keys plus `shift` bound d(s,t) from
@@ -327,10 +431,14 @@ Bound AnchoredEdges::distance(PointId from, PointId to) const {
   if (unbounded_ == 0) {
     // Every point bounded both ways (a frame does that): A* toward t, with
     // d(v,t) >= down[v] - down[t] and d(v,t) >= up[t] - up[v] (both bounds are
-    // closed), the larger of the two as the potential. Keys are
-    // d(s,v) + pi(v) - pi(s), pi(t) = 0, so d(s,t) >= key + pi(s). Found 7x
-    // faster than the potentials h alone on 30,000 objects (bench/RESULTS.md).
-    const auto pi = [&](std::uint32_t v) { return std::max(down_[v] - down_[t], up_[t] - up_[v]); };
+    // closed once exact, so each point is resolved as the search reaches it),
+    // the larger of the two as the potential. Keys are d(s,v) + pi(v) - pi(s),
+    // pi(t) = 0, so d(s,t) >= key + pi(s). Found 7x faster than the potentials
+    // h alone on 30,000 objects (bench/RESULTS.md).
+    const auto pi = [&](std::uint32_t v) {
+      resolve(v);
+      return std::max(down_[v] - down_[t], up_[t] - up_[v]);
+    };
     seed(s, 0);
     settle(
         forward_, [&](std::uint32_t u, std::uint32_t v, Wide x) { return x + pi(v) - pi(u); },
@@ -340,7 +448,7 @@ Bound AnchoredEdges::distance(PointId from, PointId to) const {
     seed(s, -h_[s]);
     settle(forward_, by_h(), toward_t(h_[t]));
   }
-  return bound_of(best);
+  return best;
 }
 
 Fixed AnchoredEdges::largest_separation() const {

@@ -103,20 +103,23 @@ class AnchoredStn {
 ///
 /// How: `up` and `down` of every point start from two Dijkstras, as exact path
 /// weights (PathWeight, strict edges counted). An added edge `0 -> q` of weight
-/// `w` lowers `up[j]` to `w + d(q,j)` where that is lower: one Dijkstra from
-/// `q`, on weights reduced by potentials, that goes on only from the points it
-/// lowers. That suffices: `up` is closed (`up[k] <= up[i] + d(i,k)`), so a
-/// point it does not lower lowers nothing beyond it, and a shortest path to a
-/// lowered point runs through lowered points only. An edge `p -> 0` lowers
-/// `down` the same way, backwards. So an addition costs what it changes, not
-/// O(N); a batch is one search from all its edges at once (a frame bounding a
-/// chain's every point is one pass, not one per point). A distance is
-/// `min(d(i,j), down[i] + up[j])` (a path using an added edge passes the
-/// origin), `d` by one search from `i` that stops once it cannot beat the
-/// second term: A* toward `j` once every point is bounded both ways (the
-/// bounds give `d(v,j) >= max(down[v] - down[j], up[j] - up[v])`), else
-/// Dijkstra. Not backtrackable; queries use scratch space, so one object must
-/// not be queried from two threads at once.
+/// `w` lowers `up[j]` to `w + d(q,j)` where that is lower. That is passed on
+/// lazily: `q`'s label is lowered and queued (keys reduced by the potentials),
+/// and a query of `up[j]` first settles the queue up to `j`'s own key, after
+/// which no queued label can lower `j` (reduced weights are not negative). A
+/// point bounded both ways at one value is exact whatever is queued. So a fix
+/// costs what the queries after it need, not what it changes: on a chain,
+/// fixing an object changes every later bound, yet the next window reads two.
+/// An edge `p -> 0` lowers `down` the same way, backwards. A small batch (a
+/// fix) is checked against the current bounds and the distances between its
+/// points; a large one (a frame) settles the queues and is one eager search
+/// from all its edges at once. A distance is `min(d(i,j), down[i] + up[j])` (a
+/// path using an added edge passes the origin), `d` by one search from `i` that
+/// stops once it cannot beat the second term: A* toward `j` once every point is
+/// bounded both ways (the exact bounds, settled at each point it reaches, give
+/// `d(v,j) >= max(down[v] - down[j], up[j] - up[v])`), else Dijkstra. Not
+/// backtrackable; queries use scratch space and settle the queues, so one
+/// object must not be queried from two threads at once.
 class AnchoredEdges {
  public:
   /// Over `edges` (points below `n`, consistent, guarded as a Stn's) with
@@ -166,14 +169,34 @@ class AnchoredEdges {
   }
   // Sets `up_[j]` (or `down_[j]`) to `w`, recording the old value when tracing.
   void lower(bool up, std::uint32_t j, Wide w);
+  // The lazy side: a queued label, its key reduced by `h_` as the searches' are.
+  using Queue = std::vector<std::pair<Wide, std::uint32_t>>;  // a min-heap (std::greater)
+  Wide key_of(bool up, std::uint32_t u) const { return up ? up_[u] - h_[u] : down_[u] + h_[u]; }
+  // Lowers the label of `u` to `w` and queues it, to be passed on later.
+  void relabel(bool up, std::uint32_t u, Wide w) const;
+  // Makes `up_[u]` (or `down_[u]`) exact: settles the queue up to its key.
+  void resolve(bool up, std::uint32_t u) const;
+  void resolve(std::uint32_t u) const {
+    resolve(false, u);
+    resolve(true, u);
+  }
+  // Settles the whole queue: every bound exact and closed, as the eager search needs.
+  void flush(bool up) const;
+  // `distance` as a packed PathWeight, kNone when there is no path.
+  Wide packed_distance(std::uint32_t s, std::uint32_t t) const;
+  // `add` for a batch settled first and searched eagerly.
+  bool add_eager(std::span<const Edge> edges);
   // Lowers `up_` (or `down_`) by the edges of `edges` out of (into) the origin.
   void lower_from(bool up, std::span<const Edge> edges);
 
   std::vector<Wide> h_;
   Rows forward_, backward_;
-  std::vector<Wide> up_;       // x_j - x_0 <= up_[j], packed; 2^120: no bound
-  std::vector<Wide> down_;     // x_0 - x_i <= down_[i]
-  std::size_t unbounded_ = 0;  // entries of up_ and down_ without a bound
+  // Labels: bounds of real paths, exact once resolved; queries settle them.
+  mutable std::vector<Wide> up_;       // x_j - x_0 <= up_[j], packed; 2^120: no bound
+  mutable std::vector<Wide> down_;     // x_0 - x_i <= down_[i]
+  mutable std::size_t unbounded_ = 0;  // entries of up_ and down_ without a bound
+  // Labels lowered and not yet passed on along their arcs (stale entries skipped).
+  mutable Queue queue_up_, queue_down_;
   std::vector<std::pair<std::uint32_t, Wide>> trail_;  // while tracing; kUpBit set for up_
   bool tracing_ = false;
   static constexpr std::uint32_t kUpBit = 0x80000000u;
