@@ -291,3 +291,102 @@ TEST(AnchoredEdges, InconsistentEdgesHaveNone) {
   EXPECT_FALSE(AnchoredEdges::of(cycle, 3));
   EXPECT_TRUE(AnchoredEdges::of(std::span(cycle).first(1), 3));
 }
+
+// The lazy bounds of AnchoredEdges against the closed Stn, as the centring uses
+// them: fixes (a point or two pinned, all or nothing), some refused, on chains
+// that carry each fix far, with few queries between them (a range here, a
+// distance there), so that queued labels wait across many additions.
+TEST(AnchoredEdges, LazyBoundsAgreeWithTheClosedStnUnderFixesAndFewQueries) {
+  int rejected = 0, accepted = 0, queries = 0;
+  for (unsigned seed = 0; seed < 300; ++seed) {
+    std::mt19937 rng(seed);
+    const int n = 10 + static_cast<int>(rng() % 120);
+    Stn base;
+    for (int i = 0; i < n; ++i) base.add_point();
+    // A chain one way or the other (strict or not gaps), plus a few random edges.
+    const bool forward = rng() % 2 == 0;
+    for (int k = 1; k < n; ++k) {
+      const PointId a = base.point(forward ? k : k + 1), b = base.point(forward ? k + 1 : k);
+      const Edge e{b, a, random_bound(rng, -3, 0), static_cast<std::uint32_t>(k)};
+      base.add(std::span(&e, 1));
+    }
+    for (int k = 0; k < n / 4; ++k) {
+      const PointId a = base.point(1 + rng() % n), b = base.point(1 + rng() % n);
+      const Edge e{a, b, random_bound(rng, -2, 12), static_cast<std::uint32_t>(n + k)};
+      base.add(std::span(&e, 1));
+    }
+    std::optional<AnchoredEdges> sparse = AnchoredEdges::of(base.edges(), base.size());
+    ASSERT_TRUE(sparse) << "seed " << seed;
+    Stn full = base;
+    if (seed % 2 == 0) {  // framed: distances by A*
+      std::vector<Edge> frame;
+      for (std::size_t i = 1; i < base.size(); ++i) {
+        frame.push_back(Edge{base.origin(), base.point(i), Bound::le(fixed_from_int(1000)), 7u});
+        frame.push_back(Edge{base.point(i), base.origin(), Bound::le(fixed_from_int(1000)), 7u});
+      }
+      ASSERT_TRUE(sparse->add(frame));
+      ASSERT_TRUE(full.add(frame));
+    }
+    // A value for p: inside its range (an end, or the middle), now and then outside.
+    const auto value_for = [&](PointId p) {
+      const Range r = full.range(p);
+      const Fixed lo = r.lo.infinite ? r.hi.value - fixed_from_int(5) : r.lo.value;
+      const Fixed hi = r.hi.infinite ? lo + fixed_from_int(5) : r.hi.value;
+      switch (rng() % 6) {
+        case 0:
+          return lo;
+        case 1:
+          return hi;
+        case 2:
+          return lo - fixed_from_int(1);
+        default:
+          return Fixed::from_millionths((lo.millionths() + hi.millionths()) / 2);
+      }
+    };
+    const auto pin = [&](std::vector<Edge>& batch, PointId p, Fixed v) {
+      batch.push_back(Edge{base.origin(), p, Bound::le(v), 100u});
+      batch.push_back(Edge{p, base.origin(), Bound::le(-v), 100u});
+    };
+    for (int k = 0; k < n; ++k) {
+      std::vector<Edge> batch;
+      const PointId p = base.point(1 + rng() % n);
+      pin(batch, p, value_for(p));
+      if (rng() % 2 == 0) {
+        const PointId q = base.point(1 + rng() % n);
+        pin(batch, q, value_for(q));
+      }
+      if (rng() % 4 == 0) batch.erase(batch.end() - 1 - rng() % 2);  // one side only
+      const bool ok = batch.size() == 1 ? sparse->add(batch[0]) : sparse->add(batch);
+      ASSERT_EQ(ok, bool(full.add(batch))) << "seed " << seed << " step " << k;
+      ok ? ++accepted : ++rejected;
+      if (rng() % 2 == 0) {  // toward or from the point just fixed, through waiting labels
+        const std::size_t off = 2 + rng() % 4, at = p.index();
+        const std::size_t a = rng() % 2 == 0 ? at + off : (at > off ? at - off : 0);
+        const PointId i = base.point(std::min(a, base.size() - 1));
+        ASSERT_EQ(sparse->distance(i, p), full.distance(i, p)) << "seed " << seed << " step " << k;
+        ASSERT_EQ(sparse->distance(p, i), full.distance(p, i)) << "seed " << seed << " step " << k;
+      }
+      if (rng() % 3 == 0) {
+        const PointId i = base.point(rng() % base.size());
+        ASSERT_EQ(sparse->range(i), full.range(i)) << "seed " << seed << " step " << k;
+        ++queries;
+      }
+      if (rng() % 2 == 0) {
+        // Often a few links apart on the chain, where a path may beat the origin's.
+        const std::size_t a = rng() % base.size();
+        const std::size_t b =
+            rng() % 2 == 0 ? rng() % base.size() : std::min(base.size() - 1, a + 1 + rng() % 4);
+        const PointId i = base.point(rng() % 2 == 0 ? a : b),
+                      j = base.point(i == base.point(a) ? b : a);
+        ASSERT_EQ(sparse->distance(i, j), full.distance(i, j)) << "seed " << seed << " step " << k;
+        ++queries;
+      }
+    }
+    for (std::size_t i = 0; i < base.size(); ++i) {
+      ASSERT_EQ(sparse->range(base.point(i)), full.range(base.point(i))) << "seed " << seed;
+    }
+  }
+  EXPECT_GT(accepted, 3000);
+  EXPECT_GT(rejected, 3000);
+  EXPECT_GT(queries, 5000);
+}
