@@ -269,42 +269,33 @@ void AnchoredEdges::relabel(bool up, std::uint32_t u, Wide w) const {
   std::push_heap(q.begin(), q.end(), std::greater<>());
 }
 
-void AnchoredEdges::resolve(bool up, std::uint32_t u) const {
-  // Pinned (the two bounds meet): no consistent addition lowers either.
-  if (up_[u] != kNone && down_[u] != kNone && up_[u] + down_[u] == 0) return;
+void AnchoredEdges::pass_on(bool up) const {
   Queue& q = up ? queue_up_ : queue_down_;
+  std::pop_heap(q.begin(), q.end(), std::greater<>());
+  const auto [key, x] = q.back();
+  q.pop_back();
+  if (key != key_of(up, x)) return;  // lowered again since
   const Rows& rows = up ? forward_ : backward_;
-  std::vector<Wide>& label = up ? up_ : down_;
-  // A queued label below u's key may still lower it; none at or above can,
-  // through arcs of non-negative reduced weight.
-  while (!q.empty() && q.front().first < key_of(up, u)) {
-    std::pop_heap(q.begin(), q.end(), std::greater<>());
-    const auto [key, x] = q.back();
-    q.pop_back();
-    if (key != key_of(up, x)) continue;  // lowered again since
-    for (std::uint32_t k = rows.first[x]; k < rows.first[x + 1]; ++k) {
-      const std::uint32_t y = rows.head[k];
-      const Wide w = label[x] + rows.weight[k];
-      if (w < label[y]) relabel(up, y, w);
-    }
+  const std::vector<Wide>& label = up ? up_ : down_;
+  for (std::uint32_t k = rows.first[x]; k < rows.first[x + 1]; ++k) {
+    const std::uint32_t y = rows.head[k];
+    const Wide w = label[x] + rows.weight[k];
+    if (w < label[y]) relabel(up, y, w);
   }
 }
 
+void AnchoredEdges::resolve(bool up, std::uint32_t u) const {
+  // Pinned (the two bounds meet): no consistent addition lowers either.
+  if (up_[u] != kNone && down_[u] != kNone && up_[u] + down_[u] == 0) return;
+  // A queued label below u's key may still lower it; none at or above can,
+  // through arcs of non-negative reduced weight.
+  const Queue& q = up ? queue_up_ : queue_down_;
+  while (!q.empty() && q.front().first < key_of(up, u)) pass_on(up);
+}
+
 void AnchoredEdges::flush(bool up) const {
-  Queue& q = up ? queue_up_ : queue_down_;
-  const Rows& rows = up ? forward_ : backward_;
-  std::vector<Wide>& label = up ? up_ : down_;
-  while (!q.empty()) {
-    std::pop_heap(q.begin(), q.end(), std::greater<>());
-    const auto [key, x] = q.back();
-    q.pop_back();
-    if (key != key_of(up, x)) continue;
-    for (std::uint32_t k = rows.first[x]; k < rows.first[x + 1]; ++k) {
-      const std::uint32_t y = rows.head[k];
-      const Wide w = label[x] + rows.weight[k];
-      if (w < label[y]) relabel(up, y, w);
-    }
-  }
+  const Queue& q = up ? queue_up_ : queue_down_;
+  while (!q.empty()) pass_on(up);
 }
 
 bool AnchoredEdges::add(const Edge& e) { return add(std::span(&e, 1)); }

@@ -318,7 +318,7 @@ bool centre_on_matrix(const Network& net, int axis, std::span<const ObjectId> or
 }
 
 // The same on the axis's edges: every window and fix by searches that visit
-// what they change (AnchoredEdges), in memory linear in the edges.
+// what the windows read (AnchoredEdges), in memory linear in the edges.
 bool centre_on_edges(const Network& net, int axis, std::span<const ObjectId> order,
                      std::vector<Box>& boxes, std::vector<std::string>& notes) {
   const std::span<const Edge> edges = net.edges(axis);

@@ -174,6 +174,8 @@ class AnchoredEdges {
   Wide key_of(bool up, std::uint32_t u) const { return up ? up_[u] - h_[u] : down_[u] + h_[u]; }
   // Lowers the label of `u` to `w` and queues it, to be passed on later.
   void relabel(bool up, std::uint32_t u, Wide w) const;
+  // Takes the least queued label and passes it on along its arcs (a stale one: nothing).
+  void pass_on(bool up) const;
   // Makes `up_[u]` (or `down_[u]`) exact: settles the queue up to its key.
   void resolve(bool up, std::uint32_t u) const;
   void resolve(std::uint32_t u) const {
