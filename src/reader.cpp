@@ -127,9 +127,13 @@ class Lexer {
     while (i_ < line_.size()) {
       const unsigned char c = byte(i_);
       switch (kByteClass[c]) {
-        case kBlank:
-          ++i_, ++column_;
+        case kBlank: {  // a run of blanks at once (ASCII: a byte a column)
+          const std::size_t from = i_;
+          do ++i_;
+          while (i_ < line_.size() && kByteClass[byte(i_)] == kBlank);
+          column_ += static_cast<std::int64_t>(i_ - from);
           continue;
+        }
         case kPunct:
           return symbol(std::string_view(line_.data() + i_, 1), 1);
         case kWord:
@@ -775,8 +779,11 @@ class Reader {
   void line(std::int64_t number, std::string_view text) {
     if (number == 1 && text.starts_with(kByteOrderMark)) text.remove_prefix(kByteOrderMark.size());
     // Blank and comment lines, quickly: a file of them costs little more than a scan.
-    const std::size_t start = text.find_first_not_of(" \t\r");
-    if (start == std::string_view::npos || text[start] == '#') return;
+    // By the byte table: find_first_not_of looks each byte up in its set with a call.
+    std::size_t start = 0;
+    while (start < text.size() && kByteClass[static_cast<unsigned char>(text[start])] == kBlank)
+      ++start;
+    if (start == text.size() || text[start] == '#') return;
     try {
       statement(text, number);
     } catch (const LineError& e) {
@@ -847,8 +854,7 @@ class Reader {
     if (t.kind != Token::word || !is_name(t.text)) {
       throw LineError{t.column, "expected an object name, found " + shown(t)};
     }
-    if (const std::uint32_t i = index_.find(t.text, problem_.names);
-        i != detail::NameTable::kNone) {
+    if (const std::uint32_t i = find(t.text); i != detail::NameTable::kNone) {
       ++uses_[i].count;
       return problem_.id(i);
     }
@@ -858,6 +864,29 @@ class Reader {
     }
     return declare(std::string(t.text), t.column, number);
   }
+
+  // The index of `name` in `names`, or kNone; `table` indexes them once they
+  // are more than kComparedAtMost. A few names are compared one by one:
+  // cheaper than hashing the name.
+  static constexpr std::size_t kComparedAtMost = 8;
+  // Byte by byte: names are short, and most differ in their first bytes.
+  static bool same_text(std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      if (a[k] != b[k]) return false;
+    }
+    return true;
+  }
+  static std::uint32_t index_of(std::string_view name, const std::vector<std::string>& names,
+                                const detail::NameTable& table) {
+    if (names.size() > kComparedAtMost) return table.find(name, names);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (same_text(names[i], name)) return static_cast<std::uint32_t>(i);
+    }
+    return detail::NameTable::kNone;
+  }
+  // The index of the object called `name`, or kNone.
+  std::uint32_t find(std::string_view name) const { return index_of(name, problem_.names, index_); }
 
   ObjectId declare(std::string name, std::int64_t column, std::int64_t number) {
     if (problem_.names.size() >= options_.limits.objects) {
@@ -879,13 +908,16 @@ class Reader {
            std::to_string(objects_last_line_);
   }
 
-  void add(Constraint c, const Token& first) {
+  // Built in place: a constraint is large to move.
+  template <typename What>
+  void add(const What& what, const Token& first, std::int64_t number, std::string_view line) {
     if (problem_.constraints.size() + problem_.disjunctions.size() >= options_.limits.constraints) {
       throw LimitError{first.column, "more than " +
                                          counted(options_.limits.constraints, "constraint") +
                                          ", the limit of a problem"};
     }
-    problem_.constraints.push_back(std::move(c));
+    problem_.constraints.emplace_back(
+        what, SourceLocation{std::string(file_), number, first.column, trimmed(line)});
   }
 
   void statement(std::string_view line, std::int64_t number) {
@@ -923,9 +955,6 @@ class Reader {
     const int dims = problem_.dimensions;
     // Declare objects only once the statement is known to be well formed.
     const Token second = p.peek();
-    auto where = [&] {
-      return SourceLocation{std::string(file_), number, first.column, trimmed(line)};
-    };
     if (p.at_punct('<') || p.at_punct('{')) {
       if (p.at_punct('<')) {
         p.tuple_relation(axes_, disjuncts_);
@@ -953,13 +982,14 @@ class Reader {
     if (keyword.kind == Token::word && keyword.text == "Size") {
       const auto rs = p.counted(keyword, dims);
       p.expect_end();
-      add({SizeConstraint{object(first, number), p.take(rs, 0)}, where()}, first);
+      add(SizeConstraint{object(first, number), p.take(rs, 0)}, first, number, line);
       return;
     }
     if (keyword.kind == Token::word && keyword.text == "At") {
       const auto rs = p.counted(keyword, 2 * dims);
       p.expect_end();
-      add({AtConstraint{object(first, number), p.take(rs, 0), p.take(rs, dims)}, where()}, first);
+      add(AtConstraint{object(first, number), p.take(rs, 0), p.take(rs, dims)}, first, number,
+          line);
       return;
     }
     p.fail(second, "expected a relation <...>, Size, At or fixed after " + shown(first) +
@@ -983,8 +1013,8 @@ class Reader {
                                          ", the limit of a problem"};
     }
     SourceLocation where{std::string(file_), number, first.column, trimmed(line)};
-    if (ds.size() == 1) {
-      problem_.constraints.push_back({BoxRelation{oa, ob, ds[0]}, std::move(where)});
+    if (ds.size() == 1) {  // in place: a constraint is large to move
+      problem_.constraints.emplace_back(BoxRelation{oa, ob, ds[0]}, std::move(where));
     } else {
       problem_.disjunctions.push_back({oa, ob, ds, std::move(where)});  // a copy of its size
     }
@@ -993,7 +1023,8 @@ class Reader {
   // `objects A, B, C`: the objects in that order; no other name may be used.
   void objects_statement(LineParser& p, std::int64_t number) {
     // The names of this line and their columns, declared once the whole line
-    // is read; a table of its own finds a name given twice in it.
+    // is read; compared, or past a few a table of their own, find a name given
+    // twice in it.
     std::vector<std::string> names;
     std::vector<std::int64_t> columns;
     detail::NameTable here;
@@ -1001,12 +1032,11 @@ class Reader {
       Token t = p.next();
       if (t.kind != Token::word || !is_name(t.text))
         p.fail(t, "expected an object name, found " + shown(t));
-      if (const std::uint32_t i = index_.find(t.text, problem_.names);
-          i != detail::NameTable::kNone) {
+      if (const std::uint32_t i = find(t.text); i != detail::NameTable::kNone) {
         p.fail(t, "object '" + clip(t.text) + "' is already declared at line " +
                       std::to_string(uses_[i].line));
       }
-      if (here.find(t.text, names) != detail::NameTable::kNone) {
+      if (index_of(t.text, names, here) != detail::NameTable::kNone) {
         p.fail(t, "object '" + clip(t.text) + "' is already declared at line " +
                       std::to_string(number));
       }
@@ -1016,7 +1046,12 @@ class Reader {
         names.reserve(std::min<std::size_t>(commas + 1, kNamesReservedAtMost));
         columns.reserve(names.capacity());
       }
-      here.insert(t.text, static_cast<std::uint32_t>(names.size()));
+      if (names.size() == kComparedAtMost) {  // from now on, found by the table
+        for (std::size_t k = 0; k < names.size(); ++k)
+          here.insert(names[k], static_cast<std::uint32_t>(k));
+      }
+      if (names.size() >= kComparedAtMost)
+        here.insert(t.text, static_cast<std::uint32_t>(names.size()));
       names.emplace_back(t.text);
       columns.push_back(t.column);
       if (p.peek().kind == Token::end) break;
@@ -1094,13 +1129,13 @@ class Reader {
     return out;
   }
 
+  // std::isspace's set in the C locale, without a call a byte.
+  static constexpr bool is_space(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
   static std::string trimmed(std::string_view line) {
     const std::size_t hash = line.find('#');
     if (hash != std::string_view::npos) line = line.substr(0, hash);
-    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back())))
-      line.remove_suffix(1);
-    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.front())))
-      line.remove_prefix(1);
+    while (!line.empty() && is_space(line.back())) line.remove_suffix(1);
+    while (!line.empty() && is_space(line.front())) line.remove_prefix(1);
     return std::string(line);
   }
 
