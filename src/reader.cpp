@@ -280,7 +280,8 @@ class LineParser {
     if (current_.kind != Token::end) lexed_ = false;
     return current_;
   }
-  bool at_punct(char c) {
+  // Inlined: most calls find the token lexed already.
+  [[gnu::always_inline]] bool at_punct(char c) {
     const Token& t = peek();
     return t.kind == Token::punct && t.text[0] == c;
   }
@@ -423,19 +424,25 @@ class LineParser {
     const Token name = next();
     const Atom a = atom_name(name);
     const Token first_bound = peek();
-    Ranges rs = ranges();
-    if (rs.empty()) return AxisRelation::of(a);
+    // The ranges straight into the slots, as ranges() reads them: all counted,
+    // the first few kept.
+    AxisRelation ar = AxisRelation::of(a);
+    std::size_t count = 0;
+    while (at_punct('[') || at_punct('(')) {
+      const Range r = range();
+      if (count < ar.slots.size()) ar.slots[count] = r;
+      ++count;
+    }
+    if (count == 0) return ar;
     const int slots = info(a).slot_count;
-    if (static_cast<int>(rs.size()) != slots) {
+    if (static_cast<int>(count) != slots) {
       fail(first_bound,
            "relation " + std::string(name.text) + " takes " +
                (slots == 0 ? std::string("no bounds")
                            : std::to_string(slots) + (slots == 1 ? " bound" : " bounds")) +
-               ", found " + std::to_string(rs.size()));
+               ", found " + std::to_string(count));
     }
-    AxisRelation ar = AxisRelation::of(a);
     ar.bounded = true;
-    for (int k = 0; k < slots; ++k) ar.slots[k] = rs[k];
     return ar;
   }
 
@@ -885,6 +892,17 @@ class Reader {
     }
     return detail::NameTable::kNone;
   }
+  // Records in `table` that `name` is about to be `names.back()`, as index_of
+  // finds it: a table only once there are more than a few names.
+  static void index(detail::NameTable& table, const std::vector<std::string>& names,
+                    std::string_view name) {
+    if (names.size() == kComparedAtMost) {  // from now on, found by the table
+      for (std::size_t k = 0; k < names.size(); ++k)
+        table.insert(names[k], static_cast<std::uint32_t>(k));
+    }
+    if (names.size() >= kComparedAtMost)
+      table.insert(name, static_cast<std::uint32_t>(names.size()));
+  }
   // The index of the object called `name`, or kNone.
   std::uint32_t find(std::string_view name) const { return index_of(name, problem_.names, index_); }
 
@@ -893,7 +911,7 @@ class Reader {
       throw LimitError{column, "more than " + counted(options_.limits.objects, "object") +
                                    ", the limit of a problem"};
     }
-    index_.insert(name, static_cast<std::uint32_t>(problem_.names.size()));
+    index(index_, problem_.names, name);
     problem_.names.push_back(std::move(name));
     problem_.fixed.push_back(false);
     uses_.push_back({number, column, objects_first_line_ == 0 ? 1u : 0u});
@@ -1046,12 +1064,7 @@ class Reader {
         names.reserve(std::min<std::size_t>(commas + 1, kNamesReservedAtMost));
         columns.reserve(names.capacity());
       }
-      if (names.size() == kComparedAtMost) {  // from now on, found by the table
-        for (std::size_t k = 0; k < names.size(); ++k)
-          here.insert(names[k], static_cast<std::uint32_t>(k));
-      }
-      if (names.size() >= kComparedAtMost)
-        here.insert(t.text, static_cast<std::uint32_t>(names.size()));
+      index(here, names, t.text);
       names.emplace_back(t.text);
       columns.push_back(t.column);
       if (p.peek().kind == Token::end) break;
@@ -1146,8 +1159,8 @@ class Reader {
   LineParser::Axes axes_{};
   std::vector<Disjunct> disjuncts_;
   Problem problem_;
-  detail::NameTable index_;
-  std::vector<Use> uses_;  // by object index
+  detail::NameTable index_;  // past a few names only (index_of)
+  std::vector<Use> uses_;    // by object index
   std::vector<Diagnostic> errors_;
   bool seen_statement_ = false;  // any statement: `dimensions` comes first
   bool seen_body_ = false;       // a constraint or `fixed`: `objects` and `axis` come before
@@ -1276,12 +1289,13 @@ void feed_stream(std::FILE* in, const std::string& what, LineCutter& lines) {
 
 }  // namespace
 
-// The lines of `text` that are not blank or a comment: at most one constraint each.
-std::size_t statement_lines(std::string_view text) {
+// The lines of `text` that are not blank or a comment (at most one constraint
+// each), counted up to `at_most`: a long text is not scanned twice whole.
+std::size_t statement_lines(std::string_view text, std::size_t at_most) {
   std::size_t n = 0;
   const char* p = text.data();
   const char* const end = p + text.size();
-  while (p != end) {
+  while (p != end && n < at_most) {
     while (p != end && (kByteClass[static_cast<unsigned char>(*p)] == kBlank || *p == '\n')) ++p;
     if (p == end) break;
     if (*p != '#') ++n;
@@ -1293,7 +1307,7 @@ std::size_t statement_lines(std::string_view text) {
 
 Problem read_problem(std::string_view text, std::string_view file, const ReadOptions& options) {
   Reader reader(file, options);
-  reader.expect_constraints(statement_lines(text));
+  reader.expect_constraints(statement_lines(text, kConstraintsReservedAtMost));
   LineCutter lines(reader, options.limits);
   try {
     lines.feed(text);
