@@ -128,10 +128,10 @@ class Lexer {
       const unsigned char c = byte(i_);
       switch (kByteClass[c]) {
         case kBlank: {  // a run of blanks at once (ASCII: a byte a column)
-          const std::size_t from = i_;
-          do ++i_;
-          while (i_ < line_.size() && kByteClass[byte(i_)] == kBlank);
-          column_ += static_cast<std::int64_t>(i_ - from);
+          std::size_t i = i_ + 1;
+          while (i < line_.size() && kByteClass[byte(i)] == kBlank) ++i;
+          column_ += static_cast<std::int64_t>(i - i_);
+          i_ = i;
           continue;
         }
         case kPunct:
@@ -176,9 +176,14 @@ class Lexer {
 
   // Past a run of word bytes (ASCII: a byte a column).
   void skip_word_bytes() {
-    const std::size_t start = i_;
-    while (i_ < line_.size() && is_word_byte(byte(i_))) ++i_;
-    column_ += static_cast<std::int64_t>(i_ - start);
+    // In locals: a char read may alias a member, as the compiler sees it, so a
+    // member index would be stored before every byte read.
+    const char* const bytes = line_.data();
+    const std::size_t size = line_.size();
+    std::size_t i = i_;
+    while (i < size && is_word_byte(static_cast<unsigned char>(bytes[i]))) ++i;
+    column_ += static_cast<std::int64_t>(i - i_);
+    i_ = i;
   }
   bool at_infinity() const { return i_ < line_.size() && byte(i_) == 0xe2 && at("\u221e"); }
 
@@ -358,8 +363,12 @@ class LineParser {
     const Limit hi = hi_infinite
                          ? Limit::unbounded()
                          : Limit{Fixed::from_millionths(hi_units * 1'000'000), at(')'), false};
+    // Ill ordered or empty (Range::empty, for a finite lower bound, inline):
+    // left to range(), which says why.
+    if (!hi_infinite && (lo_units > hi_units || (lo_units == hi_units && (lo.open || hi.open)))) {
+      return std::nullopt;
+    }
     const Range r{lo, hi};
-    if ((!hi.infinite && lo.value > hi.value) || r.empty()) return std::nullopt;
     lexer_.skip(k + 1);
     lexed_ = false;
     return r;
