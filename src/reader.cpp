@@ -537,6 +537,12 @@ class LineParser {
       count *= axes[a].size();
       if (count > kMaxDisjuncts) fail(at, too_many_disjuncts());
     }
+    if (count == 1) {  // the convex kind, most relations: no strides
+      out.clear();
+      Disjunct& d = out.emplace_back();
+      for (int a = 0; a < dims_; ++a) d[a] = axes[a][0];
+      return;
+    }
     out.assign(count, Disjunct{});
     std::size_t stride = count;
     for (int a = 0; a < dims_; ++a) {
