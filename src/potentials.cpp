@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <functional>
 #include <memory_resource>
@@ -417,12 +418,61 @@ class Solver {
   std::uint64_t walk_counter_ = 0;
 };
 
+// Sweeps of Bellman-Ford from labels `h` on a graph of at most kPlainPoints
+// points, alternately up and down the point numbers, each scanning the points
+// lowered since their last scan, a label lowered in a sweep used in the same
+// sweep (a path along the sweep's order settles in one). False when a sweep
+// still lowers after `kPlainSweeps` (a negative cycle, or a slow graph), `h`
+// then half done. On the small axes of a scene this takes a few sweeps, a
+// fraction of the solver's components and passes. Labels are walks of at
+// most kPlainPoints * kPlainSweeps arcs, far inside the packing's range.
+constexpr std::size_t kPlainPoints = 64, kPlainSweeps = 8;
+
+bool plain_sweeps(const Digraph& g, std::span<Wide> h) {
+  const std::size_t n = g.n;
+  std::uint64_t dirty = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+  auto scan = [&](std::uint32_t u) {
+    dirty &= ~(std::uint64_t{1} << u);
+    for (std::uint32_t k = g.first[u]; k < g.first[u + 1]; ++k) {
+      const std::uint32_t v = g.head[k];
+      const Wide cand = h[u] + g.weight[k];
+      if (cand >= h[v]) continue;
+      h[v] = cand;
+      dirty |= std::uint64_t{1} << v;
+    }
+  };
+  for (std::size_t sweep = 0; dirty != 0; ++sweep) {
+    if (sweep == kPlainSweeps) return false;
+    if (sweep % 2 == 0) {  // up: the lowest dirty point above the last scanned
+      for (std::uint64_t above = ~std::uint64_t{0}; (dirty & above) != 0;) {
+        const auto u = static_cast<std::uint32_t>(std::countr_zero(dirty & above));
+        above = u == 63 ? 0 : ~std::uint64_t{0} << (u + 1);
+        scan(u);
+      }
+    } else {  // down: the highest dirty point below the last scanned
+      for (std::uint64_t below = ~std::uint64_t{0}; (dirty & below) != 0;) {
+        const auto u = static_cast<std::uint32_t>(63 - std::countl_zero(dirty & below));
+        below = (std::uint64_t{1} << u) - 1;
+        scan(u);
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 bool potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_t>* cycle) {
   if (g.negative_loop != Digraph::kNone) {
     if (cycle) cycle->assign({g.negative_loop});
     return false;
+  }
+  // Without a negative cycle the labels are unique (shortest distances from
+  // the virtual source), so the plain sweeps give the solver's own. Otherwise
+  // the solver starts again from zero, and finds the cycle it always finds.
+  if (g.n <= kPlainPoints) {
+    h.assign(g.n, 0);
+    if (plain_sweeps(g, h)) return true;
   }
   // The solver's scratch, from one buffer: a scene's axes (tens of points)
   // fit in it whole, where a dozen arrays from the heap cost more than the

@@ -69,11 +69,27 @@ void expect_negative_cycle(const std::vector<Edge>& edges,
   EXPECT_TRUE(w < PathWeight());
 }
 
+// The potentials are exactly the shortest distances from a virtual source at
+// weight 0 to every point: min(0, d(u, v) over every u). Unique, so every pass
+// that finds them (the plain sweeps of a small graph, the solver) gives these.
+void expect_shortest_from_source(const std::vector<Wide>& h, const Dist& d) {
+  ASSERT_EQ(h.size(), d.size());
+  for (std::size_t v = 0; v < d.size(); ++v) {
+    PathWeight best;
+    for (std::size_t u = 0; u < d.size(); ++u) {
+      if (d[u][v] && *d[u][v] < best) best = *d[u][v];
+    }
+    EXPECT_EQ(h[v], best.packed()) << "point " << v;
+  }
+}
+
 TEST(Potentials, AgreeWithFloydWarshallOnRandomGraphs) {
   std::mt19937 rng(7);
   int consistent = 0, inconsistent = 0;
   for (int round = 0; round < 3000; ++round) {
-    const std::size_t n = 1 + rng() % 12, m = rng() % (3 * n + 1);
+    // Past 64 points the solver runs alone; below, the plain sweeps first.
+    const std::size_t n = 1 + (round % 10 == 0 ? 60 + rng() % 20 : rng() % 12);
+    const std::size_t m = rng() % (3 * n + 1);
     const std::vector<Edge> edges = random_edges(rng, n, m);
     const std::span<const Edge> parts[1] = {edges};
     const Digraph g(parts, n);
@@ -93,9 +109,42 @@ TEST(Potentials, AgreeWithFloydWarshallOnRandomGraphs) {
         EXPECT_LE(h[e.to.index()], h[e.from.index()] + PathWeight::of(e.bound).packed());
       }
     }
+    expect_shortest_from_source(h, *d);
   }
   EXPECT_GT(consistent, 500);
   EXPECT_GT(inconsistent, 500);
+}
+
+// A path that turns back at every step (0 -> 39 -> 1 -> 38 -> ...) gains one
+// point a sweep: past the sweeps' limit, so the solver takes over, with the
+// same unique potentials; and closed into a negative cycle, the cycle.
+TEST(Potentials, APathAgainstTheSweepsOrderGoesToTheSolver) {
+  const std::size_t n = 40;
+  std::vector<std::uint32_t> order;
+  for (std::uint32_t i = 0; i < n / 2; ++i) {
+    order.push_back(i);
+    order.push_back(static_cast<std::uint32_t>(n - 1 - i));
+  }
+  std::vector<Edge> edges;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    edges.push_back(Edge{PointId::at(order[k]), PointId::at(order[k + 1]), Bound::le(Fixed(-1)),
+                         static_cast<std::uint32_t>(k)});
+  }
+  {
+    const std::span<const Edge> parts[1] = {edges};
+    std::vector<Wide> h;
+    ASSERT_TRUE(potentials(Digraph(parts, n), h));
+    expect_shortest_from_source(h, *closure(edges, n));
+    EXPECT_EQ(h[order.back()], PathWeight::of(Bound::le(Fixed(-39))).packed());
+  }
+  edges.push_back(Edge{PointId::at(order.back()), PointId::at(order.front()), Bound::le(Fixed(38)),
+                       static_cast<std::uint32_t>(n)});
+  const std::span<const Edge> parts[1] = {edges};
+  std::vector<Wide> h;
+  std::vector<std::uint32_t> cycle;
+  ASSERT_FALSE(potentials(Digraph(parts, n), h, &cycle));
+  EXPECT_EQ(cycle.size(), n);
+  expect_negative_cycle(edges, cycle);
 }
 
 TEST(Potentials, ChainsAndBoundedChainsSettle) {
