@@ -941,7 +941,6 @@ class Reader {
            std::to_string(objects_last_line_);
   }
 
-  // Built in place: a constraint is large to move.
   template <typename What>
   void add(const What& what, const Token& first, std::int64_t number, std::string_view line) {
     if (problem_.constraints.size() + problem_.disjunctions.size() >= options_.limits.constraints) {
@@ -949,8 +948,8 @@ class Reader {
                                          counted(options_.limits.constraints, "constraint") +
                                          ", the limit of a problem"};
     }
-    problem_.constraints.emplace_back(
-        what, SourceLocation{std::string(file_), number, first.column, trimmed(line)});
+    problem_.constraints.push_back(
+        {what, SourceLocation{std::string(file_), number, first.column, trimmed(line)}});
   }
 
   void statement(std::string_view line, std::int64_t number) {
@@ -1046,8 +1045,8 @@ class Reader {
                                          ", the limit of a problem"};
     }
     SourceLocation where{std::string(file_), number, first.column, trimmed(line)};
-    if (ds.size() == 1) {  // in place: a constraint is large to move
-      problem_.constraints.emplace_back(BoxRelation{oa, ob, ds[0]}, std::move(where));
+    if (ds.size() == 1) {
+      problem_.constraints.push_back({BoxRelation{oa, ob, ds[0]}, std::move(where)});
     } else {
       problem_.disjunctions.push_back({oa, ob, ds, std::move(where)});  // a copy of its size
     }
