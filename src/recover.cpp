@@ -733,21 +733,6 @@ std::vector<Wide> nearest_on_axis(const Stn& stn, std::span<const ObjectId> obje
   return out;
 }
 
-// The axis of `net` on the 1e-6 grid (strict `x < c` as `x <= c - 1e-6`), or
-// nothing when it has no grid placement. A network with a grid is on it already.
-std::optional<Stn> grid_axis(const Network& net, int axis) {
-  const Stn& src = net.axis(axis);
-  if (net.grid() > Fixed()) return src;
-  Stn out(src.size());
-  std::vector<Edge> edges;
-  edges.reserve(src.edges().size());
-  for (const Edge& e : src.edges()) {
-    edges.push_back(Edge{e.from, e.to, on_grid(e.bound, Fixed::from_millionths(1)), e.tag});
-  }
-  if (!out.add_batch(edges)) return std::nullopt;
-  return out;
-}
-
 }  // namespace
 
 std::vector<Constraint> without_at(const Problem& problem, std::span<const ObjectId> remove) {
@@ -892,7 +877,7 @@ Recovery recover(const Problem& problem, const RecoverOptions& options, const Ad
     for (ObjectId o : culprits) pins.push_back(AtConstraint{o, {}, {}});
     std::vector<int> beyond;  // axes whose nearest values leave the format's range
     for (int a = 0; a < dims; ++a) {
-      const std::optional<Stn> grid = grid_axis(out.repaired, a);
+      const std::optional<Stn> grid = detail::grid_copy(out.repaired, a);
       if (!grid) continue;  // centred there, with solve's note
       const std::vector<Wide> v = nearest_on_axis(*grid, culprits, observed, a);
       // The pins are At constraints, held to the format's range of 1e9; a

@@ -590,6 +590,12 @@ Centroid centroid(std::span<const Vertex> v) {
   return {o.start.millionths() + sx / a3, o.end.millionths() + sy / a3};
 }
 
+std::optional<Stn> detail::grid_copy(const Network& net, int axis) {
+  const Stn& src = net.axis(axis);
+  if (net.grid() > Fixed()) return src;
+  return rebuild(src, on_finest_grid);
+}
+
 std::optional<Solution> detail::solve_pinned(const Network& net,
                                              std::span<const AtConstraint> pins) {
   std::vector<std::vector<Edge>> edges(static_cast<std::size_t>(net.dimensions()));

@@ -116,6 +116,10 @@ namespace detail {
 /// axis's matrix (`Network::axis`). Returns nothing when the pins do not fit
 /// the network; throws InvalidConstraint for a malformed one (`metric`).
 std::optional<Solution> solve_pinned(const Network& net, std::span<const AtConstraint> pins);
+/// Axis `axis` of `net` on the 1e-6 grid (strict `x < c` as `x <= c - 1e-6`),
+/// closed, as the centring's grid copy; nothing when it has no placement on the
+/// grid. A network with a grid is on it already: its own axis.
+std::optional<Stn> grid_copy(const Network& net, int axis);
 }  // namespace detail
 
 /// Whether `solve` works on the edges of axis `a` rather than its closed matrix:
