@@ -128,46 +128,15 @@ std::string_view to_string(Endpoint e) {
 }
 
 std::optional<Atom> atom_named(std::string_view name) {
-  // The short names, which a file mostly uses, by their letters: a view's
-  // comparison is a call, and a loop over the table a dozen.
-  if (name.size() == 1) {
-    switch (name[0]) {
-      case 'a':
-        return Atom::bi;
-      case 'b':
-        return Atom::b;
-      case 'm':
-        return Atom::m;
-      case 'o':
-        return Atom::o;
-      case 's':
-        return Atom::s;
-      case 'd':
-        return Atom::d;
-      case 'f':
-        return Atom::f;
-      default:
-        break;
+  if (name == "a") return Atom::bi;
+  // The short names, which a file mostly uses, by their characters first: a
+  // view's comparison is a call.
+  if (name.size() <= 2) {
+    for (int i = 0; i < kAtomCount; ++i) {
+      const std::string_view s = kAtoms[i].short_name;
+      if (s.size() == name.size() && s[0] == name[0] && (s.size() == 1 || s[1] == name[1]))
+        return static_cast<Atom>(i);
     }
-  } else if (name.size() == 2 && name[1] == 'i') {
-    switch (name[0]) {
-      case 'b':
-        return Atom::bi;
-      case 'm':
-        return Atom::mi;
-      case 'o':
-        return Atom::oi;
-      case 's':
-        return Atom::si;
-      case 'd':
-        return Atom::di;
-      case 'f':
-        return Atom::fi;
-      default:
-        break;
-    }
-  } else if (name.size() == 2 && name[0] == 'e' && name[1] == 'q') {
-    return Atom::eq;
   }
   for (int i = 0; i < kAtomCount; ++i) {
     if (kAtoms[i].short_name == name || kAtoms[i].long_name == name) return static_cast<Atom>(i);
