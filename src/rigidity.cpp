@@ -16,12 +16,6 @@ std::string_view to_string(Rigidity kind) {
   return kind == Rigidity::pairwise ? "pairwise" : "reference";
 }
 
-double pair_rigidity(Bound up, Bound down) {
-  if (up.is_infinite() || down.is_infinite()) return 0.0;
-  const std::int64_t width = (up.value() + down.value()).millionths();  // dmax - dmin
-  return 1.0 / (1.0 + static_cast<double>(width) / static_cast<double>(kScale));
-}
-
 double pair_rigidity(const Stn& axis, PointId p, PointId q) {
   return pair_rigidity(axis.distance(p, q), axis.distance(q, p));
 }

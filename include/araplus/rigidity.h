@@ -54,8 +54,13 @@ std::string_view to_string(Rigidity kind);
 
 /// The relative rigidity 1 / (1 + dmax - dmin) of two points p, q given the
 /// closure's bounds `up` on x_q - x_p (dmax) and `down` on x_p - x_q (-dmin), or 0
-/// when either is infinite.
-double pair_rigidity(Bound up, Bound down);
+/// when either is infinite. Inline: the rigidity of a network calls it once a
+/// pair of points, which a culprit search does for every culprit set.
+inline double pair_rigidity(Bound up, Bound down) {
+  if (up.is_infinite() || down.is_infinite()) return 0.0;
+  const std::int64_t width = (up.value() + down.value()).millionths();  // dmax - dmin
+  return 1.0 / (1.0 + static_cast<double>(width) / static_cast<double>(kScale));
+}
 
 /// The same for two points of a closed Stn. 1 for a point with itself.
 double pair_rigidity(const Stn& axis, PointId p, PointId q);
