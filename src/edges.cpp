@@ -255,15 +255,19 @@ class ConflictEdges {
   // Whether the constraints still in but the one at position `x` (kNone: all
   // of them) hold together; if not, sets `cycle` to the positions of a
   // negative cycle among them, each once, in the cycle's order, and `axis` to
-  // its axis.
-  bool consistent_without(std::uint32_t x, std::vector<std::uint32_t>& cycle, int& axis) {
+  // its axis. On axis `cyclic`, known to close a negative cycle, a batch goes
+  // straight to the solver (the same outcome, without the sweeps).
+  bool consistent_without(std::uint32_t x, std::vector<std::uint32_t>& cycle, int& axis,
+                          int cyclic = -1) {
     for (Axis& a : axes_) a.out.clear();
     if (x != kNone) {
       for (const auto& [b, i] : edges_of(x)) axes_[b].out.push_back(i);
     }
     for (std::size_t b = 0; b < axes_.size(); ++b) {
       Axis& a = axes_[b];
-      if (a.subset.make(a.out)) continue;
+      const detail::Pass pass =
+          static_cast<int>(b) == cyclic ? detail::solver_potentials : detail::potentials;
+      if (a.subset.make(a.out, pass)) continue;
       cycle.clear();
       const std::span<const Edge> edges = a.potentials.edges();
       for (const std::uint32_t k : a.potentials.cycle()) {
@@ -339,7 +343,8 @@ std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
   // cycle is `order` filtered (in O(conflict), not sorted again).
   std::vector<std::uint32_t> cycle;
   cycle.reserve(edges.tags().size());  // positions, each once
-  if (edges.consistent_without(ConflictEdges::kNone, cycle, axis)) return edges.tags();
+  // All of them close the cycle they came from, on `axis`.
+  if (edges.consistent_without(ConflictEdges::kNone, cycle, axis, axis)) return edges.tags();
   std::vector<std::uint32_t> order = cycle;  // positions, in the first cycle's order
   edges.keep_only(order);
   for (std::size_t needed = 0; needed < order.size();) {

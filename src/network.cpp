@@ -332,10 +332,11 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       if (!r.pass || used < added)
         first_cycle = negative_cycle(searched.first(kept[a] + used), points);
       int axis = a;  // the shrunk conflict's cycle may lie on another axis
+      const std::vector<std::uint32_t> tags =
+          irreducible(std::move(first_cycle), pools, points, axis);
       std::vector<ConstraintId> conflict;
-      for (std::uint32_t tag : irreducible(std::move(first_cycle), pools, points, axis)) {
-        conflict.push_back(ConstraintId::from_tag(tag));
-      }
+      conflict.reserve(tags.size());
+      for (const std::uint32_t tag : tags) conflict.push_back(ConstraintId::from_tag(tag));
       std::vector<ConstraintEntry> entries = conflicting(cs, first, conflict);
       return AddResult(std::move(ids), std::move(conflict), axis, std::move(entries));
     }
@@ -377,6 +378,7 @@ std::vector<ConstraintEntry> Network::conflicting(std::span<const Constraint> ad
                                                   std::uint32_t first,
                                                   const std::vector<ConstraintId>& conflict) const {
   std::vector<ConstraintEntry> out;
+  out.reserve(conflict.size());
   for (ConstraintId id : conflict) {
     const Constraint* kept = find(id);
     out.push_back(ConstraintEntry{id, kept ? *kept : added[id.value() - first]});

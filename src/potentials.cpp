@@ -463,16 +463,21 @@ bool plain_sweeps(const Digraph& g, std::span<Wide> h) {
 }  // namespace
 
 bool potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_t>* cycle) {
-  if (g.negative_loop != Digraph::kNone) {
-    if (cycle) cycle->assign({g.negative_loop});
-    return false;
-  }
   // Without a negative cycle the labels are unique (shortest distances from
   // the virtual source), so the plain sweeps give the solver's own. Otherwise
   // the solver starts again from zero, and finds the cycle it always finds.
-  if (g.n <= kPlainPoints) {
+  // (The sweeps see no loop: a negative one is the solver's to report.)
+  if (g.n <= kPlainPoints && g.negative_loop == Digraph::kNone) {
     h.assign(g.n, 0);
     if (plain_sweeps(g, h)) return true;
+  }
+  return solver_potentials(g, h, cycle);
+}
+
+bool solver_potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_t>* cycle) {
+  if (g.negative_loop != Digraph::kNone) {
+    if (cycle) cycle->assign({g.negative_loop});
+    return false;
   }
   // The solver's scratch, from one buffer: a scene's axes (tens of points)
   // fit in it whole, where a dozen arrays from the heap cost more than the
@@ -493,6 +498,26 @@ bool potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_
 }  // namespace araplus::detail
 
 namespace araplus::detail {
+
+namespace {
+
+// push_back with its growth out of line: an append (once an edge, on every
+// path that builds a network) then saves no registers for a growth that a
+// reserved list never takes.
+template <class T>
+[[gnu::noinline]] void push_grown(std::vector<T>& v, const T& x) {
+  v.push_back(x);
+}
+template <class T>
+void push(std::vector<T>& v, const T& x) {
+  if (v.size() == v.capacity()) [[unlikely]] {
+    push_grown(v, x);
+  } else {
+    v.push_back(x);
+  }
+}
+
+}  // namespace
 
 IncrementalPotentials::IncrementalPotentials(std::size_t points)
     : ends_(points, Ends{kNone, kNone}), h_(points, 0) {}
@@ -545,20 +570,20 @@ void IncrementalPotentials::add_point() {
   h_.push_back(0);
 }
 
-std::uint32_t IncrementalPotentials::append(const Edge& e) {
-  const auto i = static_cast<std::uint32_t>(edges_.size());
-  edges_.push_back(e);
-  link(i);
-  return i;
-}
-
-void IncrementalPotentials::link(std::uint32_t i) {
+inline void IncrementalPotentials::link(std::uint32_t i) {
   // Behind the point's last out-edge: the lists keep the order of addition,
   // and a copy of the whole is a few flat arrays. Inactive.
   Ends& ends = ends_[edges_[i].from.index()];
-  links_.push_back(Link{kNone, ends.last, 0});
+  push(links_, Link{kNone, ends.last, 0});
   (ends.last == kNone ? ends.first : links_[ends.last].next) = i;
   ends.last = i;
+}
+
+std::uint32_t IncrementalPotentials::append(const Edge& e) {
+  const auto i = static_cast<std::uint32_t>(edges_.size());
+  push(edges_, e);
+  link(i);
+  return i;
 }
 
 void IncrementalPotentials::erase_inactive() {
@@ -672,7 +697,7 @@ bool IncrementalPotentials::add(std::size_t i) {
   return ok;
 }
 
-bool IncrementalPotentials::add_all(std::span<const std::uint32_t> which) {
+bool IncrementalPotentials::add_all(std::span<const std::uint32_t> which, Pass pass) {
   // The pass runs on the active edges in order, then `which`. When those are
   // every edge in order (a batch just appended to active edges, the Network's
   // case), the list itself serves; else the edges are picked, uncopied.
@@ -691,7 +716,7 @@ bool IncrementalPotentials::add_all(std::span<const std::uint32_t> which) {
   const std::span<const Edge> parts[1] = {edges_};
   const Digraph g = whole ? Digraph(parts, h_.size()) : Digraph(edges_, pick, h_.size());
   std::vector<Wide> h;
-  if (!detail::potentials(g, h, &cycle_)) {
+  if (!pass(g, h, &cycle_)) {
     if (!whole) {
       for (std::uint32_t& k : cycle_) k = pick[k];
     }
@@ -755,7 +780,7 @@ AllBut::AllBut(IncrementalPotentials& p, std::size_t edges)
   still_.reserve(edges);
 }
 
-bool AllBut::make(std::span<const std::uint32_t> out) {
+bool AllBut::make(std::span<const std::uint32_t> out, Pass pass) {
   for (const std::uint32_t i : out) {
     p_.remove(i);
     if (!(state_[i] & kPending)) {
@@ -781,7 +806,7 @@ bool AllBut::make(std::span<const std::uint32_t> out) {
   // Many at once (the first call) in one batch pass, a few by propagation.
   bool ok = true;
   if (add.size() > 16) {
-    ok = p_.add_all(add);
+    ok = p_.add_all(add, pass);
   } else {
     for (const std::uint32_t i : add) {
       if (!p_.add(i)) {

@@ -98,6 +98,13 @@ TEST(Potentials, AgreeWithFloydWarshallOnRandomGraphs) {
     const bool ok = potentials(g, h, &cycle);
     const auto d = closure(edges, n);
     ASSERT_EQ(ok, d.has_value()) << "round " << round;
+    // The solver alone (no plain sweeps first) gives the same, the cycle too.
+    std::vector<Wide> alone_h;
+    std::vector<std::uint32_t> alone_cycle;
+    ASSERT_EQ(solver_potentials(g, alone_h, &alone_cycle), ok) << "round " << round;
+    EXPECT_EQ(ok ? alone_h : std::vector<Wide>(), ok ? h : std::vector<Wide>());
+    EXPECT_EQ(ok ? std::vector<std::uint32_t>() : alone_cycle,
+              ok ? std::vector<std::uint32_t>() : cycle);
     if (!ok) {
       ++inconsistent;
       expect_negative_cycle(edges, cycle);
@@ -276,6 +283,36 @@ TEST(AllBut, LeavesExactlyTheEdgesAsked) {
       }
     }
   }
+}
+
+// A batch by the solver alone (`solver_potentials`) leaves every step as the
+// default pass does: the same verdicts, cycles, potentials and active edges,
+// on pools large enough for make's batches.
+TEST(AllBut, ABatchByTheSolverAloneIsTheSame) {
+  std::mt19937 rng(9);
+  int batches_refused = 0;
+  for (int round = 0; round < 300; ++round) {
+    const std::size_t n = 2 + rng() % 12, m = 17 + rng() % 30;
+    const std::vector<Edge> edges = random_edges(rng, n, m);
+    IncrementalPotentials p(edges, n), q(edges, n);
+    AllBut by_default(p, m), alone(q, m);
+    for (int step = 0; step < 6; ++step) {
+      std::vector<std::uint32_t> out;
+      for (std::uint32_t k = 0; k < m; ++k) {
+        if (rng() % (step == 0 ? 2 : 20) == 0) out.push_back(k);
+      }
+      const bool ok = by_default.make(out);
+      ASSERT_EQ(alone.make(out, solver_potentials), ok) << "round " << round;
+      if (!ok) {
+        EXPECT_EQ(q.cycle(), p.cycle()) << "round " << round;
+        if (step == 0) ++batches_refused;
+      }
+      ASSERT_EQ(std::vector<Wide>(q.potentials().begin(), q.potentials().end()),
+                std::vector<Wide>(p.potentials().begin(), p.potentials().end()));
+      for (std::uint32_t k = 0; k < m; ++k) EXPECT_EQ(q.active(k), p.active(k)) << k;
+    }
+  }
+  EXPECT_GT(batches_refused, 30);
 }
 
 }  // namespace

@@ -272,7 +272,9 @@ std::vector<std::uint32_t> cycle_tags(std::span<const Edge> edges,
 /// `axes[b]` holds the edges of axis b (all over the same `points`); an edge
 /// tagged kInternal always stays, and a trial set is inconsistent when a
 /// negative cycle closes on any axis (a constraint's other axes can make a
-/// subset inconsistent too). Sets `axis` to the axis of the final cycle.
+/// subset inconsistent too). Sets `axis` to the axis of the final cycle; on
+/// entry, `axis` is the axis where `conflict`'s cycle was found (any value
+/// gives the same answer, this one the fastest).
 /// Deletion filter on the conflict's own edges and points, in the order of its
 /// cycle, each trial an incremental update of the trial before (src/potentials.h).
 std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,

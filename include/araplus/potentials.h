@@ -69,6 +69,14 @@ struct Digraph {
 /// arcs, so with guarded edges (edges.h) they fit the packing.
 bool potentials(const Digraph& g, std::vector<Wide>& h,
                 std::vector<std::uint32_t>* cycle = nullptr);
+/// `potentials` straight to its solver, without the plain sweeps that a small
+/// graph gets first: for a graph known to close a negative cycle (a conflict's
+/// own), where the sweeps only run to their limit. The same outcome, the cycle
+/// included: the solver starts from zero labels either way.
+bool solver_potentials(const Digraph& g, std::vector<Wide>& h,
+                       std::vector<std::uint32_t>* cycle = nullptr);
+/// One of the two passes above.
+using Pass = bool (*)(const Digraph&, std::vector<Wide>&, std::vector<std::uint32_t>*);
 
 }  // namespace araplus::detail
 
@@ -120,10 +128,10 @@ class IncrementalPotentials {
   /// Activates edge `i`; returns false, changing nothing, when it would close a
   /// negative cycle, whose edge indices are then in `cycle()`, in walk order.
   bool add(std::size_t i);
-  /// Activates the edges `which` together with one batch pass (`potentials`),
+  /// Activates the edges `which` together with one batch pass (`pass`),
   /// cheaper than one by one when there are many; on a negative cycle returns
   /// false, changing nothing, the cycle in `cycle()`.
-  bool add_all(std::span<const std::uint32_t> which);
+  bool add_all(std::span<const std::uint32_t> which, Pass pass = detail::potentials);
   const std::vector<std::uint32_t>& cycle() const { return cycle_; }
 
   /// The least weight (PathWeight, packed) of a path from `s` to `t` over the
@@ -190,7 +198,8 @@ class AllBut {
   AllBut(IncrementalPotentials& p, std::size_t edges);
   /// Makes the active edges every edge not dropped and not in `out`; false when
   /// those have a negative cycle (`potentials().cycle()`), some then still out.
-  bool make(std::span<const std::uint32_t> out);
+  /// Many edges to add at once go in one batch `pass`.
+  bool make(std::span<const std::uint32_t> out, Pass pass = detail::potentials);
   /// Takes edge `i` out for good.
   void drop(std::uint32_t i) {
     state_[i] |= kDropped;
