@@ -171,6 +171,7 @@ std::vector<std::uint32_t> negative_cycle(std::span<const Edge> edges, std::size
 std::vector<std::uint32_t> cycle_tags(std::span<const Edge> edges,
                                       std::span<const std::uint32_t> cycle) {
   std::vector<std::uint32_t> tags;
+  tags.reserve(cycle.size());
   for (const std::uint32_t i : cycle) {
     if (edges[i].tag != kInternal) tags.push_back(edges[i].tag);
   }
@@ -191,7 +192,7 @@ class ConflictEdges {
  public:
   static constexpr std::uint32_t kNone = 0xffffffffu;
 
-  ConflictEdges(std::vector<std::uint32_t> tags, std::span<const std::vector<Edge>> axes,
+  ConflictEdges(std::vector<std::uint32_t> tags, std::span<const std::span<const Edge>> axes,
                 std::size_t points)
       : tags_(std::move(tags)), state_(tags_.size(), kIn) {
     // The lists only the construction needs, from one buffer: a scene's
@@ -246,6 +247,11 @@ class ConflictEdges {
     edges_.resize(found.size());
     std::pmr::vector<std::uint32_t> next(first_edge_.begin(), first_edge_.end() - 1, &memory);
     for (const Found& f : found) edges_[next[f.x]++] = {f.axis, f.edge};
+    std::uint32_t most = 0;  // edges of one constraint
+    for (std::size_t x = 0; x < tags_.size(); ++x) {
+      most = std::max(most, first_edge_[x + 1] - first_edge_[x]);
+    }
+    out_.reserve(most);
   }
 
   std::uint32_t tag(std::uint32_t x) const { return tags_[x]; }
@@ -259,15 +265,16 @@ class ConflictEdges {
   // straight to the solver (the same outcome, without the sweeps).
   bool consistent_without(std::uint32_t x, std::vector<std::uint32_t>& cycle, int& axis,
                           int cyclic = -1) {
-    for (Axis& a : axes_) a.out.clear();
-    if (x != kNone) {
-      for (const auto& [b, i] : edges_of(x)) axes_[b].out.push_back(i);
-    }
+    // x's edges come axis by axis: each axis's are the next of them.
+    const auto mine = x == kNone ? std::span<const Placed>() : edges_of(x);
+    std::size_t next = 0;
     for (std::size_t b = 0; b < axes_.size(); ++b) {
       Axis& a = axes_[b];
+      out_.clear();
+      for (; next < mine.size() && mine[next].first == b; ++next) out_.push_back(mine[next].second);
       const detail::Pass pass =
           static_cast<int>(b) == cyclic ? detail::solver_potentials : detail::potentials;
-      if (a.subset.make(a.out, pass)) continue;
+      if (a.subset.make(out_, pass)) continue;
       cycle.clear();
       const std::span<const Edge> edges = a.potentials.edges();
       for (const std::uint32_t k : a.potentials.cycle()) {
@@ -308,20 +315,22 @@ class ConflictEdges {
   // Per position: still in the conflict (kIn); kMark, scratch, clear between calls.
   static constexpr char kIn = 1, kMark = 2;
   std::vector<char> state_;
-  // The edges of the constraint at position `x`: (axis, index in its list).
-  std::span<const std::pair<std::uint32_t, std::uint32_t>> edges_of(std::uint32_t x) const {
+  // The edges of the constraint at position `x`: (axis, index in its list),
+  // in the order of the axes.
+  using Placed = std::pair<std::uint32_t, std::uint32_t>;
+  std::span<const Placed> edges_of(std::uint32_t x) const {
     return std::span(edges_).subspan(first_edge_[x], first_edge_[x + 1] - first_edge_[x]);
   }
 
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_;  // by position
-  std::vector<std::uint32_t> first_edge_;                       // per position, its first in edges_
+  std::vector<Placed> edges_;              // by position
+  std::vector<std::uint32_t> first_edge_;  // per position, its first in edges_
+  std::vector<std::uint32_t> out_;         // consistent_without's, one axis's at a time
   // One axis's edges, renumbered, and the subsets of them tried.
   struct Axis {
     Axis(std::span<const Edge> edges, std::size_t points)
         : potentials(edges, points), subset(potentials, edges.size()) {}
     detail::IncrementalPotentials potentials;
     detail::AllBut subset;
-    std::vector<std::uint32_t> out;  // consistent_without's
   };
   std::vector<Axis> axes_;
 };
@@ -329,8 +338,8 @@ class ConflictEdges {
 }  // namespace
 
 std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
-                                       std::span<const std::vector<Edge>> axes, std::size_t points,
-                                       int& axis) {
+                                       std::span<const std::span<const Edge>> axes,
+                                       std::size_t points, int& axis) {
   std::sort(conflict.begin(), conflict.end());
   conflict.erase(std::unique(conflict.begin(), conflict.end()), conflict.end());
   ConflictEdges edges(std::move(conflict), axes, points);
@@ -362,6 +371,13 @@ std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
   for (const std::uint32_t y : order) out.push_back(edges.tag(y));
   std::sort(out.begin(), out.end());
   return out;
+}
+
+std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
+                                       std::span<const std::vector<Edge>> axes, std::size_t points,
+                                       int& axis) {
+  const std::vector<std::span<const Edge>> views(axes.begin(), axes.end());
+  return irreducible(std::move(conflict), views, points, axis);
 }
 
 namespace {

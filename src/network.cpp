@@ -305,12 +305,18 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       // The cycle a Stn would report: among the kept edges and the new ones
       // up to the first refused (all of a batch that a Stn would close). After
       // one pass, the first refused is the shortest inconsistent prefix.
-      // Every axis's edges, the kept ones and all the new: where the cycle is
-      // sought, and the deletion filter's pools.
-      std::vector<std::vector<Edge>> pools(static_cast<std::size_t>(dimensions_));
-      for (int b = 0; b < dimensions_; ++b) {
-        pools[b].assign(axes_[b].potentials.edges().begin(), axes_[b].potentials.edges().end());
-      }
+      // Every axis's edges, the kept ones and all the new, read in the lists
+      // (no copy): where the cycle is sought, and the deletion filter's pools.
+      // The refusal takes the new ones out as this block is left, by the
+      // return or by a throw.
+      std::array<std::span<const Edge>, kMaxDimensions> pools{};
+      for (int b = 0; b < dimensions_; ++b) pools[b] = axes_[b].potentials.edges();
+      struct Refusal {
+        Network& net;
+        const std::array<std::size_t, kMaxDimensions>& kept;
+        const Counted& counted;
+        ~Refusal() { net.abandon(net.dimensions_ - 1, kept, counted); }
+      } refusal{*this, kept, counted};
       const std::span<const Edge> searched = pools[a];
       // A pass ran on exactly the list (every kept edge is active, the new ones
       // follow), from zero labels, as `negative_cycle` on it would: its cycle
@@ -320,7 +326,6 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
         for (std::size_t i = 0; i < kept[a]; ++i) assert(ax.potentials.active(i));
         first_cycle = cycle_tags(searched, ax.potentials.cycle());
       }
-      abandon(dimensions_ - 1, kept, counted);
       if (r.pass && !stn_batch(added)) {
         std::size_t lo = 0, hi = added;  // prefixes: of lo consistent, of hi not
         while (hi - lo > 1) {
@@ -333,7 +338,8 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
         first_cycle = negative_cycle(searched.first(kept[a] + used), points);
       int axis = a;  // the shrunk conflict's cycle may lie on another axis
       const std::vector<std::uint32_t> tags =
-          irreducible(std::move(first_cycle), pools, points, axis);
+          irreducible(std::move(first_cycle),
+                      std::span(pools.data(), static_cast<std::size_t>(dimensions_)), points, axis);
       std::vector<ConstraintId> conflict;
       conflict.reserve(tags.size());
       for (const std::uint32_t tag : tags) conflict.push_back(ConstraintId::from_tag(tag));

@@ -774,10 +774,13 @@ bool IncrementalPotentials::distance(std::uint32_t s, std::uint32_t t, Wide& out
 namespace araplus::detail {
 
 AllBut::AllBut(IncrementalPotentials& p, std::size_t edges)
-    : p_(p), state_(edges, kPending), waiting_(edges) {
-  for (std::uint32_t i = 0; i < edges; ++i) waiting_[i] = i;
-  add_.reserve(edges);
-  still_.reserve(edges);
+    : p_(p),
+      room_(4 * edges, kPending),
+      state_(room_.data()),
+      waiting_{room_.data() + edges, edges},
+      add_{room_.data() + 2 * edges, 0},
+      still_{room_.data() + 3 * edges, 0} {
+  for (std::uint32_t i = 0; i < edges; ++i) waiting_.at[i] = i;
 }
 
 bool AllBut::make(std::span<const std::uint32_t> out, Pass pass) {
@@ -788,11 +791,11 @@ bool AllBut::make(std::span<const std::uint32_t> out, Pass pass) {
       waiting_.push_back(i);
     }
   }
-  std::vector<std::uint32_t>& add = add_;
-  std::vector<std::uint32_t>& still = still_;  // out now, wanted later
-  add.clear();
-  still.clear();
-  for (const std::uint32_t i : waiting_) {
+  List& add = add_;
+  List& still = still_;  // out now, wanted later
+  add.size = 0;
+  still.size = 0;
+  for (const std::uint32_t i : waiting_.items()) {
     if (state_[i] & kDropped) {
       state_[i] &= ~kPending;
     } else if (std::find(out.begin(), out.end(), i) != out.end()) {
@@ -805,18 +808,18 @@ bool AllBut::make(std::span<const std::uint32_t> out, Pass pass) {
   }
   // Many at once (the first call) in one batch pass, a few by propagation.
   bool ok = true;
-  if (add.size() > 16) {
-    ok = p_.add_all(add, pass);
+  if (add.size > 16) {
+    ok = p_.add_all(add.items(), pass);
   } else {
-    for (const std::uint32_t i : add) {
+    for (const std::uint32_t i : add.items()) {
       if (!p_.add(i)) {
         ok = false;
         break;
       }
     }
   }
-  waiting_.swap(still);
-  for (const std::uint32_t i : add) {
+  std::swap(waiting_, still);
+  for (const std::uint32_t i : add.items()) {
     if (p_.active(i)) {
       state_[i] &= ~kPending;
     } else {

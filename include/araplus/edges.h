@@ -278,6 +278,10 @@ std::vector<std::uint32_t> cycle_tags(std::span<const Edge> edges,
 /// Deletion filter on the conflict's own edges and points, in the order of its
 /// cycle, each trial an incremental update of the trial before (src/potentials.h).
 std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
+                                       std::span<const std::span<const Edge>> axes,
+                                       std::size_t points, int& axis);
+/// The same on lists of edges.
+std::vector<std::uint32_t> irreducible(std::vector<std::uint32_t> conflict,
                                        std::span<const std::vector<Edge>> axes, std::size_t points,
                                        int& axis);
 

@@ -196,6 +196,9 @@ class AllBut {
  public:
   /// Over every edge of `p` (all inactive at first).
   AllBut(IncrementalPotentials& p, std::size_t edges);
+  // Moved, the lists stay where they are; a copy would share them.
+  AllBut(const AllBut&) = delete;
+  AllBut(AllBut&&) noexcept = default;
   /// Makes the active edges every edge not dropped and not in `out`; false when
   /// those have a negative cycle (`potentials().cycle()`), some then still out.
   /// Many edges to add at once go in one batch `pass`.
@@ -208,13 +211,22 @@ class AllBut {
   IncrementalPotentials& potentials() { return p_; }
 
  private:
+  // Edges in a part of `room_`, each at most once.
+  struct List {
+    std::uint32_t* at;
+    std::size_t size;
+    void push_back(std::uint32_t i) { at[size++] = i; }
+    std::span<const std::uint32_t> items() const { return {at, size}; }
+  };
   IncrementalPotentials& p_;
   // Per edge: whether it is in `waiting_` (kPending), taken out for good.
-  static constexpr char kPending = 1, kDropped = 2;
-  std::vector<char> state_;
-  // Each holds an edge at most once, so all are sized once, for every edge.
-  std::vector<std::uint32_t> waiting_;      // maybe inactive and wanted
-  std::vector<std::uint32_t> add_, still_;  // make's scratch, kept
+  static constexpr std::uint32_t kPending = 1, kDropped = 2;
+  // The states and the lists, each sized for every edge, in one block: on a
+  // conflict's few edges the allocations cost more than the lists' work.
+  std::vector<std::uint32_t> room_;
+  std::uint32_t* state_;
+  List waiting_;      // maybe inactive and wanted
+  List add_, still_;  // make's scratch
 };
 
 }  // namespace araplus::detail
