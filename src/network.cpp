@@ -307,39 +307,39 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       // one pass, the first refused is the shortest inconsistent prefix.
       // Every axis's edges, the kept ones and all the new, read in the lists
       // (no copy): where the cycle is sought, and the deletion filter's pools.
-      // The refusal takes the new ones out as this block is left, by the
-      // return or by a throw.
+      // The new ones are taken out once the conflict is found (or on a throw).
       std::array<std::span<const Edge>, kMaxDimensions> pools{};
       for (int b = 0; b < dimensions_; ++b) pools[b] = axes_[b].potentials.edges();
-      struct Refusal {
-        Network& net;
-        const std::array<std::size_t, kMaxDimensions>& kept;
-        const Counted& counted;
-        ~Refusal() { net.abandon(net.dimensions_ - 1, kept, counted); }
-      } refusal{*this, kept, counted};
       const std::span<const Edge> searched = pools[a];
-      // A pass ran on exactly the list (every kept edge is active, the new ones
-      // follow), from zero labels, as `negative_cycle` on it would: its cycle
-      // is that one, when the prefix is the whole list.
-      std::vector<std::uint32_t> first_cycle;
-      if (r.pass) {
-        for (std::size_t i = 0; i < kept[a]; ++i) assert(ax.potentials.active(i));
-        first_cycle = cycle_tags(searched, ax.potentials.cycle());
-      }
-      if (r.pass && !stn_batch(added)) {
-        std::size_t lo = 0, hi = added;  // prefixes: of lo consistent, of hi not
-        while (hi - lo > 1) {
-          const std::size_t mid = lo + (hi - lo) / 2;
-          (edges_consistent(searched.first(kept[a] + mid), points) ? lo : hi) = mid;
-        }
-        used = hi;
-      }
-      if (!r.pass || used < added)
-        first_cycle = negative_cycle(searched.first(kept[a] + used), points);
       int axis = a;  // the shrunk conflict's cycle may lie on another axis
-      const std::vector<std::uint32_t> tags =
-          irreducible(std::move(first_cycle),
-                      std::span(pools.data(), static_cast<std::size_t>(dimensions_)), points, axis);
+      std::vector<std::uint32_t> tags;
+      try {
+        // A pass ran on exactly the list (every kept edge is active, the new ones
+        // follow), from zero labels, as `negative_cycle` on it would: its cycle
+        // is that one, when the prefix is the whole list.
+        std::vector<std::uint32_t> first_cycle;
+        if (r.pass) {
+          for (std::size_t i = 0; i < kept[a]; ++i) assert(ax.potentials.active(i));
+          first_cycle = cycle_tags(searched, ax.potentials.cycle());
+        }
+        if (r.pass && !stn_batch(added)) {
+          std::size_t lo = 0, hi = added;  // prefixes: of lo consistent, of hi not
+          while (hi - lo > 1) {
+            const std::size_t mid = lo + (hi - lo) / 2;
+            (edges_consistent(searched.first(kept[a] + mid), points) ? lo : hi) = mid;
+          }
+          used = hi;
+        }
+        if (!r.pass || used < added)
+          first_cycle = negative_cycle(searched.first(kept[a] + used), points);
+        tags = irreducible(std::move(first_cycle),
+                           std::span(pools.data(), static_cast<std::size_t>(dimensions_)), points,
+                           axis);
+      } catch (...) {
+        abandon(dimensions_ - 1, kept, counted);
+        throw;
+      }
+      abandon(dimensions_ - 1, kept, counted);
       std::vector<ConstraintId> conflict;
       conflict.reserve(tags.size());
       for (const std::uint32_t tag : tags) conflict.push_back(ConstraintId::from_tag(tag));
