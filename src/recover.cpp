@@ -645,24 +645,22 @@ Wide clamp_wide(Wide x, const Small& net, std::size_t p) {
   return x;
 }
 
-// The nearest values on one axis of the culprits `objects` (point 2i+1 the start
-// of objects[i], 2i+2 its end), from `stn`, read with non-strict bounds (the
-// caller passes an Stn already on the grid). Returns one value per point.
-std::vector<Wide> nearest_on_axis(const Stn& stn, std::span<const ObjectId> objects,
-                                  std::span<const Region> observed, int axis) {
-  const std::size_t k = objects.size(), m = 2 * k + 1;
-  std::vector<PointId> at{stn.origin()};
-  std::vector<Seen> obs{Seen{}};
+// The nearest values on one axis of the culprits (point 2i+1 the start of
+// culprit i, 2i+2 its end, 0 the origin; `observed` theirs), from the
+// distances `d` among those points (row-major) read with non-strict bounds (the
+// caller passes those of the grid copy). Returns one value per point but the origin.
+std::vector<Wide> nearest_on_axis(std::span<const Bound> d, std::span<const Region> observed,
+                                  int axis) {
+  const std::size_t k = observed.size(), m = 2 * k + 1;
+  std::vector<Seen> obs(m);
   for (std::size_t i = 0; i < k; ++i) {
-    at.push_back(endpoint(objects[i], Side::start));
-    at.push_back(endpoint(objects[i], Side::end));
-    obs.push_back(seen(observed[i].lower[axis]));
-    obs.push_back(seen(observed[i].upper[axis]));
+    obs[2 * i + 1] = seen(observed[i].lower[axis]);
+    obs[2 * i + 2] = seen(observed[i].upper[axis]);
   }
   Small net(m);
   for (std::size_t i = 0; i < m; ++i) {
     for (std::size_t j = 0; j < m; ++j) {
-      const Bound b = stn.distance(at[i], at[j]);
+      const Bound b = d[i * m + j];
       if (i != j && b.is_finite()) net.at(i, j) = b.value().millionths();
     }
   }
@@ -715,6 +713,7 @@ std::vector<Wide> nearest_on_axis(const Stn& stn, std::span<const ObjectId> obje
   // observation, which has the least shift the range allows (an unobserved
   // point: the middle of its range).
   std::vector<Wide> out;
+  out.reserve(m - 1);
   for (std::size_t p = 1; p < m; ++p) {
     Wide target = 0;
     const Seen& o = obs[p];
@@ -876,10 +875,18 @@ Recovery recover(const Problem& problem, const RecoverOptions& options, const Ad
     std::vector<AtConstraint> pins;
     for (ObjectId o : culprits) pins.push_back(AtConstraint{o, {}, {}});
     std::vector<int> beyond;  // axes whose nearest values leave the format's range
+    // The origin and the culprits' points, and the grid copy's distances among them.
+    std::vector<PointId> points;
+    points.reserve(2 * culprits.size() + 1);
+    points.push_back(PointId::at(0));
+    for (ObjectId o : culprits) {
+      points.push_back(endpoint(o, Side::start));
+      points.push_back(endpoint(o, Side::end));
+    }
+    std::vector<Bound> d(points.size() * points.size());
     for (int a = 0; a < dims; ++a) {
-      const std::optional<Stn> grid = detail::grid_copy(out.repaired, a);
-      if (!grid) continue;  // centred there, with solve's note
-      const std::vector<Wide> v = nearest_on_axis(*grid, culprits, observed, a);
+      if (!detail::grid_distances(out.repaired, a, points, d)) continue;  // centred, with a note
+      const std::vector<Wide> v = nearest_on_axis(d, observed, a);
       // The pins are At constraints, held to the format's range of 1e9; a
       // nearest value past it (an observation near the limit) is not written:
       // that axis is centred, and a note says so.

@@ -596,6 +596,162 @@ std::optional<Stn> detail::grid_copy(const Network& net, int axis) {
   return rebuild(src, on_finest_grid);
 }
 
+namespace {
+
+// The least path weights of the grid copy of an axis from one point, or from
+// all at once, without its closure: a label-correcting queue over its edges as
+// adjacency rows, in millionths. Exact: every label stored is the weight of a
+// simple path (a shorter walk through a cycle would need the cycle negative),
+// so a label set through as many arcs as points, or below the negated sum of
+// all weights, proves a negative cycle; and the labels stay within 64 bits.
+class GridSearch {
+ public:
+  static constexpr std::int64_t kNoPath = std::numeric_limits<std::int64_t>::max();
+
+  // `edges` over `n` points, their bounds read on the grid.
+  GridSearch(std::span<const Edge> edges, std::size_t n)
+      : n_(static_cast<std::uint32_t>(n)), node_(n + 1), queue_(n) {
+    for (const Edge& e : edges) {
+      const Bound b = on_finest_grid(e.bound);
+      if (b.is_infinite()) continue;
+      ++node_[e.from.index() + 1].first;
+      magnitudes_ += magnitude(b);
+    }
+    for (std::size_t i = 0; i < n; ++i) node_[i + 1].first += node_[i].first;
+    arc_.resize(node_[n].first);
+    for (const Edge& e : edges) {
+      const Bound b = on_finest_grid(e.bound);
+      if (b.is_infinite()) continue;
+      const std::int64_t w = b.value().millionths();
+      floor_ -= w < 0 ? -w : w;
+      arc_[node_[e.from.index()].first++] = Arc{e.to.index(), w};
+    }
+    for (std::size_t i = n; i > 0; --i) node_[i].first = node_[i - 1].first;  // rows back
+    node_[0].first = 0;
+  }
+  // The sum of the magnitudes of the edges (each pair's tightest counted by a
+  // Stn's guard is among them). Precondition of the searches: at most
+  // kMaxMagnitudeSum.
+  Wide magnitudes() const { return magnitudes_; }
+  // From every point at weight 0 (a virtual source): false on a negative cycle.
+  bool from_all() {
+    for (std::uint32_t v = 0; v < n_; ++v) start(v);
+    return run();
+  }
+  // From `s` alone. Precondition: no negative cycle.
+  void from(std::uint32_t s) {
+    for (std::uint32_t v = 0; v < n_; ++v) node_[v].label = kNoPath;
+    start(s);
+    [[maybe_unused]] const bool ok = run();
+    assert(ok);
+  }
+  std::int64_t label(std::uint32_t v) const { return node_[v].label; }
+
+ private:
+  struct Node {
+    std::int64_t label = 0;
+    std::uint32_t first = 0;  // its row of arc_
+    std::uint32_t arcs = 0;   // of the path that set the label
+    bool queued = false;
+  };
+  struct Arc {
+    std::uint32_t to;
+    std::int64_t w;
+  };
+  void start(std::uint32_t v) {
+    node_[v].label = 0;
+    node_[v].arcs = 0;
+    push(v);
+  }
+  void push(std::uint32_t v) {
+    node_[v].queued = true;
+    std::size_t tail = head_ + size_++;
+    if (tail >= n_) tail -= n_;
+    queue_[tail] = v;
+  }
+  bool run() {
+    Node* const node = node_.data();
+    const Arc* const arc = arc_.data();
+    while (size_ > 0) {
+      const std::uint32_t u = queue_[head_];
+      if (++head_ == n_) head_ = 0;
+      --size_;
+      node[u].queued = false;
+      const std::int64_t label = node[u].label;
+      const std::uint32_t arcs = node[u].arcs + 1;
+      const Arc* const end = arc + node[u + 1].first;
+      for (const Arc* a = arc + node[u].first; a != end; ++a) {
+        const std::int64_t d = label + a->w;
+        Node& to = node[a->to];
+        if (d >= to.label) continue;
+        if (arcs >= n_ || d < floor_) {  // not a simple path
+          size_ = 0;
+          return false;
+        }
+        to.label = d;
+        to.arcs = arcs;
+        if (!to.queued) push(a->to);
+      }
+    }
+    return true;
+  }
+
+  std::uint32_t n_;
+  std::vector<Node> node_;  // n + 1: the last closes the rows
+  std::vector<Arc> arc_;
+  std::vector<std::uint32_t> queue_;  // a ring: each point queued once at a time
+  std::size_t head_ = 0, size_ = 0;
+  Wide magnitudes_ = 0;
+  std::int64_t floor_ = 0;  // the negated sum of |weight|: below any simple path
+};
+
+// True when the grid copy of `stn` (closed) is consistent because every cycle
+// through a strict edge has a sum of at least N millionths (N points): a simple
+// cycle has at most N edges, so reading each strict one a millionth tighter
+// leaves it non-negative. The sum through `u -> v` is at least its bound plus
+// d(v, u). Cycles without a strict edge are the network's own.
+bool grid_surely_consistent(const Stn& stn) {
+  const std::int64_t n = static_cast<std::int64_t>(stn.size());
+  for (const Edge& e : stn.edges()) {
+    if (e.bound.is_infinite() || !e.bound.strict()) continue;
+    const Bound back = stn.distance(e.to, e.from);
+    if (back.is_finite() && (e.bound.value() + back.value()).millionths() < n) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool detail::grid_distances(const Network& net, int axis, std::span<const PointId> points,
+                            std::span<Bound> out) {
+  const Stn& src = net.axis(axis);
+  const std::size_t m = points.size();
+  assert(out.size() == m * m);
+  auto read = [&](const Stn& stn) {
+    for (std::size_t i = 0; i < m; ++i) {
+      for (std::size_t j = 0; j < m; ++j) out[i * m + j] = stn.distance(points[i], points[j]);
+    }
+    return true;
+  };
+  if (net.grid() > Fixed()) return read(src);
+  GridSearch search(src.edges(), src.size());
+  // Where the copy's magnitude guard could refuse an edge (ExactRangeError): the copy itself.
+  if (search.magnitudes() > static_cast<Wide>(kMaxMagnitudeSum)) {
+    const std::optional<Stn> copy = grid_copy(net, axis);
+    return copy && read(*copy);
+  }
+  if (!grid_surely_consistent(src) && !search.from_all()) return false;
+  for (std::size_t i = 0; i < m; ++i) {
+    search.from(points[i].index());
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::int64_t d = search.label(points[j].index());
+      out[i * m + j] =
+          d == GridSearch::kNoPath ? Bound::infinity() : Bound::le(Fixed::from_millionths(d));
+    }
+  }
+  return true;
+}
+
 std::optional<Solution> detail::solve_pinned(const Network& net,
                                              std::span<const AtConstraint> pins) {
   std::vector<std::vector<Edge>> edges(static_cast<std::size_t>(net.dimensions()));

@@ -656,6 +656,96 @@ TEST(Random, CentredExactlyAsTheRuleStates) {
   EXPECT_GT(clamped, 80);
 }
 
+// The grid copy's distances without its closure (`grid_distances`) are the
+// closed copy's, entry for entry, and missing exactly where the copy is: on
+// random networks with windows a few grid steps wide and strict chains through
+// them, where the copy is tighter than the network or has no placement at all.
+TEST(Random, GridDistancesAsTheClosedGridCopy) {
+  Random g{std::mt19937_64(1812)};
+  int none = 0, tighter = 0, same = 0;
+  for (int round = 0; round < 1500; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    Network net = random_network(g);
+    const Fixed near = g.value(-5, 20);
+    const auto n = static_cast<int>(net.object_count());
+    for (std::size_t i = 0; i < net.object_count(); ++i) {
+      if (g.chance(30)) continue;
+      AtConstraint at{net.object(i), {}, {}};
+      for (int a = 0; a < net.dimensions(); ++a) {
+        const Fixed lo = near + M(g.uniform(0, 3)), width = M(g.uniform(0, n + 2));
+        at.start[a] = Range{g.chance(50) ? Limit::opened(lo) : Limit::closed(lo),
+                            g.chance(50) ? Limit::opened(lo + width) : Limit::closed(lo + width)};
+        if (at.start[a].empty()) at.start[a] = Range::point(lo);
+      }
+      net.add(Constraint{at, {}});
+    }
+    if (g.chance(50)) {
+      const Relation before = Relation(Atom::b) | Atom::m | Atom::o | Atom::fi | Atom::di;
+      for (int i = 0; i + 1 < n; ++i) {
+        BoxRelation r{net.object(i), net.object(i + 1), {}};
+        r.axes[0] = AxisRelation::of(before);
+        net.add(Constraint{r, {}});
+      }
+    }
+    for (int a = 0; a < net.dimensions(); ++a) {
+      const Stn& stn = net.axis(a);
+      std::vector<PointId> points;  // every point, in a shuffled order, some twice
+      for (std::size_t i = 0; i < stn.size(); ++i) points.push_back(stn.point(i));
+      std::shuffle(points.begin(), points.end(), g.rng);
+      if (g.chance(50)) points.push_back(points.front());
+      std::vector<Bound> d(points.size() * points.size());
+      const std::optional<Stn> copy = detail::grid_copy(net, a);
+      ASSERT_EQ(detail::grid_distances(net, a, points, d), copy.has_value());
+      if (!copy) {
+        ++none;
+        continue;
+      }
+      bool differs = false;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        for (std::size_t j = 0; j < points.size(); ++j) {
+          const Bound b = copy->distance(points[i], points[j]);
+          ASSERT_EQ(d[i * points.size() + j], b) << i << " " << j;
+          differs =
+              differs || b.raw() != Bound::le(stn.distance(points[i], points[j]).value()).raw();
+        }
+      }
+      ++(differs ? tighter : same);
+    }
+  }
+  EXPECT_GT(none, 100);
+  EXPECT_GT(tighter, 300);
+  EXPECT_GT(same, 300);
+}
+
+// Edges whose magnitudes sum past the exact range (a constraint repeated: the
+// network counts each pair once, the sum of the grid copy's edges counts every
+// edge): the distances are still the closed copy's.
+TEST(Grid, GridDistancesOfBoundsSummingPastTheExactRange) {
+  Network net(1);
+  const Fixed big = Fixed(1'000'000'000);
+  for (int i = 0; i < 60; ++i) {
+    const ObjectId o = net.add_object("o" + std::to_string(i));
+    AtConstraint at{o, {}, {}};
+    at.start[0] = Range{Limit::opened(-big), Limit::opened(big)};
+    at.end[0] = Range{Limit::closed(-big), Limit::opened(big)};
+    for (int k = 0; k < 3; ++k) ASSERT_TRUE(net.add(Constraint{at, {}}));
+  }
+  Wide sum = 0;
+  for (const Edge& e : net.edges(0)) sum += magnitude(on_grid(e.bound, M(1)));
+  ASSERT_GT(sum, static_cast<Wide>(kMaxMagnitudeSum));
+  const std::vector<PointId> points{PointId::at(0), PointId::at(1), PointId::at(2), PointId::at(7)};
+  std::vector<Bound> d(points.size() * points.size());
+  const std::optional<Stn> copy = detail::grid_copy(net, 0);
+  ASSERT_TRUE(copy);
+  ASSERT_TRUE(detail::grid_distances(net, 0, points, d));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      EXPECT_EQ(d[i * points.size() + j], copy->distance(points[i], points[j])) << i << " " << j;
+    }
+  }
+  EXPECT_EQ(d[1], Bound::le(big - M(2)));  // o0.x- < o0.x+ < 1e9: two millionths inside
+}
+
 TEST(Random, CentredPointsLieInsideTheirWindows) {
   Random g{std::mt19937_64(7)};
   for (int round = 0; round < 300; ++round) {

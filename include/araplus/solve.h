@@ -120,6 +120,12 @@ std::optional<Solution> solve_pinned(const Network& net, std::span<const AtConst
 /// closed, as the centring's grid copy; nothing when it has no placement on the
 /// grid. A network with a grid is on it already: its own axis.
 std::optional<Stn> grid_copy(const Network& net, int axis);
+/// The distances among `points` that `grid_copy(net, axis)` holds: `out[i * m +
+/// j]` is its `distance(points[i], points[j])` (m points, m * m entries), without
+/// closing the copy (one search of its edges from each point, and one for its
+/// consistency). Returns false, `out` undefined, where `grid_copy` gives nothing.
+bool grid_distances(const Network& net, int axis, std::span<const PointId> points,
+                    std::span<Bound> out);
 }  // namespace detail
 
 /// Whether `solve` works on the edges of axis `a` rather than its closed matrix:
