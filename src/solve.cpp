@@ -160,6 +160,122 @@ void must_add(AnchoredEdges& stn, std::span<const Edge> edges) {
   if (!stn.add(edges)) throw Error("internal error: a placement the closure admits was rejected");
 }
 
+Wide cross(const Vertex& o, const Vertex& a, const Vertex& b) {
+  return static_cast<Wide>((a.start - o.start).millionths()) * (b.end - o.end).millionths() -
+         static_cast<Wide>((a.end - o.end).millionths()) * (b.start - o.start).millionths();
+}
+
+// --- Window polygons ---------------------------------------------------------
+
+// The vertices of a polygon in `polygon`, without allocating: a box has 4, and
+// each of the two clips adds at most one (a convex polygon cut by a half-plane).
+class Vertices {
+ public:
+  Vertices() = default;
+  Vertices(std::initializer_list<Vertex> vs) {
+    for (const Vertex& v : vs) push_back(v);
+  }
+  void push_back(const Vertex& v) { v_[n_++] = v; }
+  void clear() { n_ = 0; }
+  std::size_t size() const { return n_; }
+  bool empty() const { return n_ == 0; }
+  const Vertex& operator[](std::size_t i) const { return v_[i]; }
+  const Vertex& back() const { return v_[n_ - 1]; }
+  const Vertex& front() const { return v_[0]; }
+  void pop_back() { --n_; }
+  void erase(std::size_t i) {
+    std::copy(v_.begin() + static_cast<std::ptrdiff_t>(i + 1),
+              v_.begin() + static_cast<std::ptrdiff_t>(n_),
+              v_.begin() + static_cast<std::ptrdiff_t>(i));
+    --n_;
+  }
+  const Vertex* begin() const { return v_.data(); }
+  const Vertex* end() const { return v_.data() + n_; }
+  operator std::span<const Vertex>() const { return {v_.data(), n_}; }
+
+ private:
+  std::array<Vertex, 8> v_;
+  std::size_t n_ = 0;
+};
+
+// Sutherland-Hodgman: `from` cut by `sign * (e - s - k) >= 0`, into `into`.
+// Every edge is horizontal, vertical or parallel to the line (never crossing
+// it), so cuts are exact.
+void clip(const Vertices& from, Fixed k, int sign, Vertices& into) {
+  auto inside = [&](const Vertex& v) { return sign * (v.end - v.start - k) >= Fixed(); };
+  auto cut = [&](const Vertex& p, const Vertex& q) {
+    return p.end == q.end ? Vertex{p.end - k, p.end} : Vertex{p.start, p.start + k};
+  };
+  into.clear();
+  const std::size_t n = from.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vertex& p = from[i];
+    const Vertex& q = from[i + 1 == n ? 0 : i + 1];
+    if (inside(q)) {
+      if (!inside(p)) into.push_back(cut(p, q));
+      into.push_back(q);
+    } else if (inside(p)) {
+      into.push_back(cut(p, q));
+    }
+  }
+}
+
+// `polygon(w)` into `out`, without allocating (the centring's windows).
+void polygon_of(const Window& w, Vertices& out) {
+  out.clear();
+  if (!w.bounded()) throw InvalidConstraint("the window of an unbounded interval has no polygon");
+  const Fixed a = w.start.lo.value, b = w.start.hi.value, c = w.end.lo.value, d = w.end.hi.value;
+  if (a > b || c > d) return;
+  if (a == b && c == d) {  // an exact interval: the clips keep the point or nothing
+    const Fixed l = c - a;
+    if ((w.length.lo.infinite || l >= w.length.lo.value) &&
+        (w.length.hi.infinite || l <= w.length.hi.value)) {
+      out.push_back({a, c});
+    }
+    return;
+  }
+  Vertices box{{a, c}, {b, c}, {b, d}, {a, d}}, other;
+  const Vertices* poly = &box;  // the box, then each cut of it
+  if (!w.length.lo.infinite) {
+    clip(box, w.length.lo.value, 1, other);
+    poly = &other;
+  }
+  if (!w.length.hi.infinite && !poly->empty()) {
+    Vertices& into = poly == &box ? other : box;
+    clip(*poly, w.length.hi.value, -1, into);
+    poly = &into;
+  }
+  if (poly->empty()) return;
+  // Repeats and collinear vertices out; a zero-area polygon becomes its two ends.
+  Wide area2 = 0;
+  for (std::size_t i = 1; i + 1 < poly->size(); ++i) {
+    area2 += cross((*poly)[0], (*poly)[i], (*poly)[i + 1]);
+  }
+  if (area2 == 0) {
+    const auto [lo, hi] = std::minmax_element(poly->begin(), poly->end(), [](auto& x, auto& y) {
+      return std::pair(x.start, x.end) < std::pair(y.start, y.end);
+    });
+    out.push_back(*lo);
+    if (*lo != *hi) out.push_back(*hi);
+    return;
+  }
+  for (const Vertex& v : *poly) {
+    if (out.empty() || out.back() != v) out.push_back(v);
+  }
+  while (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  for (bool removed = true; removed && out.size() > 3;) {
+    removed = false;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const Vertex& prev = out[(i + out.size() - 1) % out.size()];
+      if (cross(prev, out[i], out[(i + 1) % out.size()]) == 0) {
+        out.erase(i);
+        removed = true;
+        break;
+      }
+    }
+  }
+}
+
 // --- Centring one axis -----------------------------------------------------
 
 // The edges that fix `s` at `sv` and `e` at `ev` against the origin `o`.
@@ -205,6 +321,13 @@ std::string strict_ties(const Network& net, int axis, const std::vector<Box>& bo
   return out;
 }
 
+// Whether fixing the interval of window `w` at `(sv, ev)` leaves its network
+// consistent: a closed network is decomposable, so exactly when the values meet
+// the bounds among the two points and the origin, which are the window's.
+bool admits(const Window& w, Fixed sv, Fixed ev) {
+  return w.start.contains(sv) && w.end.contains(ev) && w.length.contains(ev - sv);
+}
+
 // The placement of `centre_axis` without its grid copy: each rounded centroid
 // fixed on the network itself (`shape`, nothing added yet) while the network
 // accepts the fix (strict bounds held strictly). Where this completes it is what
@@ -223,12 +346,16 @@ bool centre_on_network(A shape, const Network& net, int axis, std::span<const Ob
   std::vector<std::string> framed;
   const Frame f = frame_of(extent_of(shape));
   if (f.needed) must_add(shape, frame_edges(shape, net, axis, f, &framed));
+  Vertices poly;
   for (ObjectId o : order) {
     const PointId s = net.point(o, axis, Side::start), e = net.point(o, axis, Side::end);
-    const Centroid c = centroid(polygon(window_of(shape, s, e)));
+    const Window w = window_of(shape, s, e);
+    polygon_of(w, poly);
+    const Centroid c = centroid(poly);
     const Fixed sv = Fixed::from_millionths(std::llroundl(c.start));
     const Fixed ev = Fixed::from_millionths(std::llroundl(c.end));
-    if (!shape.add(fix_edges(s, sv, e, ev))) return false;
+    if (!admits(w, sv, ev)) return false;
+    must_add(shape, fix_edges(s, sv, e, ev));
     boxes[o.index()].start[axis] = sv;
     boxes[o.index()].end[axis] = ev;
   }
@@ -260,9 +387,10 @@ void centre_loop(A& shape, A* admit, const Network& net, int axis, std::span<con
     if (admit) must_add(*admit, edges);
   }
   const A& chooser = admit ? *admit : shape;
+  Vertices poly;
   for (ObjectId o : order) {
     const PointId s = net.point(o, axis, Side::start), e = net.point(o, axis, Side::end);
-    const std::vector<Vertex> poly = polygon(window_of(shape, s, e));
+    polygon_of(window_of(shape, s, e), poly);
     const Centroid c = centroid(poly);
     const Window g = window_of(chooser, s, e);
     const IntRange gs = grid_values(g.start), ge = grid_values(g.end), gl = grid_values(g.length);
@@ -278,6 +406,13 @@ void centre_loop(A& shape, A* admit, const Network& net, int axis, std::span<con
   }
 }
 
+// The pins of one axis (`solve_pinned`): bounds against the origin, and the
+// closed axis with them added when its test that they fit made it.
+struct AxisPins {
+  std::span<const Edge> edges;
+  const AnchoredStn* on_axis = nullptr;
+};
+
 // Fixes the objects of `order` on `axis` at their window centroids, one after the
 // other; writes their coordinates into `boxes`. Returns false when the axis has no
 // placement on the grid (then the closed network is used; see `solve`).
@@ -285,11 +420,12 @@ void centre_loop(A& shape, A* admit, const Network& net, int axis, std::span<con
 // added first, on every copy, as if they were edges of the network.
 bool centre_on_matrix(const Network& net, int axis, std::span<const ObjectId> order,
                       std::vector<Box>& boxes, std::vector<std::string>& notes,
-                      std::span<const Edge> pins) {
+                      const AxisPins& pins) {
   const Stn& original = net.axis(axis);
   auto anchored = [&](const Stn& base) {
+    if (&base == &original && pins.on_axis) return AnchoredStn(*pins.on_axis);
     AnchoredStn out(base);
-    must_add(out, pins);
+    must_add(out, pins.edges);
     return out;
   };
   if (net.grid() == Fixed() &&
@@ -305,7 +441,7 @@ bool centre_on_matrix(const Network& net, int axis, std::span<const ObjectId> or
   if (net.grid() == Fixed()) {
     admit_base = rebuild(original, on_finest_grid);
     // The grid copy of the network with the pins: none when they leave it no room.
-    if (admit_base && !admit.emplace(*admit_base).add(pins)) admit.reset();
+    if (admit_base && !admit.emplace(*admit_base).add(pins.edges)) admit.reset();
     if (!admit) {
       on_grid_ok = false;
       closed_base = rebuild(original, closed);
@@ -353,21 +489,21 @@ bool centre_on_edges(const Network& net, int axis, std::span<const ObjectId> ord
 // `pins` as centre_on_matrix takes them: only on an axis whose matrix is built.
 bool centre_axis(const Network& net, int axis, std::span<const ObjectId> order,
                  std::vector<Box>& boxes, std::vector<std::string>& notes,
-                 std::span<const Edge> pins = {}) {
+                 const AxisPins& pins = {}) {
   if (!solves_on_edges(net, axis)) return centre_on_matrix(net, axis, order, boxes, notes, pins);
-  assert(pins.empty());
+  assert(pins.edges.empty());
   return centre_on_edges(net, axis, order, boxes, notes);
 }
 
 // The centred placement of `solve`, each axis with its `pins` (none: empty).
-Solution centred(const Network& net, std::span<const std::vector<Edge>> pins) {
+Solution centred(const Network& net, std::span<const AxisPins> pins) {
   Solution sol;
   sol.method = Method::centered;
   sol.boxes.resize(net.object_count());
   sol.order = centering_order(net);
   for (int a = 0; a < net.dimensions(); ++a) {
-    const std::span<const Edge> mine = pins.empty() ? std::span<const Edge>() : pins[a];
-    if (!centre_axis(net, a, sol.order, sol.boxes, sol.notes, mine)) {
+    if (!centre_axis(net, a, sol.order, sol.boxes, sol.notes,
+                     pins.empty() ? AxisPins{} : pins[a])) {
       sol.exact = false;
       sol.notes.push_back(std::string(1, axis_name(a)) +
                           " axis: no placement on the 1e-6 grid satisfies every strict "
@@ -400,11 +536,6 @@ void extreme_axis(A stn, const Network& net, int a, bool lower, Solution& sol) {
   }
 }
 
-Wide cross(const Vertex& o, const Vertex& a, const Vertex& b) {
-  return static_cast<Wide>((a.start - o.start).millionths()) * (b.end - o.end).millionths() -
-         static_cast<Wide>((a.end - o.end).millionths()) * (b.start - o.start).millionths();
-}
-
 }  // namespace
 
 std::string to_string(Method m) {
@@ -432,6 +563,7 @@ bool solves_on_edges(const Network& net, int axis) {
 
 std::vector<ObjectId> centering_order(const Network& net) {
   std::vector<ObjectId> order;
+  order.reserve(net.object_count());
   for (bool fixed : {true, false}) {
     for (std::size_t i = 0; i < net.object_count(); ++i) {
       if (net.is_fixed(net.object(i)) == fixed) order.push_back(net.object(i));
@@ -475,94 +607,10 @@ Window window(const Network& net, ObjectId o, int axis) {
                 net.length(o, axis)};
 }
 
-namespace {
-
-// The vertices of a polygon in `polygon`, without allocating: a box has 4, and
-// each of the two clips adds at most one (a convex polygon cut by a half-plane).
-class Vertices {
- public:
-  Vertices() = default;
-  Vertices(std::initializer_list<Vertex> vs) {
-    for (const Vertex& v : vs) push_back(v);
-  }
-  void push_back(const Vertex& v) { v_[n_++] = v; }
-  std::size_t size() const { return n_; }
-  bool empty() const { return n_ == 0; }
-  const Vertex& operator[](std::size_t i) const { return v_[i]; }
-  const Vertex& back() const { return v_[n_ - 1]; }
-  const Vertex& front() const { return v_[0]; }
-  void pop_back() { --n_; }
-  void erase(std::size_t i) {
-    std::copy(v_.begin() + static_cast<std::ptrdiff_t>(i + 1),
-              v_.begin() + static_cast<std::ptrdiff_t>(n_),
-              v_.begin() + static_cast<std::ptrdiff_t>(i));
-    --n_;
-  }
-  const Vertex* begin() const { return v_.data(); }
-  const Vertex* end() const { return v_.data() + n_; }
-
- private:
-  std::array<Vertex, 8> v_{};
-  std::size_t n_ = 0;
-};
-
-}  // namespace
-
 std::vector<Vertex> polygon(const Window& w) {
-  if (!w.bounded()) throw InvalidConstraint("the window of an unbounded interval has no polygon");
-  const Fixed a = w.start.lo.value, b = w.start.hi.value, c = w.end.lo.value, d = w.end.hi.value;
-  if (a > b || c > d) return {};
-  Vertices poly{{a, c}, {b, c}, {b, d}, {a, d}};
-  // Sutherland-Hodgman against `sign * (e - s - k) >= 0`. Every edge is horizontal,
-  // vertical or parallel to the line (never crossing it), so cuts are exact.
-  auto clip = [&](Fixed k, int sign) {
-    auto inside = [&](const Vertex& v) { return sign * (v.end - v.start - k) >= Fixed(); };
-    auto cut = [&](const Vertex& p, const Vertex& q) {
-      return p.end == q.end ? Vertex{p.end - k, p.end} : Vertex{p.start, p.start + k};
-    };
-    Vertices out;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const Vertex& p = poly[i];
-      const Vertex& q = poly[(i + 1) % poly.size()];
-      if (inside(q)) {
-        if (!inside(p)) out.push_back(cut(p, q));
-        out.push_back(q);
-      } else if (inside(p)) {
-        out.push_back(cut(p, q));
-      }
-    }
-    poly = out;
-  };
-  if (!w.length.lo.infinite) clip(w.length.lo.value, 1);
-  if (!w.length.hi.infinite && !poly.empty()) clip(w.length.hi.value, -1);
-  if (poly.empty()) return {};
-  // Repeats and collinear vertices out; a zero-area polygon becomes its two ends.
-  Wide area2 = 0;
-  for (std::size_t i = 1; i + 1 < poly.size(); ++i) area2 += cross(poly[0], poly[i], poly[i + 1]);
-  if (area2 == 0) {
-    const auto [lo, hi] = std::minmax_element(poly.begin(), poly.end(), [](auto& x, auto& y) {
-      return std::pair(x.start, x.end) < std::pair(y.start, y.end);
-    });
-    if (*lo == *hi) return {*lo};
-    return {*lo, *hi};
-  }
-  Vertices clean;
-  for (const Vertex& v : poly) {
-    if (clean.empty() || clean.back() != v) clean.push_back(v);
-  }
-  while (clean.size() > 1 && clean.front() == clean.back()) clean.pop_back();
-  for (bool removed = true; removed && clean.size() > 3;) {
-    removed = false;
-    for (std::size_t i = 0; i < clean.size(); ++i) {
-      const Vertex& prev = clean[(i + clean.size() - 1) % clean.size()];
-      if (cross(prev, clean[i], clean[(i + 1) % clean.size()]) == 0) {
-        clean.erase(i);
-        removed = true;
-        break;
-      }
-    }
-  }
-  return std::vector<Vertex>(clean.begin(), clean.end());
+  Vertices v;
+  polygon_of(w, v);
+  return std::vector<Vertex>(v.begin(), v.end());
 }
 
 Centroid centroid(std::span<const Vertex> v) {
@@ -754,17 +802,26 @@ bool detail::grid_distances(const Network& net, int axis, std::span<const PointI
 
 std::optional<Solution> detail::solve_pinned(const Network& net,
                                              std::span<const AtConstraint> pins) {
-  std::vector<std::vector<Edge>> edges(static_cast<std::size_t>(net.dimensions()));
+  const int dims = net.dimensions();
+  std::array<std::vector<Edge>, kMaxDimensions> edges;
+  for (int a = 0; a < dims; ++a) edges[a].reserve(4 * pins.size());
   for (const AtConstraint& at : pins) {
     const auto metric = net.metric(Constraint{at, std::nullopt});
-    for (int a = 0; a < net.dimensions(); ++a) {
+    for (int a = 0; a < dims; ++a)
       edges[a].insert(edges[a].end(), metric[a].begin(), metric[a].end());
+  }
+  // Each axis with the pins, kept for the centring to start from. One edge at a
+  // time: a refused one changes nothing, and all is dropped then.
+  std::array<std::optional<AnchoredStn>, kMaxDimensions> with;
+  std::array<AxisPins, kMaxDimensions> axes{};
+  for (int a = 0; a < dims; ++a) {
+    AnchoredStn& stn = with[a].emplace(net.axis(a));
+    for (const Edge& e : edges[a]) {
+      if (!stn.add(e)) return std::nullopt;
     }
+    axes[a] = AxisPins{edges[a], &stn};
   }
-  for (int a = 0; a < net.dimensions(); ++a) {
-    if (!AnchoredStn(net.axis(a)).add(edges[a])) return std::nullopt;
-  }
-  return centred(net, edges);
+  return centred(net, std::span<const AxisPins>(axes.data(), static_cast<std::size_t>(dims)));
 }
 
 Placement instantiate(const Network& net, ObjectId o) {

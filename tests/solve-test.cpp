@@ -109,6 +109,24 @@ TEST(Centred, PolygonVerticesAreExactAndCounterClockwise) {
   EXPECT_THROW(centroid(std::vector<Vertex>{}), InvalidConstraint);
 }
 
+// An exact interval's window is its point when the lengths' closure admits
+// its length (strictness ignored, as for every polygon), else empty.
+TEST(Centred, PolygonOfAPointWindow) {
+  const Range p3 = closed(3, 3), p8 = closed(8, 8);
+  const std::vector<Vertex> point{{3 * U, 8 * U}};
+  EXPECT_EQ(polygon(Window{p3, p8, Range::positive()}), point);
+  EXPECT_EQ(polygon(Window{p3, p8, closed(5, 5)}), point);
+  EXPECT_EQ(polygon(Window{p3, p8, Range{Limit::opened(5 * U), Limit::opened(5 * U)}}), point);
+  EXPECT_EQ(polygon(Window{p3, p8, Range{Limit::unbounded(), Limit::closed(5 * U)}}), point);
+  EXPECT_TRUE(polygon(Window{p3, p8, closed(6, 7)}).empty());
+  EXPECT_TRUE(polygon(Window{p3, p8, closed(1, 4)}).empty());
+  EXPECT_TRUE(polygon(Window{p3, p8, Range{Limit::unbounded(), Limit::closed(4 * U)}}).empty());
+  EXPECT_TRUE(polygon(Window{p3, p8, Range{Limit::closed(6 * U), Limit::unbounded()}}).empty());
+  const std::vector<Vertex> backwards{{8 * U, 3 * U}};  // a negative length, when allowed
+  EXPECT_EQ(polygon(Window{p8, p3, Range::all()}), backwards);
+  EXPECT_TRUE(polygon(Window{p8, p3, Range::positive()}).empty());
+}
+
 // --- The frame of unbounded windows ----------------------------------------
 
 TEST(Frame, FreeIntervalIsCentredInTheUnitFrameAroundTheOrigin) {
