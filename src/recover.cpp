@@ -590,8 +590,11 @@ constexpr Wide kNone = static_cast<Wide>(1) << 120;  // no bound
 
 class Small {
  public:
-  explicit Small(std::size_t m) : m_(m), d_(m * m, kNone) {
-    for (std::size_t i = 0; i < m; ++i) at(i, i) = 0;
+  explicit Small(std::size_t m) : m_(m), d_(m * m) { clear(); }
+  // No edge: every distance unbounded but the diagonal's.
+  void clear() {
+    std::fill(d_.begin(), d_.end(), kNone);
+    for (std::size_t i = 0; i < m_; ++i) at(i, i) = 0;
   }
   Wide& at(std::size_t i, std::size_t j) { return d_[i * m_ + j]; }
   Wide get(std::size_t i, std::size_t j) const { return d_[i * m_ + j]; }
@@ -645,19 +648,36 @@ Wide clamp_wide(Wide x, const Small& net, std::size_t p) {
   return x;
 }
 
-// The nearest values on one axis of the culprits (point 2i+1 the start of
-// culprit i, 2i+2 its end, 0 the origin; `observed` theirs), from the
-// distances `d` among those points (row-major) read with non-strict bounds (the
-// caller passes those of the grid copy). Returns one value per point but the origin.
-std::vector<Wide> nearest_on_axis(std::span<const Bound> d, std::span<const Region> observed,
-                                  int axis) {
-  const std::size_t k = observed.size(), m = 2 * k + 1;
-  std::vector<Seen> obs(m);
-  for (std::size_t i = 0; i < k; ++i) {
-    obs[2 * i + 1] = seen(observed[i].lower[axis]);
-    obs[2 * i + 2] = seen(observed[i].upper[axis]);
+// The nearest values of the culprits (point 2i+1 the start of culprit i, 2i+2
+// its end, 0 the origin; `observed` theirs), axis by axis, in room kept from one
+// axis to the next.
+class Nearest {
+ public:
+  explicit Nearest(std::span<const Region> observed)
+      : observed_(observed), obs_(2 * observed.size() + 1), net_(obs_.size()) {
+    out_.reserve(obs_.size() - 1);
   }
-  Small net(m);
+  // From the distances `d` among the points on `axis` (row-major) read with
+  // non-strict bounds (the caller passes those of the grid copy): one value per
+  // point but the origin, valid until the next axis.
+  const std::vector<Wide>& on_axis(std::span<const Bound> d, int axis);
+
+ private:
+  std::span<const Region> observed_;
+  std::vector<Seen> obs_;
+  Small net_;
+  std::vector<Wide> out_;
+};
+
+const std::vector<Wide>& Nearest::on_axis(std::span<const Bound> d, int axis) {
+  const std::size_t k = observed_.size(), m = 2 * k + 1;
+  std::vector<Seen>& obs = obs_;
+  for (std::size_t i = 0; i < k; ++i) {
+    obs[2 * i + 1] = seen(observed_[i].lower[axis]);
+    obs[2 * i + 2] = seen(observed_[i].upper[axis]);
+  }
+  Small& net = net_;
+  net.clear();
   for (std::size_t i = 0; i < m; ++i) {
     for (std::size_t j = 0; j < m; ++j) {
       const Bound b = d[i * m + j];
@@ -712,8 +732,8 @@ std::vector<Wide> nearest_on_axis(std::span<const Bound> d, std::span<const Regi
   // 3. Each point in turn: the value of its range nearest the middle of its
   // observation, which has the least shift the range allows (an unobserved
   // point: the middle of its range).
-  std::vector<Wide> out;
-  out.reserve(m - 1);
+  std::vector<Wide>& out = out_;
+  out.clear();
   for (std::size_t p = 1; p < m; ++p) {
     Wide target = 0;
     const Seen& o = obs[p];
@@ -884,9 +904,10 @@ Recovery recover(const Problem& problem, const RecoverOptions& options, const Ad
       points.push_back(endpoint(o, Side::end));
     }
     std::vector<Bound> d(points.size() * points.size());
+    Nearest nearest(observed);
     for (int a = 0; a < dims; ++a) {
       if (!detail::grid_distances(out.repaired, a, points, d)) continue;  // centred, with a note
-      const std::vector<Wide> v = nearest_on_axis(d, observed, a);
+      const std::vector<Wide>& v = nearest.on_axis(d, a);
       // The pins are At constraints, held to the format's range of 1e9; a
       // nearest value past it (an observation near the limit) is not written:
       // that axis is centred, and a note says so.

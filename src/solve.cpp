@@ -276,6 +276,15 @@ void polygon_of(const Window& w, Vertices& out) {
   }
 }
 
+// The centroid of `poly` rounded to the grid. A single vertex is its own: the
+// centroid's long double holds it exactly, so the rounding gives it back.
+Vertex rounded_centroid(const Vertices& poly) {
+  if (poly.size() == 1) return poly[0];
+  const Centroid c = centroid(poly);
+  return {Fixed::from_millionths(std::llroundl(c.start)),
+          Fixed::from_millionths(std::llroundl(c.end))};
+}
+
 // --- Centring one axis -----------------------------------------------------
 
 // The edges that fix `s` at `sv` and `e` at `ev` against the origin `o`.
@@ -351,9 +360,8 @@ bool centre_on_network(A shape, const Network& net, int axis, std::span<const Ob
     const PointId s = net.point(o, axis, Side::start), e = net.point(o, axis, Side::end);
     const Window w = window_of(shape, s, e);
     polygon_of(w, poly);
-    const Centroid c = centroid(poly);
-    const Fixed sv = Fixed::from_millionths(std::llroundl(c.start));
-    const Fixed ev = Fixed::from_millionths(std::llroundl(c.end));
+    const Vertex c = rounded_centroid(poly);
+    const Fixed sv = c.start, ev = c.end;
     if (!admits(w, sv, ev)) return false;
     must_add(shape, fix_edges(s, sv, e, ev));
     boxes[o.index()].start[axis] = sv;
@@ -391,13 +399,13 @@ void centre_loop(A& shape, A* admit, const Network& net, int axis, std::span<con
   for (ObjectId o : order) {
     const PointId s = net.point(o, axis, Side::start), e = net.point(o, axis, Side::end);
     polygon_of(window_of(shape, s, e), poly);
-    const Centroid c = centroid(poly);
+    const Vertex c = rounded_centroid(poly);
     const Window g = window_of(chooser, s, e);
     const IntRange gs = grid_values(g.start), ge = grid_values(g.end), gl = grid_values(g.length);
     const Fixed s_lo = std::max(gs.lo, ge.lo - gl.hi), s_hi = std::min(gs.hi, ge.hi - gl.lo);
-    const Fixed sv = std::clamp(Fixed::from_millionths(std::llroundl(c.start)), s_lo, s_hi);
+    const Fixed sv = std::clamp(c.start, s_lo, s_hi);
     const Fixed e_lo = std::max(ge.lo, sv + gl.lo), e_hi = std::min(ge.hi, sv + gl.hi);
-    const Fixed ev = std::clamp(Fixed::from_millionths(std::llroundl(c.end)), e_lo, e_hi);
+    const Fixed ev = std::clamp(c.end, e_lo, e_hi);
     const std::array<Edge, 4> fix = fix_edges(s, sv, e, ev);
     must_add(shape, fix);
     if (admit) must_add(*admit, fix);
