@@ -337,6 +337,17 @@ bool admits(const Window& w, Fixed sv, Fixed ev) {
   return w.start.contains(sv) && w.end.contains(ev) && w.length.contains(ev - sv);
 }
 
+// Whether the interval of window `w` is fixed at `(sv, ev)` already (both ends
+// closed points there): then the fix's edges are the bounds it has, and adding
+// them changes nothing.
+bool fixed_at(const Window& w, Fixed sv, Fixed ev) {
+  auto at = [](const Range& r, Fixed v) {
+    return !r.lo.infinite && !r.hi.infinite && !r.lo.open && !r.hi.open && r.lo.value == v &&
+           r.hi.value == v;
+  };
+  return at(w.start, sv) && at(w.end, ev);
+}
+
 // The placement of `centre_axis` without its grid copy: each rounded centroid
 // fixed on the network itself (`shape`, nothing added yet) while the network
 // accepts the fix (strict bounds held strictly). Where this completes it is what
@@ -362,8 +373,10 @@ bool centre_on_network(A shape, const Network& net, int axis, std::span<const Ob
     polygon_of(w, poly);
     const Vertex c = rounded_centroid(poly);
     const Fixed sv = c.start, ev = c.end;
-    if (!admits(w, sv, ev)) return false;
-    must_add(shape, fix_edges(s, sv, e, ev));
+    if (!fixed_at(w, sv, ev)) {
+      if (!admits(w, sv, ev)) return false;
+      must_add(shape, fix_edges(s, sv, e, ev));
+    }
     boxes[o.index()].start[axis] = sv;
     boxes[o.index()].end[axis] = ev;
   }
