@@ -80,6 +80,8 @@ struct Prelude {
 
     std::vector<std::size_t> kept;  // problem index of each base constraint
     std::vector<Constraint> cs;
+    kept.reserve(p.constraints.size());
+    cs.reserve(p.constraints.size());  // no regrowth: a Constraint is large
     for (std::size_t i = 0; i < p.constraints.size(); ++i) {
       const AtConstraint* at = at_of(p.constraints[i]);
       if (at && slot[at->object.index()] >= 0) continue;
