@@ -400,10 +400,20 @@ std::vector<std::vector<std::size_t>> independent_groups(
   const std::size_t m = edges.size();
   Node node(base);
   std::vector<char> alone(m, 0), paired(m, 0);
+  // Each candidate's edges are added once: with them in, the later candidates
+  // are tested against it; a clash counts once both are known not to be alone.
+  std::vector<std::pair<std::size_t, std::size_t>> clashes;  // (j, l), j < l, in order
   for (std::size_t j = 0; j < m; ++j) {
     budget.tick();
     node.push_level();
     alone[j] = !node.add_all(edges[j], static_cast<std::int32_t>(j));
+    for (std::size_t l = j + 1; !alone[j] && l < m; ++l) {
+      budget.tick();
+      const bool clash = std::any_of(edges[l].begin(), edges[l].end(), [&](const AxisEdge& ae) {
+        return node.closes(ae.axis, ae.edge);
+      });
+      if (clash) clashes.emplace_back(j, l);
+    }
     node.pop_level();
   }
   std::vector<std::size_t> root(m);
@@ -412,21 +422,10 @@ std::vector<std::vector<std::size_t>> independent_groups(
     while (root[x] != x) x = root[x] = root[root[x]];
     return x;
   };
-  for (std::size_t j = 0; j < m; ++j) {
-    if (alone[j]) continue;
-    node.push_level();
-    node.add_all(edges[j], static_cast<std::int32_t>(j));
-    for (std::size_t l = j + 1; l < m; ++l) {
-      budget.tick();
-      if (alone[l]) continue;
-      const bool clash = std::any_of(edges[l].begin(), edges[l].end(), [&](const AxisEdge& ae) {
-        return node.closes(ae.axis, ae.edge);
-      });
-      if (!clash) continue;
-      paired[j] = paired[l] = 1;
-      root[find(l)] = find(j);
-    }
-    node.pop_level();
+  for (const auto& [j, l] : clashes) {
+    if (alone[l]) continue;
+    paired[j] = paired[l] = 1;
+    root[find(l)] = find(j);
   }
   std::vector<std::vector<std::size_t>> groups;
   std::vector<std::size_t> slot(m, m);

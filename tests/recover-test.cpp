@@ -518,6 +518,30 @@ TEST(Recover, TheCallersCheckIsTakenAsItIs) {
       "the check given is of another problem (constraints checked: 1; in the problem: 2)");
 }
 
+// A candidate whose own `At` contradicts the knowledge is a group of its own,
+// and one before it in name order that fits is in no group: it stays, though
+// with it in the network the other's edges close a cycle too.
+TEST(Recover, ACandidateThatCannotStayGroupsNoOneElse) {
+  const Problem p = parse(
+      "objects Anchor, Bolt, Table\n"
+      "Anchor <d, d> Table\n"
+      "Bolt <d, d> Table\n"
+      "Table At[0,0][0,0][10,10][10,10]\n"
+      "Table fixed\n"
+      "Anchor At[1,1][1,1][2,2][2,2]\n"
+      "Bolt At[20,20][20,20][21,21][21,21]\n");
+  for (const std::size_t limit : {std::size_t{1000}, std::size_t{1}}) {
+    RecoverOptions o;
+    o.max_candidates = limit;
+    const Culprits c = find_culprits(p, o);
+    ASSERT_EQ(c.outcome, Culprits::Outcome::recovered);
+    EXPECT_EQ(names(p, c.culprits()), Strings{"Bolt"});
+    ASSERT_EQ(c.groups.size(), 1u);
+    EXPECT_EQ(names(p, c.groups[0].objects), Strings{"Bolt"});
+    EXPECT_EQ(c.candidate_count(), "1");
+  }
+}
+
 // The culprit sets as a product of independent groups are exactly the
 // reference's sets: one set of each group, united, every combination once.
 TEST(Recover, IndependentGroupsMultiplyToTheReferenceSets) {
