@@ -240,9 +240,98 @@ bool Stn::propagate(const Edge& e, bool log) {
   return true;
 }
 
+bool Stn::lower_ends(const Edge& e, std::int64_t* down, std::int64_t* up) const {
+  const std::int64_t w = e.bound.raw();
+  if (w == kRawInf) return true;
+  const std::size_t n = size_;
+  if (e.to.index() == 0) {
+    // A path i -> p -> 0 that ran through the origin already is no shorter
+    // than down[i] (up[p] + w >= 0), so the base row d(i, p) is enough.
+    const std::size_t p = e.from.index();
+    if (up[p] != kRawInf && add_raw(w, up[p]) < kRawZero) return false;
+    if (w >= down[p]) return true;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t d_ip = matrix_[i * stride_ + p];
+      if (d_ip != kRawInf) down[i] = std::min(down[i], add_raw(d_ip, w));
+    }
+    return true;
+  }
+  const std::size_t q = e.to.index();
+  if (down[q] != kRawInf && add_raw(w, down[q]) < kRawZero) return false;
+  if (w >= up[q]) return true;
+  const std::int64_t* row_q = &matrix_[q * stride_];
+  for (std::size_t j = 0; j < n; ++j) {
+    if (row_q[j] != kRawInf) up[j] = std::min(up[j], add_raw(w, row_q[j]));
+  }
+  return true;
+}
+
+void Stn::close_through_origin(const std::int64_t* down, const std::int64_t* up, bool log) {
+  // Only the columns whose `up` fell can improve in a row whose `down` did not
+  // (the matrix is closed: d(i, j) <= d(i, 0) + d(0, j)).
+  std::array<std::uint32_t, 64> few;
+  if (size_ > few.size() && columns_.size() < size_) columns_.resize(size_);
+  std::uint32_t* const columns = size_ <= few.size() ? few.data() : columns_.data();
+  std::size_t count = 0;
+  for (std::size_t j = 0; j < size_; ++j) {
+    columns[count] = static_cast<std::uint32_t>(j);  // kept only when it fell
+    count += up[j] < at(0, j) ? 1 : 0;
+  }
+  for (std::size_t i = 0; i < size_; ++i) {
+    const std::int64_t via = down[i];
+    if (via == kRawInf) continue;
+    std::int64_t* row_i = &matrix_[i * stride_];
+    if (via < row_i[0]) {  // d(i, 0) itself falls: the row changes
+      if (log) save_row(i);
+      relax_row(row_i, up, via, size_);
+      continue;
+    }
+    if (log) make_room(trail_, count, 4 * size_);
+    for (std::size_t t = 0; t < count; ++t) {
+      const std::uint32_t j = columns[t];
+      const std::int64_t s = add_raw(via, up[j]);
+      if (s < row_i[j]) {
+        if (log) trail_.push_back(Change{static_cast<std::uint32_t>(i), j, row_i[j]});
+        row_i[j] = s;
+      }
+    }
+  }
+}
+
+Status Stn::add_anchored(std::span<const Edge> edges, const Mark& m) {
+  // On the stack when few, as in propagate.
+  std::array<std::int64_t, 2 * 64> few;
+  if (size_ > 64 && ends_.size() < 2 * size_) ends_.resize(2 * size_);
+  std::int64_t* const down = size_ <= 64 ? few.data() : ends_.data();
+  std::int64_t* const up = down + size_;
+  for (std::size_t i = 0; i < size_; ++i) down[i] = at(i, 0);
+  std::memcpy(up, &matrix_[0], size_ * sizeof(std::int64_t));
+  // The matrix is not touched until every edge has passed its cycle test, so a
+  // refusal has only the guard to undo, and no level needs the changes kept
+  // when none is open.
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    if (!lower_ends(edges[k], down, up)) {
+      rewind(m);
+      settle();
+      return reject(edges.first(k + 1));
+    }
+  }
+  close_through_origin(down, up, !levels_.empty());
+  edges_.insert(edges_.end(), edges.begin(), edges.end());
+  settle();
+  return {};
+}
+
 Status Stn::add(std::span<const Edge> edges) {
   const Mark m = mark();
   count_magnitudes(edges, m);
+  const auto at_origin = [](const Edge& e) { return e.from.index() == 0 || e.to.index() == 0; };
+  // The pass through the origin costs O(N^2) once where propagate costs about
+  // O(N) per row an edge changes: it pays for edges enough for the points.
+  if (edges.size() > 1 && 4 * edges.size() >= size_ &&
+      std::all_of(edges.begin(), edges.end(), at_origin)) {
+    return add_anchored(edges, m);
+  }
   // With no level open only a later edge's cycle can undo an edge's changes.
   const bool keep_all = !levels_.empty();
   for (std::size_t k = 0; k < edges.size(); ++k) {

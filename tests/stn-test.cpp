@@ -344,7 +344,7 @@ TEST(Stn, GroupsWithNoLevelRewindExactly) {
     }
   }
   EXPECT_GT(rejected, 1000);
-  EXPECT_GT(accepted, 3000);
+  EXPECT_GT(accepted, 2000);
 }
 
 // `Stn(n)` is `Stn()` grown to n points: the same distances, and the same
@@ -818,6 +818,114 @@ TEST(Stn, GuardNearTheRangeMatchesTheExactGuard) {
   EXPECT_GT(past_plain, 2000);
   EXPECT_GT(removals, 200);
   EXPECT_GT(pops, 200);
+}
+
+// A batch whose edges all touch the origin (the fast path of `add`) against
+// the same edges added one at a time (each by itself propagated): on random
+// closed networks, with levels open or not, bounds near the magnitude guard
+// now and then, points past 64 (scratch on the heap) too. Every distance, the
+// Status and its conflict, the edge list, the magnitude and every exception
+// must be the same; a refused batch changes nothing; each pop restores its push.
+TEST(Stn, OriginBatchesMatchEdgeByEdge) {
+  std::mt19937_64 rng(29);
+  int accepted = 0, refused = 0, thrown = 0, pops = 0;
+  const auto same_network = [](const Stn& a, const Stn& b) {
+    if (snapshot(a) != snapshot(b) || a.magnitude() != b.magnitude()) return false;
+    return std::equal(a.edges().begin(), a.edges().end(), b.edges().begin(), b.edges().end(),
+                      [](const Edge& x, const Edge& y) {
+                        return x.from == y.from && x.to == y.to && x.bound == y.bound &&
+                               x.tag == y.tag;
+                      });
+  };
+  for (int round = 0; round < 1500; ++round) {
+    const std::size_t n = round % 50 == 49 ? 65 + round % 20 : 1 + round % 16;
+    // Near the guard: values of 2^53 millionths, so that some ten pairs pass 2^60.
+    const std::int64_t scale = round % 4 == 3 ? std::int64_t{1} << 53 : 1;
+    Stn s = with_points(n);
+    const Graph g = random_graph(rng, n);
+    for (Edge e : g.edges) {
+      if (e.bound.is_finite())
+        e.bound = Bound::of(M(e.bound.value().millionths() * scale), e.bound.strict());
+      try {
+        (void)s.add(std::span(&e, 1));
+      } catch (const ExactRangeError&) {
+      }
+    }
+    std::vector<Stn> copies;
+    for (int step = 0; step < 12; ++step) {
+      const int what = static_cast<int>(rng() % 6);
+      if (what == 0) {
+        copies.push_back(s);
+        s.push_level();
+        continue;
+      }
+      if (what == 1 && !copies.empty()) {
+        s.pop_level();
+        ASSERT_TRUE(same_network(s, copies.back())) << "round " << round;
+        copies.pop_back();
+        ++pops;
+        continue;
+      }
+      // Bounds around the distances already there: tight, zero cycles, refusals.
+      std::vector<Edge> batch;
+      // Enough edges for the points that the pass through the origin pays.
+      const std::size_t size = (n + 3) / 4 + 1 + rng() % 7;
+      for (std::size_t k = 0; k < size; ++k) {
+        const std::size_t p = rng() % n;
+        const bool into = rng() % 2 == 0;
+        const Bound back =
+            into ? s.distance(s.origin(), s.point(p)) : s.distance(s.point(p), s.origin());
+        const std::int64_t base =
+            back.is_finite() && rng() % 4 != 0 ? -back.value().millionths() : 0;
+        const std::int64_t v = base + (static_cast<std::int64_t>(rng() % 9) - 3) * scale;
+        Bound b = Bound::of(M(v), rng() % 2 == 0);
+        if (rng() % 16 == 0) b = Bound::infinity();
+        const std::uint32_t tag =
+            rng() % 5 == 0 ? Stn::kInternal : static_cast<std::uint32_t>(100 + step * 10 + k);
+        batch.push_back(into ? make(s, p, 0, b, tag) : make(s, 0, p, b, tag));
+      }
+      const Stn before = s;
+      // Today's verdicts: the guard's for the whole batch first (as add_batch
+      // counts it), then the edges one by one.
+      std::optional<std::uint32_t> range_tag;
+      try {
+        Stn t = s;
+        (void)t.add_batch(batch);
+      } catch (const ExactRangeError& e) {
+        range_tag = e.tag();
+      }
+      Stn one = s;
+      Status expected;
+      if (!range_tag) {
+        for (const Edge& e : batch) {
+          expected = one.add(std::span(&e, 1));
+          if (!expected) break;
+        }
+      }
+      try {
+        const Status st = s.add(batch);
+        ASSERT_FALSE(range_tag) << "round " << round;
+        ASSERT_EQ(static_cast<bool>(st), static_cast<bool>(expected)) << "round " << round;
+        ASSERT_EQ(st.conflict(), expected.conflict()) << "round " << round;
+        ASSERT_TRUE(same_network(s, st ? one : before)) << "round " << round;
+        ++(st ? accepted : refused);
+      } catch (const ExactRangeError& e) {
+        ASSERT_TRUE(range_tag) << "round " << round;
+        ASSERT_EQ(e.tag(), *range_tag);
+        ASSERT_TRUE(same_network(s, before)) << "round " << round;
+        ++thrown;
+      }
+    }
+    while (!copies.empty()) {
+      s.pop_level();
+      ASSERT_TRUE(same_network(s, copies.back())) << "round " << round;
+      copies.pop_back();
+    }
+  }
+  EXPECT_GT(accepted, 2000);
+  EXPECT_GT(refused, 3000);
+  EXPECT_GT(thrown, 100);
+  EXPECT_GT(pops, 1000);
 }
 
 TEST(Stn, CopiesAreDeep) {

@@ -118,7 +118,10 @@ class Stn {
   /// Adds the edges one after the other, each propagated incrementally in O(N^2):
   /// an edge is first tested against the matrix for a negative cycle. All or
   /// nothing: on a conflict the network is unchanged and the Status names the
-  /// tags of the cycle.
+  /// tags of the cycle. Two or more edges, at least a quarter as many as points,
+  /// that all start or end at the origin (pinning points) cost O(N) each and one
+  /// O(N^2) pass instead, with the same results: a path through one of them
+  /// passes the origin.
   Status add(std::span<const Edge> edges);
   /// Adds the edges and recloses the whole matrix; for large batches. All or
   /// nothing, like `add`, with identical results. The closure is either the dense
@@ -200,6 +203,15 @@ class Stn {
   // Relaxes the matrix through one edge, recording what it lowers when `log`;
   // false (nothing changed) on a negative cycle.
   bool propagate(const Edge& e, bool log);
+  // The batch of `add` whose edges all start or end at the origin: each edge
+  // lowers `down` (the bounds on x_0 - x_i) or `up` (on x_j - x_0) in O(N), then
+  // one pass closes the matrix through the origin. Same results as propagate.
+  Status add_anchored(std::span<const Edge> edges, const Mark& m);
+  // Passes one such edge (tested first for a negative cycle: false, nothing
+  // changed) into `down` and `up`, which are column and row 0 of the closure so far.
+  bool lower_ends(const Edge& e, std::int64_t* down, std::int64_t* up) const;
+  // d(i, j) = min(d(i, j), down[i] + up[j]), recording what it lowers when `log`.
+  void close_through_origin(const std::int64_t* down, const std::int64_t* up, bool log);
   // Keeps row i whole on the trail before a change.
   void save_row(std::size_t i);
   bool close();  // Floyd-Warshall; false on a negative cycle
@@ -223,6 +235,7 @@ class Stn {
   std::vector<Change> scratch_;  // scratch: the new edges written for a dense batch
   std::vector<std::uint32_t>
       columns_;  // scratch of propagate past 64 points: the columns that can improve
+  std::vector<std::int64_t> ends_;  // scratch of add_anchored past 64 points: down, then up
 };
 
 }  // namespace araplus
