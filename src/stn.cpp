@@ -191,6 +191,19 @@ void Stn::save_row(std::size_t i) {
   rows_.insert(rows_.end(), row, row + size_);
 }
 
+inline void Stn::relax_columns(std::size_t i, const std::int64_t* row, std::int64_t via,
+                               std::span<const std::uint32_t> columns, bool log) {
+  std::int64_t* row_i = &matrix_[i * stride_];
+  if (log) make_room(trail_, columns.size(), 4 * size_);
+  for (const std::uint32_t j : columns) {
+    const std::int64_t s = add_raw(via, row[j]);
+    if (s < row_i[j]) {
+      if (log) trail_.push_back(Change{static_cast<std::uint32_t>(i), j, row_i[j]});
+      row_i[j] = s;
+    }
+  }
+}
+
 bool Stn::propagate(const Edge& e, bool log) {
   const std::size_t u = e.from.index(), v = e.to.index();
   const std::int64_t w = e.bound.raw();
@@ -227,15 +240,7 @@ bool Stn::propagate(const Edge& e, bool log) {
       relax_row(row_i, row_v, via, size_);
       continue;
     }
-    if (log) make_room(trail_, count, 4 * size_);
-    for (std::size_t t = 0; t < count; ++t) {
-      const std::uint32_t j = columns[t];
-      const std::int64_t s = add_raw(via, row_v[j]);
-      if (s < row_i[j]) {
-        if (log) trail_.push_back(Change{static_cast<std::uint32_t>(i), j, row_i[j]});
-        row_i[j] = s;
-      }
-    }
+    relax_columns(i, row_v, via, std::span(columns, count), log);
   }
   return true;
 }
@@ -286,15 +291,7 @@ void Stn::close_through_origin(const std::int64_t* down, const std::int64_t* up,
       relax_row(row_i, up, via, size_);
       continue;
     }
-    if (log) make_room(trail_, count, 4 * size_);
-    for (std::size_t t = 0; t < count; ++t) {
-      const std::uint32_t j = columns[t];
-      const std::int64_t s = add_raw(via, up[j]);
-      if (s < row_i[j]) {
-        if (log) trail_.push_back(Change{static_cast<std::uint32_t>(i), j, row_i[j]});
-        row_i[j] = s;
-      }
-    }
+    relax_columns(i, up, via, std::span(columns, count), log);
   }
 }
 

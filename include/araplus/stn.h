@@ -212,6 +212,10 @@ class Stn {
   bool lower_ends(const Edge& e, std::int64_t* down, std::int64_t* up) const;
   // d(i, j) = min(d(i, j), down[i] + up[j]), recording what it lowers when `log`.
   void close_through_origin(const std::int64_t* down, const std::int64_t* up, bool log);
+  // row_i[j] = min(row_i[j], via + row[j]) at the `columns` only, each entry
+  // lowered recorded on the trail when `log`.
+  void relax_columns(std::size_t i, const std::int64_t* row, std::int64_t via,
+                     std::span<const std::uint32_t> columns, bool log);
   // Keeps row i whole on the trail before a change.
   void save_row(std::size_t i);
   bool close();  // Floyd-Warshall; false on a negative cycle
