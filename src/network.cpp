@@ -192,33 +192,39 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
   std::vector<ConstraintId> ids;
   ids.reserve(cs.size());
   for (std::size_t i = 0; i < cs.size(); ++i) ids.push_back(ConstraintId::from_tag(next_id_++));
-  // The new edges go straight into each axis's list: a scene's edges are held
-  // once. A large batch sizes the list first (a first translation counts
-  // them), which spares a large scene the lists' regrowth (47 MB of 540 at
-  // 100,000 objects); a small one grows it, cheaper than translating twice.
+  // The new edges go into each axis's list, sized exactly: the guess of room
+  // it had (4 edges a constraint, where the random scenes have 2.6 an axis)
+  // left a third of the lists unused, 50 KB of a 100-object network's 350. A
+  // small batch is translated once into scratch space, freed on return; a
+  // large one twice, counting first, since its scratch would double the
+  // edges' memory (47 MB of 540 at 100,000 objects).
   std::array<std::size_t, kMaxDimensions> kept{};
   for (int a = 0; a < dimensions_; ++a) kept[a] = axes_[a].potentials.edges().size();
   Counted counted;
   auto translate_onto = [&](int a) {
     detail::IncrementalPotentials& list = axes_[a].potentials;
-    std::vector<Edge> one;  // one constraint's
-    one.reserve(kEdgesGuess);
+    std::vector<Edge> scratch;
     if (batch && cs.size() >= kSizedBatch) {
       std::size_t count = kept[a];
       for (std::size_t i = 0; i < cs.size(); ++i) {
-        one.clear();
-        translate_axis(cs[i], a, grid_, ids[i].value(), one);
-        count += one.size();
+        scratch.clear();
+        translate_axis(cs[i], a, grid_, ids[i].value(), scratch);
+        count += scratch.size();
       }
       list.reserve(count);
-    } else {
-      list.reserve(kept[a] + kEdgesGuess * cs.size());  // grown from there if short
+      for (std::size_t i = 0; i < cs.size(); ++i) {
+        scratch.clear();
+        translate_axis(cs[i], a, grid_, ids[i].value(), scratch);
+        for (const Edge& e : scratch) list.append(e);
+      }
+      return;
     }
+    scratch.reserve(kEdgesGuess * cs.size());
     for (std::size_t i = 0; i < cs.size(); ++i) {
-      one.clear();
-      translate_axis(cs[i], a, grid_, ids[i].value(), one);
-      for (const Edge& e : one) list.append(e);
+      translate_axis(cs[i], a, grid_, ids[i].value(), scratch);
     }
+    list.reserve(kept[a] + scratch.size());
+    for (const Edge& e : scratch) list.append(e);
   };
   const std::size_t points = point_count(names_.size());
   // A batch on a large network takes both cores (closure.h's rule): each axis
