@@ -418,42 +418,108 @@ class Solver {
   std::uint64_t walk_counter_ = 0;
 };
 
-// Sweeps of Bellman-Ford from labels `h` on a graph of at most kPlainPoints
-// points, alternately up and down the point numbers, each scanning the points
-// lowered since their last scan, a label lowered in a sweep used in the same
-// sweep (a path along the sweep's order settles in one). False when a sweep
-// still lowers after `kPlainSweeps` (a negative cycle, or a slow graph), `h`
-// then half done. On the small axes of a scene this takes a few sweeps, a
-// fraction of the solver's components and passes. Labels are walks of at
-// most kPlainPoints * kPlainSweeps arcs, far inside the packing's range.
-constexpr std::size_t kPlainPoints = 64, kPlainSweeps = 8;
+// Sweeps of Bellman-Ford from zero labels `h`, alternately up and down the
+// point numbers, each scanning the points lowered since their last scan, a
+// label lowered in a sweep used in the same sweep (a path along the sweep's
+// order settles in one). False, `h` then half done, on a sign of a negative
+// cycle or of a slow graph, which the solver then decides:
+//  - on a graph of at most 64 points (`kFew`: its points to scan are one
+//    word), a ninth sweep; the solver is cheap there, and a scene's refusal
+//    reaches it sooner;
+//  - on a larger one, a cycle among the points' last lowering arcs (such a
+//    cycle is negative), sought after a sweep once the graph's points and arcs
+//    have been scanned since the last search (so the searches cost less than
+//    the scans); or scans past kSweepBudget times the graph's points and arcs.
+// A scene's axes take a few sweeps, the random family's 201 to 20,001 points
+// 9 to 37 of 3.5 to 6 times the graph's points and arcs in scans: a fraction
+// of the solver's components and passes, about 25 times a scan an arc. A
+// label is a walk of at most the arcs scanned, below 2^31 (the budget, at most
+// 2^30, is read once a sweep): inside the packing's count and, with the
+// guard's bounds, its sum.
+constexpr std::size_t kFewPoints = 64, kFewSweeps = 8, kSweepBudget = 16;
 
+template <bool kFew>
 bool plain_sweeps(const Digraph& g, std::span<Wide> h) {
   const std::size_t n = g.n;
-  std::uint64_t dirty = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+  // Per point: whether it is to be scanned (a bit each), and when counted,
+  // the source of the arc that last lowered it and a mark for the search of
+  // their cycles; on the stack up to 1,024 points.
+  constexpr std::size_t kStack = kFew ? kFewPoints : 1024;
+  const std::size_t words = (n + 63) / 64;
+  std::array<std::uint64_t, kStack / 64> stack_words;
+  std::array<std::uint32_t, kFew ? 1 : 2 * kStack> stack_points;
+  std::vector<std::uint64_t> heap_words;
+  std::vector<std::uint32_t> heap_points;
+  if (n > kStack) {
+    heap_words.resize(words);
+    heap_points.resize(2 * n);
+  }
+  std::uint64_t* const dirty = n > kStack ? heap_words.data() : stack_words.data();
+  std::uint32_t* const parent = n > kStack ? heap_points.data() : stack_points.data();
+  std::uint32_t* const mark = parent + (kFew ? 0 : n);
+  std::fill(dirty, dirty + words, ~std::uint64_t{0});
+  if (n % 64 != 0) dirty[words - 1] = (std::uint64_t{1} << (n % 64)) - 1;
+  if constexpr (!kFew) std::fill(parent, parent + n, Digraph::kNone);
+  const std::size_t budget = std::min(kSweepBudget * (n + g.head.size()), std::size_t{1} << 30);
+  std::size_t scanned = 0, searched = 0;
   auto scan = [&](std::uint32_t u) {
-    dirty &= ~(std::uint64_t{1} << u);
-    for (std::uint32_t k = g.first[u]; k < g.first[u + 1]; ++k) {
+    const std::uint32_t begin = g.first[u], end = g.first[u + 1];
+    dirty[u >> 6] &= ~(std::uint64_t{1} << (u & 63));
+    if constexpr (!kFew) scanned += end - begin + 1;
+    for (std::uint32_t k = begin; k < end; ++k) {
       const std::uint32_t v = g.head[k];
       const Wide cand = h[u] + g.weight[k];
       if (cand >= h[v]) continue;
       h[v] = cand;
-      dirty |= std::uint64_t{1} << v;
+      dirty[v >> 6] |= std::uint64_t{1} << (v & 63);
+      if constexpr (!kFew) parent[v] = u;
     }
   };
-  for (std::size_t sweep = 0; dirty != 0; ++sweep) {
-    if (sweep == kPlainSweeps) return false;
+  // Whether the last lowering arcs close a cycle: each point's chain followed
+  // until a point already seen, O(n).
+  auto lowering_cycle = [&] {
+    std::fill(mark, mark + n, 0);
+    for (std::uint32_t v = 0; v < n; ++v) {
+      std::uint32_t x = v;
+      while (x != Digraph::kNone && mark[x] == 0) {
+        mark[x] = v + 1;
+        x = parent[x];
+      }
+      if (x != Digraph::kNone && mark[x] == v + 1) return true;
+    }
+    return false;
+  };
+  auto any = [&] {
+    for (std::size_t w = 0; w < words; ++w) {
+      if (dirty[w] != 0) return true;
+    }
+    return false;
+  };
+  for (std::size_t sweep = 0; any(); ++sweep) {
+    if constexpr (kFew) {
+      if (sweep == kFewSweeps) return false;
+    } else {
+      if (scanned > budget) return false;
+      if (scanned - searched >= n + g.head.size()) {
+        if (lowering_cycle()) return false;
+        searched = scanned;
+      }
+    }
     if (sweep % 2 == 0) {  // up: the lowest dirty point above the last scanned
-      for (std::uint64_t above = ~std::uint64_t{0}; (dirty & above) != 0;) {
-        const auto u = static_cast<std::uint32_t>(std::countr_zero(dirty & above));
-        above = u == 63 ? 0 : ~std::uint64_t{0} << (u + 1);
-        scan(u);
+      for (std::size_t w = 0; w < words; ++w) {
+        for (std::uint64_t above = ~std::uint64_t{0}; (dirty[w] & above) != 0;) {
+          const auto b = static_cast<std::uint32_t>(std::countr_zero(dirty[w] & above));
+          above = b == 63 ? 0 : ~std::uint64_t{0} << (b + 1);
+          scan(static_cast<std::uint32_t>(64 * w) + b);
+        }
       }
     } else {  // down: the highest dirty point below the last scanned
-      for (std::uint64_t below = ~std::uint64_t{0}; (dirty & below) != 0;) {
-        const auto u = static_cast<std::uint32_t>(63 - std::countl_zero(dirty & below));
-        below = (std::uint64_t{1} << u) - 1;
-        scan(u);
+      for (std::size_t w = words; w-- > 0;) {
+        for (std::uint64_t below = ~std::uint64_t{0}; (dirty[w] & below) != 0;) {
+          const auto b = static_cast<std::uint32_t>(63 - std::countl_zero(dirty[w] & below));
+          below = (std::uint64_t{1} << b) - 1;
+          scan(static_cast<std::uint32_t>(64 * w) + b);
+        }
       }
     }
   }
@@ -467,9 +533,9 @@ bool potentials(const Digraph& g, std::vector<Wide>& h, std::vector<std::uint32_
   // the virtual source), so the plain sweeps give the solver's own. Otherwise
   // the solver starts again from zero, and finds the cycle it always finds.
   // (The sweeps see no loop: a negative one is the solver's to report.)
-  if (g.n <= kPlainPoints && g.negative_loop == Digraph::kNone) {
+  if (g.negative_loop == Digraph::kNone) {
     h.assign(g.n, 0);
-    if (plain_sweeps(g, h)) return true;
+    if (g.n <= kFewPoints ? plain_sweeps<true>(g, h) : plain_sweeps<false>(g, h)) return true;
   }
   return solver_potentials(g, h, cycle);
 }

@@ -17,7 +17,9 @@ namespace {
 
 using Dist = std::vector<std::vector<std::optional<PathWeight>>>;
 
-// All pairs by Floyd-Warshall; nothing when a negative cycle exists.
+// All pairs by Floyd-Warshall; nothing when a negative cycle exists. It stops
+// at the first negative diagonal: past it, a negative cycle can double the
+// entries at every round, past 128 bits on a graph of a hundred points.
 std::optional<Dist> closure(const std::vector<Edge>& edges, std::size_t n) {
   Dist d(n, std::vector<std::optional<PathWeight>>(n));
   for (std::size_t i = 0; i < n; ++i) d[i][i] = PathWeight();
@@ -35,9 +37,9 @@ std::optional<Dist> closure(const std::vector<Edge>& edges, std::size_t n) {
         if (!d[i][j] || via < *d[i][j]) d[i][j] = via;
       }
     }
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (*d[i][i] < PathWeight()) return std::nullopt;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (*d[i][i] < PathWeight()) return std::nullopt;
+    }
   }
   return d;
 }
@@ -87,8 +89,11 @@ TEST(Potentials, AgreeWithFloydWarshallOnRandomGraphs) {
   std::mt19937 rng(7);
   int consistent = 0, inconsistent = 0;
   for (int round = 0; round < 3000; ++round) {
-    // Past 64 points the solver runs alone; below, the plain sweeps first.
-    const std::size_t n = 1 + (round % 10 == 0 ? 60 + rng() % 20 : rng() % 12);
+    // The plain sweeps of up to 64 points (one word of points to scan, eight
+    // sweeps) and of more (a bit array, walks counted), the solver after them.
+    const std::size_t n = 1 + (round % 10 == 0   ? 60 + rng() % 20
+                               : round % 25 == 1 ? 100 + rng() % 60
+                                                 : rng() % 12);
     const std::size_t m = rng() % (3 * n + 1);
     const std::vector<Edge> edges = random_edges(rng, n, m);
     const std::span<const Edge> parts[1] = {edges};
@@ -152,6 +157,62 @@ TEST(Potentials, APathAgainstTheSweepsOrderGoesToTheSolver) {
   ASSERT_FALSE(potentials(Digraph(parts, n), h, &cycle));
   EXPECT_EQ(cycle.size(), n);
   expect_negative_cycle(edges, cycle);
+}
+
+// The same on graphs past the stack's 1,024 points, against the solver alone
+// (Floyd-Warshall would take too long): the potentials, or the cycle.
+TEST(Potentials, LargeGraphsAsTheSolverAlone) {
+  std::mt19937 rng(11);
+  int consistent = 0, inconsistent = 0;
+  for (int round = 0; round < 40; ++round) {
+    const std::size_t n = 1000 + rng() % 1500;
+    // Sparse enough that about half are consistent: value(-3, 8) over 1.2 n edges.
+    const std::vector<Edge> edges = random_edges(rng, n, n + n / 5 + rng() % (n / 10));
+    const std::span<const Edge> parts[1] = {edges};
+    const Digraph g(parts, n);
+    std::vector<Wide> h, alone_h;
+    std::vector<std::uint32_t> cycle, alone_cycle;
+    const bool ok = potentials(g, h, &cycle);
+    ASSERT_EQ(solver_potentials(g, alone_h, &alone_cycle), ok) << "round " << round;
+    if (ok) {
+      ++consistent;
+      EXPECT_EQ(h, alone_h) << "round " << round;
+    } else {
+      ++inconsistent;
+      EXPECT_EQ(cycle, alone_cycle) << "round " << round;
+      expect_negative_cycle(edges, cycle);
+    }
+  }
+  EXPECT_GT(consistent, 5);
+  EXPECT_GT(inconsistent, 5);
+}
+
+// Every point before every later one in a path that turns back at every step,
+// each arc -1: each sweep settles one more point and lowers every one after it
+// again, so the sweeps run past their budget (a slow graph, quadratic in
+// sweeps) and the solver takes over; the potentials are the exact -k of the
+// k-th point of the path either way.
+TEST(Potentials, ACompleteOrderAgainstTheSweepsGoesToTheSolver) {
+  const std::size_t n = 200;
+  std::vector<std::uint32_t> order;
+  for (std::uint32_t i = 0; i < n / 2; ++i) {
+    order.push_back(i);
+    order.push_back(static_cast<std::uint32_t>(n - 1 - i));
+  }
+  std::vector<Edge> edges;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      edges.push_back(Edge{PointId::at(order[i]), PointId::at(order[j]), Bound::le(Fixed(-1)),
+                           static_cast<std::uint32_t>(edges.size())});
+    }
+  }
+  const std::span<const Edge> parts[1] = {edges};
+  std::vector<Wide> h;
+  ASSERT_TRUE(potentials(Digraph(parts, n), h));
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_EQ(h[order[k]], PathWeight::of(Bound::le(Fixed(-static_cast<int>(k)))).packed())
+        << "point " << order[k];
+  }
 }
 
 TEST(Potentials, ChainsAndBoundedChainsSettle) {

@@ -65,12 +65,16 @@ struct Digraph {
 /// from a virtual source at weight 0 to every point), or a negative cycle.
 /// Returns true and sets `h` when there is no negative cycle; else returns
 /// false and, when `cycle` is given, sets it to the edge indices (`Digraph::edge`)
-/// of one negative cycle, in the order of the walk. Labels are weights of walks of fewer than `n`
-/// arcs, so with guarded edges (edges.h) they fit the packing.
+/// of one negative cycle, in the order of the walk. The labels returned are
+/// weights of simple paths, and those on the way of walks of fewer than 2^30
+/// arcs, so with guarded edges (edges.h) they fit the packing. Plain sweeps
+/// first (Bellman-Ford in point order, up and down), then the solver from zero
+/// labels where they stop at a sign of a negative cycle or a slow graph: the
+/// potentials are unique, and a cycle is always the solver's.
 bool potentials(const Digraph& g, std::vector<Wide>& h,
                 std::vector<std::uint32_t>* cycle = nullptr);
-/// `potentials` straight to its solver, without the plain sweeps that a small
-/// graph gets first: for a graph known to close a negative cycle (a conflict's
+/// `potentials` straight to its solver, without the plain sweeps it tries
+/// first: for a graph known to close a negative cycle (a conflict's
 /// own), where the sweeps only run to their limit. The same outcome, the cycle
 /// included: the solver starts from zero labels either way.
 bool solver_potentials(const Digraph& g, std::vector<Wide>& h,
