@@ -71,16 +71,33 @@ struct Reduced {
     for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
     head.resize(first[n]);
     std::vector<std::uint32_t> next(n);
-    weigh([&](auto put) {
-      std::copy(first.begin(), first.end() - 1, next.begin());
-      for (const Edge& e : edges) {
-        if (!used(e)) continue;
-        const std::uint32_t u = tail(e), v = (reversed ? e.from : e.to).index();
-        const std::uint32_t k = next[u]++;
-        head[k] = v;
-        put(k, PathWeight::of(e.bound).packed() + h[u] - h[v]);
-      }
-    });
+    std::copy(first.begin(), first.end() - 1, next.begin());
+    // The keys first: sum * 2^shift - count is linear in the pair, so an arc's
+    // is its bound's plus its ends' potentials' (their pairs' counts are far
+    // inside 32 bits), without splitting each reduced weight.
+    std::vector<Key> at(n);
+    for (std::size_t u = 0; u < n; ++u) at[u] = key(h[u]);
+    narrow.resize(head.size());
+    const std::int64_t scale = std::int64_t{1} << shift;  // a widening product, not a wide shift
+    for (const Edge& e : edges) {
+      if (!used(e)) continue;
+      const std::uint32_t u = tail(e), v = (reversed ? e.from : e.to).index();
+      const std::uint32_t k = next[u]++;
+      head[k] = v;
+      const std::int64_t raw = e.bound.raw();
+      const Key x = static_cast<Key>(raw >> 1) * scale - ((raw & 1) == 0 ? 1 : 0) + at[u] - at[v];
+      wide_keys = wide_keys || x >= kNarrowLimit;
+      narrow[k] = static_cast<std::int64_t>(x);
+    }
+    if (!wide_keys) return;
+    narrow = {};
+    wide.resize(head.size());
+    std::copy(first.begin(), first.end() - 1, next.begin());
+    for (const Edge& e : edges) {
+      if (!used(e)) continue;
+      const std::uint32_t u = tail(e), v = (reversed ? e.from : e.to).index();
+      wide[next[u]++] = PathWeight::of(e.bound).packed() + h[u] - h[v];
+    }
   }
 
   bool fits() const { return !wide_keys; }
@@ -101,6 +118,12 @@ struct Reduced {
   Key widen(Key x) const { return x; }
 
  private:
+  // The 64-bit key's value of a packed pair, in 128 bits.
+  Key key(Key w) const {
+    const Key sum = (w + (Key{1} << 31)) >> 32;
+    const Key count = (sum << 32) - w;
+    return (sum << shift) - count;
+  }
   static int shift_for(std::size_t n) { return static_cast<int>(std::bit_width(2 * n + 2)) + 1; }
   // The weights from `each(put)`, which calls `put(k, w)` with the reduced
   // weight `w` of every arc `k`: 64-bit keys when each is below kNarrowLimit,
@@ -109,9 +132,7 @@ struct Reduced {
   void weigh(Each each) {
     narrow.resize(head.size());
     each([&](std::uint32_t k, Key w) {
-      const Key sum = (w + (Key{1} << 31)) >> 32;
-      const Key count = (sum << 32) - w;
-      const Key x = (sum << shift) - count;
+      const Key x = key(w);
       wide_keys = wide_keys || x >= kNarrowLimit;
       narrow[k] = static_cast<std::int64_t>(x);
     });

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "../bench/generator.h"
@@ -264,6 +265,53 @@ TEST(Johnson, DistancesBeyondTheNarrowKeys) {
     for (std::size_t p = 0; p < n; ++p) {
       ASSERT_EQ(b.up[p].raw(), plain[p]) << round << " " << p;
       ASSERT_EQ(b.down[p].raw(), plain[p * n]) << round << " " << p;
+    }
+  }
+}
+
+// Arcs whose keys pass the 64-bit limit as they are built: with 3,000 points
+// the keys carry 13 bits of strict counts, so a slack near the format's
+// largest value (1e9 units) is past 2^62, and both Dijkstras take 128-bit keys
+// from the start. Against Bellman-Ford from the origin on path weights.
+TEST(Johnson, OriginBoundsWithArcsPastTheNarrowKeys) {
+  bench::Rng rng(19);
+  constexpr std::size_t n = 3000;
+  auto point = [](std::size_t i) { return PointId::at(static_cast<std::uint32_t>(i)); };
+  for (int round = 0; round < 4; ++round) {
+    std::vector<Edge> es;
+    std::vector<std::int64_t> at(n);
+    for (auto& x : at) x = rng.uniform(-1000, 1000);
+    for (std::size_t k = 0; k < 3 * n; ++k) {
+      const auto i = static_cast<std::size_t>(rng.uniform(0, n - 1));
+      const auto j = static_cast<std::size_t>(rng.uniform(0, n - 1));
+      const std::int64_t slack =
+          rng.uniform(0, 19) == 0 ? rng.uniform(1, 999'000'000'000'000) : rng.uniform(0, 3);
+      es.push_back(Edge{point(i), point(j), Bound::of(M(at[j] - at[i] + slack), slack % 2 == 1),
+                        static_cast<std::uint32_t>(k)});
+    }
+    const OriginBounds b = origin_bounds(es, n);
+    ASSERT_TRUE(b.consistent);
+    // Bellman-Ford from the origin forward (up) and backward (down).
+    for (const bool forward : {true, false}) {
+      std::vector<std::optional<PathWeight>> d(n);
+      d[0] = PathWeight();
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (const Edge& e : es) {
+          const std::size_t u = (forward ? e.from : e.to).index();
+          const std::size_t v = (forward ? e.to : e.from).index();
+          if (!d[u]) continue;
+          const PathWeight via = *d[u] + PathWeight::of(e.bound);
+          if (!d[v] || via < *d[v]) {
+            d[v] = via;
+            changed = true;
+          }
+        }
+      }
+      for (std::size_t p = 0; p < n; ++p) {
+        const Bound want = d[p] ? Bound::from_raw(d[p]->raw()) : Bound::infinity();
+        ASSERT_EQ(forward ? b.up[p] : b.down[p], want) << round << " " << p;
+      }
     }
   }
 }
