@@ -150,10 +150,11 @@ Atom Relation::atom() const {
 }
 
 Relation Relation::convex_closure() const {
-  if (empty()) return *this;
+  // An atom (most relations written) and the empty set are their own.
+  if ((bits_ & (bits_ - 1)) == 0) return *this;
   int p_lo = 4, p_hi = 0, q_lo = 4, q_hi = 0;
-  for (int i = 0; i < kAtomCount; ++i) {
-    if (!contains(static_cast<Atom>(i))) continue;
+  for (unsigned left = bits_; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
     p_lo = std::min<int>(p_lo, kAtoms[i].start_place);
     p_hi = std::max<int>(p_hi, kAtoms[i].start_place);
     q_lo = std::min<int>(q_lo, kAtoms[i].end_place);
