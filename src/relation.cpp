@@ -149,25 +149,58 @@ Atom Relation::atom() const {
   return static_cast<Atom>(std::countr_zero(bits_));
 }
 
-Relation Relation::convex_closure() const {
-  // An atom (most relations written) and the empty set are their own.
-  if ((bits_ & (bits_ - 1)) == 0) return *this;
-  int p_lo = 4, p_hi = 0, q_lo = 4, q_hi = 0;
-  for (unsigned left = bits_; left != 0; left &= left - 1) {
-    const int i = std::countr_zero(left);
-    p_lo = std::min<int>(p_lo, kAtoms[i].start_place);
-    p_hi = std::max<int>(p_hi, kAtoms[i].start_place);
-    q_lo = std::min<int>(q_lo, kAtoms[i].end_place);
-    q_hi = std::max<int>(q_hi, kAtoms[i].end_place);
-  }
-  Relation r;
-  for (int p = p_lo; p <= p_hi; ++p) {
-    for (int q = q_lo; q <= q_hi; ++q) {
-      if (int i = atom_at(p, q); i >= 0) r = r | Relation(static_cast<Atom>(i));
+namespace {
+
+// The convex closure of every set of atoms, by its bits: the box of Ligozat's
+// lattice spanned by the atoms' places (a range of places for A- and one for
+// A+), made at compile time and read in O(1) by every check of a relation
+// (16 KB). A set's box is its lowest atom's merged with the rest's, so each
+// entry takes a few steps (inside clang's limit of constant evaluation).
+constexpr std::array<std::uint16_t, 1u << kAtomCount> make_closures() {
+  constexpr int kPlaces = 5;
+  auto at = [](int p_lo, int p_hi, int q_lo, int q_hi) {
+    return ((p_lo * kPlaces + p_hi) * kPlaces + q_lo) * kPlaces + q_hi;
+  };
+  // The atoms inside each box.
+  std::array<std::uint16_t, kPlaces * kPlaces * kPlaces * kPlaces> inside{};
+  for (int p_lo = 0; p_lo < kPlaces; ++p_lo) {
+    for (int p_hi = p_lo; p_hi < kPlaces; ++p_hi) {
+      for (int q_lo = 0; q_lo < kPlaces; ++q_lo) {
+        for (int q_hi = q_lo; q_hi < kPlaces; ++q_hi) {
+          unsigned bits = 0;
+          for (int p = p_lo; p <= p_hi; ++p) {
+            for (int q = q_lo; q <= q_hi; ++q) {
+              if (const int i = atom_at(p, q); i >= 0) bits |= 1u << i;
+            }
+          }
+          inside[at(p_lo, p_hi, q_lo, q_hi)] = static_cast<std::uint16_t>(bits);
+        }
+      }
     }
   }
-  return r;
+  struct Box {
+    int p_lo, p_hi, q_lo, q_hi;
+  };
+  std::array<Box, 1u << kAtomCount> box{};
+  std::array<std::uint16_t, 1u << kAtomCount> out{};
+  for (unsigned bits = 1; bits < out.size(); ++bits) {
+    const AtomInfo& low = kAtoms[std::countr_zero(bits)];
+    Box x{low.start_place, low.start_place, low.end_place, low.end_place};
+    if (const unsigned rest = bits & (bits - 1); rest != 0) {
+      const Box& r = box[rest];
+      x = {std::min(x.p_lo, r.p_lo), std::max(x.p_hi, r.p_hi), std::min(x.q_lo, r.q_lo),
+           std::max(x.q_hi, r.q_hi)};
+    }
+    box[bits] = x;
+    out[bits] = inside[at(x.p_lo, x.p_hi, x.q_lo, x.q_hi)];
+  }
+  return out;
 }
+constexpr std::array<std::uint16_t, 1u << kAtomCount> kClosures = make_closures();
+
+}  // namespace
+
+Relation Relation::convex_closure() const { return from_bits(kClosures[bits_]); }
 
 bool Relation::is_convex() const { return !empty() && convex_closure() == *this; }
 
