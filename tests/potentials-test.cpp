@@ -127,16 +127,22 @@ TEST(Potentials, AgreeWithFloydWarshallOnRandomGraphs) {
   EXPECT_GT(inconsistent, 500);
 }
 
-// A path that turns back at every step (0 -> 39 -> 1 -> 38 -> ...) gains one
-// point a sweep: past the sweeps' limit, so the solver takes over, with the
-// same unique potentials; and closed into a negative cycle, the cycle.
-TEST(Potentials, APathAgainstTheSweepsOrderGoesToTheSolver) {
-  const std::size_t n = 40;
+// The points 0, n - 1, 1, n - 2, ...: a path that turns back at every step.
+std::vector<std::uint32_t> turning_order(std::size_t n) {
   std::vector<std::uint32_t> order;
   for (std::uint32_t i = 0; i < n / 2; ++i) {
     order.push_back(i);
     order.push_back(static_cast<std::uint32_t>(n - 1 - i));
   }
+  return order;
+}
+
+// A path that turns back at every step (0 -> 39 -> 1 -> 38 -> ...) gains one
+// point a sweep: past the sweeps' limit, so the solver takes over, with the
+// same unique potentials; and closed into a negative cycle, the cycle.
+TEST(Potentials, APathAgainstTheSweepsOrderGoesToTheSolver) {
+  const std::size_t n = 40;
+  const std::vector<std::uint32_t> order = turning_order(n);
   std::vector<Edge> edges;
   for (std::size_t k = 0; k + 1 < n; ++k) {
     edges.push_back(Edge{PointId::at(order[k]), PointId::at(order[k + 1]), Bound::le(Fixed(-1)),
@@ -194,11 +200,7 @@ TEST(Potentials, LargeGraphsAsTheSolverAlone) {
 // k-th point of the path either way.
 TEST(Potentials, ACompleteOrderAgainstTheSweepsGoesToTheSolver) {
   const std::size_t n = 200;
-  std::vector<std::uint32_t> order;
-  for (std::uint32_t i = 0; i < n / 2; ++i) {
-    order.push_back(i);
-    order.push_back(static_cast<std::uint32_t>(n - 1 - i));
-  }
+  const std::vector<std::uint32_t> order = turning_order(n);
   std::vector<Edge> edges;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
