@@ -270,9 +270,10 @@ TEST(Johnson, DistancesBeyondTheNarrowKeys) {
 }
 
 // Arcs whose keys pass the 64-bit limit as they are built: with 3,000 points
-// the keys carry 13 bits of strict counts, so a slack near the format's
-// largest value (1e9 units) is past 2^62, and both Dijkstras take 128-bit keys
-// from the start. Against Bellman-Ford from the origin on path weights.
+// a key shifts its sum by 14 bits to make room for strict counts, so a slack
+// near the format's largest value (1e9 units) is past 2^62, and both
+// Dijkstras take 128-bit keys from the start. Against Bellman-Ford from the
+// origin on path weights.
 TEST(Johnson, OriginBoundsWithArcsPastTheNarrowKeys) {
   bench::Rng rng(19);
   constexpr std::size_t n = 3000;

@@ -90,7 +90,8 @@ TEST(Potentials, AgreeWithFloydWarshallOnRandomGraphs) {
   int consistent = 0, inconsistent = 0;
   for (int round = 0; round < 3000; ++round) {
     // The plain sweeps of up to 64 points (one word of points to scan, eight
-    // sweeps) and of more (a bit array, walks counted), the solver after them.
+    // sweeps) and of more (a bit array, a search for a cycle of the last
+    // lowering arcs), the solver after them.
     const std::size_t n = 1 + (round % 10 == 0   ? 60 + rng() % 20
                                : round % 25 == 1 ? 100 + rng() % 60
                                                  : rng() % 12);
