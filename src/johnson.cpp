@@ -71,7 +71,16 @@ struct Reduced {
     for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
     head.resize(first[n]);
     std::vector<std::uint32_t> next(n);
-    std::copy(first.begin(), first.end() - 1, next.begin());
+    // Calls `f(k, e, u, v)` for each arc: its place `k` in the rows, its edge,
+    // its tail and its head.
+    auto place = [&](auto&& f) {
+      std::copy(first.begin(), first.end() - 1, next.begin());
+      for (const Edge& e : edges) {
+        if (!used(e)) continue;
+        const std::uint32_t u = tail(e);
+        f(next[u]++, e, u, (reversed ? e.from : e.to).index());
+      }
+    };
     // The keys first: sum * 2^shift - count is linear in the pair, so an arc's
     // is its bound's plus its ends' potentials' (their pairs' counts are far
     // inside 32 bits), without splitting each reduced weight.
@@ -79,25 +88,19 @@ struct Reduced {
     for (std::size_t u = 0; u < n; ++u) at[u] = key(h[u]);
     narrow.resize(head.size());
     const std::int64_t scale = std::int64_t{1} << shift;  // a widening product, not a wide shift
-    for (const Edge& e : edges) {
-      if (!used(e)) continue;
-      const std::uint32_t u = tail(e), v = (reversed ? e.from : e.to).index();
-      const std::uint32_t k = next[u]++;
+    place([&](std::uint32_t k, const Edge& e, std::uint32_t u, std::uint32_t v) {
       head[k] = v;
       const std::int64_t raw = e.bound.raw();
       const Key x = static_cast<Key>(raw >> 1) * scale - ((raw & 1) == 0 ? 1 : 0) + at[u] - at[v];
       wide_keys = wide_keys || x >= kNarrowLimit;
       narrow[k] = static_cast<std::int64_t>(x);
-    }
+    });
     if (!wide_keys) return;
     narrow = {};
     wide.resize(head.size());
-    std::copy(first.begin(), first.end() - 1, next.begin());
-    for (const Edge& e : edges) {
-      if (!used(e)) continue;
-      const std::uint32_t u = tail(e), v = (reversed ? e.from : e.to).index();
-      wide[next[u]++] = PathWeight::of(e.bound).packed() + h[u] - h[v];
-    }
+    place([&](std::uint32_t k, const Edge& e, std::uint32_t u, std::uint32_t v) {
+      wide[k] = PathWeight::of(e.bound).packed() + h[u] - h[v];
+    });
   }
 
   bool fits() const { return !wide_keys; }
