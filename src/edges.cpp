@@ -497,15 +497,8 @@ void translate_axis(const Constraint& c, int a, Fixed grid, std::uint32_t tag,
     }
     // A convex relation is a box of Ligozat's lattice: a range of places for
     // A- and one for A+ among B's endpoints; each bounds the point on its own.
-    int lo[2] = {4, 4}, hi[2] = {0, 0};
-    for (int i = 0; i < kAtomCount; ++i) {
-      if (!ar.relation.contains(static_cast<Atom>(i))) continue;
-      const AtomInfo& atom = info(static_cast<Atom>(i));
-      lo[0] = std::min<int>(lo[0], atom.start_place);
-      hi[0] = std::max<int>(hi[0], atom.start_place);
-      lo[1] = std::min<int>(lo[1], atom.end_place);
-      hi[1] = std::max<int>(hi[1], atom.end_place);
-    }
+    const Relation::Places places = ar.relation.places();
+    const int lo[2] = {places.start_lo, places.end_lo}, hi[2] = {places.start_hi, places.end_hi};
     const PointId bs = p[2], be = p[3];
     for (int k = 0; k < 2; ++k) {
       const PointId x = p[k];

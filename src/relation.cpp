@@ -151,56 +151,59 @@ Atom Relation::atom() const {
 
 namespace {
 
-// The convex closure of every set of atoms, by its bits: the box of Ligozat's
-// lattice spanned by the atoms' places (a range of places for A- and one for
-// A+), made at compile time and read in O(1) by every check of a relation
-// (16 KB). A set's box is its lowest atom's merged with the rest's, so each
-// entry takes a few steps (inside clang's limit of constant evaluation).
-constexpr std::array<std::uint16_t, 1u << kAtomCount> make_closures() {
-  constexpr int kPlaces = 5;
-  auto at = [](int p_lo, int p_hi, int q_lo, int q_hi) {
-    return ((p_lo * kPlaces + p_hi) * kPlaces + q_lo) * kPlaces + q_hi;
-  };
-  // The atoms inside each box.
-  std::array<std::uint16_t, kPlaces * kPlaces * kPlaces * kPlaces> inside{};
-  for (int p_lo = 0; p_lo < kPlaces; ++p_lo) {
-    for (int p_hi = p_lo; p_hi < kPlaces; ++p_hi) {
-      for (int q_lo = 0; q_lo < kPlaces; ++q_lo) {
-        for (int q_hi = q_lo; q_hi < kPlaces; ++q_hi) {
+// The places every set of atoms spans, by its bits, and the atoms of every
+// box of places (whose union is the convex closure), made at compile time and
+// read in O(1) (33 KB). A set's box is its lowest atom's merged with the
+// rest's, so each entry takes a few steps (inside clang's limit of constant
+// evaluation).
+constexpr int kPlaceCount = 5;
+constexpr int box_index(int start_lo, int start_hi, int end_lo, int end_hi) {
+  return ((start_lo * kPlaceCount + start_hi) * kPlaceCount + end_lo) * kPlaceCount + end_hi;
+}
+struct Lattice {
+  std::array<Relation::Places, 1u << kAtomCount> places{};
+  std::array<std::uint16_t, kPlaceCount * kPlaceCount * kPlaceCount * kPlaceCount> inside{};
+};
+constexpr Lattice make_lattice() {
+  Lattice t;
+  for (int p_lo = 0; p_lo < kPlaceCount; ++p_lo) {
+    for (int p_hi = p_lo; p_hi < kPlaceCount; ++p_hi) {
+      for (int q_lo = 0; q_lo < kPlaceCount; ++q_lo) {
+        for (int q_hi = q_lo; q_hi < kPlaceCount; ++q_hi) {
           unsigned bits = 0;
           for (int p = p_lo; p <= p_hi; ++p) {
             for (int q = q_lo; q <= q_hi; ++q) {
               if (const int i = atom_at(p, q); i >= 0) bits |= 1u << i;
             }
           }
-          inside[at(p_lo, p_hi, q_lo, q_hi)] = static_cast<std::uint16_t>(bits);
+          t.inside[box_index(p_lo, p_hi, q_lo, q_hi)] = static_cast<std::uint16_t>(bits);
         }
       }
     }
   }
-  struct Box {
-    int p_lo, p_hi, q_lo, q_hi;
-  };
-  std::array<Box, 1u << kAtomCount> box{};
-  std::array<std::uint16_t, 1u << kAtomCount> out{};
-  for (unsigned bits = 1; bits < out.size(); ++bits) {
+  t.places[0] = {4, 0, 4, 0};
+  for (unsigned bits = 1; bits < t.places.size(); ++bits) {
     const AtomInfo& low = kAtoms[std::countr_zero(bits)];
-    Box x{low.start_place, low.start_place, low.end_place, low.end_place};
+    Relation::Places x{low.start_place, low.start_place, low.end_place, low.end_place};
     if (const unsigned rest = bits & (bits - 1); rest != 0) {
-      const Box& r = box[rest];
-      x = {std::min(x.p_lo, r.p_lo), std::max(x.p_hi, r.p_hi), std::min(x.q_lo, r.q_lo),
-           std::max(x.q_hi, r.q_hi)};
+      const Relation::Places& r = t.places[rest];
+      x = {std::min(x.start_lo, r.start_lo), std::max(x.start_hi, r.start_hi),
+           std::min(x.end_lo, r.end_lo), std::max(x.end_hi, r.end_hi)};
     }
-    box[bits] = x;
-    out[bits] = inside[at(x.p_lo, x.p_hi, x.q_lo, x.q_hi)];
+    t.places[bits] = x;
   }
-  return out;
+  return t;
 }
-constexpr std::array<std::uint16_t, 1u << kAtomCount> kClosures = make_closures();
+constexpr Lattice kLattice = make_lattice();
 
 }  // namespace
 
-Relation Relation::convex_closure() const { return from_bits(kClosures[bits_]); }
+Relation::Places Relation::places() const { return kLattice.places[bits_]; }
+
+Relation Relation::convex_closure() const {
+  const Places x = places();
+  return from_bits(kLattice.inside[box_index(x.start_lo, x.start_hi, x.end_lo, x.end_hi)]);
+}
 
 bool Relation::is_convex() const { return !empty() && convex_closure() == *this; }
 

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <map>
 #include <set>
 #include <string>
@@ -299,6 +301,28 @@ TEST(Relation, LatticePlacesMatchConcreteIntervals) {
     EXPECT_EQ(info(atom_of(i)).start_place, p.first) << info(atom_of(i)).short_name;
     EXPECT_EQ(info(atom_of(i)).end_place, p.second) << info(atom_of(i)).short_name;
   }
+}
+
+// A set's places are the least and greatest of its atoms' concrete places;
+// the empty set's the empty box.
+TEST(Relation, PlacesSpanTheAtomsPlaces) {
+  for (int bits = 1; bits < kSets; ++bits) {
+    int start_lo = 4, start_hi = 0, end_lo = 4, end_hi = 0;
+    for (const auto& [i, p] : oracle().places) {
+      if (((bits >> i) & 1) == 0) continue;
+      start_lo = std::min(start_lo, p.first);
+      start_hi = std::max(start_hi, p.first);
+      end_lo = std::min(end_lo, p.second);
+      end_hi = std::max(end_hi, p.second);
+    }
+    const Relation::Places got = Relation::from_bits(static_cast<std::uint16_t>(bits)).places();
+    ASSERT_EQ((std::array<int, 4>{got.start_lo, got.start_hi, got.end_lo, got.end_hi}),
+              (std::array<int, 4>{start_lo, start_hi, end_lo, end_hi}))
+        << bits;
+  }
+  const Relation::Places none = Relation::none().places();
+  EXPECT_EQ((std::array<int, 4>{none.start_lo, none.start_hi, none.end_lo, none.end_hi}),
+            (std::array<int, 4>{4, 0, 4, 0}));
 }
 
 // The composition of atoms by brute force on concrete intervals: three

@@ -103,6 +103,14 @@ class Relation {
   bool is_convex() const;
   /// The smallest convex relation that contains this one (empty stays empty).
   Relation convex_closure() const;
+  /// The places of Ligozat's lattice that the atoms span (see
+  /// `AtomInfo::start_place`): `A-` from `start_lo` to `start_hi`, `A+` from
+  /// `end_lo` to `end_hi`. The convex closure is the atoms of this box. For the
+  /// empty set `{4, 0, 4, 0}`. O(1), from a table.
+  struct Places {
+    std::uint8_t start_lo, start_hi, end_lo, end_hi;
+  };
+  Places places() const;
 
   /// The fewest convex relations whose union is this one, each contained in it:
   /// the relation itself when convex, `b` and `bi` for `{b,bi}`; none when empty.
