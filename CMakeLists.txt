@@ -46,6 +46,7 @@ add_library(araplus
   src/closure.cpp
   src/johnson.cpp
   src/network.cpp
+  src/packed.cpp
   src/problem.cpp
   src/reader.cpp
   src/explain.cpp

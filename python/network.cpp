@@ -121,13 +121,7 @@ void bind_network(py::module_& m) {
           "remove_all", [](Network& n, const std::vector<ConstraintId>& ids) { n.remove_all(ids); },
           py::arg("ids"), "Removes all the constraints or none (a frame's observations, say).")
       .def(
-          "constraint",
-          [](const Network& n, ConstraintId id) -> std::optional<Constraint> {
-            const Constraint* c = n.find(id);
-            if (!c) return std::nullopt;
-            return *c;
-          },
-          py::arg("id"))
+          "constraint", [](const Network& n, ConstraintId id) { return n.find(id); }, py::arg("id"))
       .def("constraints",
            [](const Network& n) {
              return std::vector<ConstraintEntry>(n.constraints().begin(), n.constraints().end());

@@ -143,43 +143,26 @@ std::array<std::vector<Edge>, kMaxDimensions> Network::metric(const Constraint& 
   return out;
 }
 
-template <class C>
-void Network::keep(const AddResult& r, std::span<C> cs) {
-  if (!r) return;
-  kept_ids_.insert(kept_ids_.end(), r.ids().begin(), r.ids().end());
-  // A range insert grows the vector once for a batch, geometrically.
-  if constexpr (std::is_const_v<C>) {
-    kept_.insert(kept_.end(), cs.begin(), cs.end());
-  } else {
-    kept_.insert(kept_.end(), std::make_move_iterator(cs.begin()),
-                 std::make_move_iterator(cs.end()));
+void Network::keep(std::span<const ConstraintId> ids, std::span<const Constraint> cs) {
+  const detail::PackedConstraints::Mark before = kept_.mark();
+  kept_.append(cs);
+  try {
+    kept_ids_.insert(kept_ids_.end(), ids.begin(), ids.end());
+  } catch (...) {
+    kept_.truncate(before);
+    throw;
   }
 }
 
-AddResult Network::add(Constraint c) {
-  AddResult r = commit(std::span(&c, 1), false);
-  keep(r, std::span(&c, 1));
-  return r;
-}
+AddResult Network::add(Constraint c) { return commit(std::span(&c, 1), false); }
 
 AddResult Network::add_all(std::vector<Constraint>&& cs) {
-  AddResult r = commit(cs, true);
-  if (r && kept_.empty()) {
-    // The caller's vector becomes the network's: a scene read from a file is
-    // held once, not twice.
-    kept_ = std::move(cs);
-    kept_ids_.assign(r.ids().begin(), r.ids().end());
-    return r;
-  }
-  keep(r, std::span(cs));
+  AddResult r = add_all(std::span<const Constraint>(cs));
+  if (r) std::vector<Constraint>().swap(cs);
   return r;
 }
 
-AddResult Network::add_all(std::span<const Constraint> cs) {
-  AddResult r = commit(cs, true);
-  keep(r, cs);
-  return r;
-}
+AddResult Network::add_all(std::span<const Constraint> cs) { return commit(cs, true); }
 
 namespace {
 constexpr std::size_t kSizedBatch = std::size_t{1} << 14;  // constraints; see commit
@@ -353,6 +336,14 @@ AddResult Network::commit(std::span<const Constraint> cs, bool batch) {
       return AddResult(std::move(ids), std::move(conflict), axis, std::move(entries));
     }
   }
+  // Accepted: the constraints kept before the closed matrices change, so that
+  // running out of memory there still changes nothing.
+  try {
+    keep(ids, cs);
+  } catch (...) {
+    abandon(dimensions_ - 1, kept, counted);
+    throw;
+  }
   for (int a = 0; a < dimensions_; ++a) {
     Axis& ax = axes_[a];
     ax.bounds.reset();
@@ -392,8 +383,8 @@ std::vector<ConstraintEntry> Network::conflicting(std::span<const Constraint> ad
   std::vector<ConstraintEntry> out;
   out.reserve(conflict.size());
   for (ConstraintId id : conflict) {
-    const Constraint* kept = find(id);
-    out.push_back(ConstraintEntry{id, kept ? *kept : added[id.value() - first]});
+    const std::size_t i = index_of(id);
+    out.push_back(ConstraintEntry{id, i < kept_.size() ? kept_[i] : added[id.value() - first]});
   }
   return out;
 }
@@ -405,7 +396,7 @@ void Network::remove_all(std::span<const ConstraintId> ids) {
   at.reserve(ids.size());
   for (const ConstraintId id : ids) {
     const std::size_t i = index_of(id);
-    if (i == kept_.size()) {
+    if (i == kept_ids_.size()) {
       throw InvalidConstraint("no constraint " + std::to_string(id.value()) + " in the network");
     }
     at.push_back(i);
@@ -474,12 +465,15 @@ void Network::remove_all(std::span<const ConstraintId> ids) {
       try {
         recount(drop);
       } catch (const ExactRangeError&) {
-        const std::size_t i = index_of(id);
-        throw_located(ExactRangeError(id.value()), std::span(&kept_[i], 1), id.value());
+        const Constraint c = kept_[index_of(id)];
+        throw_located(ExactRangeError(id.value()), std::span(&c, 1), id.value());
       }
     }
     throw;  // not reached: the whole set is refused
   }
+  // The constraints first: their erasure can run out of memory, and does so
+  // before anything has changed.
+  kept_.erase(at);
   // The potentials stay: they satisfy every edge, so every edge left. The
   // edges last added (a frame's observations) are popped; others relinked.
   for (int a = 0; a < dimensions_; ++a) {
@@ -499,18 +493,13 @@ void Network::remove_all(std::span<const ConstraintId> ids) {
     ax.closed.reset();
   }
   std::size_t next = 0, kept = 0;
-  for (std::size_t i = 0; i < kept_.size(); ++i) {
+  for (std::size_t i = 0; i < kept_ids_.size(); ++i) {
     if (next < at.size() && at[next] == i) {
       ++next;
-      continue;
+    } else {
+      kept_ids_[kept++] = kept_ids_[i];
     }
-    if (kept != i) {
-      kept_[kept] = std::move(kept_[i]);
-      kept_ids_[kept] = kept_ids_[i];
-    }
-    ++kept;
   }
-  kept_.erase(kept_.begin() + static_cast<std::ptrdiff_t>(kept), kept_.end());
   kept_ids_.erase(kept_ids_.begin() + static_cast<std::ptrdiff_t>(kept), kept_ids_.end());
 }
 
@@ -521,9 +510,10 @@ std::size_t Network::index_of(ConstraintId id) const {
                                             : kept_ids_.size();
 }
 
-const Constraint* Network::find(ConstraintId id) const {
+std::optional<Constraint> Network::find(ConstraintId id) const {
   const std::size_t i = index_of(id);
-  return i == kept_.size() ? nullptr : &kept_[i];
+  if (i == kept_ids_.size()) return std::nullopt;
+  return kept_[i];
 }
 
 Range Network::length(ObjectId o, int axis) const {

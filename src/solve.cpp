@@ -316,7 +316,7 @@ std::string strict_ties(const Network& net, int axis, const std::vector<Box>& bo
     }
   }
   std::string out;
-  for (const Network::Entry& entry : net.constraints()) {
+  for (const ConstraintEntry& entry : net.constraints()) {
     if (std::find(tags.begin(), tags.end(), entry.id.value()) == tags.end()) continue;
     out += out.empty() ? "" : "; ";
     if (entry.constraint.source) {

@@ -289,7 +289,7 @@ TEST(Lazy, FramesAddedAndRemovedAnswerAsAfresh) {
       std::sort(ids.begin(), ids.end());
       ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
       ASSERT_EQ(net.constraints().size(), before - ids.size());
-      for (const ConstraintId id : ids) ASSERT_EQ(net.find(id), nullptr);
+      for (const ConstraintId id : ids) ASSERT_FALSE(net.find(id));
       ASSERT_TRUE(potentials_hold(net)) << "round " << round << " frame " << frame;
       ASSERT_TRUE(same_as_matrix(net, rebuilt(p, net))) << "round " << round << " frame " << frame;
       // The placements too, which search on the potentials kept (on a copy:
@@ -331,7 +331,7 @@ TEST(Lazy, RemoveAllOfAnIdNotKeptChangesNothing) {
               "no constraint " + std::to_string(gone.value()) + " in the network");
   }
   EXPECT_EQ(net.constraints().size(), p.constraints.size() - 1);
-  ASSERT_NE(net.find(r.ids()[1]), nullptr);
+  ASSERT_TRUE(net.find(r.ids()[1]));
   ASSERT_TRUE(same_as_matrix(net, rebuilt(p, net)));
 }
 

@@ -481,7 +481,7 @@ TEST(Network, RejectionIsTransactionalAcrossAxes) {
     EXPECT_EQ(n.axis(0).edges().size(), edges0);
     EXPECT_EQ(n.axis(1).edges().size(), edges1);
     EXPECT_EQ(n.constraints().size(), 2u);
-    EXPECT_EQ(n.find(r.ids()[0]), nullptr);
+    EXPECT_FALSE(n.find(r.ids()[0]));
     // Later additions behave as if the rejected one had never been tried.
     Network clean(2, Fixed(), kFamily);
     clean.add_object("A");
@@ -825,7 +825,7 @@ TEST(Network, Remove) {
     ASSERT_FALSE(ids.empty());
     const ConstraintId gone = ids[rng() % ids.size()];
     n.remove(gone);
-    EXPECT_EQ(n.find(gone), nullptr);
+    EXPECT_FALSE(n.find(gone));
     Network fresh(2, Fixed(), kFamily);
     for (int k = 0; k < 3; ++k) fresh.add_object(object_name(k));
     for (const auto& e : n.constraints()) ASSERT_TRUE(fresh.add(e.constraint));
@@ -973,7 +973,7 @@ TEST(Network, IdsAndSources) {
   c.source = SourceLocation{"scene.ara", 7, 1, "A <b, *> B"};
   const AddResult r = n.add(c);
   ASSERT_TRUE(r);
-  ASSERT_NE(n.find(r.ids()[0]), nullptr);
+  ASSERT_TRUE(n.find(r.ids()[0]));
   ASSERT_TRUE(n.find(r.ids()[0])->source);
   EXPECT_EQ(n.find(r.ids()[0])->source->line, 7);
   EXPECT_EQ(n.find(r.ids()[0])->source->text, "A <b, *> B");
@@ -1216,10 +1216,10 @@ TEST(NetworkApi, AConflictCarriesItsConstraintsKeptAndRefused) {
   }
   EXPECT_EQ(lines, (std::vector<std::int64_t>{1, 2, 3}));
   // The refused one is not in the network, which is as it was; the result has it.
-  EXPECT_EQ(n.find(r.ids()[0]), nullptr);
+  EXPECT_FALSE(n.find(r.ids()[0]));
   ASSERT_NE(r.find(r.ids()[0]), nullptr);
   EXPECT_EQ(r.find(r.ids()[0])->constraint.source->text, "C <b, *> A");
-  ASSERT_NE(n.find(kept.ids()[0]), nullptr);
+  ASSERT_TRUE(n.find(kept.ids()[0]));
   EXPECT_EQ(n.find(kept.ids()[0])->source->text, "A <b[10,15], *> B");
   EXPECT_EQ(r.find(kept.ids()[1])->constraint.source->line, 2);
 }

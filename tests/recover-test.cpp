@@ -202,7 +202,7 @@ TEST(Rigidity, PairwiseMatchesLinearOptimisationOnRandomNetworks) {
                               ctx.int_val(static_cast<int64_t>(e.bound.value().millionths())));
       };
       constraints.push_back(points[0] == 0);
-      for (const Network::Entry& entry : net.constraints()) {
+      for (const ConstraintEntry& entry : net.constraints()) {
         const auto metric = net.metric(entry.constraint);
         for (const Edge& e : metric[x]) impose(e);
       }
@@ -867,7 +867,7 @@ TEST(Nearest, EveryStepIsTheOptimumOnRandomDisplacedScenes) {
         cs.push_back(v[e.to.index()] - v[e.from.index()] <= c_of(c));
       };
       cs.push_back(v[0] == 0);
-      for (const Network::Entry& entry : net.constraints()) {
+      for (const ConstraintEntry& entry : net.constraints()) {
         const auto metric = net.metric(entry.constraint);
         for (const Edge& e : metric[a]) impose(e);
       }

@@ -73,6 +73,7 @@ struct SourceLocation {
   std::int64_t line = 0;
   std::int64_t column = 0;
   std::string text;
+  friend bool operator==(const SourceLocation&, const SourceLocation&) = default;
 };
 
 /// The relation on one axis: a convex set of atoms, and for an atom optionally
@@ -88,6 +89,7 @@ struct AxisRelation {
 
   static AxisRelation of(Relation r) { return {r, false, {}}; }
   static AxisRelation atom(Atom a, std::array<Range, 3> slots) { return {a, true, slots}; }
+  friend bool operator==(const AxisRelation&, const AxisRelation&) = default;
 };
 
 /// `a <r_x, r_y, ...> b`: one axis relation per axis of the network.
@@ -95,12 +97,14 @@ struct BoxRelation {
   ObjectId a;
   ObjectId b;
   std::array<AxisRelation, kMaxDimensions> axes{};
+  friend bool operator==(const BoxRelation&, const BoxRelation&) = default;
 };
 
 /// `object Size[...]`: the length of the object's interval on each axis.
 struct SizeConstraint {
   ObjectId object;
   std::array<Range, kMaxDimensions> length{};
+  friend bool operator==(const SizeConstraint&, const SizeConstraint&) = default;
 };
 
 /// `object At[...]`: the coordinates of the lower corner (`start`, each axis's
@@ -109,12 +113,15 @@ struct AtConstraint {
   ObjectId object;
   std::array<Range, kMaxDimensions> start{};
   std::array<Range, kMaxDimensions> end{};
+  friend bool operator==(const AtConstraint&, const AtConstraint&) = default;
 };
 
 /// A constraint and where it was written (nothing for one built in code).
 struct Constraint {
   std::variant<BoxRelation, SizeConstraint, AtConstraint> what;
   std::optional<SourceLocation> source;
+  /// Field by field, the source included.
+  friend bool operator==(const Constraint&, const Constraint&) = default;
 };
 
 /// The axis relations of one disjunct of a Disjunction: one convex relation per

@@ -16,6 +16,7 @@
 #include "araplus/constraint.h"
 #include "araplus/johnson.h"
 #include "araplus/names.h"
+#include "araplus/packed.h"
 #include "araplus/potentials.h"
 #include "araplus/stn.h"
 
@@ -31,26 +32,21 @@ struct ConstraintEntry {
 };
 
 /// The constraints a network keeps, in the order added: a view of the network,
-/// valid until it changes. Each element pairs an id with its constraint
-/// (`e.id`, `e.constraint`), by reference; it converts to a ConstraintEntry
-/// (a copy).
+/// valid until it changes. Each element is a ConstraintEntry (`e.id`,
+/// `e.constraint`), unpacked from the network's packed form on access: a value,
+/// whose source's strings are allocated afresh.
 class KeptConstraints {
  public:
-  struct Entry {
-    ConstraintId id;
-    const Constraint& constraint;
-    operator ConstraintEntry() const { return {id, constraint}; }
-  };
   class iterator {
    public:
     using iterator_concept = std::random_access_iterator_tag;
     using iterator_category = std::input_iterator_tag;  // its reference is a value
-    using value_type = Entry;
-    using reference = Entry;
+    using value_type = ConstraintEntry;
+    using reference = ConstraintEntry;
     using difference_type = std::ptrdiff_t;
     iterator() = default;
-    Entry operator*() const { return {ids_[i_], constraints_[i_]}; }
-    Entry operator[](difference_type k) const { return *(*this + k); }
+    ConstraintEntry operator*() const { return {ids_[i_], (*constraints_)[i_]}; }
+    ConstraintEntry operator[](difference_type k) const { return *(*this + k); }
     iterator& operator++() { return ++i_, *this; }
     iterator operator++(int) { return {ids_, constraints_, i_++}; }
     iterator& operator--() { return --i_, *this; }
@@ -68,27 +64,27 @@ class KeptConstraints {
 
    private:
     friend class KeptConstraints;
-    // The network's own arrays: an iterator outlives the view it came from.
-    iterator(const ConstraintId* ids, const Constraint* constraints, std::size_t i)
+    // The network's own members: an iterator outlives the view it came from.
+    iterator(const ConstraintId* ids, const detail::PackedConstraints* constraints, std::size_t i)
         : ids_(ids), constraints_(constraints), i_(i) {}
     const ConstraintId* ids_ = nullptr;
-    const Constraint* constraints_ = nullptr;
+    const detail::PackedConstraints* constraints_ = nullptr;
     std::size_t i_ = 0;
   };
 
-  KeptConstraints(std::span<const ConstraintId> ids, std::span<const Constraint> constraints)
-      : ids_(ids), constraints_(constraints) {}
+  KeptConstraints(std::span<const ConstraintId> ids, const detail::PackedConstraints& constraints)
+      : ids_(ids), constraints_(&constraints) {}
   std::size_t size() const { return ids_.size(); }
   bool empty() const { return ids_.empty(); }
-  Entry operator[](std::size_t i) const { return {ids_[i], constraints_[i]}; }
-  Entry front() const { return (*this)[0]; }
-  Entry back() const { return (*this)[size() - 1]; }
-  iterator begin() const { return {ids_.data(), constraints_.data(), 0}; }
-  iterator end() const { return {ids_.data(), constraints_.data(), size()}; }
+  ConstraintEntry operator[](std::size_t i) const { return {ids_[i], (*constraints_)[i]}; }
+  ConstraintEntry front() const { return (*this)[0]; }
+  ConstraintEntry back() const { return (*this)[size() - 1]; }
+  iterator begin() const { return {ids_.data(), constraints_, 0}; }
+  iterator end() const { return {ids_.data(), constraints_, size()}; }
 
  private:
   std::span<const ConstraintId> ids_;
-  std::span<const Constraint> constraints_;
+  const detail::PackedConstraints* constraints_;
 };
 
 /// The outcome of adding constraints: the ids the network gave them, in order
@@ -211,10 +207,10 @@ class Network {
   /// Adds all the constraints or none. Chooses per axis between incremental
   /// propagation (fewer edges than points) and one label-correcting pass over
   /// the axis (and one reclosure of a built matrix). Refused, `cs` is left as
-  /// it was.
+  /// it was; accepted, it is emptied and its memory given back (the network
+  /// keeps the constraints packed, in about a tenth of a vector's bytes).
   AddResult add_all(std::vector<Constraint>&& cs);
-  /// The same, copying each constraint kept (none when refused). (The vector
-  /// overload keeps the vector itself when the network keeps none yet: no copy.)
+  /// The same, packing a copy of each constraint kept (none when refused).
   AddResult add_all(std::span<const Constraint> cs);
   /// Removes a kept constraint: O(edges) per axis (the potentials stay valid;
   /// no pass), and the closed matrices dropped (built again when asked).
@@ -230,10 +226,9 @@ class Network {
   /// removal with those before it passes the range.
   void remove_all(std::span<const ConstraintId> ids);
   /// The constraint kept under `id` (its `source` says where it was written), or
-  /// nullptr when the network does not keep it (refused constraints travel in
-  /// their AddResult: `AddResult::find`).
-  const Constraint* find(ConstraintId id) const;
-  using Entry = KeptConstraints::Entry;
+  /// nothing when the network does not keep it (refused constraints travel in
+  /// their AddResult: `AddResult::find`). O(log kept) and the unpacking.
+  std::optional<Constraint> find(ConstraintId id) const;
   /// The kept constraints, in the order they were added.
   KeptConstraints constraints() const { return {kept_ids_, kept_}; }
 
@@ -272,11 +267,10 @@ class Network {
  private:
   // The index of `id` among the kept constraints, or their count.
   std::size_t index_of(ConstraintId id) const;
-  // Checks, numbers and adds the edges of `cs`; the caller keeps the
-  // constraints when accepted (`keep`, copied or moved).
+  // Checks, numbers and adds the edges of `cs`, and keeps them when accepted.
   AddResult commit(std::span<const Constraint> cs, bool batch);
-  template <class C>
-  void keep(const AddResult& r, std::span<C> cs);
+  // Packs `cs` under `ids`; on a throw changes nothing.
+  void keep(std::span<const ConstraintId> ids, std::span<const Constraint> cs);
   // The constraints named by `conflict`: kept ones, and those of `added`, whose
   // ids start at `first`.
   std::vector<ConstraintEntry> conflicting(std::span<const Constraint> added, std::uint32_t first,
@@ -318,7 +312,7 @@ class Network {
   detail::NameTable index_;  // names_ by name
   std::vector<bool> fixed_;
   // The kept constraints and their ids, in the order added (ids increase).
-  std::vector<Constraint> kept_;
+  detail::PackedConstraints kept_;
   std::vector<ConstraintId> kept_ids_;
   std::uint32_t next_id_ = 0;
 };
