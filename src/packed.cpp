@@ -54,8 +54,8 @@ class Writer {
       if (rs[k] != Range{}) mask = static_cast<std::uint8_t>(mask | (1u << (k + first)));
     }
     put(mask);
-    for (const Range& r : rs) {
-      if (r != Range{}) put_range(r);
+    for (std::size_t k = 0; k < N; ++k) {
+      if ((mask >> (k + first)) & 1u) put_range(rs[k]);
     }
   }
   std::span<const std::byte> bytes() const requires(!kCounting) {
@@ -107,10 +107,6 @@ class Reader {
  private:
   const std::byte* at_;
 };
-
-// From this many constraints on, a batch's bytes are counted before it is
-// packed (below that, the room geometric growth leaves over is small).
-constexpr std::size_t kCountedBatch = 1024;
 
 // A record's fixed part, its source's file at index `file`.
 template <class Out>
@@ -175,7 +171,7 @@ void PackedConstraints::append(std::span<const Constraint> cs) {
       if (need > v.capacity()) v.reserve(std::max(need, 2 * v.capacity()));
     };
     reserve(starts_, starts_.size() + cs.size());
-    if (cs.size() >= kCountedBatch) {
+    if (cs.size() > 1) {
       std::size_t bytes = bytes_.size();
       for (const Constraint& c : cs) bytes += record_bytes(c);
       reserve(bytes_, bytes);
