@@ -38,11 +38,9 @@ class Writer {
     if constexpr (!kCounting) std::memcpy(buffer_.data() + size_, &v, sizeof(T));
     size_ += sizeof(T);
   }
-  void put_range(const Range& r) {
-    for (const Limit& l : {r.lo, r.hi}) {
-      put(l.value.millionths());
-      put(static_cast<std::uint8_t>((l.open ? 1 : 0) | (l.infinite ? 2 : 0)));
-    }
+  void put_limit(const Limit& l) {
+    put(l.value.millionths());
+    put(static_cast<std::uint8_t>((l.open ? 1 : 0) | (l.infinite ? 2 : 0)));
   }
   // A mask, `flags` in its low `first` bits and then a bit for each range of
   // `rs` that is not Range{}, followed by those ranges.
@@ -55,7 +53,10 @@ class Writer {
     }
     put(mask);
     for (std::size_t k = 0; k < N; ++k) {
-      if ((mask >> (k + first)) & 1u) put_range(rs[k]);
+      if ((mask >> (k + first)) & 1u) {
+        put_limit(rs[k].lo);
+        put_limit(rs[k].hi);
+      }
     }
   }
   std::span<const std::byte> bytes() const requires(!kCounting) {
@@ -107,6 +108,8 @@ class Reader {
  private:
   const std::byte* at_;
 };
+
+constexpr std::size_t kCountedBatch = 4096;
 
 // A record's fixed part, its source's file at index `file`.
 template <class Out>
@@ -165,13 +168,14 @@ void PackedConstraints::append(std::span<const Constraint> cs) {
   const Mark before = mark();
   try {
     // Room reserved geometrically (one constraint at a time stays linear),
-    // but a batch's bytes counted first: grown by doubling, the block of a
-    // large batch would take up to three times its bytes while it is copied.
+    // but a large batch's bytes counted first: grown by doubling, its block
+    // would take up to three times its bytes while it is copied. (Counting
+    // costs about half the packing; a small batch's regrowth costs less.)
     auto reserve = [](auto& v, std::size_t need) {
       if (need > v.capacity()) v.reserve(std::max(need, 2 * v.capacity()));
     };
     reserve(starts_, starts_.size() + cs.size());
-    if (cs.size() > 1) {
+    if (cs.size() >= kCountedBatch) {
       std::size_t bytes = bytes_.size();
       for (const Constraint& c : cs) bytes += record_bytes(c);
       reserve(bytes_, bytes);

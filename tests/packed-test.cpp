@@ -131,6 +131,18 @@ TEST(Packed, GivesBackEveryFieldThroughAppendsAndErasures) {
   }
 }
 
+TEST(Packed, ALargeBatchCountedFirstPacksAsOneByOne) {
+  RandomConstraints random(7);
+  std::vector<Constraint> cs;
+  for (int k = 0; k < 5000; ++k) cs.push_back(random.next());  // past the counted size
+  PackedConstraints batch, single;
+  batch.append(std::span(cs).first(1));
+  batch.append(std::span(cs).subspan(1));
+  for (const Constraint& c : cs) single.append(std::span(&c, 1));
+  EXPECT_EQ(batch.bytes(), single.bytes());
+  expect_same(batch, cs);
+}
+
 TEST(Packed, RecordsHoldOnlyWhatDiffersFromTheDefaults) {
   Network net(2);
   const ObjectId a = net.add_object("A"), b = net.add_object("B");
