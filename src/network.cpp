@@ -384,7 +384,7 @@ std::vector<ConstraintEntry> Network::conflicting(std::span<const Constraint> ad
   out.reserve(conflict.size());
   for (ConstraintId id : conflict) {
     const std::size_t i = index_of(id);
-    out.push_back(ConstraintEntry{id, i < kept_.size() ? kept_[i] : added[id.value() - first]});
+    out.push_back(ConstraintEntry{id, i < kept_ids_.size() ? kept_[i] : added[id.value() - first]});
   }
   return out;
 }

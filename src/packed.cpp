@@ -156,7 +156,7 @@ void PackedConstraints::push_back(const Constraint& c) {
     files_.push_back(c.source->file);
   }
   Writer<false> w;
-  write_fixed(w, c, static_cast<std::uint32_t>(files_.size() - 1));
+  write_fixed(w, c, c.source ? static_cast<std::uint32_t>(files_.size() - 1) : 0);
   bytes_.insert(bytes_.end(), w.bytes().begin(), w.bytes().end());
   if (c.source) {
     const auto* text = reinterpret_cast<const std::byte*>(c.source->text.data());

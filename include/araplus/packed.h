@@ -32,8 +32,8 @@ class PackedConstraints {
     std::size_t records, bytes, files;
   };
   Mark mark() const { return {starts_.size(), bytes_.size(), files_.size()}; }
-  /// Drops what was appended since `m` (a mark of this sequence, not since
-  /// erased past).
+  /// Drops what was appended since `m`, a mark of this sequence with nothing
+  /// erased since.
   void truncate(Mark m) noexcept;
 
   /// Appends `cs` in order; on a throw (memory only) changes nothing.
