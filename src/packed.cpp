@@ -110,6 +110,7 @@ class Reader {
 };
 
 constexpr std::size_t kCountedBatch = 4096;
+constexpr std::size_t kSpareFiles = 64;
 
 // A record's fixed part, its source's file at index `file`.
 template <class Out>
@@ -151,7 +152,8 @@ std::size_t record_bytes(const Constraint& c) {
 
 void PackedConstraints::push_back(const Constraint& c) {
   starts_.push_back(bytes_.size());
-  // Runs of one file share an entry; `erase` drops the entries no record uses.
+  // Runs of one file share an entry; `erase` drops, now and then, those no
+  // record uses.
   if (c.source && (files_.empty() || files_.back() != c.source->file)) {
     files_.push_back(c.source->file);
   }
@@ -191,6 +193,7 @@ void PackedConstraints::truncate(Mark m) noexcept {
   bytes_.resize(m.bytes);
   starts_.resize(m.records);
   files_.erase(files_.begin() + static_cast<std::ptrdiff_t>(m.files), files_.end());
+  compacted_files_ = std::min(compacted_files_, files_.size());
 }
 
 Constraint PackedConstraints::operator[](std::size_t i) const {
@@ -239,21 +242,27 @@ Constraint PackedConstraints::operator[](std::size_t i) const {
 
 void PackedConstraints::erase(std::span<const std::size_t> positions) {
   if (positions.empty()) return;
+  // The files' table is compacted once it may hold more than kSpareFiles
+  // entries no record uses, walking every record; otherwise only the records
+  // past the first erased move (a frame's observations, erased from the end,
+  // cost what they take).
+  const bool compact = files_.size() > compacted_files_ + kSpareFiles;
   constexpr auto kUnused = std::numeric_limits<std::uint32_t>::max();
   // Allocated before anything moves: past here nothing throws.
-  std::vector<std::uint32_t> renumbered(files_.size(), kUnused);
+  std::vector<std::uint32_t> renumbered(compact ? files_.size() : 0, kUnused);
   std::vector<std::string> files;
-  files.reserve(files_.size());
-  std::size_t to = 0, kept = 0, next = 0;
-  for (std::size_t i = 0; i < starts_.size(); ++i) {
+  files.reserve(compact ? files_.size() : 0);
+  const std::size_t first = compact ? 0 : positions.front();
+  std::size_t to = starts_[first], kept = first, next = 0;
+  for (std::size_t i = first; i < starts_.size(); ++i) {
     if (next < positions.size() && positions[next] == i) {
       ++next;
       continue;
     }
     const std::size_t from = starts_[i];
     const std::size_t end = i + 1 < starts_.size() ? starts_[i + 1] : bytes_.size();
-    std::memmove(bytes_.data() + to, bytes_.data() + from, end - from);
-    if (std::to_integer<std::uint8_t>(bytes_[to]) & kHasSource) {
+    if (to != from) std::memmove(bytes_.data() + to, bytes_.data() + from, end - from);
+    if (compact && (std::to_integer<std::uint8_t>(bytes_[to]) & kHasSource)) {
       std::uint32_t file;
       std::memcpy(&file, bytes_.data() + to + 1, sizeof file);
       if (renumbered[file] == kUnused) {
@@ -267,7 +276,10 @@ void PackedConstraints::erase(std::span<const std::size_t> positions) {
   }
   bytes_.resize(to);
   starts_.resize(kept);
-  files_ = std::move(files);
+  if (compact) {
+    files_ = std::move(files);
+    compacted_files_ = files_.size();
+  }
 }
 
 }  // namespace araplus::detail

@@ -41,8 +41,9 @@ class PackedConstraints {
   /// The constraint at position `i` (below `size()`), unpacked.
   Constraint operator[](std::size_t i) const;
   /// Removes the constraints at `positions` (ascending, distinct, each below
-  /// `size()`), keeping the others in order. O(bytes()). On a throw (memory
-  /// only) changes nothing.
+  /// `size()`), keeping the others in order: O(the bytes past the first), and
+  /// now and then O(bytes()) to drop the files no record uses. On a throw
+  /// (memory only) changes nothing.
   void erase(std::span<const std::size_t> positions);
 
  private:
@@ -50,9 +51,11 @@ class PackedConstraints {
 
   std::vector<std::byte> bytes_;
   std::vector<std::size_t> starts_;  // of each record in bytes_
-  // The distinct files of the sources, in the order first seen (few: a network
-  // is read from a handful of files).
+  // The files of the sources: an entry for each run of records of one file
+  // (few: a network is read from a handful of files), and at most a few dozen
+  // that no record uses any more (`erase`).
   std::vector<std::string> files_;
+  std::size_t compacted_files_ = 0;  // the entries left by the last compaction
 };
 
 }  // namespace araplus::detail
