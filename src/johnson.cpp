@@ -50,13 +50,14 @@ struct Reduced {
   // From a graph's rows.
   Reduced(const Graph& g, const std::vector<Key>& h)
       : n(g.n), first(g.first), head(g.head), shift(shift_for(g.n)) {
-    weigh([&](auto put) {
+    auto each = [&](auto put) {
       for (std::size_t u = 0; u < n; ++u) {
         for (std::uint32_t k = first[u]; k < first[u + 1]; ++k) {
           put(k, g.weight[k] + h[u] - h[g.head[k]]);
         }
       }
-    });
+    };
+    weigh([&](auto put) { each([&](std::uint32_t k, Key w) { put(k, key(w)); }); }, each);
   }
   // Straight from the finite edges between distinct points (below `points`),
   // turned around when `reversed`, without a graph's weights and edge indices
@@ -86,21 +87,20 @@ struct Reduced {
     // inside 32 bits), without splitting each reduced weight.
     std::vector<Key> at(n);
     for (std::size_t u = 0; u < n; ++u) at[u] = key(h[u]);
-    narrow.resize(head.size());
     const std::int64_t scale = std::int64_t{1} << shift;  // a widening product, not a wide shift
-    place([&](std::uint32_t k, const Edge& e, std::uint32_t u, std::uint32_t v) {
-      head[k] = v;
-      const std::int64_t raw = e.bound.raw();
-      const Key x = static_cast<Key>(raw >> 1) * scale - ((raw & 1) == 0 ? 1 : 0) + at[u] - at[v];
-      wide_keys = wide_keys || x >= kNarrowLimit;
-      narrow[k] = static_cast<std::int64_t>(x);
-    });
-    if (!wide_keys) return;
-    narrow = {};
-    wide.resize(head.size());
-    place([&](std::uint32_t k, const Edge& e, std::uint32_t u, std::uint32_t v) {
-      wide[k] = PathWeight::of(e.bound).packed() + h[u] - h[v];
-    });
+    weigh(
+        [&](auto put) {
+          place([&](std::uint32_t k, const Edge& e, std::uint32_t u, std::uint32_t v) {
+            head[k] = v;
+            const std::int64_t raw = e.bound.raw();
+            put(k, static_cast<Key>(raw >> 1) * scale - ((raw & 1) == 0 ? 1 : 0) + at[u] - at[v]);
+          });
+        },
+        [&](auto put) {
+          place([&](std::uint32_t k, const Edge& e, std::uint32_t u, std::uint32_t v) {
+            put(k, PathWeight::of(e.bound).packed() + h[u] - h[v]);
+          });
+        });
   }
 
   bool fits() const { return !wide_keys; }
@@ -128,21 +128,20 @@ struct Reduced {
     return (sum << shift) - count;
   }
   static int shift_for(std::size_t n) { return static_cast<int>(std::bit_width(2 * n + 2)) + 1; }
-  // The weights from `each(put)`, which calls `put(k, w)` with the reduced
-  // weight `w` of every arc `k`: 64-bit keys when each is below kNarrowLimit,
-  // else `each` runs again for the pairs.
-  template <class Each>
-  void weigh(Each each) {
+  // The arcs' weights: `keys(put)` calls `put(k, x)` with the 64-bit key `x`
+  // of every arc `k`, kept when each is below kNarrowLimit; else
+  // `weights(put)` calls `put(k, w)` with the reduced weights, the pairs.
+  template <class Keys, class Weights>
+  void weigh(Keys keys, Weights weights) {
     narrow.resize(head.size());
-    each([&](std::uint32_t k, Key w) {
-      const Key x = key(w);
+    keys([&](std::uint32_t k, Key x) {
       wide_keys = wide_keys || x >= kNarrowLimit;
       narrow[k] = static_cast<std::int64_t>(x);
     });
     if (!wide_keys) return;
     narrow = {};
     wide.resize(head.size());
-    each([&](std::uint32_t k, Key w) { wide[k] = w; });
+    weights([&](std::uint32_t k, Key w) { wide[k] = w; });
   }
 };
 
