@@ -43,7 +43,9 @@ Problem problem_of(const Network& net, std::span<const Constraint> more) {
     p.names.push_back(net.name(o));
     p.fixed.push_back(net.is_fixed(o));
   }
-  for (const ConstraintEntry& e : net.constraints()) p.constraints.push_back(e.constraint);
+  p.constraints.reserve(net.constraints().size() + more.size());
+  // Each unpacked once, and moved in.
+  for (ConstraintEntry e : net.constraints()) p.constraints.push_back(std::move(e.constraint));
   p.constraints.insert(p.constraints.end(), more.begin(), more.end());
   return p;
 }

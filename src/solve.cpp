@@ -315,15 +315,17 @@ std::string strict_ties(const Network& net, int axis, const std::vector<Box>& bo
       }
     }
   }
+  // In the order kept, which is the ids' order; only these unpacked.
+  std::sort(tags.begin(), tags.end());
   std::string out;
-  for (const ConstraintEntry& entry : net.constraints()) {
-    if (std::find(tags.begin(), tags.end(), entry.id.value()) == tags.end()) continue;
+  for (const std::uint32_t tag : tags) {
+    const std::optional<Constraint> c = net.find(ConstraintId::from_tag(tag));
+    if (!c) continue;
     out += out.empty() ? "" : "; ";
-    if (entry.constraint.source) {
-      out += "line " + std::to_string(entry.constraint.source->line) + ": " +
-             entry.constraint.source->text;
+    if (c->source) {
+      out += "line " + std::to_string(c->source->line) + ": " + c->source->text;
     } else {
-      out += "constraint " + std::to_string(entry.id.value());
+      out += "constraint " + std::to_string(tag);
     }
   }
   if (length) out += std::string(out.empty() ? "" : "; ") + "the positive length of an interval";
